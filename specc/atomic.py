@@ -1,0 +1,40 @@
+"""Atomic file writes: an interrupted run leaves the previous artifacts intact.
+
+Write to a temporary file in the same directory, fsync, then ``os.replace`` (atomic on POSIX).
+``write_tree`` replaces a whole set of files, each atomically; files are written in sorted order.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Mapping, Union
+
+Data = Union[bytes, str]
+
+
+def write_atomic(path: Union[str, os.PathLike], data: Data) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def write_tree(directory: Union[str, os.PathLike], files: Mapping[str, Data]) -> None:
+    """Write every ``relative name -> content`` under ``directory``, each file atomically."""
+    directory = Path(directory)
+    for name in sorted(files):
+        write_atomic(directory / name, files[name])

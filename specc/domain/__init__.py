@@ -1,0 +1,1 @@
+"""Domain lowering: maps, dynamic obstacles, visibility and belief to the navigation game."""

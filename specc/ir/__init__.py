@@ -1,0 +1,21 @@
+"""The GR(1) game IR: typed variables, expressions, games and explicit strategies.
+
+This is the one contract between the front ends (``specc.lang``, ``specc.slugs``,
+``specc.domain``) and the engine (``specc.synth``), and between the engine and the emitters
+(``specc.emit``).
+"""
+from specc.ir.expr import (
+    And, Arith, Cmp, Const, Expr, FALSE, Iff, Implies, Ite, Not, Or, TRUE, Var, Xor,
+    conj, disj, postorder, variables,
+)
+from specc.ir.game import Clause, Game, InitMode, SECTIONS, semantics_text
+from specc.ir.strategy import ExplicitStrategy, Node
+from specc.ir.types import BoolType, EnumType, IntType, Owner, Type, Variable
+
+__all__ = [
+    "And", "Arith", "Cmp", "Const", "Expr", "FALSE", "Iff", "Implies", "Ite", "Not", "Or",
+    "TRUE", "Var", "Xor", "conj", "disj", "postorder", "variables",
+    "Clause", "Game", "InitMode", "SECTIONS", "semantics_text",
+    "ExplicitStrategy", "Node",
+    "BoolType", "EnumType", "IntType", "Owner", "Type", "Variable",
+]
