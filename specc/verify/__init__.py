@@ -1,0 +1,1 @@
+"""Verifying spec changes: semantic diff of two specs and stale-artifact checks (issue 8)."""
