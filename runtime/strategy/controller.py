@@ -1,0 +1,139 @@
+"""The one controller interface the runtime uses, and its table implementation.
+
+    ctl.init(inputs) -> outputs     start at the first initial node with these inputs
+    ctl.step(inputs) -> outputs     follow the successor with these inputs
+    ctl.node, ctl.goal              current node id / goal index (None before init)
+    ctl.reset()                     forget the state (step then raises NotInitialised)
+
+``inputs`` is a sequence of values in ``ctl.inputs`` order or a mapping name -> value (enum
+values by index or name, Booleans as bool or 0/1); outputs are a tuple of ints in ``ctl.outputs``
+order (``ctl.named(outputs)`` gives a dict of source-level values). A rejected call raises
+``InputDomainError``, ``AssumptionViolation`` or ``NotInitialised`` (``.code`` is the C error
+code) and leaves the state unchanged.
+"""
+from __future__ import annotations
+
+import bisect
+from typing import Mapping, Optional, Sequence
+
+from runtime.strategy.errors import (
+    AssumptionViolation, InputDomainError, NotInitialised,
+)
+from runtime.strategy.table import INT32_MAX, INT32_MIN, StrategyTable, VarInfo, input_keys
+
+
+class Controller:
+    inputs: tuple[VarInfo, ...] = ()
+    outputs: tuple[VarInfo, ...] = ()
+    game: str = ""
+    source_sha256: str = ""
+    backend: str = ""
+
+    def init(self, inputs) -> tuple[int, ...]:
+        raise NotImplementedError
+
+    def step(self, inputs) -> tuple[int, ...]:
+        raise NotImplementedError
+
+    def reset(self) -> None:
+        raise NotImplementedError
+
+    @property
+    def node(self) -> Optional[int]:
+        raise NotImplementedError
+
+    @property
+    def goal(self) -> Optional[int]:
+        raise NotImplementedError
+
+    def named(self, outputs: Sequence[int]) -> dict:
+        return {v.name: v.decode(y) for v, y in zip(self.outputs, outputs)}
+
+    def _coerce(self, inputs) -> tuple[int, ...]:
+        """Integer input tuple; InputDomainError if a value is outside its domain."""
+        if isinstance(inputs, Mapping):
+            missing = [v.name for v in self.inputs if v.name not in inputs]
+            extra = sorted(set(inputs) - {v.name for v in self.inputs})
+            if missing or extra:
+                raise ValueError(f"inputs: missing {missing}, unknown {extra}")
+            seq = [inputs[v.name] for v in self.inputs]
+        else:
+            seq = list(inputs)
+            if len(seq) != len(self.inputs):
+                raise ValueError(f"expected {len(self.inputs)} inputs, got {len(seq)}")
+        out = []
+        for v, x in zip(self.inputs, seq):
+            x = v.encode(x)
+            if not v.lo <= x <= v.hi:
+                raise InputDomainError(f"input {v.name} = {x} outside its domain {v.lo}..{v.hi}")
+            out.append(x)
+        return tuple(out)
+
+
+class TableController(Controller):
+    """Runs a ``StrategyTable`` in Python (binary search over each node's sorted successors)."""
+
+    backend = "table"
+
+    def __init__(self, table: StrategyTable):
+        if table.kind != "strategy":
+            raise ValueError(f"game {table.game!r}: a {table.kind} cannot drive the system")
+        self.table = table
+        self.inputs, self.outputs = table.inputs, table.outputs
+        self.game, self.source_sha256 = table.game, table.source_sha256
+        keys = input_keys(table.node_inputs, table.inputs)
+        self._succ = table.succ.tolist()
+        self._start = table.succ_start.tolist()
+        self._succ_key = [keys[s] for s in self._succ]
+        self._init: dict[int, int] = {}
+        for s in table.initial.tolist():
+            self._init.setdefault(keys[s], s)
+        self._out = [tuple(r) for r in table.node_outputs.tolist()]
+        self._goal = table.goal.tolist()
+        self._node: Optional[int] = None
+
+    def _key(self, x: tuple[int, ...]) -> int:
+        k = 0
+        for v, xi in zip(self.inputs, x):
+            k = k * v.size + (xi - v.lo)
+        return k
+
+    def init(self, inputs) -> tuple[int, ...]:
+        key = self._key(self._coerce(inputs))
+        node = self._init.get(key)
+        if node is None:
+            raise AssumptionViolation(f"no initial state of {self.game!r} has inputs {inputs!r}")
+        self._node = node
+        return self._out[node]
+
+    def step(self, inputs) -> tuple[int, ...]:
+        if self._node is None:
+            raise NotInitialised(f"{self.game!r}: step before init")
+        key = self._key(self._coerce(inputs))
+        lo, hi = self._start[self._node], self._start[self._node + 1]
+        i = bisect.bisect_left(self._succ_key, key, lo, hi)
+        if i == hi or self._succ_key[i] != key:
+            raise AssumptionViolation(
+                f"{self.game!r}: inputs {inputs!r} violate the environment assumptions from node "
+                f"{self._node}")
+        self._node = self._succ[i]
+        return self._out[self._node]
+
+    def reset(self) -> None:
+        self._node = None
+
+    @property
+    def node(self) -> Optional[int]:
+        return self._node
+
+    @property
+    def goal(self) -> Optional[int]:
+        return None if self._node is None else self._goal[self._node]
+
+    def allowed_inputs(self) -> list[tuple[int, ...]]:
+        """The input tuples the assumptions allow from the current node (for tests, simulation)."""
+        if self._node is None:
+            return []
+        lo, hi = self._start[self._node], self._start[self._node + 1]
+        ins = self.table.node_inputs
+        return [tuple(ins[s].tolist()) for s in self._succ[lo:hi]]

@@ -1,0 +1,217 @@
+"""Artifacts of ``specc compile``: strategy tables (JSON + binary), C code, DOT, report.json.
+
+Everything here is a pure function of the synthesis results and the input bytes, so re-running
+gives byte-identical files and ``specc compile --check`` can recompile in memory and compare.
+
+- ``emit_file(results, source_name=..., source_sha256=..., ...) -> {relative name: bytes}``: the
+  files of one input file (written under ``DIR/<file stem>/``).
+- ``write_artifacts(directory, files)``: write every file to a temporary name first, then rename
+  each (``report.json`` last); an interrupted run leaves each previous file intact.
+- ``check_artifacts(directory, files) -> [(name, reason)]``: stale files (hash, then bytes).
+
+``report.json`` holds no timings (they would make it differ on every run): ``specc compile
+--timings FILE`` writes them to a separate file, ``-v`` prints them.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Iterable, Mapping, Optional
+
+from specc.diagnostics import Diagnostic, SpeccError
+from specc.emit.c import ERROR_CODES, generate_c
+from specc.emit.dot import generate_dot
+from specc.emit.names import c_name, check_unique
+from specc.emit.table import (
+    FORMAT, VERSION, Table, build_table, compiler_id, sha256_hex, table_bin, table_json,
+)
+from specc.ir import InitMode, semantics_text
+
+REPORT = "report.json"
+REPORT_FORMAT = "specc-report"
+STRATEGY_FORMS = ("table", "bdd", "auto")
+# auto: the table form up to this many successor entries, the BDD form beyond
+AUTO_TABLE_MAX_EDGES = 4_000_000
+# engine statistics copied into report.json (deterministic ones only; never "seconds")
+REPORT_STATS = ("peak_nodes", "iterations", "strategy_nodes", "winning_states",
+                "symbolic_strategy_nodes")
+
+__all__ = ["emit_file", "emit_game", "write_artifacts", "check_artifacts", "read_report",
+           "c_name", "ERROR_CODES", "FORMAT", "VERSION", "REPORT", "STRATEGY_FORMS"]
+
+
+def _dumps_report(obj) -> bytes:
+    return (json.dumps(obj, sort_keys=True, indent=1, ensure_ascii=False) + "\n").encode("utf-8")
+
+
+def _n_goals(game) -> int:
+    return max(len(game.sys_liveness), 1)
+
+
+def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = InitMode.SLUGS,
+              dot: bool = False, strategy_form: str = "auto") -> tuple[dict[str, bytes], dict]:
+    """The files of one game and its report entry."""
+    if strategy_form not in STRATEGY_FORMS:
+        raise ValueError(f"unknown strategy form {strategy_form!r}")
+    game = result.game
+    sem = semantics_text(init_mode)
+    files: dict[str, bytes] = {}
+    entry: dict = {"game": game.name, "artifact": cname, "realizable": bool(result.realizable),
+                   "inputs": len(game.inputs), "outputs": len(game.outputs)}
+    stats = getattr(result, "stats", None) or {}
+    for k in REPORT_STATS:
+        if k in stats and stats[k] is not None:
+            entry[k] = stats[k]
+    strategy = result.strategy
+    if strategy is None:
+        entry["kind"] = None
+        entry["strategy_form"] = None
+        return files, entry
+    table = build_table(strategy, game.name, _n_goals(game))
+    entry.update(kind=table.kind, table_nodes=table.n_nodes, table_edges=table.n_edges,
+                 initial_nodes=len(table.initial))
+    kw = dict(source_sha256=source_sha256, semantics=sem, init_mode=init_mode.value)
+    files[f"{cname}.strategy.json"] = table_json(table, **kw)
+    files[f"{cname}.strategy.bin"] = table_bin(table, **kw)
+    if dot:
+        files[f"{cname}.dot"] = generate_dot(table, source_sha256=source_sha256)
+    if table.kind == "strategy":
+        form = strategy_form
+        if form == "auto":
+            form = "table" if table.n_edges <= AUTO_TABLE_MAX_EDGES else "bdd"
+        if form == "bdd":
+            from specc.emit.bddc import generate_bdd_c  # raises SpeccError if not available
+            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256,
+                                        semantics=sem))
+        else:
+            files.update(generate_c(table, cname, source_sha256=source_sha256, semantics=sem))
+        entry["strategy_form"] = form
+    else:
+        entry["strategy_form"] = None  # no C for a counterstrategy
+    return files, entry
+
+
+def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
+              init_mode: InitMode = InitMode.SLUGS, dot: bool = False,
+              strategy_form: str = "auto") -> dict[str, bytes]:
+    """All files of one input file, ``report.json`` included."""
+    results = list(results)
+    names = check_unique([r.game.name for r in results])
+    files: dict[str, bytes] = {}
+    games = []
+    for r in results:
+        f, entry = emit_game(r, names[r.game.name], source_sha256=source_sha256,
+                             init_mode=init_mode, dot=dot, strategy_form=strategy_form)
+        entry["files"] = {n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(f.items())}
+        files.update(f)
+        games.append(entry)
+    report = {
+        "format": REPORT_FORMAT, "version": VERSION, "compiler": compiler_id(),
+        "source": source_name, "source_sha256": source_sha256, "init_mode": init_mode.value,
+        "semantics": semantics_text(init_mode),
+        "realizable": all(g["realizable"] for g in games),
+        "games": games,
+        "error_codes": ERROR_CODES,
+        "timings": "not recorded here (nondeterministic); see specc compile --timings",
+    }
+    files[REPORT] = _dumps_report(report)
+    return files
+
+
+def read_report(directory) -> Optional[dict]:
+    p = Path(directory) / REPORT
+    try:
+        return json.loads(p.read_text("utf-8"))
+    except (OSError, ValueError):
+        return None
+
+
+def _listed_files(report: Optional[dict]) -> set[str]:
+    out: set[str] = set()
+    if not report or report.get("format") != REPORT_FORMAT:
+        return out
+    for g in report.get("games", []):
+        for name in (g.get("files") or {}):
+            if isinstance(name, str) and "/" not in name and not name.startswith("."):
+                out.add(name)
+    return out
+
+
+def _fsync_dir(directory: Path) -> None:
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: bool = True) -> None:
+    """Write all files to temporary names, then rename each (sorted, ``report.json`` last).
+
+    A crash before the renames leaves every previous file as it was; a crash between renames
+    leaves each file either old or new, never partial (``--check`` then reports the old ones).
+    Files the previous report listed that are no longer produced are removed at the end."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    old = _listed_files(read_report(directory))
+    order = sorted(n for n in files if n != REPORT) + ([REPORT] if REPORT in files else [])
+    temps: dict[str, str] = {}
+    try:
+        for name in order:
+            data = files[name]
+            if isinstance(data, str):
+                data = data.encode("utf-8")
+            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
+            temps[name] = tmp
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+        for name in order:
+            os.replace(temps.pop(name), directory / name)
+        _fsync_dir(directory)
+    finally:
+        for tmp in temps.values():
+            try:
+                os.unlink(tmp)
+            except FileNotFoundError:
+                pass
+    if remove_obsolete:
+        for name in sorted(old - set(files)):
+            try:
+                os.unlink(directory / name)
+            except FileNotFoundError:
+                pass
+
+
+def check_artifacts(directory, files: Mapping[str, bytes]) -> list[tuple[str, str]]:
+    """``[(name, reason)]`` for each file that differs from ``files``: reason ``missing``,
+    ``stale`` (content differs) or ``obsolete`` (listed by the committed report, no longer
+    produced). Compares SHA-256 first, then the bytes."""
+    directory = Path(directory)
+    problems = []
+    for name in sorted(files):
+        want = files[name]
+        p = directory / name
+        try:
+            have = p.read_bytes()
+        except FileNotFoundError:
+            problems.append((name, "missing"))
+            continue
+        except OSError as e:
+            problems.append((name, f"unreadable ({e.strerror})"))
+            continue
+        if hashlib.sha256(have).digest() != hashlib.sha256(want).digest() or have != want:
+            problems.append((name, "stale"))
+    for name in sorted(_listed_files(read_report(directory)) - set(files)):
+        if (directory / name).exists():
+            problems.append((name, "obsolete"))
+    return problems
