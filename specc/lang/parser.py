@@ -1,0 +1,519 @@
+"""Parsing .spec text into the AST (``specc.lang.ast``), with syntax errors in words.
+
+The grammar is ``spec.lark`` (package data, LALR(1) with lark's contextual lexer). The AST is
+built while parsing (lark calls the ``_Build`` callbacks at each reduction), so no pass over a
+parse tree is needed and nothing recurses: ``a && b && ...`` with 100,000 operands becomes one
+flat n-ary node.
+
+Error recovery: the file is first split into top-level items (an item ends at ``;``, at the
+``}`` that closes a block, or just before a keyword that can only start a new item, such as
+``guarantee``). Each item is parsed on its own, so every syntax error is reported, not only the
+first, and a missing ``;`` does not swallow the next statement.
+"""
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from importlib import resources
+from typing import Optional
+
+from lark import Lark, Token, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from specc.diagnostics import Diagnostic, Span
+from specc.lang import ast as A
+
+# Keywords that can only begin a top-level item: seeing one ends the item before it.
+STMT_KWS = frozenset(("spec", "import", "const", "define", "env", "sys", "assume", "guarantee"))
+BLOCK_KWS = frozenset(("map", "regions", "obstacle", "sensor", "task", "robot", "locomotion"))
+
+_SCAN = re.compile(
+    r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"?|'[^'\n]'|[A-Za-z_][A-Za-z0-9_]*|[;{}]", re.S)
+
+
+@lru_cache(maxsize=1)
+def _lark() -> Lark:
+    grammar = resources.files("specc.lang").joinpath("spec.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer="contextual", maybe_placeholders=True,
+                transformer=_BUILD)
+
+
+def split_items(text: str) -> list[tuple[int, int]]:
+    """Split ``text`` into (start, end) offsets of top-level items (see the module docstring).
+    Leading whitespace and comments belong to the next item."""
+    chunks: list[tuple[int, int]] = []
+    start = 0
+    depth = 0
+    block = False
+    seen = False  # has the current item a significant token yet
+    for m in _SCAN.finditer(text):
+        tok = m.group()
+        c = tok[0]
+        if c == "/":
+            continue
+        if c == '"' or c == "'":
+            seen = True
+            continue
+        if c == "{":
+            depth += 1
+            seen = True
+            continue
+        if c == "}":
+            depth -= 1
+            seen = True
+            if depth <= 0 and (block or depth < 0):
+                chunks.append((start, m.end()))
+                start, depth, block, seen = m.end(), 0, False, False
+            continue
+        if c == ";":
+            if depth <= 0:
+                chunks.append((start, m.end()))
+                start, depth, block, seen = m.end(), 0, False, False
+            continue
+        # identifier
+        if not seen:
+            seen = True
+            block = tok in BLOCK_KWS
+            continue
+        if tok in STMT_KWS and (depth <= 0 or block):
+            chunks.append((start, m.start()))
+            start, depth, seen = m.start(), 0, True
+            block = False
+    if seen:
+        chunks.append((start, len(text)))
+    return chunks
+
+
+class _Build(Transformer):
+    """Builds AST nodes at each LALR reduction. ``l0``/``c0`` is where the current item starts in
+    its file (lark counts positions from the item's own start)."""
+
+    def __init__(self):
+        super().__init__(visit_tokens=False)
+        self.l0 = 1
+        self.c0 = 1
+
+    # --- positions
+    def tsp(self, t: Token) -> tuple:
+        l0, c0 = self.l0, self.c0
+        line, end_line = t.line, t.end_line
+        col = t.column + (c0 - 1 if line == 1 else 0)
+        end_col = t.end_column + (c0 - 1 if end_line == 1 else 0)
+        return (line + l0 - 1, col, end_line + l0 - 1, end_col)
+
+    def sp(self, x) -> tuple:
+        if isinstance(x, Token):
+            return self.tsp(x)
+        return x.sp
+
+    def join(self, a, b) -> tuple:
+        sa = self.sp(a)
+        sb = self.sp(b)
+        return (sa[0], sa[1], sb[2], sb[3])
+
+    # --- items
+    def start(self, c):
+        return list(c)
+
+    def spec_decl(self, c):
+        return A.SpecDecl(str(c[1]), self.tsp(c[1]), self.join(c[0], c[2]))
+
+    def import_decl(self, c):
+        return A.Import(str(c[1])[1:-1], self.tsp(c[1]), self.join(c[0], c[2]))
+
+    def const_decl(self, c):
+        return A.ConstDecl(str(c[1]), self.tsp(c[1]), c[2], self.join(c[0], c[3]))
+
+    def name_list(self, c):
+        return tuple((str(t), self.tsp(t)) for t in c)
+
+    def var_decl(self, c):
+        return A.VarDecl(str(c[0]), c[1], c[2], self.join(c[0], c[3]))
+
+    def t_bool(self, c):
+        return A.TypeNode("bool", sp=self.tsp(c[0]))
+
+    def t_range(self, c):
+        first = c[0] if c[0] is not None else c[1]
+        return A.TypeNode("range", lo=c[1], hi=c[2], sp=self.join(first, c[2]))
+
+    def t_enum(self, c):
+        names = tuple((str(t), self.tsp(t)) for t in c[1:-1])
+        return A.TypeNode("enum", values=names, sp=self.join(c[0], c[-1]))
+
+    def params(self, c):
+        return tuple((str(t), self.tsp(t)) for t in c[1:-1] if t is not None)
+
+    def define_decl(self, c):
+        params = c[2]
+        return A.Define(str(c[1]), self.tsp(c[1]), params, c[3], self.join(c[0], c[4]))
+
+    def label(self, c):
+        return c[0]
+
+    def clause(self, c):
+        kw, label, body, semi = c
+        return A.ClauseDecl(str(kw), str(label) if label is not None else "",
+                            self.tsp(label) if label is not None else None, body,
+                            self.join(kw, semi), self.tsp(kw))
+
+    # --- expressions
+    def temporal(self, c):
+        return A.Ex("temporal", (c[1],), str(c[0]), self.join(c[0], c[1]))
+
+    def quant(self, c):
+        return A.Ex("quant", (c[2], c[3]), (str(c[0]), str(c[1]), self.tsp(c[1])),
+                    self.join(c[0], c[3]))
+
+    def ite(self, c):
+        return A.Ex("ite", (c[1], c[2], c[3]), None, self.join(c[0], c[3]))
+
+    def d_range(self, c):
+        return A.Ex("range", (c[0], c[1]), None, self.join(c[0], c[1]))
+
+    def d_set(self, c):
+        return A.Ex("set", tuple(c[1:-1]), None, self.join(c[0], c[-1]))
+
+    def iff(self, c):
+        return A.Ex("iff", (c[0], c[1]), None, self.join(c[0], c[1]))
+
+    def impl(self, c):
+        return A.Ex("impl", (c[0], c[1]), None, self.join(c[0], c[1]))
+
+    def or_(self, c):
+        return A.Ex("or", tuple(c), None, self.join(c[0], c[-1]))
+
+    def and_(self, c):
+        return A.Ex("and", tuple(c), None, self.join(c[0], c[-1]))
+
+    def not_(self, c):
+        return A.Ex("not", (c[1],), None, self.join(c[0], c[1]))
+
+    def cmp(self, c):
+        op = str(c[1])
+        if op == "=":
+            op = "=="
+        return A.Ex("cmp", (c[0], c[2]), op, self.join(c[0], c[2]))
+
+    def sum(self, c):
+        return A.Ex("arith", tuple(c[0::2]), tuple(str(t) for t in c[1::2]),
+                    self.join(c[0], c[-1]))
+
+    def product(self, c):
+        return A.Ex("arith", tuple(c), ("*",) * (len(c) - 1), self.join(c[0], c[-1]))
+
+    def neg(self, c):
+        return A.Ex("neg", (c[1],), None, self.join(c[0], c[1]))
+
+    def prime(self, c):
+        return A.Ex("prime", (c[0],), None, self.join(c[0], c[1]))
+
+    def num(self, c):
+        return A.Ex("num", (), int(c[0]), self.tsp(c[0]))
+
+    def true(self, c):
+        return A.Ex("bool", (), True, self.tsp(c[0]))
+
+    def false(self, c):
+        return A.Ex("bool", (), False, self.tsp(c[0]))
+
+    def name(self, c):
+        return A.Ex("name", (), str(c[0]), self.tsp(c[0]))
+
+    def call(self, c):
+        args = tuple(x for x in c[2:-1] if x is not None)
+        return A.Ex("call", args, (str(c[0]), self.tsp(c[0])), self.join(c[0], c[-1]))
+
+    def next(self, c):
+        return A.Ex("next", (c[2],), None, self.join(c[0], c[3]))
+
+    def paren(self, c):
+        inner = c[1]
+        inner.sp = self.join(c[0], c[2])
+        return inner
+
+    # --- blocks
+    def blockkw(self, c):
+        return c[0]
+
+    def block(self, c):
+        kw, name, _lb = c[0], c[1], c[2]
+        b = A.Block(str(kw), self.tsp(kw), str(name) if name is not None else "",
+                    self.tsp(name) if name is not None else None, sp=self.join(kw, c[-1]))
+        for it in c[3:-1]:
+            if isinstance(it, A.Setting):
+                b.settings.append(it)
+            elif isinstance(it, A.Grid):
+                b.grids.append(it)
+            else:
+                b.legends.append(it)
+        return b
+
+    def setting(self, c):
+        groups = tuple(g for g in c[1:-1] if g is not None)
+        return A.Setting(str(c[0]), self.tsp(c[0]), groups, self.join(c[0], c[-1]))
+
+    def vgroup(self, c):
+        return tuple(c)
+
+    def v_int(self, c):
+        return A.Value("int", int(c[0]), self.tsp(c[0]))
+
+    def v_negint(self, c):
+        return A.Value("int", -int(c[1]), self.join(c[0], c[1]))
+
+    def v_float(self, c):
+        return A.Value("float", float(c[0]), self.tsp(c[0]))
+
+    def v_negfloat(self, c):
+        return A.Value("float", -float(c[1]), self.join(c[0], c[1]))
+
+    def v_name(self, c):
+        return A.Value("name", str(c[0]), self.tsp(c[0]))
+
+    def v_char(self, c):
+        return A.Value("char", str(c[0])[1], self.tsp(c[0]))
+
+    def v_string(self, c):
+        return A.Value("string", str(c[0])[1:-1], self.tsp(c[0]))
+
+    def cell(self, c):
+        return A.Value("cell", (c[1], c[2]), self.join(c[0], c[3]))
+
+    def v_range(self, c):
+        return A.Value("range", (c[0], c[1]), self.join(c[0], c[1]))
+
+    def v_rect(self, c):
+        return A.Value("rect", (c[0], c[1]), self.join(c[0], c[1]))
+
+    def v_list(self, c):
+        items = tuple(x for x in c[1:-1] if x is not None)
+        return A.Value("list", items, self.join(c[0], c[-1]))
+
+    def legend(self, c):
+        return list(c[2:-1])
+
+    def lentry(self, c):
+        return A.LegendEntry(str(c[0])[1], self.tsp(c[0]), tuple(c[1:-1]), self.join(c[0], c[-1]))
+
+    def lname(self, c):
+        return c[0]
+
+    def lattr(self, c):
+        last = c[-1] if len(c) > 1 else c[0]
+        return A.LegendAttr(str(c[0]), self.tsp(c[0]), tuple(c[1:]), self.join(c[0], last))
+
+    def grid(self, c):
+        rows = []
+        for t in c[2:-1]:
+            s = self.tsp(t)
+            rows.append((str(t)[1:-1], (s[0], s[1] + 1, s[2], s[3] - 1)))
+        return A.Grid(tuple(rows), self.join(c[0], c[-1]))
+
+
+_BUILD = _Build()
+
+
+# ------------------------------------------------------------------------- syntax errors in words
+
+_WORDS = {
+    "NAME": "a name", "INT": "an integer", "FLOAT": "a number", "STRING": 'a quoted row like "..#.."',
+    "CHAR": "a symbol in single quotes like '#'", "SEMI": "`;`", "$END": "the end of the file",
+    "CMPOP": "a comparison (`==`, `!=`, `<`, `<=`, `>`, `>=`)", "PRIME": "`'`",
+}
+_EXPR_START = {"NAME", "INT", "LPAR", "BANG", "MINUS", "TRUE", "FALSE", "NEXT", "ALWAYS",
+               "EVENTUALLY", "INITIALLY", "FORALL", "EXISTS", "IF"}
+_ITEM_START = {"SPEC", "IMPORT", "CONST", "DEFINE", "ENV", "SYS", "ASSUME", "GUARANTEE", "MAP",
+               "REGIONS", "OBSTACLE", "SENSOR", "TASK", "ROBOT", "LOCOMOTION"}
+
+
+@lru_cache(maxsize=1)
+def _terminal_text() -> dict:
+    out = {}
+    for t in _lark().terminals:
+        if t.pattern.type == "str":
+            out[t.name] = t.pattern.value
+    return out
+
+
+def _word(name: str) -> str:
+    if name in _WORDS:
+        return _WORDS[name]
+    lit = _terminal_text().get(name)
+    if lit is not None:
+        return f"`{lit}`"
+    return name.lower().replace("_", " ")  # never an internal __ANON name: all are str patterns
+
+
+def expected_words(expected) -> list[str]:
+    exp = set(expected)
+    words: list[str] = []
+    if {"NAME", "INT", "LPAR"} <= exp and "BANG" in exp:
+        words.append("an expression")
+        exp -= _EXPR_START
+    ops = {n for n in exp if _terminal_text().get(n) in ("&&", "||", "->", "<->", "*", "+", "-")}
+    ops |= exp & {"CMPOP", "PRIME", "PLUS", "MINUS", "STAR"}
+    if len(ops) >= 3:
+        words.append("an operator")
+        exp -= ops
+    if len(exp & _ITEM_START) >= 4:
+        words.append("a declaration, clause or block (`env`, `sys`, `const`, `define`, `import`, "
+                     "`assume`, `guarantee`, `map`, ...)")
+        exp -= _ITEM_START
+    rest = sorted(exp, key=lambda n: (n not in ("SEMI", "RBRACE", "RPAR"), _word(n)))
+    words.extend(_word(n) for n in rest)
+    return words
+
+
+def _join_words(words: list[str]) -> str:
+    if not words:
+        return "nothing"
+    if len(words) == 1:
+        return words[0]
+    if len(words) > 6:
+        words = words[:6] + ["..."]
+        return ", ".join(words)
+    return ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _describe(tok: Token) -> str:
+    if tok.type == "$END":
+        return "the end of the file"
+    v = str(tok)
+    if tok.type == "NAME":
+        return f"the name `{v}`"
+    if tok.type in ("INT", "FLOAT"):
+        return f"the number `{v}`"
+    if tok.type == "STRING":
+        return f"the string {v}"
+    if tok.type == "CHAR":
+        return f"the symbol {v}"
+    if v.isalpha():
+        return f"the keyword `{v}`"
+    return f"`{v}`"
+
+
+_SIG = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"|'[^'\n]'|\S", re.S)
+
+
+def _prev_token_end(text: str, pos: int) -> Optional[int]:
+    end = None
+    for m in _SIG.finditer(text, 0, pos):
+        if not m.group().startswith(("//", "/*")):
+            end = m.end()
+    return end
+
+
+def _pos_to_linecol(text: str, pos: int) -> tuple[int, int]:
+    line = text.count("\n", 0, pos) + 1
+    col = pos - (text.rfind("\n", 0, pos) + 1) + 1
+    return line, col
+
+
+def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
+    """Parse a whole file. Returns the AST (items that parsed) and the syntax diagnostics."""
+    lk = _lark()
+    src = A.SourceFile(path, text)
+    diags: list[Diagnostic] = []
+    line = 1
+    last = 0
+    for start, end in split_items(text):
+        line += text.count("\n", last, start)
+        last = start
+        col = start - (text.rfind("\n", 0, start) + 1) + 1
+        _BUILD.l0, _BUILD.c0 = line, col
+        chunk = text[start:end]
+        try:
+            items = lk.parse(chunk)
+        except UnexpectedInput as e:
+            diags.append(_syntax_diagnostic(e, text, start, chunk, path))
+            continue
+        except RecursionError:
+            l, c = _pos_to_linecol(text, start)
+            diags.append(Diagnostic(
+                "E0106", "this item is nested too deeply to parse", Span(path, l, c, l, c + 1),
+                help="split the formula with definitions (`define part := ...;`)"))
+            continue
+        src.items.extend(items)
+    return src, diags
+
+
+def _abs_span(text: str, base: int, rel: int, width: int, path: str) -> Span:
+    pos = base + rel
+    l, c = _pos_to_linecol(text, pos)
+    return Span(path, l, c, l, c + max(1, width))
+
+
+def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
+                       path: str) -> Diagnostic:
+    first_word = re.match(r"\s*(?://[^\n]*\s*|/\*.*?\*/\s*)*([A-Za-z_]\w*)?", chunk, re.S)
+    head = first_word.group(1) if first_word else None
+    if isinstance(e, UnexpectedCharacters):
+        rel = e.pos_in_stream
+        ch = chunk[rel] if rel < len(chunk) else ""
+        if ch == '"':
+            return Diagnostic("E0104", "unterminated string: a quoted row must end on the same line",
+                              _abs_span(text, base, rel, len(chunk[rel:].split("\n")[0]), path),
+                              help='close the string with `"` before the end of the line')
+        if chunk.startswith("/*", rel):
+            return Diagnostic("E0104", "unterminated comment: `/*` without a closing `*/`",
+                              _abs_span(text, base, rel, 2, path),
+                              help="close the comment with `*/`, or use `//` for a line comment")
+        if ch == "'":
+            return Diagnostic(
+                "E0102", "a legend symbol is exactly one character in single quotes, like '#'",
+                _abs_span(text, base, rel, 1, path),
+                help="write the symbol as 'X' (one character); outside legends `'` marks the next "
+                     "value of a variable, as in `pos'`")
+        return Diagnostic(
+            "E0102", f"unexpected character `{ch}`",
+            _abs_span(text, base, rel, 1, path),
+            help="this character is not part of the .spec language here; see "
+                 "`specc explain E0102` for the operators and symbols it has")
+    assert isinstance(e, UnexpectedToken)
+    tok = e.token
+    expected = set(e.expected or ())
+    ip = getattr(e, "interactive_parser", None)
+    if ip is not None:
+        try:
+            expected = set(ip.accepts()) or expected
+        except Exception:  # noqa: BLE001 - best effort: fall back to lark's expected set
+            pass
+    words = expected_words(expected)
+    if tok.type == "$END":
+        rel = len(chunk.rstrip())
+        if "SEMI" in expected:
+            pend = _prev_token_end(chunk, len(chunk))
+            if pend is not None:
+                return Diagnostic("E0105", "missing `;` at the end of the statement",
+                                  _abs_span(text, base, pend - 1, 1, path),
+                                  help="every declaration and clause ends with `;` (a new line "
+                                       "does not end a statement)")
+        if "RBRACE" in expected and head in BLOCK_KWS:
+            m = re.search(r"\b" + head + r"\b", chunk)
+            hs = m.start() if m else 0
+            return Diagnostic("E0103", f"the `{head}` block is not closed: expected `}}`",
+                              _abs_span(text, base, hs, len(head), path),
+                              help="add `}` at the end of the block; every `{` needs a `}`")
+        return Diagnostic("E0103", f"unexpected end of file: expected {_join_words(words)}",
+                          _abs_span(text, base, max(rel - 1, 0), 1, path),
+                          help="the last item is incomplete; every declaration and clause ends "
+                               "with `;`")
+    rel = tok.start_pos
+    if "SEMI" in expected:
+        pend = _prev_token_end(chunk, rel)
+        if pend is not None and "\n" in chunk[pend:rel]:
+            return Diagnostic("E0105", "missing `;` at the end of the statement",
+                              _abs_span(text, base, pend - 1, 1, path),
+                              help="every declaration and clause ends with `;` (a new line does "
+                                   "not end a statement)")
+    found = _describe(tok)
+    help_ = "see the syntax reference (specc/lang/REFERENCE.md) for the form of each item"
+    if tok.type in ("NAME",) and str(tok) in ("and", "or", "not", "implies"):
+        help_ = "write `&&` for and, `||` for or, `!` for not and `->` for implies"
+    elif tok.type == "CMPOP" and str(tok) == "=" and "EQUAL" not in expected:
+        help_ = "`=` compares values here; check the operators around it"
+    elif words == ["an expression"]:
+        help_ = "an operand is missing here"
+    return Diagnostic("E0101", f"syntax error: expected {_join_words(words)}, found {found}",
+                      _abs_span(text, base, rel, max(1, len(str(tok))), path), help=help_)
