@@ -160,7 +160,7 @@ def plan_step(d, v_apex_c, v_apex_n, *, dtheta_deg=0.0, dz_foot=0.0, h_apex=H_AP
     X = x0 + d
     xs, vs = (float(v) for v in switch_state(x0, xd0, X, v_apex_n, wc, wn))
     t1, t2 = (float(v) for v in half_step_times(x0, xd0, xs, vs, X, v_apex_n, wc, wn))
-    line = com_height_line(d, dz_foot, h_apex, h_apex_n)
+    line = com_height_line(X, dz_foot, h_apex, h_apex_n)
     lat = {k: float(v) for k, v in lateral_step(y0, yd0, t1, t2, wc, wn).items()}
     viol = []
     if dth == 0 and h_apex_n in (None, h_apex):

@@ -152,17 +152,18 @@ def plan_sagittal(d, v_apex_c, v_apex_n, omega, omega_n=None, dtheta_rad=0.0, dy
             "t_fhws": t1, "t_shws": t2, "e_c": orbital_energy(x0, xd0, 0.0, omega)}
 
 
-def com_height_line(d, dz_foot=0.0, h_apex_c=H_APEX, h_apex_n=None):
+def com_height_line(x_next, dz_foot=0.0, h_apex_c=H_APEX, h_apex_n=None):
     """The sloped CoM line of Sec. III-A for one step with a foot height change ``dz_foot``.
 
-    The CoM moves on the straight line from the current apex ``(0, z_apex,c)`` to the next apex
-    ``(d, z_apex,n)`` with ``z_apex,c = h_apex,c`` (height above the current foot) and
+    Heights are above the current foot. The CoM moves on the straight line through
+    ``(0, h_apex,c)`` (over the current foot) and the next apex ``(x_next, z_apex,n)`` (``x_next =
+    d`` in straight walking, ``x0 + d`` after a turn) with ``z_apex,c = h_apex,c`` (height above the current foot) and
     ``z_apex,n = dz_foot + h_apex,n``. Returns the slope ``a`` and the heights of the line above
     each foot (both equal the respective ``h_apex`` at the foot's x, so each stance phase is the
     linear pendulum with ``omega = sqrt(g / h_apex)``).
     """
     hn = h_apex_c if h_apex_n is None else h_apex_n
-    a = (dz_foot + hn - h_apex_c) / d
+    a = (dz_foot + hn - h_apex_c) / x_next
     return {"slope": a, "z_apex_c": h_apex_c, "z_apex_n": dz_foot + hn}
 
 
