@@ -153,6 +153,22 @@ def _fsync_dir(directory: Path) -> None:
         os.close(fd)
 
 
+STALE_TEMP_SECONDS = 600
+
+
+def _remove_stale_temps(directory: Path, names) -> None:
+    """Remove temporary files a killed compile left behind (``.<name>.*.tmp``, > 10 min old)."""
+    import time
+    now = time.time()
+    for name in names:
+        for p in directory.glob(f".{name}.*.tmp"):
+            try:
+                if now - p.stat().st_mtime > STALE_TEMP_SECONDS:
+                    p.unlink()
+            except OSError:
+                pass
+
+
 def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: bool = True) -> None:
     """Write all files to temporary names, then rename each (sorted, ``report.json`` last).
 
@@ -162,6 +178,7 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     old = _listed_files(read_report(directory))
+    _remove_stale_temps(directory, files)
     order = sorted(n for n in files if n != REPORT) + ([REPORT] if REPORT in files else [])
     temps: dict[str, str] = {}
     try:

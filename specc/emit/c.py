@@ -200,7 +200,7 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
         valid_code = (f"    return state->opaque_[0] < SPECC_{up}_N_NODES &&\n"
                       f"           state->opaque_[1] == (state->opaque_[0] ^ SPECC_{up}_MAGIC_);")
     if no == 0:
-        out_code = "    (void)out;"
+        out_code = f"    (void)out;\n    (void)specc_{cname}_node_out_;"
     else:
         out_code = (f"    const specc_{cname}_out_t *row = "
                     f"&specc_{cname}_node_out_[(size_t)node * SPECC_{up}_N_OUTPUTS];\n"

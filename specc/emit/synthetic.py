@@ -30,8 +30,8 @@ def random_strategy(n_nodes: int, seed: int = 0, *, inputs=None, outputs=None,
     rng = random.Random(seed)
     if inputs is None or outputs is None:
         inputs, outputs = default_variables()
-    in_doms = [list(v.domain) for v in inputs]
-    out_doms = [list(v.domain) for v in outputs]
+    in_doms = [v.domain for v in inputs]
+    out_doms = [v.domain for v in outputs]
     node_in = [tuple(rng.choice(d) for d in in_doms) for _ in range(n_nodes)]
     node_out = [tuple(rng.choice(d) for d in out_doms) for _ in range(n_nodes)]
     by_input: dict[tuple, list[int]] = {}
