@@ -134,8 +134,10 @@ class _Build(Transformer):
         return A.TypeNode("bool", sp=self.tsp(c[0]))
 
     def t_range(self, c):
-        first = c[0] if c[0] is not None else c[1]
-        return A.TypeNode("range", lo=c[1], hi=c[2], sp=self.join(first, c[2]))
+        first = c[0]
+        if isinstance(first, Token):
+            c = c[1:]
+        return A.TypeNode("range", lo=c[0], hi=c[1], sp=self.join(first, c[1]))
 
     def t_enum(self, c):
         names = tuple((str(t), self.tsp(t)) for t in c[1:-1])
