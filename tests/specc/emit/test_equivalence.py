@@ -1,0 +1,217 @@
+"""Equivalence: random environment traces through the Python table (JSON and binary), the
+generated C code (ctypes) and the engine's symbolic strategy give the same outputs and memory at
+every step; rejected inputs are rejected by all, with the documented error and no state change.
+
+Specs: our own (written here) and the shared benchmarks (../shared/bench, skipped if absent)."""
+import random
+import shutil
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("specc.synth")
+from specc.emit import emit_file, write_artifacts  # noqa: E402
+from specc.ir import InitMode  # noqa: E402
+from runtime.strategy import AssumptionViolation, InputDomainError, load  # noqa: E402
+
+pytestmark = pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
+
+
+def _bench_dir():
+    for p in Path(__file__).resolve().parents:
+        if (p / ".git").exists() or (p / "pyproject.toml").exists():
+            return p.parent / "shared" / "bench"
+    return None
+
+
+def _load_games(path):
+    try:
+        from specc.frontend import load_games
+        return load_games(str(path))
+    except ImportError:
+        pass
+    try:  # the SLUGS readers before specc.slugs exports them
+        if str(path).endswith(".structuredslugs"):
+            from specc.slugs.structured import read_structuredslugs as read
+        else:
+            from specc.slugs.slugsin import read_slugsin as read
+    except ImportError:
+        pytest.skip("front end for this format not available yet")
+    return [read(str(path))]
+
+
+def _solve(game, init=InitMode.SLUGS):
+    from specc.synth import SynthOptions, solve
+    return solve(game, SynthOptions(init=init, strategy="explicit"))
+
+
+OWN_SPECS = {
+    # a robot on a ring of 6 cells with an intruder it must not meet, two goals, fairness
+    "ring.structuredslugs": """
+[INPUT]
+intruder:0...5
+alarm
+
+[OUTPUT]
+pos:0...5
+siren
+
+[ENV_INIT]
+intruder = 3
+! alarm
+
+[SYS_INIT]
+pos = 0
+! siren
+
+[ENV_TRANS]
+intruder' = intruder | intruder' = intruder + 1 | intruder' + 1 = intruder | (intruder = 5 & intruder' = 0) | (intruder = 0 & intruder' = 5)
+intruder' != pos
+
+[SYS_TRANS]
+pos' = pos | pos' = pos + 1 | pos' + 1 = pos | (pos = 5 & pos' = 0) | (pos = 0 & pos' = 5)
+pos' != intruder'
+siren' <-> alarm'
+
+[ENV_LIVENESS]
+intruder = 3
+
+[SYS_LIVENESS]
+pos = 0
+pos = 2
+""",
+    # a counter with a negative range and an enum-free int input; one goal with a primed term
+    "counter.structuredslugs": """
+[INPUT]
+req:-2...2
+
+[OUTPUT]
+acc:-3...3
+grant
+
+[ENV_INIT]
+req = 0
+
+[SYS_INIT]
+acc = 0
+
+[ENV_TRANS]
+req' <= req + 1
+req <= req' + 1
+
+[SYS_TRANS]
+acc' <= acc + 1
+acc <= acc' + 1
+grant' <-> (acc' = req')
+
+[SYS_LIVENESS]
+grant
+""",
+}
+
+
+def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10):
+    files = emit_file([result], source_name="x", source_sha256="0" * 64)
+    write_artifacts(tmp_path, files)
+    cname = [f for f in files if f.endswith(".c")][0][:-2]
+    table = load(tmp_path / f"{cname}.strategy.json")
+    ctls = [table, load(tmp_path / f"{cname}.strategy.bin"),
+            load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build")]
+    sym = result.symbolic
+    rng = random.Random(seed)
+    inits = sorted({tuple(table.table.node_inputs[i].tolist()) for i in table.table.initial})
+
+    def rand_in(domain_only=True):
+        return tuple(rng.randint(v.lo, v.hi) if domain_only or rng.random() < 0.7
+                     else rng.choice((v.lo - 1, v.hi + 1)) for v in table.inputs)
+
+    def run(op, x):
+        out = []
+        for c in ctls:
+            before = (c.node, c.goal)
+            try:
+                out.append(((c.init if op == "init" else c.step)(x), c.goal))
+            except (InputDomainError, AssumptionViolation) as e:
+                assert (c.node, c.goal) == before
+                out.append((type(e).__name__, e.code))
+        assert out[0] == out[1] == out[2], (op, x, out)
+        return out[0]
+
+    steps = rejected = 0
+    for _ in range(n_traces):
+        r = rng.random()
+        x = rng.choice(inits) if r < 0.85 else rand_in(r < 0.95)
+        got = run("init", x)
+        s = sym.initial(x)
+        steps += 1
+        if s is None:
+            assert isinstance(got[0], str), (x, got)
+            rejected += 1
+            continue
+        assert got == (tuple(s[0]), s[1]), (x, got, s)
+        y, mem = tuple(s[0]), s[1]
+        for _k in range(rng.randint(1, max_len)):
+            allowed = table.allowed_inputs()
+            r = rng.random()
+            x2 = rng.choice(allowed) if allowed and r < 0.85 else rand_in(r < 0.95)
+            got = run("step", x2)
+            s = sym.step(mem, x, y, x2)
+            steps += 1
+            if s is None:
+                assert isinstance(got[0], str), (x, y, mem, x2, got)
+                rejected += 1
+                continue
+            assert got == (tuple(s[0]), s[1]), (x, y, mem, x2, got, s)
+            x, y, mem = x2, tuple(s[0]), s[1]
+    assert rejected > 0 and steps - rejected > n_traces // 2
+    return steps
+
+
+@pytest.mark.parametrize("name", sorted(OWN_SPECS))
+@pytest.mark.parametrize("init", [InitMode.SLUGS, InitMode.ROBOTICS])
+def test_own_specs(tmp_path, name, init):
+    p = tmp_path / name
+    p.write_text(OWN_SPECS[name])
+    (game,) = _load_games(p)
+    result = _solve(game, init)
+    assert result.realizable
+    n = 10_000 if (name.startswith("ring") and init is InitMode.SLUGS) else 2000
+    check_equivalence(result, tmp_path / "out", n_traces=n, seed=1)
+
+
+BENCH = [
+    "corridor.structuredslugs",
+    "slugs_examples/firefighting.slugsin",
+    "slugs_examples/water_reservoir.structuredslugs",
+    "slugs_examples/specification_debugging_examples/multi_robot_scenario.structuredslugs",
+    "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
+    "slugs_examples/two_customer_waiter.txt",
+]
+SLOW_BENCH = [
+    "slugs_generated/factory_assembly_5x3_1_4errors.slugsin",
+    "robot_grid_gr/robot_grid_gr_1.slugsin",
+]
+
+
+def _bench_case(tmp_path, rel, n_traces):
+    d = _bench_dir()
+    if d is None or not (d / "specs").is_dir():
+        pytest.skip("../shared/bench not present")
+    path = d / "specs" / rel
+    if not path.exists():
+        pytest.skip(f"{rel} not in ../shared/bench")
+    (game,) = _load_games(path)
+    result = _solve(game)
+    assert result.realizable
+    check_equivalence(result, tmp_path, n_traces=n_traces, seed=2)
+
+
+@pytest.mark.parametrize("rel", BENCH)
+def test_shared_benchmarks(tmp_path, rel):
+    _bench_case(tmp_path, rel, 10_000 if rel.startswith("corridor") else 400)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("rel", BENCH + SLOW_BENCH)
+def test_shared_benchmarks_10k(tmp_path, rel):
+    _bench_case(tmp_path, rel, 10_000)
