@@ -193,7 +193,8 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
                 f.flush()
                 os.fsync(f.fileno())
         for name in order:
-            os.replace(temps.pop(name), directory / name)
+            os.replace(temps[name], directory / name)
+            del temps[name]
         _fsync_dir(directory)
     finally:
         for tmp in temps.values():
