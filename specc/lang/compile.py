@@ -189,7 +189,7 @@ class _Checker:
         prev = self.declared.get(name)
         if prev is not None:
             pk, psp = prev
-            self.err("E0202", f"`{name}` is already declared (as a {pk} at {psp})", sp,
+            self.err("E1202", f"`{name}` is already declared (as a {pk} at {psp})", sp,
                      help="every variable, constant, definition and enum value needs its own "
                           "name; rename one of them")
             return False
@@ -206,7 +206,7 @@ class _Checker:
         if v.t == "err":
             return None
         if v.c is None:
-            self.err("E0211", f"{what} must be a constant", ex.sp,
+            self.err("E1211", f"{what} must be a constant", ex.sp,
                      help="use numbers, `const` names and + - * on them here; variables are "
                           "not allowed")
             return None
@@ -257,16 +257,16 @@ class _Checker:
             return V("int", X.Arith("-", X.Const(0), v.ir), lo=-v.hi, hi=-v.lo)
         if k == "prime" or k == "next":
             if self.ctx == "const":
-                self.err("E0211", "`next` cannot be used in a constant", n.sp,
+                self.err("E1211", "`next` cannot be used in a constant", n.sp,
                          help="constants are fixed numbers; remove the `'` or `next`")
                 return ERR
             if self.ctx == "init":
-                self.err("E0401", "next-state value in an initial condition", n.sp,
+                self.err("E1401", "next-state value in an initial condition", n.sp,
                          help="`initially F` talks about the first state only; remove `'`/`next`,"
                               " or move the formula to an `always` clause")
                 return (yield (n.a[0], env, primed, hint))
             if primed:
-                self.err("E0403", "`next` of a next-state value (a value two steps ahead)", n.sp,
+                self.err("E1403", "`next` of a next-state value (a value two steps ahead)", n.sp,
                          help="GR(1) transitions relate one state to the next only; remove the "
                               "inner `'`/`next`, or add a variable that remembers the value")
                 return ERR
@@ -289,30 +289,30 @@ class _Checker:
             self.temporal_misplaced(n)
             return ERR
         if k in ("range", "set"):  # not reachable from the grammar
-            self.err("E0101", "a range or set is only allowed after `in`", n.sp)
+            self.err("E1101", "a range or set is only allowed after `in`", n.sp)
             return ERR
         raise AssertionError(f"unknown node kind {k}")
 
     def temporal_misplaced(self, n: A.Ex):
         op = n.v
         if op == "eventually" and self.ctx == "safety":
-            self.err("E0405", "`eventually` inside an `always` formula is outside GR(1)", n.sp,
+            self.err("E1405", "`eventually` inside an `always` formula is outside GR(1)", n.sp,
                      help="GR(1) allows `eventually` only as `always eventually F` at the start "
                           "of a clause. A response `always (a -> eventually b)` becomes: "
                           "`sys wait: bool; guarantee initially !wait; guarantee always wait' <-> "
                           "((a || wait) && !b'); guarantee always eventually !wait;` "
-                          "(see `specc explain E0405`)")
+                          "(see `specc explain E1405`)")
         elif op == "always" and self.ctx == "liveness":
-            self.err("E0409", "`always` inside `always eventually`: persistence is outside GR(1)",
+            self.err("E1408", "`always` inside `always eventually`: persistence is outside GR(1)",
                      n.sp, help="`always eventually always F` (F from some point on forever) "
                                 "cannot be written in GR(1); use `always eventually F` "
                                 "(F infinitely often), or make F an invariant with `always F`")
         elif op == "initially":
-            self.err("E0405", "`initially` must start a clause", n.sp,
+            self.err("E1405", "`initially` must start a clause", n.sp,
                      help="write `assume initially F;` or `guarantee initially F;` as a clause "
                           "of its own")
         else:
-            self.err("E0405", f"`{op}` in the middle of a formula is outside GR(1)", n.sp,
+            self.err("E1405", f"`{op}` in the middle of a formula is outside GR(1)", n.sp,
                      help="temporal operators may only start a clause: `initially F`, `always F` "
                           "or `always eventually F`, with no temporal operator inside F; split "
                           "the formula into several clauses")
@@ -325,7 +325,7 @@ class _Checker:
         if v.t == "lit":
             self.lit_unresolved(v, n)
             return False
-        self.err("E0301", f"{op} needs a Boolean operand, found {_tname(v)}", n.sp,
+        self.err("E1301", f"{op} needs a Boolean operand, found {_tname(v)}", n.sp,
                  help="compare integers and enums to get a Boolean, e.g. `pos == 3` or "
                       "`mode != stop`")
         return False
@@ -338,13 +338,13 @@ class _Checker:
         if v.t == "lit":
             self.lit_unresolved(v, n)
             return False
-        self.err("E0301", f"{op} needs an integer operand, found {_tname(v)}", n.sp,
+        self.err("E1301", f"{op} needs an integer operand, found {_tname(v)}", n.sp,
                  help="arithmetic works on integer variables (`sys pos: 0..9;`) and constants")
         return False
 
     def lit_unresolved(self, v: V, n: A.Ex):
         owners = self.enum_lits.get(v.name, [])
-        self.err("E0210", f"the enum value `{v.name}` is used where its type is unknown", n.sp,
+        self.err("E1210", f"the enum value `{v.name}` is used where its type is unknown", n.sp,
                  help="compare it with a variable of its type, e.g. `mode == "
                       f"{v.name}`" + (f" (it belongs to {', '.join(str(t) for t in owners)})"
                                       if owners else ""))
@@ -353,7 +353,7 @@ class _Checker:
         if v.name in et.values:
             return V("enum", X.Const(et.index(v.name), et), c=et.index(v.name), et=et)
         m = difflib.get_close_matches(v.name, et.values, n=1, cutoff=0.5)
-        self.err("E0303", f"`{v.name}` is not a value of {et}", sp or v.sp,
+        self.err("E1303", f"`{v.name}` is not a value of {et}", sp or v.sp,
                  help=(f"did you mean `{m[0]}`? " if m else "") + f"the values are {et}")
         return ERR
 
@@ -368,7 +368,7 @@ class _Checker:
                 return v
             _, node, cenv, cprimed = b
             if primed and cprimed:
-                self.err("E0403", f"`next` of a next-state value (argument `{name}` is already "
+                self.err("E1403", f"`next` of a next-state value (argument `{name}` is already "
                                   "primed)", n.sp,
                          help="the definition primes a parameter whose argument is already a "
                               "next-state value; pass the current value instead")
@@ -377,7 +377,7 @@ class _Checker:
         var = self.vars.get(name)
         if var is not None:
             if self.ctx == "const":
-                self.err("E0211", f"`{name}` is a variable; a constant is required here", n.sp,
+                self.err("E1211", f"`{name}` is a variable; a constant is required here", n.sp,
                          help="ranges, constants and quantifier bounds must be fixed numbers")
                 return ERR
             var.used = True
@@ -396,7 +396,7 @@ class _Checker:
         if d is not None:
             define, dfile = d
             if define.params:
-                self.err("E0209", f"`{name}` takes {len(define.params)} argument(s)", n.sp,
+                self.err("E1209", f"`{name}` takes {len(define.params)} argument(s)", n.sp,
                          help=f"call it as `{name}(" + ", ".join(p for p, _ in define.params)
                               + ")`")
                 return ERR
@@ -406,11 +406,11 @@ class _Checker:
                 return V("enum", X.Const(hint.index(name), hint), c=hint.index(name), et=hint)
             return V("lit", name=name, sp=n.sp)
         if name in self.later:
-            self.err("E0201", f"`{name}` is used before it is declared (at {self.later[name]})",
+            self.err("E1201", f"`{name}` is used before it is declared (at {self.later[name]})",
                      n.sp, help="move the declaration above its first use")
             return ERR
         s = self.suggest(name, [k for k in env])
-        self.err("E0201", f"undeclared name `{name}`", n.sp,
+        self.err("E1201", f"undeclared name `{name}`", n.sp,
                  help=(f"did you mean `{s}`?" if s else
                        "declare it first, e.g. `sys " + name + ": bool;` or `const " + name +
                        " = 1;`"))
@@ -419,11 +419,11 @@ class _Checker:
     def check_use(self, var: _Var, primed: bool, sp):
         sec = self.section
         if sec == "env_init" and var.owner is Owner.SYS:
-            self.err("E0407", f"the initial assumption mentions the system variable `{var.name}`",
+            self.err("E1407", f"the initial assumption mentions the system variable `{var.name}`",
                      sp, help="`assume initially` may only constrain environment variables; "
                               "constrain system variables with `guarantee initially`")
         elif sec == "env_safety" and primed and var.owner is Owner.SYS:
-            self.err("E0402", f"an assumption mentions the system's next value `{var.name}'`", sp,
+            self.err("E1402", f"an assumption mentions the system's next value `{var.name}'`", sp,
                      help="the environment moves first and cannot see the system's next move; "
                           f"use the current value `{var.name}` instead")
 
@@ -431,7 +431,7 @@ class _Checker:
         if define.name in self.expanding:
             chain = " -> ".join(self.expanding[self.expanding.index(define.name):]
                                 + [define.name])
-            self.err("E0206", f"recursive definition: {chain}", n.sp,
+            self.err("E1206", f"recursive definition: {chain}", n.sp,
                      help="definitions are expanded in place and may not refer to themselves, "
                           "directly or through other definitions")
             return ERR
@@ -450,18 +450,18 @@ class _Checker:
         d = self.defines.get(name)
         if d is None:
             if name in self.vars or name in self.consts or name in env:
-                self.err("E0209", f"`{name}` is not a definition and cannot be called", nsp,
+                self.err("E1209", f"`{name}` is not a definition and cannot be called", nsp,
                          help="only `define NAME(params) := ...;` can be called with arguments")
             else:
                 s = difflib.get_close_matches(name, sorted(self.defines), n=1, cutoff=0.6)
-                self.err("E0201", f"undeclared definition `{name}`", nsp,
+                self.err("E1201", f"undeclared definition `{name}`", nsp,
                          help=f"did you mean `{s[0]}`?" if s else
                          f"define it first: `define {name}(x) := ...;`")
             return ERR
         define, dfile = d
         params = define.params or ()
         if len(params) != len(n.a):
-            self.err("E0205", f"`{name}` takes {len(params)} argument(s), {len(n.a)} given",
+            self.err("E1205", f"`{name}` takes {len(params)} argument(s), {len(n.a)} given",
                      n.sp, help=f"`{name}` is declared as `{name}("
                                 + ", ".join(p for p, _ in params) + ")`")
             return ERR
@@ -486,23 +486,23 @@ class _Checker:
                 return ERR
             other = b if a.t == "lit" else a
             lit = a if a.t == "lit" else b
-            self.err("E0302", f"cannot compare {_tname(other)} with the enum value "
+            self.err("E1302", f"cannot compare {_tname(other)} with the enum value "
                               f"`{lit.name}`", n.sp,
                      help="enum values compare only with variables of their own enum type")
             return ERR
         if a.t != b.t or (a.t == "enum" and a.et != b.et):
-            self.err("E0302", f"cannot compare {_tname(a)} with {_tname(b)}", n.sp,
+            self.err("E1302", f"cannot compare {_tname(a)} with {_tname(b)}", n.sp,
                      help="both sides of a comparison need the same type (Booleans with "
                           "Booleans, integers with integers, values of one enum)")
             return ERR
         if a.t == "bool":
             if op not in ("==", "!="):
-                self.err("E0302", f"`{op}` does not order Booleans", n.sp,
+                self.err("E1302", f"`{op}` does not order Booleans", n.sp,
                          help="use `==`/`!=` (or `<->`) on Booleans")
                 return ERR
             return mk_iff(a, b, neg=(op == "!="))
         if a.t == "enum" and op not in ("==", "!="):
-            self.err("E0302", f"`{op}` does not order enum values", n.sp,
+            self.err("E1302", f"`{op}` does not order enum values", n.sp,
                      help="enums compare with `==` and `!=` only; use an integer variable for "
                           "ordered values")
             return ERR
@@ -519,7 +519,7 @@ class _Checker:
             k = c.c
             name = v.ir.name + ("'" if v.ir.primed else "")
             if op in ("==", "!=") and not (v.lo <= k <= v.hi):
-                self.err("E0304", f"{k} is outside the range {v.lo}..{v.hi} of `{name}`", n.sp,
+                self.err("E1304", f"{k} is outside the range {v.lo}..{v.hi} of `{name}`", n.sp,
                          help=f"so `{name} {op} {k}` is always "
                               f"{'false' if op == '==' else 'true'}; widen the declared range "
                               "or fix the constant")
@@ -531,7 +531,7 @@ class _Checker:
                 f = _CMP[o]
                 vals = (f(v.lo, k), f(v.hi, k))
                 if vals[0] == vals[1] and not (v.lo < k < v.hi):
-                    self.warn("W0301", f"`{name} {o} {k}` is always {str(vals[0]).lower()} "
+                    self.warn("W1301", f"`{name} {o} {k}` is always {str(vals[0]).lower()} "
                                        f"(`{name}` is {v.lo}..{v.hi})", n.sp,
                               help="the comparison does not constrain anything; check the "
                                    "constant or the declared range")
@@ -562,7 +562,7 @@ class _Checker:
                 acc = V("int", X.Arith("-", acc.ir, v.ir), lo=acc.lo - v.hi, hi=acc.hi - v.lo)
             else:
                 if acc.c is None and v.c is None:
-                    self.err("E0305", "multiplication of two variables", n.sp,
+                    self.err("E1305", "multiplication of two variables", n.sp,
                              help="`*` needs a constant on one side (GR(1) games are bit-blasted "
                                   "to BDDs, where products of variables explode)")
                     return ERR
@@ -581,7 +581,7 @@ class _Checker:
             self.lit_unresolved(t if t.t == "lit" else e, n)
             return ERR
         if t.t != e.t or (t.t == "enum" and t.et != e.et):
-            self.err("E0302", f"the branches of `if` differ: {_tname(t)} and {_tname(e)}", n.sp,
+            self.err("E1302", f"the branches of `if` differ: {_tname(t)} and {_tname(e)}", n.sp,
                      help="`then` and `else` must have the same type")
             return ERR
         if c.c is not None:
@@ -606,11 +606,11 @@ class _Checker:
                 if v.t == "err":
                     return ERR
                 if v.t != "int" or v.c is None:
-                    self.err("E0211", "a quantifier bound must be a constant integer", nd.sp,
+                    self.err("E1211", "a quantifier bound must be a constant integer", nd.sp,
                              help="write `forall i in 0..N: ...` with numbers or `const` names")
                     return ERR
             if hi.c - lo.c > 100000:
-                self.err("E0211", f"the range {lo.c}..{hi.c} is too large to expand", dom.sp,
+                self.err("E1211", f"the range {lo.c}..{hi.c} is too large to expand", dom.sp,
                          help="quantifiers are expanded; keep ranges below 100,000 values")
                 return ERR
             values = [_const_int(i, True) for i in range(lo.c, hi.c + 1)]
@@ -626,13 +626,13 @@ class _Checker:
                 elif v.c is not None:
                     values.append(V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et, bound=True))
                 else:
-                    self.err("E0211", "the values of a quantifier set must be constants or enum "
+                    self.err("E1211", "the values of a quantifier set must be constants or enum "
                                       "values", item.sp,
                              help="write e.g. `exists m in {walk, stop}: ...` or "
                                   "`forall i in {1, 3, 5}: ...`")
                     return ERR
         if var in self.vars:
-            self.warn("W0203", f"the quantifier variable `{var}` hides the variable `{var}`", vsp,
+            self.warn("W1202", f"the quantifier variable `{var}` hides the variable `{var}`", vsp,
                       help="inside the quantifier, the name means the bound value; rename one")
         parts = []
         for val in values:
@@ -705,35 +705,35 @@ class _Checker:
         elif kinds == ["always", "eventually"]:
             section, ctx = ("env_liveness" if env_side else "sys_liveness"), "liveness"
         elif not kinds:
-            self.err("E0406", f"this {cl.kind} has no temporal keyword", cl.body.sp,
+            self.err("E1406", f"this {cl.kind} has no temporal keyword", cl.body.sp,
                      help=f"write `{cl.kind} initially F;` (first state), `{cl.kind} always F;` "
                           f"(every step) or `{cl.kind} always eventually F;` (infinitely often)")
         elif kinds == ["eventually"]:
-            self.err("E0404", "`eventually F` on its own (reachability) is outside GR(1)", where,
+            self.err("E1404", "`eventually F` on its own (reachability) is outside GR(1)", where,
                      help="write `always eventually F` (F infinitely often, which implies "
                           "eventually F); to reach F once, add a flag: `sys done: bool; guarantee "
                           "initially !done; guarantee always done' <-> (done || F'); guarantee "
                           "always eventually done;`")
         elif kinds[:2] == ["eventually", "always"]:
-            self.err("E0409", "`eventually always F` (persistence) is outside GR(1)", where,
+            self.err("E1408", "`eventually always F` (persistence) is outside GR(1)", where,
                      help="GR(1) cannot say `from some point on, F forever`; use `always "
                           "eventually F` (infinitely often) or `always F` (from the start)")
         elif kinds[0] == "initially":
-            self.err("E0405", f"`initially` followed by `{kinds[1]}` is outside GR(1)", ops[1][1],
+            self.err("E1405", f"`initially` followed by `{kinds[1]}` is outside GR(1)", ops[1][1],
                      help="`initially F` needs a formula F without temporal operators; make the "
                           "rest a separate `always` clause")
         elif kinds[:2] == ["always", "always"]:
-            self.err("E0405", "`always always` is redundant and not accepted", ops[1][1],
+            self.err("E1405", "`always always` is redundant and not accepted", ops[1][1],
                      help="write a single `always`")
         elif kinds[:3] == ["always", "eventually", "eventually"]:
-            self.err("E0405", "nested `eventually` is not accepted", ops[2][1],
+            self.err("E1405", "nested `eventually` is not accepted", ops[2][1],
                      help="write `always eventually F`: `eventually eventually F` means "
                           "`eventually F`")
         elif kinds[:3] == ["always", "eventually", "always"]:
-            self.err("E0409", "`always eventually always F` (persistence) is outside GR(1)",
+            self.err("E1408", "`always eventually always F` (persistence) is outside GR(1)",
                      ops[2][1], help="use `always eventually F` or `always F`")
         else:
-            self.err("E0405", "this combination of temporal operators is outside GR(1)", where,
+            self.err("E1405", "this combination of temporal operators is outside GR(1)", where,
                      help="use `initially F`, `always F` or `always eventually F`")
         if section is None:
             return None
@@ -750,7 +750,7 @@ class _Checker:
             if v.t == "lit":
                 self.lit_unresolved(v, body)
             else:
-                self.err("E0306", f"a clause must be a Boolean formula, found {_tname(v)}",
+                self.err("E1306", f"a clause must be a Boolean formula, found {_tname(v)}",
                          body.sp, help="compare the value with something, e.g. `pos == 3`")
             return None
         label = (f"{cl.kind} '{cl.label}'" if cl.label
@@ -800,7 +800,7 @@ def _load_files(root: str, ck: _Checker):
             target = os.path.normpath(os.path.join(os.path.dirname(path), it.path))
             if target in chain:
                 cyc = " -> ".join(chain[chain.index(target):] + [target])
-                ck.err("E0208", f"import cycle: {cyc}", it.path_sp, file=src,
+                ck.err("E1208", f"import cycle: {cyc}", it.path_sp, file=src,
                        help="a file may not import itself, directly or through other files; "
                             "move the shared items into a library both import")
                 continue
@@ -808,7 +808,7 @@ def _load_files(root: str, ck: _Checker):
                 continue
             t2 = _read(target)
             if t2 is None:
-                ck.err("E0207", f"cannot import \"{it.path}\": {target} "
+                ck.err("E1207", f"cannot import \"{it.path}\": {target} "
                        + ("does not exist" if not os.path.exists(target) else "is not readable"),
                        it.path_sp, file=src,
                        help="import paths are relative to the importing file")
@@ -847,7 +847,7 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
             if isinstance(it, A.SpecDecl):
                 if f is ck.root:
                     if ck.spec_name:
-                        ck.err("E0202", "the spec name is given twice", it.sp,
+                        ck.err("E1202", "the spec name is given twice", it.sp,
                                help="keep one `spec NAME;`")
                     ck.spec_name = it.name
             elif isinstance(it, A.ConstDecl):
@@ -863,7 +863,7 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
                     seen = set()
                     for p, psp in it.params or ():
                         if p in seen:
-                            ck.err("E0202", f"parameter `{p}` appears twice", psp,
+                            ck.err("E1202", f"parameter `{p}` appears twice", psp,
                                    help="give each parameter its own name")
                         seen.add(p)
                     ck.defines[it.name] = (it, f)
@@ -889,7 +889,7 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
         ck.file = f
         if cl.label:
             if cl.label in labels:
-                ck.err("E0212", f"the label `{cl.label}` is used twice (first at "
+                ck.err("E1212", f"the label `{cl.label}` is used twice (first at "
                                 f"{labels[cl.label]})", cl.label_sp,
                        help="labels name clauses in reports and cores; make them unique")
             else:
@@ -900,7 +900,7 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
     # unused variables
     for v in ck.vars.values():
         if not v.used and not v.nav:
-            ck.warn("W0201", f"the variable `{v.name}` is never used", v.sp, file=v.file,
+            ck.warn("W1201", f"the variable `{v.name}` is never used", v.sp, file=v.file,
                     help="remove it, or use it in an assumption or guarantee (unused variables "
                          "still double the state space)")
     if not with_games or _has_errors(ck):
@@ -933,10 +933,10 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
         hi = ck.const_value(tn.hi, "a range bound")
         if lo is not None and hi is not None:
             if lo.t != "int" or hi.t != "int":
-                ck.err("E0211", "range bounds must be integers", tn.sp,
+                ck.err("E1211", "range bounds must be integers", tn.sp,
                        help="write e.g. `sys pos: 0..9;`")
             elif lo.c > hi.c:
-                ck.err("E0203", f"empty range {lo.c}..{hi.c}", tn.sp,
+                ck.err("E1203", f"empty range {lo.c}..{hi.c}", tn.sp,
                        help=f"the lower bound comes first: `{hi.c}..{lo.c}`")
             else:
                 typ = IntType(lo.c, hi.c)
@@ -944,11 +944,11 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
         vals = []
         for vn, vsp in tn.values:
             if vn in vals:
-                ck.err("E0204", f"the enum value `{vn}` appears twice", vsp,
+                ck.err("E1204", f"the enum value `{vn}` appears twice", vsp,
                        help="list each value once")
                 continue
             if vn in ck.vars or vn in ck.consts or vn in ck.defines:
-                ck.err("E0202", f"the enum value `{vn}` has the name of a "
+                ck.err("E1202", f"the enum value `{vn}` has the name of a "
                                 f"{ck.declared[vn][0]} (at {ck.declared[vn][1]})", vsp,
                        help="enum values and other names share one namespace; rename one")
                 continue
@@ -958,7 +958,7 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
     for nm, sp in it.names:
         ck.later.pop(nm, None)
         if nm in ck.enum_lits:
-            ck.err("E0202", f"`{nm}` is already an enum value", sp,
+            ck.err("E1202", f"`{nm}` is already an enum value", sp,
                    help="enum values and variables share one namespace; rename one")
             continue
         if not ck.declare(nm, "variable", sp):
@@ -993,7 +993,7 @@ def _navigation(ck: _Checker, domain, name, with_games):
     for v in variables:
         if v.name in ck.vars:
             uv = ck.vars[v.name]
-            ck.err("E0202", f"`{v.name}` is a variable of the navigation game (from the map); "
+            ck.err("E1202", f"`{v.name}` is a variable of the navigation game (from the map); "
                             "choose another name", uv.sp, file=uv.file,
                    help="the map adds its own variables (robot cell, action, obstacles, "
                         "belief); see specc/lang/REFERENCE.md")

@@ -433,7 +433,7 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
         except RecursionError:
             l, c = _pos_to_linecol(text, start)
             diags.append(Diagnostic(
-                "E0106", "this item is nested too deeply to parse", Span(path, l, c, l, c + 1),
+                "E1106", "this item is nested too deeply to parse", Span(path, l, c, l, c + 1),
                 help="split the formula with definitions (`define part := ...;`)"))
             continue
         src.items.extend(items)
@@ -454,24 +454,24 @@ def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
         rel = e.pos_in_stream
         ch = chunk[rel] if rel < len(chunk) else ""
         if ch == '"':
-            return Diagnostic("E0104", "unterminated string: a quoted row must end on the same line",
+            return Diagnostic("E1104", "unterminated string: a quoted row must end on the same line",
                               _abs_span(text, base, rel, len(chunk[rel:].split("\n")[0]), path),
                               help='close the string with `"` before the end of the line')
         if chunk.startswith("/*", rel):
-            return Diagnostic("E0104", "unterminated comment: `/*` without a closing `*/`",
+            return Diagnostic("E1104", "unterminated comment: `/*` without a closing `*/`",
                               _abs_span(text, base, rel, 2, path),
                               help="close the comment with `*/`, or use `//` for a line comment")
         if ch == "'":
             return Diagnostic(
-                "E0102", "a legend symbol is exactly one character in single quotes, like '#'",
+                "E1102", "a legend symbol is exactly one character in single quotes, like '#'",
                 _abs_span(text, base, rel, 1, path),
                 help="write the symbol as 'X' (one character); outside legends `'` marks the next "
                      "value of a variable, as in `pos'`")
         return Diagnostic(
-            "E0102", f"unexpected character `{ch}`",
+            "E1102", f"unexpected character `{ch}`",
             _abs_span(text, base, rel, 1, path),
             help="this character is not part of the .spec language here; see "
-                 "`specc explain E0102` for the operators and symbols it has")
+                 "`specc explain E1102` for the operators and symbols it has")
     assert isinstance(e, UnexpectedToken)
     tok = e.token
     expected = set(e.expected or ())
@@ -487,17 +487,17 @@ def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
         if "SEMI" in expected:
             pend = _prev_token_end(chunk, len(chunk))
             if pend is not None:
-                return Diagnostic("E0105", "missing `;` at the end of the statement",
+                return Diagnostic("E1105", "missing `;` at the end of the statement",
                                   _abs_span(text, base, pend - 1, 1, path),
                                   help="every declaration and clause ends with `;` (a new line "
                                        "does not end a statement)")
         if "RBRACE" in expected and head in BLOCK_KWS:
             m = re.search(r"\b" + head + r"\b", chunk)
             hs = m.start() if m else 0
-            return Diagnostic("E0103", f"the `{head}` block is not closed: expected `}}`",
+            return Diagnostic("E1103", f"the `{head}` block is not closed: expected `}}`",
                               _abs_span(text, base, hs, len(head), path),
                               help="add `}` at the end of the block; every `{` needs a `}`")
-        return Diagnostic("E0103", f"unexpected end of file: expected {_join_words(words)}",
+        return Diagnostic("E1103", f"unexpected end of file: expected {_join_words(words)}",
                           _abs_span(text, base, max(rel - 1, 0), 1, path),
                           help="the last item is incomplete; every declaration and clause ends "
                                "with `;`")
@@ -505,7 +505,7 @@ def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
     if "SEMI" in expected:
         pend = _prev_token_end(chunk, rel)
         if pend is not None and "\n" in chunk[pend:rel]:
-            return Diagnostic("E0105", "missing `;` at the end of the statement",
+            return Diagnostic("E1105", "missing `;` at the end of the statement",
                               _abs_span(text, base, pend - 1, 1, path),
                               help="every declaration and clause ends with `;` (a new line does "
                                    "not end a statement)")
@@ -517,5 +517,5 @@ def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
         help_ = "`=` compares values here; check the operators around it"
     elif words == ["an expression"]:
         help_ = "an operand is missing here"
-    return Diagnostic("E0101", f"syntax error: expected {_join_words(words)}, found {found}",
+    return Diagnostic("E1101", f"syntax error: expected {_join_words(words)}, found {found}",
                       _abs_span(text, base, rel, max(1, len(str(tok))), path), help=help_)
