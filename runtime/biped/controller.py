@@ -53,7 +53,7 @@ def alip_predict(r, L, mh, lam, tau):
 
 
 def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
-                  foot_plan, heading, side, reach):
+                  foot_plan, heading, side, reach, absolute=True):
     """Nonperiodic ALIP foot placement on deviations from the plan.
 
     The full law picks the next foothold so that the angular momentum about the next contact
@@ -69,8 +69,8 @@ def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
     Rh = np.array([[math.cos(heading), math.sin(heading)], [-math.sin(heading), math.cos(heading)]])
     r_e, L_e = alip_predict(Rh @ (c_now - p_st), Rh @ L_now, mh, lam, tau)
     r_er, L_er = alip_predict(Rh @ (c_ref - p_st_ref), Rh @ L_ref, mh, lam, tau)
-    ce = Rh @ p_st + r_e
-    cer = Rh @ p_st_ref + r_er
+    ce = Rh @ p_st + r_e if absolute else r_e
+    cer = Rh @ p_st_ref + r_er if absolute else r_er
     delta = (ce - cer) + (L_e - L_er) / (math.tanh(lam * Tn) * mh * lam)
     delta = np.clip(delta, -reach["max_correction"], reach["max_correction"])
     f = Rh @ foot_plan + delta
@@ -88,18 +88,21 @@ def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
 class Gains:
     com_kp: float = 40.0
     com_kd: float = 12.0
-    ss_com_kp: float = 6.0
-    ss_com_kd: float = 3.0
+    ss_com_kp: float = 40.0
+    ss_com_kd: float = 12.0
     z_kp: float = 100.0
     z_kd: float = 20.0
     torso_kp: float = 200.0
     torso_kd: float = 28.0
-    swing_kp: float = 400.0
-    swing_kd: float = 40.0
+    swing_kp: float = 900.0
+    swing_kd: float = 60.0
+    land_depth: float = 0.0
+    rel_com: bool = True
+    alip_abs: bool = False
     post_kp: float = 40.0
     post_kd: float = 12.0
     w_com_xy_ds: float = 10.0
-    w_com_xy_ss: float = 1.0
+    w_com_xy_ss: float = 10.0
     w_com_z: float = 20.0
     w_torso: float = 5.0
     w_swing: float = 20.0
@@ -107,7 +110,7 @@ class Gains:
     w_arm_post: float = 1.0
     clearance: float = 0.08
     freeze: float = 0.8
-    touch_frac: float = 0.15
+    touch_frac: float = 0.03
 
 
 @dataclass
@@ -242,8 +245,10 @@ class Controller:
         else:
             stance = "left" if self.swing_side == "right" else "right"
             p_st = self.wbc.sole_point(stance)
+            p_ref = self.plan.stance_pos[self.k]
+            e_c = (c_ref[:2] - p_ref[:2]) - (c[:2] - p_st[:2]) if g.rel_com else c_ref[:2] - c[:2]
             a_xy = (9.81 / self.plan.h) * (c[:2] - p_st[:2]) \
-                + g.ss_com_kp * (c_ref[:2] - c[:2]) + g.ss_com_kd * (v_ref[:2] - v[:2])
+                + g.ss_com_kp * e_c + g.ss_com_kd * (v_ref[:2] - v[:2])
             w_xy = g.w_com_xy_ss
         a_z = a_ref[2] + g.z_kp * (c_ref[2] - c[2]) + g.z_kd * (v_ref[2] - v[2])
         tasks.append((Jcom, zero3, np.array([a_xy[0], a_xy[1], a_z]),
@@ -273,9 +278,10 @@ class Controller:
                 f, _ = alip_foothold(c[:2], p_st[:2], L_now, c_ref[:2],
                                      self.plan.stance_pos[self.k][:2], L_ref, tau, Tn, self.mh,
                                      self.lam, np.asarray(st.pos[:2]), st.heading,
-                                     self.swing_side, self.reach)
+                                     self.swing_side, self.reach, absolute=g.alip_abs)
                 self.swing_cmd = np.array([f[0], f[1], st.pos[2]])
-            tgt = self.swing_cmd
+            tgt = self.swing_cmd.copy()
+            tgt[2] -= g.land_depth
             s, sd, sdd = cos_blend(ts, T)
             pd = self.swing_p0 + s * (tgt - self.swing_p0)
             vd = sd * (tgt - self.swing_p0)
