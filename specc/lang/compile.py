@@ -149,6 +149,7 @@ class _Checker:
         self.section = ""
         self.spec_name = ""
         self.root: Optional[A.SourceFile] = None
+        self.seq: list = []
 
     # --- diagnostics
     def span(self, sp, file=None) -> Optional[Span]:
@@ -366,14 +367,20 @@ class _Checker:
                 if v.t == "lit" and hint is not None:
                     return self.resolve_lit(v, hint, n.sp)
                 return v
-            _, node, cenv, cprimed = b
+            _, node, cenv, cprimed, afile = b
             if primed and cprimed:
                 self.err("E1403", f"`next` of a next-state value (argument `{name}` is already "
                                   "primed)", n.sp,
                          help="the definition primes a parameter whose argument is already a "
                               "next-state value; pass the current value instead")
                 return ERR
-            return (yield (node, cenv, primed or cprimed, hint))
+            saved = self.file
+            self.file = afile
+            try:
+                v = yield (node, cenv, primed or cprimed, hint)
+            finally:
+                self.file = saved
+            return v
         var = self.vars.get(name)
         if var is not None:
             if self.ctx == "const":
@@ -465,7 +472,7 @@ class _Checker:
                      n.sp, help=f"`{name}` is declared as `{name}("
                                 + ", ".join(p for p, _ in params) + ")`")
             return ERR
-        benv = {p: ("arg", a, env, primed) for (p, _), a in zip(params, n.a)}
+        benv = {p: ("arg", a, env, primed, self.file) for (p, _), a in zip(params, n.a)}
         return (yield from self.expand(define, dfile, benv, n, False, hint))
 
     def ev_cmp(self, n: A.Ex, env, primed):
@@ -651,6 +658,7 @@ class _Checker:
         """Temporal prefix of a clause body, looking through definitions: (ops, body, env)."""
         ops = []
         seen = 0
+        file = self.file
         while True:
             if node.k == "temporal":
                 ops.append((node.v, node.sp))
@@ -670,11 +678,13 @@ class _Checker:
                             inner_ops, _, _ = self._peek(probe)
                             if inner_ops:
                                 args = node.a if node.k == "call" else ()
-                                env = {p: ("arg", a, env, False) for (p, _), a in zip(params, args)}
+                                env = {p: ("arg", a, env, False, self.file)
+                                       for (p, _), a in zip(params, args)}
                                 node = d.body
+                                file = _f
                                 seen += 1
                                 continue
-            return ops, node, env
+            return ops, node, env, file
 
     def _peek(self, node):
         depth = 0
@@ -693,7 +703,7 @@ class _Checker:
         return False, None, None
 
     def clause(self, cl: A.ClauseDecl):
-        ops, body, env = self.peel(cl.body, {})
+        ops, body, env, bfile = self.peel(cl.body, {})
         kinds = [o for o, _ in ops]
         env_side = cl.kind == "assume"
         where = ops[0][1] if ops else cl.body.sp
@@ -739,11 +749,14 @@ class _Checker:
             return None
         self.section = section
         self.ctx = ctx
+        cfile = self.file
+        self.file = bfile
         try:
             v = self.run(body, env)
         finally:
             self.ctx = "expr"
             self.section = ""
+            self.file = cfile
         if v.t == "err":
             return None
         if v.t != "bool":
@@ -789,6 +802,8 @@ def _load_files(root: str, ck: _Checker):
                                         "and .slugsin files"))
         return order
 
+    seq: list = []  # (item, file) in inlined order: an import's items at the import
+
     def visit(path: str, text: str, chain: list[str]):
         _register(path, text)
         src, diags = parse_text(text, path)
@@ -796,6 +811,7 @@ def _load_files(root: str, ck: _Checker):
         done[os.path.normpath(path)] = src
         for it in src.items:
             if not isinstance(it, A.Import):
+                seq.append((it, src))
                 continue
             target = os.path.normpath(os.path.join(os.path.dirname(path), it.path))
             if target in chain:
@@ -820,6 +836,7 @@ def _load_files(root: str, ck: _Checker):
 
     visit(root, text, [os.path.normpath(root)])
     ck.root = order[-1] if order else None
+    ck.seq = seq
     return order
 
 
@@ -833,17 +850,17 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
     clauses = []
     blocks = []
     # pass 0: names declared anywhere (for "used before declared")
-    for f in files:
-        for it in f.items:
+    for it, f in ck.seq:
+        if True:
             if isinstance(it, (A.ConstDecl, A.Define)):
                 ck.later.setdefault(it.name, Span(f.path, *it.name_sp))
             elif isinstance(it, A.VarDecl):
                 for nm, sp in it.names:
                     ck.later.setdefault(nm, Span(f.path, *sp))
-    # pass 1: declarations, in order
-    for f in files:
+    # pass 1: declarations, in order (an import's items where the import is)
+    for it, f in ck.seq:
         ck.file = f
-        for it in f.items:
+        if True:
             if isinstance(it, A.SpecDecl):
                 if f is ck.root:
                     if ck.spec_name:
