@@ -15,6 +15,7 @@ Per control tick (500 Hz by default, the simulation runs at 1 kHz):
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import mujoco
@@ -123,6 +124,9 @@ class Log:
     torso_z: list = field(default_factory=list)
     torso_rp: list = field(default_factory=list)
     mode: list = field(default_factory=list)
+    step: list = field(default_factory=list)
+    p_st: list = field(default_factory=list)
+    heading: list = field(default_factory=list)
     touchdowns: list = field(default_factory=list)   # dicts
     stance_events: list = field(default_factory=list)
 
@@ -165,6 +169,7 @@ class Controller:
         self.feet_actual = {s: self.wbc.sole_point(s).copy() for s in SIDES}
         self.done = False
         self.push = None   # (t0, duration, force xyz)
+        self.tick_times = []
 
     # ---------------------------------------------------------------- state estimates
     def com_state(self):
@@ -224,6 +229,11 @@ class Controller:
 
     # ---------------------------------------------------------------- one tick
     def step(self):
+        t0 = time.perf_counter()
+        self._step()
+        self.tick_times.append(time.perf_counter() - t0)
+
+    def _step(self):
         r, d, g = self.r, self.r.d, self.g
         c, v, Lc = self.com_state()
         # phase transitions
@@ -327,6 +337,14 @@ class Controller:
         zt = Rt[:, 2]
         self.log.torso_rp.append(float(math.degrees(math.acos(max(-1.0, min(1.0, zt[2]))))))
         self.log.mode.append(self.mode)
+        self.log.step.append(self.k)
+        if self.swing_side is not None:
+            self.log.p_st.append(self.wbc.sole_point(
+                "left" if self.swing_side == "right" else "right").tolist())
+        else:
+            self.log.p_st.append((0.5 * (self.wbc.sole_point("left")
+                                         + self.wbc.sole_point("right"))).tolist())
+        self.log.heading.append(float(self.heading))
 
     @staticmethod
     def _wrap(a):
