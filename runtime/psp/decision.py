@@ -1,0 +1,205 @@
+"""Keyframe decision maker (Algorithm 1): the next apex velocity for lateral waypoint tracking.
+
+For every sample ``v_apex,n`` in ``[v_min, v_max]`` by ``v_inc`` the closed-form sagittal PSP
+gives ``t_FHWS, t_SHWS`` and the closed-form lateral plan (which replaces the paper's
+Newton-Raphson search) gives the next lateral foot placement, ``dy1_n`` and ``dy2_n``; the cost
+
+    c1 |dy1_d - dy1_n| + c2 |dy2_d - dy2_n| + c3 |T_d - (t_FHWS + t_SHWS)| + c4 |W_d - width|
+
+is minimised. Samples that violate the safety bounds (switch outside the step: Theorem IV.1 or
+Corollary IV.3/IV.4; ``v_switch > v_max``; the directional Theorem IV.2; the lateral velocity at
+the switch pointing at the stance foot) get an infinite cost: the decision maker only returns
+safe keyframes, or ``None`` when there is none.
+
+Lateral conventions (step frame, origin at the current stance foot, see ``specc.rom``): stance
+``s`` (+1 left); CoM at ``y = -s dy2_c``; waypoint line at ``y_w = -s (dy1_c + dy2_c)`` (rotated
+with the frame in a turn, the next waypoint lies on the new heading line through the current
+one); at the next apex ``dy1_n = -s (y_apex,n - y_w)``, ``dy2_n = -s (y_foot,n - y_apex,n)``.
+
+``decide`` is the vectorised implementation, ``decide_loop`` the scalar reference (one Python
+iteration per sample, as Algorithm 1 is written); both return identical decisions.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from specc.rom import omega_from_h
+
+
+@dataclass(frozen=True)
+class DecisionParams:
+    """Parameters of Algorithm 1 (defaults: Table III, straight walking)."""
+
+    v_min: float = 0.2
+    v_max: float = 0.7
+    v_inc: float = 0.01
+    v_switch_max: float = 1.0
+    dy1_d: float = 0.10
+    dy2_d: float = 0.14
+    T_d: float = 0.45
+    W_d: float = 0.45
+    c1: float = 1.0
+    c2: float = 1.0
+    c3: float = 0.0
+    c4: float = 0.0
+    h_apex: float = 0.985
+    g: float = 9.81
+
+    @property
+    def omega(self) -> float:
+        return float(omega_from_h(self.h_apex, self.g))
+
+    def samples(self) -> np.ndarray:
+        n = int(math.floor((self.v_max - self.v_min) / self.v_inc + 1e-9)) + 1
+        return self.v_min + self.v_inc * np.arange(n)
+
+
+TABLE_III = DecisionParams()
+TABLE_III_STEERING = DecisionParams(dy1_d=0.0, c1=7.0, c2=4.0)
+HARDWARE = DecisionParams(T_d=0.45, W_d=0.45, c1=4.0, c2=4.0, c3=6.0, c4=2.0)  # footnote 17
+
+
+def params_for(dtheta_deg: float, base: DecisionParams = TABLE_III) -> DecisionParams:
+    """Table III switches dy1_d, c1, c2 for steering steps."""
+    if dtheta_deg != 0 and base == TABLE_III:
+        return TABLE_III_STEERING
+    return base
+
+
+@dataclass(frozen=True)
+class Decision:
+    v_apex_n: float
+    cost: float
+    index: int  # sample index
+    x_switch: float
+    v_switch: float
+    t_fhws: float
+    t_shws: float
+    y_foot_n: float  # relative to the current foot, step frame
+    dy1_n: float
+    dy2_n: float
+    step_width: float
+    n_viable: int  # number of safe samples
+
+
+def _initial(v_c, dy1_c, dy2_c, dtheta, stance):
+    s = float(stance)
+    if dtheta != 0.0:
+        sn, cs = math.sin(dtheta), math.cos(dtheta)
+        r = -s * dy2_c
+        x0, xd0, y0, yd0 = r * sn, v_c * cs, r * cs, -v_c * sn
+        yw = -s * (dy1_c + dy2_c) * cs
+    else:
+        x0, xd0, y0, yd0 = 0.0, v_c, -s * dy2_c, 0.0
+        yw = -s * (dy1_c + dy2_c)
+    return x0, xd0, y0, yd0, yw
+
+
+def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
+    """Sample-independent part of the safety check (directional Theorem IV.2)."""
+    if dtheta == 0.0:
+        return True
+    t = math.tan(abs(dtheta))
+    if stance * dtheta > 0:  # towards the stance foot: CoM behind it, must climb over
+        return v_c >= dy2_c * w * t
+    return v_c <= dy2_c * w / t
+
+
+def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III,
+           _cache={}):
+    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
+    ``None`` if no sample is safe."""
+    key = (p.v_min, p.v_max, p.v_inc)
+    vn = _cache.get(key)
+    if vn is None:
+        vn = p.samples()
+        _cache[key] = vn = (vn, vn * vn)
+    vn, vn2 = vn
+    w = p.omega
+    dth = math.radians(dtheta_deg)
+    x0, xd0, y0, yd0, yw = _initial(v_c, dy1_c, dy2_c, dth, stance)
+    if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
+        return None
+    X = x0 + d
+    w2 = w * w
+    ec = xd0 * xd0 - w2 * x0 * x0
+    xs = 0.5 * X + (vn2 - ec) / (2.0 * w2 * X)
+    vs = np.sqrt(np.maximum(ec + w2 * xs * xs, 0.0))
+    e1 = (w * xs + vs) / (w * x0 + xd0)  # e^{w t1}
+    e2 = (w * (X - xs) + vs) / vn  # e^{w t2}
+    ie1 = 1.0 / e1
+    ch1, sh1 = 0.5 * (e1 + ie1), 0.5 * (e1 - ie1)
+    ys = y0 * ch1 + (yd0 / w) * sh1
+    yds = (y0 * w) * sh1 + yd0 * ch1
+    e2s = e2 * e2
+    # y_foot_n = ys + yds / (w tanh(w t2)); y_apex_n - y_foot_n = -2 yds / (w (e2 - 1/e2))
+    yfn = ys + yds * (e2s + 1.0) / (w * (e2s - 1.0))
+    gap = (2.0 / w) * yds * e2 / (e2s - 1.0)  # y_foot_n - y_apex_n
+    s = float(stance)
+    dy1n = -s * (yfn - gap - yw)
+    dy2n = -s * gap
+    width = np.abs(yfn)
+    t1 = np.log(e1) / w
+    t2 = np.log(e2) / w
+    cost = (p.c1 * np.abs(p.dy1_d - dy1n) + p.c2 * np.abs(p.dy2_d - dy2n)
+            + p.c3 * np.abs(p.T_d - (t1 + t2)) + p.c4 * np.abs(p.W_d - width))
+    ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max) & (s * yds < 0.0)
+    if x0 < 0.0 and ec <= 0.0:
+        return None
+    cost = np.where(ok, cost, np.inf)
+    i = int(np.argmin(cost))
+    if not ok[i]:
+        return None
+    return Decision(float(vn[i]), float(cost[i]), i, float(xs[i]), float(vs[i]), float(t1[i]),
+                    float(t2[i]), float(yfn[i]), float(dy1n[i]), float(dy2n[i]),
+                    float(width[i]), int(ok.sum()))
+
+
+def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
+    """Scalar reference implementation of Algorithm 1 (one loop iteration per sample, the same
+    closed forms written with ``math``); the benchmark baseline and a test oracle."""
+    w = p.omega
+    dth = math.radians(dtheta_deg)
+    x0, xd0, y0, yd0, yw = _initial(v_c, dy1_c, dy2_c, dth, stance)
+    if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
+        return None
+    X = x0 + d
+    ec = xd0 * xd0 - w * w * x0 * x0
+    if x0 < 0.0 and ec <= 0.0:
+        return None
+    best, lam, n_ok = None, math.inf, 0
+    vn = p.v_min
+    k = 0
+    n = int(math.floor((p.v_max - p.v_min) / p.v_inc + 1e-9)) + 1
+    for k in range(n):
+        vn = p.v_min + p.v_inc * k
+        xs = X / 2 + (vn * vn - ec) / (2 * w * w * X)
+        v2 = ec + w * w * xs * xs
+        if v2 <= 0:
+            continue
+        vs = math.sqrt(v2)
+        t1 = math.log((w * xs + vs) / (w * x0 + xd0)) / w if xs >= x0 else math.nan
+        t2 = math.asinh(w * (X - xs) / vn) / w if xs <= X else math.nan
+        if not (xs >= x0 and xs <= X and vs <= p.v_switch_max):
+            continue
+        ys = y0 * math.cosh(w * t1) + yd0 / w * math.sinh(w * t1)
+        yds = y0 * w * math.sinh(w * t1) + yd0 * math.cosh(w * t1)
+        if stance * yds >= 0:
+            continue
+        yfn = ys + yds / (w * math.tanh(w * t2))
+        yan = yfn - yds / (w * math.sinh(w * t2))
+        dy1n = -stance * (yan - yw)
+        dy2n = -stance * (yfn - yan)
+        width = abs(yfn)
+        n_ok += 1
+        lam_new = (p.c1 * abs(p.dy1_d - dy1n) + p.c2 * abs(p.dy2_d - dy2n)
+                   + p.c3 * abs(p.T_d - (t1 + t2)) + p.c4 * abs(p.W_d - width))
+        if lam_new < lam:
+            lam = lam_new
+            best = (vn, lam_new, k, xs, vs, t1, t2, yfn, dy1n, dy2n, width)
+    if best is None:
+        return None
+    return Decision(*best, n_ok)
