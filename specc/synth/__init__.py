@@ -1,0 +1,186 @@
+"""GR(1) synthesis on BDDs: winning region, realizability, strategies and counterstrategies.
+
+``solve(game, SynthOptions(...)) -> SynthResult`` (contracts.md). The fixpoint and its
+optimisations are described in ``specc.synth.solver``, strategy construction in
+``specc.synth.strategy``. Semantics: ``specc.ir.semantics_text``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from specc.bdd import Manager
+from specc.diagnostics import Diagnostic, SpeccError
+from specc.ir import ExplicitStrategy, Game, InitMode
+from specc.synth.solver import (
+    Relations, SynthOptions, _Limits, env_fixpoint, gr1_fixpoint, init_ok,
+)
+from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit, build_symbolic
+
+__all__ = ["solve", "SynthOptions", "SynthResult", "SymbolicStrategy"]
+
+STRATEGIES = ("none", "symbolic", "explicit")
+REORDER = ("sift-once-then-freeze", "dynamic", "off")
+
+
+@dataclass
+class SynthResult:
+    game: Game
+    realizable: bool
+    strategy: ExplicitStrategy | None
+    symbolic: SymbolicStrategy | None
+    stats: dict = field(default_factory=dict)
+    _rel: object = None
+    _Z: object = None
+    _complete: bool = True
+    _mode: InitMode = InitMode.SLUGS
+    _opts: object = None
+
+    # ---- winning-region queries (source-level values, unprimed) ------------------------
+    def _winning(self):
+        if not self._complete:
+            lim = _Limits(SynthOptions(progress=False), self._rel.mgr, time.perf_counter())
+            fp = gr1_fixpoint(self._rel, self._opts, lim, record=False, early_exit=False)
+            self._Z, self._complete = fp.Z, True
+        rel = self._rel
+        return self._Z & rel.dom_x & rel.dom_y
+
+    def is_winning(self, state: dict) -> bool:
+        rel = self._rel
+        mgr = rel.mgr
+        names = {v.name for v in self.game.variables}
+        if set(state) != names:
+            raise ValueError(f"is_winning needs values for exactly {sorted(names)}")
+        for v in self.game.variables:
+            if int(state[v.name]) not in v.domain:
+                return False
+        a = rel.bb.assignment({k: int(x) for k, x in state.items()}, False)
+        return mgr.let(a, self._winning()) == mgr.true
+
+    def count_winning(self) -> int:
+        rel = self._rel
+        return rel.mgr.count(self._winning(), rel.XY)
+
+    def _examples(self, u, vars_, k):
+        rel = self._rel
+        mgr = rel.mgr
+        order = [b for v in vars_ for b in reversed(rel.bb.bits[v.name])]
+        out = []
+        while len(out) < k:
+            pick = mgr.pick_min(u, order)
+            if pick is None:
+                break
+            vals = rel.bb.decode(pick, vars_, False)
+            out.append({v.name: x for v, x in zip(vars_, vals)})
+            cube = mgr.true
+            for b, val in pick.items():
+                x = mgr.var(b)
+                cube = cube & (x if val else ~x)
+            u = u & ~cube
+        return out
+
+    def winning_examples(self, k: int) -> list[dict]:
+        """The k lexicographically smallest winning states (variables in declaration order)."""
+        return self._examples(self._winning(), self.game.variables, k)
+
+    def losing_initial_examples(self, k: int) -> list[dict]:
+        """SLUGS init: environment initial states with no winning system answer (inputs only);
+        robotics init: initial states (inputs and outputs) that are not winning."""
+        rel = self._rel
+        mgr = rel.mgr
+        W = self._winning()
+        if self._mode is InitMode.SLUGS:
+            bad = rel.env_init & ~mgr.and_exists(rel.sys_init, W, rel.Y)
+            return self._examples(bad, self.game.inputs, k)
+        bad = rel.env_init & rel.sys_init & ~W
+        return self._examples(bad, self.game.variables, k)
+
+
+def _check_options(o: SynthOptions) -> None:
+    def bad(what, val, allowed):
+        raise SpeccError(Diagnostic("E0905", f"unknown {what} {val!r}",
+                                    help=f"use one of: {', '.join(allowed)}"))
+    if o.strategy not in STRATEGIES:
+        bad("strategy kind", o.strategy, STRATEGIES)
+    if o.reorder not in REORDER:
+        bad("reordering policy", o.reorder, REORDER)
+    if o.algorithm not in ("recycle", "plain"):
+        bad("algorithm", o.algorithm, ("recycle", "plain"))
+    if o.backend not in ("cudd", "autoref"):
+        bad("BDD backend", o.backend, ("cudd", "autoref"))
+    if not isinstance(o.init, InitMode):
+        bad("init mode", o.init, [m.value for m in InitMode])
+
+
+def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
+    opts = options or SynthOptions()
+    _check_options(opts)
+    problems = game.validate()
+    if problems:
+        raise SpeccError([Diagnostic("E0906", f"game {game.name!r}: {p}",
+                                     help="fix the specification") for p in problems])
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    try:
+        mgr = Manager(opts.backend)
+    except ImportError as e:  # pragma: no cover - depends on the installation
+        raise SpeccError(Diagnostic("E0907", f"BDD backend {opts.backend!r} unavailable: {e}",
+                                    help="install dd with CUDD, or use --backend autoref"))
+    lim = _Limits(opts, mgr, t0)
+    secs = {"parse": game.meta.get("parse_seconds", 0.0)}
+    dynamic = opts.reorder == "dynamic" or opts.algorithm == "plain"
+    mgr.set_reordering(dynamic and opts.backend == "cudd")
+    try:
+        if opts.reorder == "sift-once-then-freeze" and opts.algorithm != "plain" \
+                and opts.backend == "cudd":
+            mgr.set_reordering(True)  # sifting while building keeps big conjunctions small
+        rel = Relations(game, mgr, opts)
+        if opts.reorder == "sift-once-then-freeze" and opts.algorithm != "plain" \
+                and opts.backend == "cudd":
+            mgr.reorder()
+            mgr.set_reordering(False)
+        c1 = time.process_time()
+        secs["build"] = c1 - c0
+        want_strategy = opts.strategy != "none"
+        fp = gr1_fixpoint(rel, opts, lim, record=want_strategy,
+                          early_exit=True)
+        c2 = time.process_time()
+        secs["fixpoint"] = c2 - c1
+        strategy = None
+        symbolic = None
+        complete = fp.complete
+        Z = fp.Z
+        if fp.realizable and want_strategy:
+            if opts.backend == "cudd":
+                mgr.set_reordering(False)
+            symbolic = build_symbolic(rel, fp, opts.bias_for_action)
+            if opts.strategy == "explicit":
+                strategy = build_explicit(rel, symbolic, opts.init, lim, opts.max_explicit_nodes)
+        elif not fp.realizable and want_strategy and opts.counterstrategy:
+            if opts.backend == "cudd":
+                mgr.set_reordering(False)
+            efp = env_fixpoint(rel, lim)
+            Z = ~efp.W
+            complete = True
+            strategy = build_counter(rel, efp, opts.init, lim, opts.max_explicit_nodes)
+        secs["strategy"] = time.process_time() - c2
+    finally:
+        lim.done()
+    lim.check("done")
+    stats = {
+        "seconds": {k: round(v, 3) for k, v in secs.items()},
+        "peak_nodes": max(lim.peak, mgr.peak_nodes()),
+        "iterations": fp.iterations,
+        "cpre_steps": fp.cpre_steps,
+        "strategy_nodes": symbolic.nodes() if symbolic is not None else None,
+        "explicit_nodes": len(strategy) if strategy is not None else None,
+        "relation_nodes": list(rel.relation_nodes()),
+        "wall_seconds": round(time.perf_counter() - t0, 3),
+    }
+    res = SynthResult(game, fp.realizable, strategy, symbolic, stats, _rel=rel, _Z=Z,
+                      _complete=complete, _mode=opts.init, _opts=opts)
+    if complete:
+        stats["winning_states"] = res.count_winning()
+    else:
+        stats["winning_states"] = None
+    return res

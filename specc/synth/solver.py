@@ -1,0 +1,388 @@
+"""The GR(1) fixpoint (Piterman, Pnueli, Sa'ar 2006; Bloem et al., JCSS 2012) on BDDs.
+
+Semantics: ``specc.ir.game`` (Mealy: the environment picks x', the system answers y' seeing x').
+The system's winning region is
+
+    W = nu Z. AND_j mu Y. OR_i nu X. CPre( (G_j & Z') | Y' | (~A_i & X') )
+
+where ``G_j`` are the system liveness formulas and ``A_i`` the environment's (both may mention
+primed variables: they are evaluated on the transition), and the controllable predecessor of a
+transition set T(x, y, x', y') is
+
+    CPre(T) = forall x'. ENV_TRANS(x, y, x') -> exists y'. SYS_TRANS(x, y, x', y') & T.
+
+An environment with no legal move makes CPre vacuously true (it loses); a system with no legal
+answer makes it false (it loses).
+
+Implementation (``algorithm="recycle"``, the default):
+
+- Partitioned transition relations: the clauses of each side are conjoined into clusters of at
+  most ``cluster_nodes`` BDD nodes; ``exists y'`` (and ``exists x'`` for the universal step,
+  ``forall x'. R -> S == ~exists x'. R & ~S``) is applied by a chain of fused relational products
+  (``and_exists``), each quantifying the primed variables whose last cluster it is (early
+  quantification).
+- ``exists y'`` distributes over the disjunction in T: ``E(G_j & Z' | Y')`` is computed once per
+  Y iteration and reused by every X iteration; each X step costs one ``E(~A_i & X')`` and one
+  universal step.
+- Fixpoint iterate recycling (as SLUGS): every nu X iterate is monotone in Z, so the X of
+  (goal j, assumption i, Y-iteration r) from the previous Z iteration is a sound starting point
+  (an over-approximation of the new greatest fixpoint) instead of TRUE.
+- Gauss-Seidel outer loop: Z is narrowed after every goal, not once per round (same greatest
+  fixpoint, fewer rounds).
+- Early exit: Z only shrinks, so once an initial condition fails against Z the game is
+  unrealizable (when no strategy/counterstrategy is requested the solver stops there).
+- Reordering: ``"sift-once-then-freeze"`` (default) sifts once after building the relations and
+  then turns dynamic reordering off (DESIGN.md section 5 measured 2x over dynamic sifting);
+  ``"dynamic"`` leaves CUDD's sifting on; ``"off"`` never reorders.
+
+``algorithm="plain"`` is the benchmark baseline: monolithic relations, one fused product per
+CPre, no iterate reuse, Jacobi outer loop, dynamic sifting on.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+
+from specc.bdd import Manager
+from specc.bitblast import BitBlaster
+from specc.diagnostics import Diagnostic, SpeccError
+from specc.ir import Game, InitMode
+from specc.ir.types import Owner
+
+
+@dataclass
+class SynthOptions:
+    init: InitMode = InitMode.SLUGS
+    strategy: str = "explicit"  # "none" | "symbolic" | "explicit"
+    bias_for_action: bool = False
+    backend: str = "cudd"  # "cudd" | "autoref"
+    timeout: float | None = None
+    node_limit: int | None = None
+    progress: bool | None = None
+    reorder: str = "sift-once-then-freeze"  # | "dynamic" | "off"
+    algorithm: str = "recycle"  # | "plain" (benchmark baseline)
+    order: str = "blocked"  # static variable order, see specc.bitblast.ORDERS
+    cluster_nodes: int = 0  # 0: monolithic relations; >0: cluster size bound
+    counterstrategy: bool = True  # compute the counterstrategy when unrealizable
+    max_explicit_nodes: int | None = 5_000_000
+
+
+class _Limits:
+    def __init__(self, opts: SynthOptions, mgr: Manager, t0: float):
+        self.opts = opts
+        self.mgr = mgr
+        self.t0 = t0
+        self.deadline = None if opts.timeout is None else t0 + opts.timeout
+        prog = opts.progress
+        if prog is None:
+            prog = sys.stderr.isatty() and not os.environ.get("SPECC_NO_PROGRESS")
+        self.progress = bool(prog)
+        self._last = 0.0
+        self.peak = 0
+        self._counter = 0
+
+    def check(self, what: str) -> None:
+        self._counter += 1
+        now = time.perf_counter()
+        if self.deadline is not None and now > self.deadline:
+            self._clear()
+            raise SpeccError(Diagnostic(
+                "E0901", f"synthesis timed out after {self.opts.timeout:g} s ({what})",
+                help="raise --timeout, or simplify the specification"))
+        if self.opts.node_limit is not None or self.progress or self._counter % 64 == 0:
+            n = self.mgr.node_count()
+            if n > self.peak:
+                self.peak = n
+            if self.opts.node_limit is not None and n > self.opts.node_limit:
+                self._clear()
+                raise SpeccError(Diagnostic(
+                    "E0902", f"BDD node limit of {self.opts.node_limit} exceeded "
+                             f"({n} nodes, {what})",
+                    help="raise --node-limit, or simplify the specification"))
+            if self.progress and now - self._last > 0.25:
+                self._last = now
+                sys.stderr.write(f"\r\x1b[Kspecc: {what}  nodes {n}  {now - self.t0:.1f} s")
+                sys.stderr.flush()
+
+    def _clear(self):
+        if self.progress:
+            sys.stderr.write("\r\x1b[K")
+            sys.stderr.flush()
+
+    def done(self):
+        self._clear()
+
+
+class Relations:
+    """The bit-blasted game: initial conditions, partitioned transition relations, liveness."""
+
+    def __init__(self, game: Game, mgr: Manager, opts: SynthOptions):
+        self.game = game
+        self.mgr = mgr
+        bb = self.bb = BitBlaster(mgr, game.variables, opts.order)
+        ins, outs = game.inputs, game.outputs
+        self.inputs, self.outputs = ins, outs
+        self.X = bb.bit_names(ins, False)
+        self.Y = bb.bit_names(outs, False)
+        self.Xp = bb.bit_names(ins, True)
+        self.Yp = bb.bit_names(outs, True)
+        self.XY = self.X + self.Y
+        self.prime = bb.prime_map
+        self.unprime = bb.unprime_map
+
+        def lower(section):
+            clauses = getattr(game, section)
+            return bb.lower_many([c.expr for c in clauses], what=section.replace("_", " "))
+
+        dom_x = mgr.conj(bb.domain(v, False) for v in ins)
+        dom_y = mgr.conj(bb.domain(v, False) for v in outs)
+        dom_xp = mgr.conj(bb.domain(v, True) for v in ins)
+        dom_yp = mgr.conj(bb.domain(v, True) for v in outs)
+        self.dom_x, self.dom_y = dom_x, dom_y
+        self.env_init = mgr.conj(lower("env_init") + [dom_x])
+        self.sys_init = mgr.conj(lower("sys_init") + [dom_y])
+        self.env_parts = [p for p in lower("env_safety") + [dom_xp] if p != mgr.true]
+        self.sys_parts = [p for p in lower("sys_safety") + [dom_yp] if p != mgr.true]
+        self.env_live = lower("env_liveness") or [mgr.true]
+        self.sys_live = lower("sys_liveness") or [mgr.true]
+        self.cluster(opts.cluster_nodes)
+
+    def cluster(self, limit: int) -> None:
+        mgr = self.mgr
+        self.env_clusters = _clusters(mgr, self.env_parts, limit)
+        self.sys_clusters = _clusters(mgr, self.sys_parts, limit)
+        self.env_sched = _schedule(mgr, self.env_clusters, set(self.Xp))
+        self.sys_sched = _schedule(mgr, self.sys_clusters, set(self.Yp))
+        self._env_trans = None
+        self._sys_trans = None
+
+    @property
+    def env_trans(self):
+        if self._env_trans is None:
+            self._env_trans = self.mgr.conj(self.env_clusters)
+        return self._env_trans
+
+    @property
+    def sys_trans(self):
+        if self._sys_trans is None:
+            self._sys_trans = self.mgr.conj(self.sys_clusters)
+        return self._sys_trans
+
+    def relation_nodes(self) -> tuple[int, int]:
+        return (self.mgr.shared_size(self.env_clusters or [self.mgr.true]),
+                self.mgr.shared_size(self.sys_clusters or [self.mgr.true]))
+
+    # ---- the predecessor operators ------------------------------------------------------
+    def esys(self, t):
+        """exists y'. SYS_TRANS & t."""
+        return _chain(self.mgr, t, self.sys_sched)
+
+    def forall_env(self, s):
+        """forall x'. ENV_TRANS -> s   ( = ~exists x'. ENV_TRANS & ~s )."""
+        return ~_chain(self.mgr, ~s, self.env_sched)
+
+    def cpre(self, t):
+        return self.forall_env(self.esys(t))
+
+    def epre(self, w):
+        """exists x'. ENV_TRANS & forall y'. SYS_TRANS -> w (the environment's predecessor)."""
+        inner = ~self.esys(~w)
+        return _chain(self.mgr, inner, self.env_sched)
+
+    def primed(self, u):
+        return self.mgr.rename(u, self.prime)
+
+
+def _clusters(mgr: Manager, parts: list, limit: int) -> list:
+    if not parts:
+        return []
+    if limit <= 0:
+        return [mgr.conj(parts)]
+    out = []
+    cur = mgr.true
+    for p in parts:
+        nxt = cur & p
+        if cur != mgr.true and nxt.dag_size > limit:
+            out.append(cur)
+            cur = p
+        else:
+            cur = nxt
+    out.append(cur)
+    return out
+
+
+def _schedule(mgr: Manager, clusters: list, qvars: set):
+    """Early quantification: (vars quantified before the chain, [(cluster, vars), ...])."""
+    supports = [mgr.support(c) & qvars for c in clusters]
+    last = {}
+    for k, s in enumerate(supports):
+        for v in s:
+            last[v] = k
+    pre = qvars - set(last)
+    steps = [(c, {v for v, k2 in last.items() if k2 == k}) for k, c in enumerate(clusters)]
+    return (pre, steps)
+
+
+def _chain(mgr: Manager, t, sched):
+    pre, steps = sched
+    if pre:
+        t = mgr.exist(pre, t)
+    for c, q in steps:
+        t = mgr.and_exists(t, c, q)
+    return t
+
+
+@dataclass
+class Fixpoint:
+    """What the solver keeps: the winning region and, per goal j, the strategy data."""
+
+    Z: object
+    # per goal j: list of (r, i, X_{r,i}, Y_{r-1}) for the final Z, in iteration order
+    layers: list = field(default_factory=list)
+    iterations: int = 0
+    cpre_steps: int = 0
+    realizable: bool = False
+    complete: bool = True  # False if stopped early (unrealizable detected)
+
+
+def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
+    mgr = rel.mgr
+    if mode is InitMode.SLUGS:
+        # forall x. env_init -> exists y. sys_init & Z
+        good = mgr.and_exists(rel.sys_init, Z, rel.Y)
+        return (rel.env_init & ~good) == mgr.false
+    # every (x, y) in both inits is winning
+    return (rel.env_init & rel.sys_init & ~Z) == mgr.false
+
+
+def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
+                 early_exit: bool) -> Fixpoint:
+    mgr = rel.mgr
+    plain = opts.algorithm == "plain"
+    n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
+    Z = mgr.true
+    recycled: dict = {}
+    layers = [None] * n_goals
+    it = 0
+    steps = 0
+    while True:
+        it += 1
+        Z_old = Z
+        Z_round = Z
+        new_Z = mgr.true
+        for j in range(n_goals):
+            Zc = Z_round if plain else Z
+            Zp = rel.primed(Zc)
+            GZ = rel.sys_live[j] & Zp
+            Y = mgr.false
+            r = 0
+            rec = [] if record else None
+            while True:
+                Yp = rel.primed(Y)
+                A = rel.esys(GZ | Yp) if not plain else None
+                Ynew = mgr.false
+                for i in range(n_asm):
+                    key = (j, i)
+                    if plain:
+                        X = mgr.true
+                    else:
+                        prev = recycled.get(key)
+                        X = mgr.true if prev is None else prev[min(r, len(prev) - 1)]
+                    nA = ~rel.env_live[i]
+                    while True:
+                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
+                                  f"Y step {r + 1}, assumption {i + 1}/{n_asm}")
+                        Xp = rel.primed(X)
+                        if plain:
+                            Xn = rel.cpre(GZ | Yp | (nA & Xp))
+                        else:
+                            Xn = rel.forall_env(A | rel.esys(nA & Xp))
+                        steps += 1
+                        if Xn == X:
+                            break
+                        X = Xn
+                    if not plain:
+                        cur = recycled.setdefault(("new",) + key, [])
+                        cur.append(X)
+                    if record:
+                        rec.append((r, i, X, Y))
+                    Ynew = Ynew | X
+                if Ynew == Y:
+                    break
+                Y = Ynew
+                r += 1
+            if not plain:
+                for i in range(n_asm):
+                    recycled[(j, i)] = recycled.pop(("new", j, i))
+            layers[j] = rec
+            if plain:
+                new_Z = new_Z & Y
+            else:
+                Z = Z & Y
+                if early_exit and not init_ok(rel, Z, opts.init):
+                    return Fixpoint(Z, layers, it, steps, False, complete=False)
+        if plain:
+            Z = new_Z
+            if early_exit and not init_ok(rel, Z, opts.init):
+                return Fixpoint(Z, layers, it, steps, False, complete=False)
+        if Z == Z_old:
+            break
+    return Fixpoint(Z, layers, it, steps, init_ok(rel, Z, opts.init))
+
+
+@dataclass
+class EnvFixpoint:
+    """The environment's winning region by the dual fixpoint, with its strategy data.
+
+    stages[k] = (Zbar_{k-1}, [per goal j: (Ybar_{k,j}, [per assumption i: [Xbar layers]])])
+    """
+
+    W: object
+    stages: list
+
+
+def env_fixpoint(rel: Relations, lim: _Limits) -> EnvFixpoint:
+    """ Wbar = mu Zb. OR_j nu Yb. AND_i mu Xb. EPre( (~G_j | Zb') & Yb' & (A_i | Xb') )."""
+    mgr = rel.mgr
+    n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
+    Zb = mgr.false
+    stages = []
+    k = 0
+    while True:
+        k += 1
+        Zbp = rel.primed(Zb)
+        per_goal = []
+        Znew = Zb
+        for j in range(n_goals):
+            V = ~rel.sys_live[j] | Zbp
+            Yb = mgr.true
+            while True:
+                Ybp = rel.primed(Yb)
+                VY = V & Ybp
+                Ynew = mgr.true
+                lays_i = []
+                for i in range(n_asm):
+                    Xb = mgr.false
+                    lays = []
+                    while True:
+                        lim.check(f"counterstrategy stage {k}, goal {j + 1}/{n_goals}")
+                        Xn = rel.epre(VY & (rel.env_live[i] | rel.primed(Xb)))
+                        if Xn == Xb:
+                            break
+                        lays.append(Xn)
+                        Xb = Xn
+                    lays_i.append(lays)
+                    Ynew = Ynew & Xb
+                if Ynew == Yb:
+                    break
+                Yb = Ynew
+            per_goal.append((Yb, lays_i))
+            Znew = Znew | Yb
+        stages.append((Zb, per_goal))
+        if Znew == Zb:
+            stages.pop()
+            break
+        Zb = Znew
+    return EnvFixpoint(Zb, stages)

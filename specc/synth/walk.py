@@ -1,0 +1,108 @@
+"""Vectorised evaluation and enumeration of exported BDDs (numpy), for explicit strategies.
+
+Building an explicit table one BDD cofactor at a time costs tens of microseconds per edge in
+Python; here a whole BFS frontier is pushed through the BDD graph at once, level by level, so
+the cost per edge is a few numpy element operations.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from specc.bdd import Exported
+
+
+class Graph:
+    """An exported BDD graph with level-indexed helpers."""
+
+    def __init__(self, exp: Exported):
+        self.exp = exp
+        self.nlevels = len(exp.names)
+        self.level_of = {n: i for i, n in enumerate(exp.names)}
+        self.pos = exp.pos
+        self.lo = exp.lo
+        self.hi = exp.hi
+        self.lo_neg = exp.lo_neg
+        self.hi_neg = exp.hi_neg
+
+    def enumerate(self, root: int, known: np.ndarray, known_levels: np.ndarray,
+                  free_levels: np.ndarray):
+        """Expand every row of ``known`` (M x len(known_levels) bits) into all assignments of
+        ``free_levels`` that satisfy root ``root`` (index into exp.roots).
+
+        Returns ``(parent, free)``: parent row index per result and the bits of the free levels
+        (K x len(free_levels), column order of ``free_levels``). The BDD must not depend on any
+        level outside ``known_levels`` and ``free_levels``.
+        """
+        node0, neg0 = self.exp.roots[root]
+        M = known.shape[0]
+        nf = len(free_levels)
+        kcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
+        kcol[known_levels] = np.arange(len(known_levels))
+        fcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
+        fcol[free_levels] = np.arange(nf)
+        row = np.arange(M, dtype=np.int64)
+        node = np.full(M, node0, dtype=np.int64)
+        neg = np.full(M, bool(neg0), dtype=bool)
+        fb = np.zeros((M, nf), dtype=np.uint8)
+        if node0 == 0:
+            if neg0:
+                return row[:0], fb[:0]
+        levels = sorted(set(np.unique(self.pos[1:]).tolist()) | set(free_levels.tolist()))
+        for lev in levels:
+            if len(row) == 0:
+                break
+            p = self.pos[node]
+            at = p == lev
+            if fcol[lev] >= 0:
+                c = fcol[lev]
+                # duplicate every row: rows testing lev branch, others are don't-care
+                n = len(row)
+                node2 = np.concatenate([node, node])
+                neg2 = np.concatenate([neg, neg])
+                at2 = np.concatenate([at, at])
+                bit = np.concatenate([np.zeros(n, dtype=np.uint8), np.ones(n, dtype=np.uint8)])
+                sel = node2[at2]
+                b = bit[at2].astype(bool)
+                node2[at2] = np.where(b, self.hi[sel], self.lo[sel])
+                neg2[at2] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
+                fb2 = np.concatenate([fb, fb])
+                fb2[:, c] = bit
+                row2 = np.concatenate([row, row])
+                keep = ~((node2 == 0) & neg2)
+                row, node, neg, fb = row2[keep], node2[keep], neg2[keep], fb2[keep]
+            elif at.any():
+                kc = kcol[lev]
+                if kc < 0:
+                    raise ValueError(f"BDD depends on unassigned level {lev}")
+                sel = node[at]
+                b = known[row[at], kc].astype(bool)
+                node[at] = np.where(b, self.hi[sel], self.lo[sel])
+                neg[at] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
+                keep = ~((node == 0) & neg)
+                if not keep.all():
+                    row, node, neg, fb = row[keep], node[keep], neg[keep], fb[keep]
+        # remaining rows end at TRUE
+        assert (node == 0).all()
+        return row, fb
+
+    def evaluate(self, root: int, known: np.ndarray, known_levels: np.ndarray) -> np.ndarray:
+        """Truth value of root for every row of ``known``."""
+        node0, neg0 = self.exp.roots[root]
+        M = known.shape[0]
+        kcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
+        kcol[known_levels] = np.arange(len(known_levels))
+        node = np.full(M, node0, dtype=np.int64)
+        neg = np.full(M, bool(neg0), dtype=bool)
+        idx = np.arange(M)
+        for _ in range(self.nlevels + 1):
+            live = node != 0
+            if not live.any():
+                break
+            sel = node[live]
+            kc = kcol[self.pos[sel]]
+            if (kc < 0).any():
+                raise ValueError("BDD depends on an unassigned level")
+            b = known[idx[live], kc].astype(bool)
+            node[live] = np.where(b, self.hi[sel], self.lo[sel])
+            neg[live] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
+        return ~neg

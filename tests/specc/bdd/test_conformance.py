@@ -1,0 +1,129 @@
+"""Conformance suite of the BDD interface, run against every backend."""
+import itertools
+
+import pytest
+
+from specc.bdd import BACKENDS, Manager
+
+
+@pytest.fixture(params=BACKENDS)
+def mgr(request):
+    m = Manager(request.param)
+    m.declare("a", "b", "c", "d")
+    return m
+
+
+def truth(mgr, u, names=("a", "b", "c", "d")):
+    """Truth table of u by substitution of constants (independent of the operators)."""
+    rows = []
+    for vals in itertools.product((False, True), repeat=len(names)):
+        r = mgr.let(dict(zip(names, vals)), u)
+        assert r in (mgr.true, mgr.false)
+        rows.append(r == mgr.true)
+    return rows
+
+
+def table(f, n=4):
+    return [bool(f(*vals)) for vals in itertools.product((False, True), repeat=n)]
+
+
+def test_constants_and_vars(mgr):
+    assert mgr.true != mgr.false
+    assert ~mgr.true == mgr.false
+    assert truth(mgr, mgr.var("b")) == table(lambda a, b, c, d: b)
+    assert mgr.vars == ("a", "b", "c", "d")
+    mgr.declare("a")  # idempotent
+    assert mgr.vars == ("a", "b", "c", "d")
+
+
+def test_boolean_ops(mgr):
+    a, b, c = mgr.var("a"), mgr.var("b"), mgr.var("c")
+    assert truth(mgr, a & ~b) == table(lambda a, b, c, d: a and not b)
+    assert truth(mgr, a | c) == table(lambda a, b, c, d: a or c)
+    assert truth(mgr, mgr.xor(a, b)) == table(lambda a, b, c, d: a != b)
+    assert truth(mgr, mgr.iff(a, b)) == table(lambda a, b, c, d: a == b)
+    assert truth(mgr, mgr.implies(a, b)) == table(lambda a, b, c, d: (not a) or b)
+    assert truth(mgr, mgr.ite(a, b, c)) == table(lambda a, b, c, d: b if a else c)
+    assert truth(mgr, mgr.conj([a, b, c])) == table(lambda a, b, c, d: a and b and c)
+    assert truth(mgr, mgr.disj([a, b, c])) == table(lambda a, b, c, d: a or b or c)
+    assert mgr.conj([]) == mgr.true and mgr.disj([]) == mgr.false
+
+
+def test_quantifiers_and_fused_products(mgr):
+    a, b, c, d = (mgr.var(x) for x in "abcd")
+    u = (a & b) | (c & ~d)
+    v = mgr.xor(b, c) | d
+    assert truth(mgr, mgr.exist(["b"], u)) == table(lambda a, b, c, d: a or (c and not d))
+    assert truth(mgr, mgr.forall(["c"], u)) == table(lambda a, b, c, d: a and b)
+    assert mgr.and_exists(u, v, ["b", "c"]) == mgr.exist(["b", "c"], u & v)
+    assert mgr.or_forall(u, v, ["a", "d"]) == mgr.forall(["a", "d"], u | v)
+    assert mgr.exist([], u) == u
+
+
+def test_rename_and_let(mgr):
+    a, b, c = mgr.var("a"), mgr.var("b"), mgr.var("c")
+    u = a & ~b
+    assert mgr.rename(u, {"a": "c"}) == c & ~b
+    # simultaneous swap
+    assert mgr.rename(u, {"a": "b", "b": "a"}) == b & ~a
+    assert mgr.let({"a": True}, u) == ~b
+    assert mgr.let({"a": c}, u) == c & ~b
+
+
+def test_count_and_pick(mgr):
+    a, b, c = mgr.var("a"), mgr.var("b"), mgr.var("c")
+    u = a | b
+    assert mgr.count(u, ["a", "b"]) == 3
+    assert mgr.count(u, ["a", "b", "c"]) == 6
+    assert mgr.count(mgr.false, ["a"]) == 0
+    with pytest.raises(ValueError):
+        mgr.count(u & c, ["a", "b"])
+    assert mgr.pick_min(u, ["a", "b"]) == {"a": False, "b": True}
+    assert mgr.pick_min(u, ["b", "a"]) == {"b": False, "a": True}
+    assert mgr.pick_min(mgr.false, ["a"]) is None
+    got = list(mgr.pick_iter(u, ["a", "b"]))
+    assert got == [{"a": False, "b": True}, {"a": True, "b": False}, {"a": True, "b": True}]
+
+
+def test_sizes_and_order(mgr):
+    a, b = mgr.var("a"), mgr.var("b")
+    u = a & b
+    assert mgr.dag_size(u) >= 2
+    assert mgr.node_count() >= 1
+    assert mgr.peak_nodes() >= 1
+    assert mgr.order() == ["a", "b", "c", "d"]
+    assert mgr.level_of("c") == 2 and mgr.var_at_level(2) == "c"
+    mgr.reorder({"d": 0, "c": 1, "b": 2, "a": 3})
+    assert mgr.order() == ["d", "c", "b", "a"]
+    assert truth(mgr, u) == table(lambda a, b, c, d: a and b)
+    mgr.set_reordering(False)
+    assert not mgr.reordering()
+    mgr.reorder()  # sifting keeps functions intact
+    assert truth(mgr, u) == table(lambda a, b, c, d: a and b)
+
+
+def test_export_matches_function(mgr):
+    import numpy as np
+
+    a, b, c, d = (mgr.var(x) for x in "abcd")
+    fs = [(a & ~b) | c, ~((a & ~b) | c), mgr.xor(a, d), mgr.true, mgr.false, ~c]
+    exp = mgr.export(fs)
+    for k, f in enumerate(fs):
+        node, neg = exp.roots[k]
+        for vals in itertools.product((False, True), repeat=4):
+            env = dict(zip("abcd", vals))
+            # walk the arrays
+            n, ng = node, neg
+            while n != 0:
+                lev = exp.pos[n]
+                name = exp.names[lev]
+                if env[name]:
+                    n, ng = exp.hi[n], ng ^ exp.hi_neg[n]
+                else:
+                    n, ng = exp.lo[n], ng ^ exp.lo_neg[n]
+            assert (not ng) == (mgr.let(env, f) == mgr.true)
+
+
+def test_unknown_backend():
+    with pytest.raises(ValueError):
+        Manager("nope")
