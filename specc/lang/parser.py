@@ -22,6 +22,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 
 from specc.diagnostics import Diagnostic, Span
 from specc.lang import ast as A
+from specc.lang.fastparse import Fallback, parse_item as fast_parse
 
 # Keywords that can only begin a top-level item: seeing one ends the item before it.
 STMT_KWS = frozenset(("spec", "import", "const", "define", "env", "sys", "assume", "guarantee"))
@@ -34,8 +35,11 @@ _SCAN = re.compile(
 @lru_cache(maxsize=1)
 def _lark() -> Lark:
     grammar = resources.files("specc.lang").joinpath("spec.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="contextual", maybe_placeholders=True,
-                transformer=_BUILD)
+    kw = dict(parser="lalr", lexer="contextual", maybe_placeholders=True, transformer=_BUILD)
+    try:  # lark caches the LALR tables in the temp directory (keyed by grammar and version)
+        return Lark(grammar, cache=True, **kw)
+    except Exception:  # noqa: BLE001 - an unwritable temp dir must not break parsing
+        return Lark(grammar, **kw)
 
 
 def split_items(text: str) -> list[tuple[int, int]]:
@@ -412,9 +416,11 @@ def _pos_to_linecol(text: str, pos: int) -> tuple[int, int]:
     return line, col
 
 
-def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
-    """Parse a whole file. Returns the AST (items that parsed) and the syntax diagnostics."""
-    lk = _lark()
+def parse_text(text: str, path: str, fast: bool = True) -> tuple[A.SourceFile, list[Diagnostic]]:
+    """Parse a whole file. Returns the AST (items that parsed) and the syntax diagnostics.
+
+    ``fast``: try ``specc.lang.fastparse`` on each item first (same AST, lark when it declines).
+    """
     src = A.SourceFile(path, text)
     diags: list[Diagnostic] = []
     line = 1
@@ -425,8 +431,14 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
         col = start - (text.rfind("\n", 0, start) + 1) + 1
         _BUILD.l0, _BUILD.c0 = line, col
         chunk = text[start:end]
+        if fast:
+            try:
+                src.items.extend(fast_parse(chunk, line, col))
+                continue
+            except Fallback:
+                pass
         try:
-            items = lk.parse(chunk)
+            items = _lark().parse(chunk)
         except UnexpectedInput as e:
             diags.append(_syntax_diagnostic(e, text, start, chunk, path))
             continue
