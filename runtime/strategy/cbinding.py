@@ -123,7 +123,8 @@ class CController(Controller):
             f.restype = ctypes.c_int32
         self._init_f, self._step_f = getattr(lib, p + "init"), getattr(lib, p + "step")
         self._node_f, self._goal_f = getattr(lib, p + "node"), getattr(lib, p + "goal")
-        self._state = (ctypes.c_uint32 * 2)()
+        words = ctypes.c_uint32.in_dll(lib, p + "state_words").value
+        self._state = (ctypes.c_uint32 * words)()
         self._in = (ctypes.c_int32 * max(ni, 1))()
         self._out = (ctypes.c_int32 * max(no, 1))()
 
@@ -155,12 +156,11 @@ class CController(Controller):
         return self._call(self._step_f, inputs)
 
     def reset(self) -> None:
-        self._state[0] = 0
-        self._state[1] = 0
+        ctypes.memset(self._state, 0, ctypes.sizeof(self._state))
 
     @property
-    def state_words(self) -> tuple[int, int]:
-        return (self._state[0], self._state[1])
+    def state_words(self) -> tuple[int, ...]:
+        return tuple(self._state)
 
     @property
     def node(self) -> Optional[int]:

@@ -110,13 +110,21 @@ grant
 }
 
 
-def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10):
-    files = emit_file([result], source_name="x", source_sha256="0" * 64)
+def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10, bdd=True):
+    """Table (JSON), table (binary), C (table form) and, with ``bdd``, C (BDD form) against the
+    symbolic strategy."""
+    files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form="table")
     write_artifacts(tmp_path, files)
     cname = [f for f in files if f.endswith(".c")][0][:-2]
     table = load(tmp_path / f"{cname}.strategy.json")
     ctls = [table, load(tmp_path / f"{cname}.strategy.bin"),
             load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build")]
+    if bdd:
+        bfiles = emit_file([result], source_name="x", source_sha256="0" * 64,
+                           strategy_form="bdd")
+        assert b'SPECC_%s_FORM "bdd"' % cname.upper().encode() in bfiles[f"{cname}.h"]
+        write_artifacts(tmp_path / "bdd", bfiles)
+        ctls.append(load(tmp_path / "bdd" / f"{cname}.c", build_dir=tmp_path / "build"))
     sym = result.symbolic
     rng = random.Random(seed)
     inits = sorted({tuple(table.table.node_inputs[i].tolist()) for i in table.table.initial})
@@ -134,7 +142,7 @@ def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10):
             except (InputDomainError, AssumptionViolation) as e:
                 assert (c.node, c.goal) == before
                 out.append((type(e).__name__, e.code))
-        assert out[0] == out[1] == out[2], (op, x, out)
+        assert all(o == out[0] for o in out), (op, x, out)
         return out[0]
 
     steps = rejected = 0
