@@ -60,6 +60,7 @@ class RegionParams:
     energy_margin: float = 0.06  # m^2/s^2, band pruning margin (same regions as 0.12)
     substeps: int = 5  # the target is also checked at tau/substeps instants (event switch)
     max_iter: int = 400
+    sweep: bool = True  # False: plain fixpoint rounds only (the benchmark baseline)
 
     @property
     def omega0(self):
@@ -268,7 +269,7 @@ def synthesize_half(grid: Grid, x_foot, target, candidates, p: RegionParams) -> 
     T = (I1 + 1) * W + J0
     done = np.zeros(rest.size, bool)
     blk = 4
-    if rest.size:
+    if rest.size and p.sweep:
         keys = col // blk
         cuts = np.flatnonzero(np.diff(keys)) + 1
         starts = np.r_[0, cuts]
@@ -383,15 +384,26 @@ def synthesize_step(d, v_target, p: RegionParams = RegionParams(), x_window=None
                         "shws_iterations": shws.iterations, "fhws_iterations": fhws.iterations})
 
 
-def composes(step_c: StepRegions, step_n: StepRegions) -> bool:
-    """Corollary IV.6 (i): ``T_OWS,c`` (shifted into the next step's frame, x -> x - d_c) is a
-    subset of ``C_FHWS,n``."""
+def composition_gaps(step_c: StepRegions, step_n: StepRegions) -> list:
+    """Corollary IV.6 (i): the cells of ``T_OWS,c`` (shifted into the next step's frame,
+    ``x -> x - d_c``) whose centre is not in ``C_FHWS,n``, as ``(x, v)`` centres."""
     g = step_c.shws.grid
     ii, jj = np.nonzero(step_c.shws.target)
+    gaps = []
     for i, j in zip(ii, jj):
-        x0 = g.x_lo + i * g.hx - step_c.d
-        v0 = g.v_lo + j * g.hv
-        for x, v in ((x0 + 1e-9, v0 + 1e-9), (x0 + g.hx - 1e-9, v0 + g.hv - 1e-9)):
-            if not step_n.fhws.contains(x, v):
-                return False
-    return True
+        x = g.x_lo + (i + 0.5) * g.hx - step_c.d
+        v = g.v_lo + (j + 0.5) * g.hv
+        if not step_n.fhws.contains(x, v):
+            gaps.append((float(x), float(v)))
+    return gaps
+
+
+def composition_fraction(step_c: StepRegions, step_n: StepRegions) -> float:
+    n = int(step_c.shws.target.sum())
+    return 1.0 - len(composition_gaps(step_c, step_n)) / max(n, 1)
+
+
+def composes(step_c: StepRegions, step_n: StepRegions) -> bool:
+    """Corollary IV.6 (i): ``T_OWS,c subset C_FHWS,n`` (checked at cell centres; the grids are
+    aligned when ``d_c`` is a multiple of ``hx``)."""
+    return not composition_gaps(step_c, step_n)
