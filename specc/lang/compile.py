@@ -914,8 +914,8 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
         r = ck.clause(cl)
         if r is not None:
             sections[r[0]].append(r[1])
-    # unused variables
-    for v in ck.vars.values():
+    # unused variables (only in a spec without errors: a broken clause uses nothing)
+    for v in ck.vars.values() if not _has_errors(ck) else ():
         if not v.used and not v.nav:
             ck.warn("W1201", f"the variable `{v.name}` is never used", v.sp, file=v.file,
                     help="remove it, or use it in an assumption or guarantee (unused variables "

@@ -162,7 +162,9 @@ def _settings(ck, vals, b: A.Block, f, kind) -> dict:
         key = ALIASES.get(s.key, s.key)
         if key not in schema:
             m = difflib.get_close_matches(key, list(schema), n=1, cutoff=0.5)
-            ck.err("E1505", f"unknown setting `{s.key}` in a `{b.kind}` block", s.key_sp, file=f,
+            art = "an" if b.kind[0] in "aeiou" else "a"
+            ck.err("E1505", f"unknown setting `{s.key}` in {art} `{b.kind}` block", s.key_sp,
+                   file=f,
                    help=(f"did you mean `{m[0]}`? " if m else "")
                    + f"`{b.kind}` takes: " + ", ".join(sorted(schema)))
             continue
@@ -337,6 +339,8 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
     cells: dict = {}  # name -> set
     owner: dict = {}  # cell -> (name, span)
     overlaps = []
+    reported = set()  # cells with an error of their own (not also "uncovered")
+    cell_sp = {}  # cell -> span of its character in the overlay
 
     def add(name, cell, sp):
         if name not in cells:
@@ -384,12 +388,15 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
         for r, (text, sp) in enumerate(rows):
             for c, ch in enumerate(text):
                 csp = (sp[0], sp[1] + c, sp[0], sp[1] + c + 1)
+                cell_sp[(r, c)] = csp
                 if ch not in legend:
+                    reported.add((r, c))
                     unknown.setdefault(ch, csp)
                     continue
                 for nm in legend[ch]:
                     if nm == "#":
                         if (r, c) not in gmap.static:
+                            reported.add((r, c))
                             ck.err("E1513", f"cell {(r, c)} is '#' in the regions overlay but "
                                             "free in the map", csp, file=f,
                                    help="'#' in the overlay marks the map's static obstacles")
@@ -439,10 +446,11 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
                help="belief regions partition the free cells: each cell belongs to exactly one "
                     "region")
     free = [c for c in gmap.free_cells() if c not in owner]
-    if free and not overlaps:
-        shown = ", ".join(str(c) for c in free[:5]) + (", ..." if len(free) > 5 else "")
-        ck.err("E1508", f"{len(free)} free cell(s) are in no belief region: {shown}",
-               b.grids[0].sp if b.grids else b.kind_sp, file=f,
+    todo = [c for c in free if c not in reported]
+    if todo and not overlaps:
+        shown = ", ".join(str(c) for c in todo[:5]) + (", ..." if len(todo) > 5 else "")
+        ck.err("E1508", f"{len(todo)} free cell(s) are in no belief region: {shown}",
+               cell_sp.get(todo[0], b.grids[0].sp if b.grids else b.kind_sp), file=f,
                help="every free cell of the map must belong to one region; give those cells a "
                     "region symbol")
     if overlaps or free:
