@@ -30,7 +30,7 @@ from specc.rom import omega_from_h
 
 
 @dataclass(frozen=True)
-class DecisionParams:
+class DecisionParams:  # frozen and hashable: decide() caches its samples per parameter set
     """Parameters of Algorithm 1 (defaults: Table III, straight walking)."""
 
     v_min: float = 0.2
@@ -108,54 +108,68 @@ def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
     return v_c <= dy2_c * w / t
 
 
-def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III,
-           _cache={}):
-    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
-    ``None`` if no sample is safe."""
-    key = (p.v_min, p.v_max, p.v_inc)
-    vn = _cache.get(key)
-    if vn is None:
+def _consts(p: DecisionParams, _cache={}):
+    c = _cache.get(p)
+    if c is None:
         vn = p.samples()
-        _cache[key] = vn = (vn, vn * vn)
-    vn, vn2 = vn
-    w = p.omega
-    dth = math.radians(dtheta_deg)
+        c = _cache[p] = (vn, vn * vn, 1.0 / vn, p.omega)
+    return c
+
+
+def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
+    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
+    ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
+    vn, vn2, ivn, w = _consts(p)
+    dth = math.radians(dtheta_deg) if dtheta_deg else 0.0
     x0, xd0, y0, yd0, yw = _initial(v_c, dy1_c, dy2_c, dth, stance)
     if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
         return None
     X = x0 + d
     w2 = w * w
     ec = xd0 * xd0 - w2 * x0 * x0
-    xs = 0.5 * X + (vn2 - ec) / (2.0 * w2 * X)
-    vs = np.sqrt(np.maximum(ec + w2 * xs * xs, 0.0))
-    e1 = (w * xs + vs) / (w * x0 + xd0)  # e^{w t1}
-    e2 = (w * (X - xs) + vs) / vn  # e^{w t2}
-    ie1 = 1.0 / e1
-    ch1, sh1 = 0.5 * (e1 + ie1), 0.5 * (e1 - ie1)
-    ys = y0 * ch1 + (yd0 / w) * sh1
-    yds = (y0 * w) * sh1 + yd0 * ch1
-    e2s = e2 * e2
-    # y_foot_n = ys + yds / (w tanh(w t2)); y_apex_n - y_foot_n = -2 yds / (w (e2 - 1/e2))
-    yfn = ys + yds * (e2s + 1.0) / (w * (e2s - 1.0))
-    gap = (2.0 / w) * yds * e2 / (e2s - 1.0)  # y_foot_n - y_apex_n
-    s = float(stance)
-    dy1n = -s * (yfn - gap - yw)
-    dy2n = -s * gap
-    width = np.abs(yfn)
-    t1 = np.log(e1) / w
-    t2 = np.log(e2) / w
-    cost = (p.c1 * np.abs(p.dy1_d - dy1n) + p.c2 * np.abs(p.dy2_d - dy2n)
-            + p.c3 * np.abs(p.T_d - (t1 + t2)) + p.c4 * np.abs(p.W_d - width))
-    ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max) & (s * yds < 0.0)
     if x0 < 0.0 and ec <= 0.0:
         return None
-    cost = np.where(ok, cost, np.inf)
-    i = int(np.argmin(cost))
+    k = 1.0 / (2.0 * w2 * X)
+    xs = vn2 * k + (0.5 * X - ec * k)
+    wxs = w * xs
+    vs = np.sqrt(np.abs(ec + wxs * wxs))
+    e1 = (wxs + vs) * (1.0 / (w * x0 + xd0))  # e^{w t1}
+    e2 = (vs - wxs + w * X) * ivn  # e^{w t2}
+    ie1 = 1.0 / e1
+    sh1 = (e1 - ie1) * 0.5
+    if yd0 == 0.0:
+        yds = sh1 * (y0 * w)
+        ys = (e1 + ie1) * (0.5 * y0)
+    else:
+        ch1 = (e1 + ie1) * 0.5
+        ys = y0 * ch1 + (yd0 / w) * sh1
+        yds = (y0 * w) * sh1 + yd0 * ch1
+    e2s = e2 * e2
+    q = yds / (e2s - 1.0)
+    # y_foot_n = ys + yds / (w tanh(w t2)); y_foot_n - y_apex_n = 2 yds / (w (e2 - 1/e2))
+    yfn = ys + q * (e2s + 1.0) * (1.0 / w)
+    gap = q * e2 * (2.0 / w)  # y_foot_n - y_apex_n
+    s = float(stance)
+    dy2n = gap * -s
+    dy1n = (yfn - gap - yw) * -s
+    cost = np.abs(dy1n - p.dy1_d) * p.c1
+    if p.c2:
+        cost += np.abs(dy2n - p.dy2_d) * p.c2
+    if p.c3:
+        cost += np.abs(np.log(e1 * e2) * (1.0 / w) - p.T_d) * p.c3
+    if p.c4:
+        cost += np.abs(np.abs(yfn) - p.W_d) * p.c4
+    ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max)
+    if yd0 != 0.0:
+        ok &= s * yds < 0.0
+    cost[~ok] = np.inf
+    i = int(cost.argmin())
     if not ok[i]:
         return None
-    return Decision(float(vn[i]), float(cost[i]), i, float(xs[i]), float(vs[i]), float(t1[i]),
-                    float(t2[i]), float(yfn[i]), float(dy1n[i]), float(dy2n[i]),
-                    float(width[i]), int(ok.sum()))
+    w_inv = 1.0 / w
+    return Decision(float(vn[i]), float(cost[i]), i, float(xs[i]), float(vs[i]),
+                    math.log(e1[i]) * w_inv, math.log(e2[i]) * w_inv, float(yfn[i]),
+                    float(dy1n[i]), float(dy2n[i]), abs(float(yfn[i])), int(ok.sum()))
 
 
 def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
