@@ -146,6 +146,11 @@ def _explain(args) -> int:
         print(f"specc rom explain: the locomotion stage is not available "
               f"(specc.locomotion.explain): {e}", file=sys.stderr)
         return 2
-    text = explain(args.file)
+    try:
+        text = explain(args.file)
+    except NotImplementedError:
+        print("specc rom explain: the locomotion stage (specc.locomotion.explain) is not "
+              "implemented yet", file=sys.stderr)
+        return 2
     sys.stdout.write(text if text.endswith("\n") else text + "\n")
     return 0

@@ -115,11 +115,20 @@ def test_cli_bad_input_is_diagnostic(capsys):
     assert main(["rom", "step", "--d", "-0.1", "--v-c", "0.4", "--v-n", "0.4"]) == 2
 
 
-def test_explain_missing_stage_exit_2(capsys, tmp_path):
-    import importlib
-    try:
-        importlib.import_module("specc.locomotion").explain  # noqa: B018
-        pytest.skip("specc.locomotion.explain exists")
-    except (ImportError, AttributeError):
-        pass
+def test_explain_delegates_or_exits_2(capsys, tmp_path, monkeypatch):
+    import sys
+    import types
+
+    fake = types.ModuleType("specc.locomotion")
+
+    def explain(path):
+        raise NotImplementedError
+    fake.explain = explain
+    monkeypatch.setitem(sys.modules, "specc.locomotion", fake)
     assert main(["rom", "explain", str(tmp_path / "x.spec")]) == 2
+    assert "not implemented" in capsys.readouterr().err
+    fake.explain = lambda path: f"ruled out in {path}: nothing"
+    assert main(["rom", "explain", "a.spec"]) == 0
+    assert capsys.readouterr().out == "ruled out in a.spec: nothing\n"
+    monkeypatch.setitem(sys.modules, "specc.locomotion", types.ModuleType("specc.locomotion"))
+    assert main(["rom", "explain", "a.spec"]) == 2
