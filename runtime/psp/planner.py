@@ -63,6 +63,10 @@ class OWSResult:
     next_state: ApexState
     cost: float
     n_viable: int
+    com_switch: tuple = ()  # CoM at the switch, global (x, y, z)
+    vel_switch: tuple = ()  # CoM velocity at the switch, global (vx, vy): the ALIP target
+    #                         expressed in the world frame, so no frame bookkeeping is needed
+    #                         between the turning step's frame and the current one (Fig. 13)
 
 
 class InfeasibleStep(Exception):
@@ -99,9 +103,13 @@ class PhaseSpacePlanner:
         nxt = ApexState(foot=foot_n, heading=heading_n, stance=-st.stance, v_apex=dec.v_apex_n,
                         dy1=dec.dy1_n, dy2=dec.dy2_n, t=st.t + pl.t_fhws + pl.t_shws,
                         t_shws_prev=pl.t_shws)
+        sx, sy = pl.x_switch, pl.y_switch
+        com_sw = (st.foot[0] + c * sx - s * sy, st.foot[1] + s * sx + c * sy,
+                  st.foot[2] + pl.z_switch)
+        vel_sw = (c * pl.v_switch - s * pl.ydot_switch, s * pl.v_switch + c * pl.ydot_switch)
         res = OWSResult(dec.v_apex_n, pl.x_switch, pl.v_switch, pl.t_fhws, pl.t_shws,
                         st.t_shws_prev + pl.t_fhws, foot_n, (fx, fy), dec.dy1_n, dec.dy2_n,
-                        dec.step_width, trk, nxt, dec.cost, dec.n_viable)
+                        dec.step_width, trk, nxt, dec.cost, dec.n_viable, com_sw, vel_sw)
         self.history.append(res)
         self.state = nxt
         return res

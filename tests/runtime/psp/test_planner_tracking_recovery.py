@@ -44,6 +44,31 @@ def test_turn_sequence_heading_and_step_geometry():
     assert math.degrees(pl.state.heading) == pytest.approx(90.0)
 
 
+def test_global_switch_state_matches_integration_of_a_turning_step():
+    st = ApexState(stance=-1, v_apex=0.45, dy1=0.0, dy2=0.14, heading=0.3, foot=(1.0, 2.0, 0.1))
+    pl = PhaseSpacePlanner(st)
+    r = pl.step(0.42, 22.5, dz_foot=0.1)
+    w = rom.omega_from_h(0.985)
+    # integrate eq. (2) in the world frame from the apex: CoM velocity along the old heading
+    com = st.com()
+    v0 = (st.v_apex * math.cos(st.heading), st.v_apex * math.sin(st.heading))
+
+    def f(t, s):
+        return [s[2], s[3], w * w * (s[0] - st.foot[0]), w * w * (s[1] - st.foot[1])]
+    sol = solve_ivp(f, (0, r.t_fhws), [com[0], com[1], *v0], **TOL)
+    x, y, vx, vy = sol.y[:, -1]
+    assert np.allclose([x, y], r.com_switch[:2], atol=1e-8)
+    assert np.allclose([vx, vy], r.vel_switch, atol=1e-8)
+    sol2 = solve_ivp(lambda t, s: [s[2], s[3], w * w * (s[0] - r.foot_n[0]),
+                                   w * w * (s[1] - r.foot_n[1])],
+                     (0, r.t_shws), [x, y, vx, vy], **TOL)
+    vx, vy = sol2.y[2:, -1]
+    h = r.next_state.heading  # next apex: velocity v_apex,n along the new heading, no lateral
+    assert vx * math.cos(h) + vy * math.sin(h) == pytest.approx(r.v_apex_n, abs=1e-8)
+    assert -vx * math.sin(h) + vy * math.cos(h) == pytest.approx(0.0, abs=1e-8)
+    assert r.foot_n[2] == pytest.approx(0.2)
+
+
 def test_infeasible_action_raises():
     pl = PhaseSpacePlanner(ApexState(stance=1, v_apex=0.2, dy2=0.14))
     with pytest.raises(InfeasibleStep):
