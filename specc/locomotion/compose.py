@@ -1,0 +1,164 @@
+"""Composition of the action games with the navigation game (Remark 1, Sec. VI-D-2).
+
+Protocol (what the runtime does, and what the games are built to guarantee):
+
+1. The navigation strategy runs one turn per coarse move. When the robot is in coarse cell C,
+   having entered it through side ``entry`` (absolute N/E/S/W), and the navigation action asks for
+   the neighbour on side ``exit``, the runtime selects the action game
+   ``key = (relative_turn(entry, exit), height(exit cell) - height(C))`` (see :func:`game_keys`).
+   A navigation "stop" runs no action game: the robot stands at its waypoint, which stays in the
+   entry band, so a later request starts where a game may start.
+2. The runtime rotates the robot's fine state (waypoint, heading) into the game's canonical
+   frame (entered through the south side) with :func:`to_canonical`, plays the action strategy
+   one keyframe per walking step, and maps actions back (heading changes are rotation
+   invariant; fine coordinates with :func:`from_canonical`).
+3. When the waypoint enters the exit cell the game is won (that state is absorbing); the runtime
+   re-expresses the waypoint in the exit cell's fine frame, which is the next cell's canonical
+   frame after rotation: :func:`hand_over`. By construction the image of every goal state is an
+   initial state of every action game (entry band rows, safe columns, heading within
+   ``cross_units`` of inward), so the next game's strategy is defined there; the executed step
+   length and turn are carried over in ``last_d``/``last_turn`` so the ROM's step-to-step
+   constraints hold across the switch. The tests check this inclusion state by state.
+4. The navigation game treats one action game as one coarse transition (its robot moves to the
+   requested neighbour within one of its turns); the action game's liveness guarantees that the
+   transition completes, and its safety keeps the waypoint b_safety away from every neighbour
+   other than the entry and exit cells (the obstacle may be anywhere else), so coarse-level
+   collision freedom carries over to the fine level.
+
+Not covered: a U-turn request (exit = entry side). With the paper's parameters the smallest
+180-degree turn (8 steps of 22.5 deg, 0.21 m) is about 10 fine cells wide while the corridor
+between the b_safety bands is 16, so it cannot be won from most entry states; the navigation game
+must not request it (it can stop instead, or reach the cell behind through other cells).
+
+Game naming: ``<name>_action_<k>`` with ``k`` the index of the key in :func:`game_keys` order;
+each game's ``meta`` has ``turn``, ``exit``, ``dz_exit``.
+"""
+from __future__ import annotations
+
+from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
+from specc.locomotion.discrete import TURNS, FineModel
+from specc.locomotion.model import build_model
+
+OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
+
+
+def relative_turn(entry: str, exit: str) -> str:
+    """The relative move for a robot that entered through side ``entry`` and leaves through
+    side ``exit`` (absolute directions). Entering through S means heading N."""
+    heading = DIRECTIONS.index(OPPOSITE[entry])
+    rel = (DIRECTIONS.index(exit) - heading) % 4
+    return ("straight", "right", "back", "left")[rel]
+
+
+def rotations(entry: str) -> int:
+    """Quarter turns (clockwise) that take the absolute frame to the canonical frame."""
+    # canonical entry side is S (index 2 in N,E,S,W); rotating clockwise by q maps side i to i+q
+    return (2 - DIRECTIONS.index(entry)) % 4
+
+
+def _rot_cw(fx, fy, N):
+    """Rotate a fine cell 90 degrees clockwise about the coarse cell centre."""
+    return N - 1 - fy, fx
+
+
+def to_canonical(model: FineModel, entry: str, fx: int, fy: int, h: int):
+    q = rotations(entry)
+    for _ in range(q):
+        fx, fy = _rot_cw(fx, fy, model.N)
+    return fx, fy, (h + q * model.H // 4) % model.H
+
+
+def from_canonical(model: FineModel, entry: str, fx: int, fy: int, h: int):
+    q = (4 - rotations(entry)) % 4
+    for _ in range(q):
+        fx, fy = _rot_cw(fx, fy, model.N)
+    return fx, fy, (h + q * model.H // 4) % model.H
+
+
+def hand_over(model: FineModel, turn: str, fx: int, fy: int, h: int):
+    """Canonical state of the next game after the waypoint crossed into the exit cell of a
+    ``turn`` game at canonical (fx, fy, h): shift into the exit cell's frame, then rotate so its
+    entry side (the opposite of the exit) is south."""
+    ex = TURNS[turn]
+    dr, dc = DELTAS[ex]
+    fx2, fy2 = fx - dc * model.N, fy - dr * model.N
+    # in the exit cell, the robot entered through the side opposite to ``ex`` (absolute in the
+    # canonical frame of the previous game)
+    return to_canonical(model, OPPOSITE[ex], fx2, fy2, h)
+
+
+CONTRACT_TURNS = ("straight", "left", "right")
+
+
+def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_rounds: int = 50):
+    """The largest entry set E (canonical (fx, fy, h)) such that every game of ``turns`` (and
+    step heights ``dzs``) wins from every initial state over E (all stance feet, last turns
+    and last step lengths) when its goal is to enter the exit cell at a state whose image is
+    in E. Greatest fixpoint, computed on the explicit model (``specc.locomotion.explicit``):
+    start from the whole entry band with headings within ``cross_units`` of inward, drop the
+    losing entries, repeat. Returns (E, rounds). Sets ``model.entry_set``.
+    """
+    from specc.locomotion.explicit import ExplicitGame
+
+    E = set(model.entry_states())
+    rounds = 0
+    while True:
+        rounds += 1
+        model.entry_set = frozenset(E)
+        bad = set()
+        for dz in dzs:
+            for t in turns:
+                g = ExplicitGame(model, t, dz)
+                g.solve()
+                bad |= g.losing_entries()
+        if not bad or rounds >= max_rounds:
+            break
+        E -= bad
+        if not E:
+            break
+    model.entry_set = frozenset(E)
+    return model.entry_set, rounds
+
+
+def game_keys(domain: DomainSpec, model: FineModel) -> list:
+    """The (turn, dz_exit) pairs an action game is needed for, sorted. Without a map: the three
+    relative moves (straight, left, right) on flat ground; reversing into the cell the robot came
+    from (U-turn) has no action game (see the module docstring). With a map: every relative move and height change between
+    adjacent free cells whose height change is a step height of the model."""
+    heights = {round(z, 6) for z in model.heights}
+    dzs = {0.0}
+    mp = domain.map
+    if mp is not None:
+        for (r, c) in mp.free_cells():
+            for dr, dc in DELTAS.values():
+                nb = (r + dr, c + dc)
+                if mp.in_bounds(nb) and nb not in mp.static:
+                    dz = round(mp.height(nb) - mp.height((r, c)), 6)
+                    if dz in heights:
+                        dzs.add(dz)
+    order = CONTRACT_TURNS
+    return [(t, dz) for dz in sorted(dzs, key=lambda z: (abs(z), z)) for t in order]
+
+
+def action_games(domain: DomainSpec, name: str) -> list:
+    """The action-planner games of a spec (contract with ``specc.lang``)."""
+    from specc.locomotion.game import action_game
+
+    loco = domain.locomotion
+    if loco is None:
+        return []
+    cell = domain.map.cell_size if domain.map is not None else None
+    model = build_model(loco, cell)
+    keys = game_keys(domain, model)
+    E, _ = entry_contract(model, sorted({dz for _, dz in keys}))
+    if not E:
+        from specc.diagnostics import Diagnostic, SpeccError
+        raise SpeccError(Diagnostic(
+            "L0106", "no entry state of a coarse cell lets the robot complete every move "
+            "(straight, left, right) safely with this locomotion model", loco.span,
+            help="use larger cells, a smaller b_safety, or shorter step lengths"), exit_code=1)
+    games = []
+    for k, (turn, dz) in enumerate(keys):
+        g = action_game(model, turn, dz, name=f"{name}_action_{k}")
+        games.append(g)
+    return games

@@ -1,0 +1,232 @@
+"""An explicit (numpy) model of one action game: the same semantics as the GR(1) game built by
+``specc.locomotion.game``, solved by a plain attractor computation over arrays.
+
+Uses: (a) a cross-check of the BDD engine's verdict on the same game, (b) the attractor rank of
+every state, whose maximum over the initial states is a derived bound on the number of walking
+steps any rank-decreasing strategy needs to reach the exit cell, and (c) a simple strategy for
+random plays when no engine strategy is at hand.
+
+State array axes: ``[fy, fx, h, st, lt, d, u]``: waypoint (offset by ``margin``), heading, stance
+(0 left, 1 right), last executed turn (index into ``units``), and the action (step length index,
+turn index) chosen at that state. ``last_d`` only matters initially (the first action must be a
+viable successor of it) and is handled by :meth:`initial_actions`; afterwards it equals ``d`` of
+the previous state.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from specc.locomotion.discrete import LAT, TND, TURNS, SIDES, FineModel
+
+UNREACHED = np.iinfo(np.int32).max
+
+
+class ExplicitGame:
+    def __init__(self, model: FineModel, turn: str, dz_exit: float = 0.0):
+        self.m = m = model
+        self.turn = turn
+        self.exit = TURNS[turn]
+        self.dz_exit = dz_exit
+        self.W = W = m.N + 2 * m.margin
+        self.units = list(m.turn_units)
+        self.U = len(self.units)
+        self.nd = len(m.step_lengths)
+        off = m.margin
+        ex = self.exit
+        inside = np.zeros((W, W), bool)
+        goalr = np.zeros((W, W), bool)
+        for fy in range(m.lo, m.hi + 1):
+            for fx in range(m.lo, m.hi + 1):
+                if m.region(fx, fy) == (0, 0):
+                    inside[fy + off, fx + off] = m.safe(fx, fy, ex)
+                else:
+                    goalr[fy + off, fx + off] = m.in_goal_region(fx, fy, ex)
+        self.inside, self.goalr = inside, goalr
+        self.hok = np.array([m.heading_ok(k, ex) for k in range(m.H)])
+        # rule[st, u, d]: turning library
+        rule = np.ones((2, self.U, self.nd), bool)
+        for r in m.turn_rules:
+            ui = self.units.index(r.turn)
+            for s in ((0, 1) if r.stance is None else (("left", "right").index(r.stance),)):
+                mask = np.zeros(self.nd, bool)
+                mask[list(r.steps)] = True
+                rule[s, ui] &= mask
+        self.rule = rule
+        V = np.zeros((self.nd, self.nd), bool)
+        for i, js in m.viable.items():
+            V[i, list(js)] = True
+        self.V = V
+        self.amb = self._height_mask()
+        self.win = None
+        self.rank = None
+
+    # -- dz rule: actions whose outcomes disagree about crossing a height change -------------
+    def _height_mask(self):
+        """ok[fy, fx, h, u, d]: the step-height guarantee can be met (always, on flat ground)."""
+        m = self.m
+        W, H = self.W, m.H
+        ok = np.ones((W, W, H, self.U, self.nd), bool)
+        if round(self.dz_exit, 6) == 0.0:
+            return ok
+        dr, dc = SIDES[self.exit]
+        comp = 1 if dr else 0
+        off = m.margin
+        coords = np.arange(W) - off
+        for k in range(H):
+            for ui, u in enumerate(self.units):
+                k2 = (k + u) % H
+                for di in range(self.nd):
+                    vals = {m.displacement(k2, di, t, l)[comp] for t in TND for l in LAT}
+                    def crosses(a):
+                        p = coords + a
+                        return (p < 0) if (dr == -1 or dc == -1) else (p >= m.N)
+                    cs = np.array([crosses(a) for a in vals])  # [outcome, coord]
+                    bad = cs.any(0) & ~cs.all(0)
+                    if comp == 1:
+                        ok[bad, :, k, ui, di] = False
+                    else:
+                        ok[:, bad, k, ui, di] = False
+        return ok
+
+    def entering(self):
+        """[fy, fx, h]: the waypoint may enter the exit cell there (crossing_ok)."""
+        m = self.m
+        off = m.margin
+        out = np.zeros((self.W, self.W, m.H), bool)
+        ys, xs = np.nonzero(self.goalr)
+        for y, x in zip(ys, xs):
+            for k in range(m.H):
+                out[y, x, k] = m.crossing_ok(int(x) - off, int(y) - off, k, self.exit)
+        return out
+
+    def solve(self, max_iter: int = 10_000):
+        """Least fixpoint of the attractor to the exit cell within the safe set."""
+        m = self.m
+        W, H, U, nd = self.W, m.H, self.U, self.nd
+        shape = (W, W, H, 2, U, nd, U)
+        goal_state = np.broadcast_to(self.goalr[:, :, None, None, None, None, None], shape)
+        win = goal_state.copy()
+        rank = np.where(win, 0, UNREACHED).astype(np.int32)
+        entering = self.entering()  # [fy, fx, h']
+        allowed = self.inside[:, :, None] | entering
+        lt_turning = np.array([u != 0 for u in self.units])
+        it = 0
+        while True:
+            it += 1
+            # R[fy,fx,h,st,lt,d'] = exists u': win & rule(st,u',d') & height ok
+            ok = (win & self.rule.transpose(0, 2, 1)[None, None, None, :, None, :, :]
+                  & self.amb.transpose(0, 1, 2, 4, 3)[:, :, :, None, None, :, :])
+            R = ok.any(axis=-1)
+            # E[..., d] = exists d' viable from d with R[..., d']
+            E = (R[..., None, :] & self.V[None, None, None, None, None, :, :]).any(axis=-1)
+            Q = entering[:, :, :, None, None, None] | (allowed[:, :, :, None, None, None] & E)
+            new = win.copy()
+            pad = m.margin + 2
+            Qp = np.zeros((W + 2 * pad, W + 2 * pad) + Q.shape[2:], bool)
+            Qp[pad:pad + W, pad:pad + W] = Q
+            for h in range(H):
+                for ui, u in enumerate(self.units):
+                    h2 = (h + u) % H
+                    for di in range(nd):
+                        cache = {}
+                        for lti in range(U):
+                            after_turn = bool(u == 0 and lt_turning[lti])
+                            if after_turn not in cache:
+                                acc = None
+                                for t, l in m.outcomes(after_turn):
+                                    dx, dy = m.displacement(h2, di, t, l)
+                                    # Q at [fy+dy, fx+dx, h2, st' = 1-st, lt' = ui, d = di]
+                                    sl = Qp[pad + dy:pad + dy + W, pad + dx:pad + dx + W, h2,
+                                            ::-1, ui, di]
+                                    acc = sl if acc is None else (acc & sl)
+                                cache[after_turn] = acc
+                            new[:, :, h, :, lti, di, ui] |= cache[after_turn]
+            grown = new & ~win
+            if not grown.any():
+                break
+            rank[grown] = it
+            win = new
+            if it >= max_iter:
+                break
+        self.win, self.rank, self.iterations = win, rank, it
+        return win
+
+    # -- initial states --------------------------------------------------------------------
+    def initial_states(self):
+        """Env initial states as dicts (tnd/lat nominal), canonical values."""
+        m = self.m
+        out = []
+        for fx, fy, h in sorted(m.entry_states()):
+            if True:
+                for st in (0, 1):
+                    for lt in self.units:
+                        for ld in range(self.nd):
+                            out.append(dict(fx=fx, fy=fy, h=h, st=st, last_turn=lt, last_d=ld))
+        return out
+
+    def initial_actions(self, s):
+        """(d, u) allowed by the initial guarantees at env state ``s``, winning, by rank."""
+        m = self.m
+        off = m.margin
+        res = []
+        lti = self.units.index(s["last_turn"])
+        for d in sorted(m.viable[s["last_d"]]):
+            for ui, u in enumerate(self.units):
+                if not self.rule[s["st"], ui, d]:
+                    continue
+                if not self.amb[s["fy"] + off, s["fx"] + off, s["h"], ui, d]:
+                    continue
+                r = self.rank[s["fy"] + off, s["fx"] + off, s["h"], s["st"], lti, d, ui]
+                if r != UNREACHED:
+                    res.append((int(r), d, u))
+        return sorted(res)
+
+    def losing_entries(self) -> set:
+        """Entry (fx, fy, h) with some (stance, last turn, last step) that is not winning."""
+        m = self.m
+        off = m.margin
+        ok_init = (self.rule.transpose(0, 2, 1)[:, None, :, :])  # [st, 1, d, u]
+        bad = set()
+        for fx, fy, h in m.entry_states():
+            w = self.win[fy + off, fx + off, h] & ok_init & self.amb[fy + off, fx + off, h].T[None, None]
+            R = w.any(axis=-1)  # [st, lt, d]
+            # for every last step ld: some viable d
+            good = (R[:, :, None, :] & self.V[None, None, :, :]).any(axis=-1)  # [st, lt, ld]
+            if not good.all():
+                bad.add((fx, fy, h))
+        return bad
+
+    def realizable(self) -> bool:
+        return all(self.initial_actions(s) for s in self.initial_states())
+
+    def max_initial_rank(self) -> int:
+        return max(self.initial_actions(s)[0][0] for s in self.initial_states())
+
+    # -- playing ---------------------------------------------------------------------------
+    def step_outcomes(self, fx, fy, h, st, lt, d, u):
+        """All env successors (fx', fy', h', st', lt', tnd, lat) of executing (d, u)."""
+        m = self.m
+        h2 = (h + u) % m.H
+        out = []
+        for t, l in m.outcomes(u == 0 and lt != 0):
+            dx, dy = m.displacement(h2, d, t, l)
+            out.append((fx + dx, fy + dy, h2, 1 - st, u, t, l))
+        return out
+
+    def respond(self, fx, fy, h, st, lt, last_d):
+        """A rank-minimal winning action (d, u) at the state, or None (lexicographic ties)."""
+        m = self.m
+        off = m.margin
+        lti = self.units.index(lt)
+        best = None
+        for d in sorted(m.viable[last_d]):
+            for ui, u in enumerate(self.units):
+                if not (self.rule[st, ui, d] and self.amb[fy + off, fx + off, h, ui, d]):
+                    continue
+                r = self.rank[fy + off, fx + off, h, st, lti, d, ui]
+                if r != UNREACHED and (best is None or r < best[0]):
+                    best = (int(r), d, u)
+        return None if best is None else best[1:]
+
+    def in_goal(self, fx, fy):
+        return bool(self.goalr[fy + self.m.margin, fx + self.m.margin])
