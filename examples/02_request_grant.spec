@@ -1,0 +1,15 @@
+// 02_request_grant.spec -- react to the environment: every request is granted.
+//
+// "always (req -> eventually grant)" is not GR(1) as written (specc check says so and
+// suggests this rewrite): a flag remembers an open request until the grant.
+
+spec request_grant;
+env req: bool;                         // an environment (input) variable
+sys grant: bool;
+sys open: bool;                        // an unanswered request exists
+
+guarantee initially !open;
+// turn order: the environment sets req', then the system answers with grant' (seeing req')
+guarantee book: always open' <-> ((open || req') && !grant');
+guarantee answered: always eventually !open;
+guarantee no_spurious: always grant' -> (open || req');
