@@ -160,18 +160,23 @@ def _hulls(grid, x_foot, uc, vc, omegas, t, p):
     disturbance bound); ``ok`` is False where the box leaves the grid (indices are clipped)."""
     w = np.asarray(omegas, dtype=float)[:, None]
     ch, sh = np.cosh(w * t), np.sinh(w * t)
-    m00, m01, m10 = ch, sh / w, w * sh
-    dx = sh / w * p.dist_v + (ch - 1.0) * p.dist_x
+    m01, m10 = sh / w, w * sh
+    dx = m01 * p.dist_v + (ch - 1.0) * p.dist_x
     dv = (ch - 1.0) * p.dist_v + sh * w * p.dist_x
-    rx, rv = 0.5 * grid.hx, 0.5 * grid.hv
-    px = x_foot + m00 * uc + m01 * vc
-    pv = m10 * uc + m00 * vc
-    Rx = m00 * rx + m01 * rv + dx
-    Rv = m10 * rx + m00 * rv + dv
-    i0 = np.floor((px - Rx - grid.x_lo) * (1.0 / grid.hx)).astype(np.int32)
-    i1 = np.floor((px + Rx - grid.x_lo) * (1.0 / grid.hx)).astype(np.int32)
-    j0 = np.floor((pv - Rv - grid.v_lo) * (1.0 / grid.hv)).astype(np.int32)
-    j1 = np.floor((pv + Rv - grid.v_lo) * (1.0 / grid.hv)).astype(np.int32)
+    ihx, ihv = 1.0 / grid.hx, 1.0 / grid.hv
+    rxs = (ch * (0.5 * grid.hx) + m01 * (0.5 * grid.hv) + dx) * ihx  # half-widths in cells
+    rvs = (m10 * (0.5 * grid.hx) + ch * (0.5 * grid.hv) + dv) * ihv
+    # box centre in cell units: (x_foot + m00 u + m01 v - x_lo) / hx, (m10 u + m00 v - v_lo) / hv
+    tx = np.multiply(ch * ihx, uc)
+    tx += (m01 * ihx) * vc
+    tx += (x_foot - grid.x_lo) * ihx
+    tv = np.multiply(m10 * ihv, uc)
+    tv += (ch * ihv) * vc
+    tv -= grid.v_lo * ihv
+    i0 = np.floor(tx - rxs).astype(np.int32)
+    i1 = np.floor(tx + rxs, out=tx).astype(np.int32)
+    j0 = np.floor(tv - rvs).astype(np.int32)
+    j1 = np.floor(tv + rvs, out=tv).astype(np.int32)
     ok = (i0 >= 0) & (i1 < grid.nx) & (j0 >= 0) & (j1 < grid.nv)
     np.clip(i0, 0, grid.nx - 1, out=i0)
     np.clip(i1, 0, grid.nx - 1, out=i1)

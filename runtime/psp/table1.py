@@ -102,7 +102,7 @@ def simulate(reg: StepRegions, x0, v0, t_jump, jump, rng, noise=True, t_max=3.0)
 
 
 def run_table(runs=1000, seed=0, jump_x=0.02, jump_v=0.05, p=RegionParams(), noise=True,
-              d_values=D_VALUES, margins=MARGINS):
+              d_values=D_VALUES, margins=MARGINS, jump_phase="step"):
     rows = []
     for margin in margins:
         for d in d_values:
@@ -118,7 +118,8 @@ def run_table(runs=1000, seed=0, jump_x=0.02, jump_v=0.05, p=RegionParams(), noi
                 x0 = g.x_lo + (i + rng.random()) * g.hx
                 v0 = g.v_lo + (j + rng.random()) * g.hv
                 nom = plan_sagittal(d, v0, 0.5 * sum(margin), p.omega0)
-                t_jump = rng.uniform(0.0, float(nom["t_fhws"] + nom["t_shws"]))
+                t_end = float(nom["t_fhws"] + (nom["t_shws"] if jump_phase == "step" else 0.0))
+                t_jump = rng.uniform(0.0, t_end)
                 jump = (rng.uniform(-jump_x, jump_x), rng.uniform(-jump_v, jump_v))
                 out, _ = simulate(reg, x0, v0, t_jump, jump, rng, noise)
                 counts[out] += 1
@@ -153,6 +154,8 @@ def main(argv=None) -> int:
     ap.add_argument("--jump-v", type=float, default=0.05, help="execution jump bound, m/s")
     ap.add_argument("--tau", type=float, default=RegionParams.tau)
     ap.add_argument("--no-noise", action="store_true", help="no disturbance besides the jump")
+    ap.add_argument("--jump-phase", choices=("step", "fhws"), default="step",
+                    help="jump instant uniform over the whole nominal step or its first half")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
     if a.runs <= 0 or a.tau <= 0:
@@ -160,14 +163,15 @@ def main(argv=None) -> int:
         return 2
     t0 = time.perf_counter()
     rows = run_table(a.runs, a.seed, a.jump_x, a.jump_v, RegionParams(tau=a.tau),
-                     noise=not a.no_noise)
+                     noise=not a.no_noise, jump_phase=a.jump_phase)
     if a.json:
         print(json.dumps({"rows": rows, "jump_bounds": [a.jump_x, a.jump_v], "seed": a.seed,
-                          "tau": a.tau}, sort_keys=True, indent=2))
+                          "tau": a.tau, "jump_phase": a.jump_phase}, sort_keys=True, indent=2))
     else:
         print(format_table(rows))
         print(f"jump bounds +-{a.jump_x} m, +-{a.jump_v} m/s; synthesis disturbance "
               f"+-{RegionParams.dist_x} m, +-{RegionParams.dist_v} m/s; tau {a.tau} s; "
+              f"jump instant over the {'whole step' if a.jump_phase == 'step' else 'FHWS'}; "
               f"seed {a.seed}; total {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     return 0
 
