@@ -84,7 +84,10 @@ class PhaseSpacePlanner:
         self.fine_cell = fine_cell
         self.history: list = []
 
-    def step(self, d, dtheta_deg=0.0, dz_foot=0.0) -> OWSResult:
+    def step(self, d, dtheta_deg=0.0, dz_foot=0.0, dtheta_next_deg=0.0) -> OWSResult:
+        """Plan one walking step for ``a_HL = (d, dtheta_deg, dz_foot)``. ``dtheta_next_deg``
+        (if the next action is known) makes Proposition V.1 check ``dy2_n`` against the
+        Definition V.2 range of that heading change. Raises :class:`InfeasibleStep`."""
         st = self.state
         p = params_for(dtheta_deg, self.params)
         dec = decide(d, st.v_apex, st.dy1, st.dy2, st.stance, dtheta_deg, p)
@@ -99,7 +102,8 @@ class PhaseSpacePlanner:
         foot_n = (st.foot[0] + c * fx - s * fy, st.foot[1] + s * fx + c * fy, st.foot[2] + dz_foot)
         trk = check_tracking(dec.dy1_n, dec.dy2_n, st.dy1, st.dy2, self.b_safety,
                              p.dy1_d, stance_n=-st.stance, fine_cell=self.fine_cell,
-                             omega=p.omega, dtheta_next=0.0, v_min=p.v_min, v_max=p.v_max)
+                             omega=p.omega, dtheta_next=math.radians(dtheta_next_deg),
+                             v_min=p.v_min, v_max=p.v_max)
         nxt = ApexState(foot=foot_n, heading=heading_n, stance=-st.stance, v_apex=dec.v_apex_n,
                         dy1=dec.dy1_n, dy2=dec.dy2_n, t=st.t + pl.t_fhws + pl.t_shws,
                         t_shws_prev=pl.t_shws)

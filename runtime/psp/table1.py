@@ -164,7 +164,8 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     rows = run_table(a.runs, a.seed, a.jump_x, a.jump_v, RegionParams(tau=a.tau),
                      noise=not a.no_noise, jump_phase=a.jump_phase)
-    if a.json:
+    if a.json:  # deterministic: no timings
+        rows = [{k: v for k, v in r.items() if k != "synthesis_s"} for r in rows]
         print(json.dumps({"rows": rows, "jump_bounds": [a.jump_x, a.jump_v], "seed": a.seed,
                           "tau": a.tau, "jump_phase": a.jump_phase}, sort_keys=True, indent=2))
     else:
