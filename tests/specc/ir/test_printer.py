@@ -81,3 +81,15 @@ def test_primes_and_long_conjunctions_are_bounded():
     text = to_text(big, limit=200)
     assert text.startswith("v0' == 0 && v1' == 1")
     assert len(text) < 400
+
+
+def test_rename_keeps_structure_and_sharing():
+    from specc.ir.transform import rename_vars
+
+    x = Var("x", primed=True)
+    shared = Cmp("<=", Arith("+", x, Var("y")), Const(3))
+    f = And((shared, Not(shared), Implies(Var("z"), shared)))
+    g = rename_vars(f, {"x": "old.x", "z": "old.z"})
+    assert to_text(g) == "old.x' + y <= 3 && !(old.x' + y <= 3) && (old.z -> old.x' + y <= 3)"
+    assert g.args[0] is g.args[1].arg is g.args[2].rhs  # shared node rebuilt once
+    assert to_text(f) == "x' + y <= 3 && !(x' + y <= 3) && (z -> x' + y <= 3)"  # unchanged

@@ -1,0 +1,320 @@
+"""Semantic diff of two versions of a spec (issue 8).
+
+For each game present in both versions it reports: realizability before and after; assumptions
+and guarantees added or removed (by their printed text); winning states gained and lost (counted,
+with a few examples in source-level names); initial states that stopped being winning; and
+whether the old strategy still satisfies the new spec.
+
+How states of two versions are compared. A state is an assignment to the new version's
+variables. An old state maps to the new state with the same values, variable by variable:
+
+- by *label* when the game says what its values mean (``Game.meta["value_labels"][var]``, e.g. the
+  navigation game's cell numbering, so adding an obstacle cell that renumbers the free cells still
+  compares the robot at (2, 3) with the robot at (2, 3)); enum values by name;
+- by integer value otherwise (so an int range may grow or shrink).
+
+Variables only in the old version are projected out (existentially); variables only in the new
+one are unconstrained. An old winning state with no counterpart (its value has no label in the
+new version, e.g. the robot on a cell that became an obstacle) is counted as *removed*, not lost.
+
+The winning regions are computed by the engine (``specc.synth``) in two managers and the old one
+is copied into the new one's manager, with the old variables renamed (``@old.x``) so both
+encodings coexist.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Optional
+
+from specc.diagnostics import Diagnostic, SpeccError
+from specc.ir import Clause, Game, InitMode, Variable
+from specc.ir.printer import to_text
+from specc.ir.transform import rename_vars
+from specc.ir.types import BoolType, EnumType, IntType
+
+OLD = "@old."
+EXAMPLES = 3
+
+# What "got worse" means; --fail-on picks a subset (DEFAULT_FAIL_ON by default).
+CRITERIA = {
+    "realizability": "the spec stopped being realizable",
+    "initial": "initial states stopped being winning",
+    "winning": "states that exist in both versions stopped being winning",
+    "removed": "winning states no longer exist in the new version",
+    "strategy": "the old strategy does not satisfy the new spec",
+    "clauses": "assumptions or guarantees were added or removed",
+}
+DEFAULT_FAIL_ON = ("realizability", "initial", "winning", "strategy")
+
+
+@dataclass
+class GameDiff:
+    name: str
+    realizable: tuple[bool, bool]
+    added: list[dict] = field(default_factory=list)  # clauses: section, text, label, where
+    removed: list[dict] = field(default_factory=list)
+    variables: dict = field(default_factory=dict)  # added / removed / changed
+    winning: tuple[int, int] = (0, 0)  # counts in the new state space (old mapped)
+    gained: int = 0
+    lost: int = 0
+    removed_states: int = 0
+    lost_initial: int = 0
+    examples: dict = field(default_factory=dict)  # gained / lost / lost_initial / removed
+    strategy: dict = field(default_factory=dict)  # checked, ok, reason
+    seconds: dict = field(default_factory=dict)
+
+    def worse(self, fail_on=DEFAULT_FAIL_ON) -> list[str]:
+        got = []
+        if "realizability" in fail_on and self.realizable[0] and not self.realizable[1]:
+            got.append("realizability")
+        if "initial" in fail_on and self.lost_initial:
+            got.append("initial")
+        if "winning" in fail_on and self.lost:
+            got.append("winning")
+        if "removed" in fail_on and self.removed_states:
+            got.append("removed")
+        if "strategy" in fail_on and self.strategy.get("checked") and not self.strategy.get("ok"):
+            got.append("strategy")
+        if "clauses" in fail_on and (self.added or self.removed):
+            got.append("clauses")
+        return got
+
+    def to_json(self, fail_on=DEFAULT_FAIL_ON) -> dict:
+        return {
+            "game": self.name,
+            "realizable": {"old": self.realizable[0], "new": self.realizable[1]},
+            "clauses": {"added": self.added, "removed": self.removed},
+            "variables": self.variables,
+            "winning_states": {"old": self.winning[0], "new": self.winning[1],
+                               "gained": self.gained, "lost": self.lost,
+                               "removed": self.removed_states,
+                               "initial_lost": self.lost_initial},
+            "examples": self.examples,
+            "old_strategy": self.strategy,
+            "worse": self.worse(fail_on),
+        }
+
+
+# ---- clauses ---------------------------------------------------------------------------------
+def _clause_set(game: Game) -> dict[tuple[str, str], Clause]:
+    out = {}
+    for section, clauses in game.sections():
+        for c in clauses:
+            out.setdefault((section, to_text(c.expr, limit=600)), c)
+    return out
+
+
+def _clause_row(section: str, text: str, c: Clause) -> dict:
+    return {"section": section, "text": text, "label": c.label,
+            "where": str(c.span) if c.span else ""}
+
+
+# ---- value mapping between versions ----------------------------------------------------------
+def _labels(game: Game, v: Variable) -> Optional[list[str]]:
+    labels = game.meta.get("value_labels", {}).get(v.name)
+    if labels is not None:
+        return [str(x) for x in labels]
+    if isinstance(v.type, EnumType):
+        return list(v.type.values)
+    return None
+
+
+def _type_text(t) -> str:
+    return str(t)
+
+
+def _renamed_old(old: Game) -> Game:
+    mapping = {v.name: OLD + v.name for v in old.variables}
+    ren = lambda cs: tuple(Clause(rename_vars(c.expr, mapping), c.span, c.label) for c in cs)
+    return Game(old.name, tuple(Variable(OLD + v.name, v.type, v.owner, v.span)
+                                for v in old.variables),
+                ren(old.env_init), ren(old.sys_init), ren(old.env_safety), ren(old.sys_safety),
+                ren(old.env_liveness), ren(old.sys_liveness), dict(old.meta))
+
+
+def _bridge(res_new, old: Game, new: Game, old_bb):
+    """BDD relating old (renamed) bits to new bits: 'the old state maps to the new state'."""
+    mgr = res_new._rel.mgr
+    bb = res_new._rel.bb
+    olds = {v.name: v for v in old.variables}
+    parts = []
+    for v in new.variables:
+        ov = olds.get(v.name)
+        if ov is None:
+            continue
+        lo, ln = _labels(old, ov), _labels(new, v)
+        pairs = []
+        if lo is not None and ln is not None:
+            where = {lab: i for i, lab in enumerate(ln)}
+            for i, lab in enumerate(lo):
+                if lab in where:
+                    pairs.append((list(ov.domain)[i], list(v.domain)[where[lab]]))
+        else:
+            dom_new = set(v.domain)
+            pairs = [(x, x) for x in ov.domain if x in dom_new]
+        parts.append(mgr.disj(old_bb(ov, a) & bb.value_cube(v, b) for a, b in pairs))
+    return mgr.conj(parts)
+
+
+def _examples(mgr, bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
+    order = [b for v in variables for b in reversed(bb.bits[v.name])]
+    out = []
+    while len(out) < k:
+        pick = mgr.pick_min(u, order)
+        if pick is None:
+            break
+        vals = bb.decode(pick, variables, False)
+        row = {}
+        for v, x in zip(variables, vals):
+            labels = _labels(game, v)
+            if isinstance(v.type, BoolType):
+                row[v.name] = bool(x)
+            elif labels is not None and 0 <= x - v.domain.start < len(labels):
+                row[v.name] = labels[x - v.domain.start]
+            else:
+                row[v.name] = x
+        out.append(row)
+        cube = mgr.true
+        for b in bb.bit_names(variables, False):
+            cube = cube & (mgr.var(b) if pick.get(b, False) else ~mgr.var(b))
+        u = u & ~cube
+    return out
+
+
+# ---- the diff --------------------------------------------------------------------------------
+def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: str = "cudd",
+               check_strategy: bool = True, max_strategy_nodes: int = 200_000) -> GameDiff:
+    from specc.synth import SynthOptions, solve
+
+    t0 = time.process_time()
+    old_r = _renamed_old(old)
+    want = "explicit" if check_strategy else "none"
+    res_old = solve(old_r, SynthOptions(init=init, strategy=want, backend=backend,
+                                        progress=False, max_explicit_nodes=max_strategy_nodes))
+    t1 = time.process_time()
+    res_new = solve(new, SynthOptions(init=init, strategy="none", backend=backend,
+                                      progress=False))
+    t2 = time.process_time()
+
+    d = GameDiff(new.name, (res_old.realizable, res_new.realizable))
+    a, b = _clause_set(old), _clause_set(new)
+    d.added = [_clause_row(s, t, b[(s, t)]) for (s, t) in sorted(set(b) - set(a))]
+    d.removed = [_clause_row(s, t, a[(s, t)]) for (s, t) in sorted(set(a) - set(b))]
+    ov = {v.name: v for v in old.variables}
+    nv = {v.name: v for v in new.variables}
+    d.variables = {
+        "added": sorted(set(nv) - set(ov)),
+        "removed": sorted(set(ov) - set(nv)),
+        "changed": [{"name": n, "old": f"{ov[n].owner.value} {_type_text(ov[n].type)}",
+                     "new": f"{nv[n].owner.value} {_type_text(nv[n].type)}"}
+                    for n in sorted(set(ov) & set(nv))
+                    if (ov[n].type, ov[n].owner) != (nv[n].type, nv[n].owner)],
+    }
+
+    rel_n = res_new._rel
+    mgr = rel_n.mgr
+    rel_o = res_old._rel
+    W_new = res_new._winning()
+    W_old_src = res_old._winning()
+    mgr.declare(*rel_o.bb.all_bits(False))
+    W_old = rel_o.mgr.raw.copy(W_old_src, mgr.raw)
+    init_new = rel_n.env_init & rel_n.sys_init
+
+    def old_cube(v_old: Variable, value: int):
+        # the cube of the renamed old variable in the *new* manager
+        bits = rel_o.bb.bits[OLD + v_old.name]
+        u = value - rel_o.bb.lo[OLD + v_old.name]
+        r = mgr.true
+        for i, name in enumerate(bits):
+            x = mgr.var(name)
+            r = r & (x if (u >> i) & 1 else ~x)
+        return r
+
+    bridge = _bridge(res_new, old, new, old_cube)
+    old_bits = rel_o.bb.all_bits(False)
+    W_old_mapped = mgr.and_exists(W_old, bridge, old_bits) & rel_n.dom_x & rel_n.dom_y
+    has_image = mgr.exist(rel_n.XY, bridge)
+    removed = W_old & ~has_image & rel_o.mgr.raw.copy(rel_o.dom_x & rel_o.dom_y, mgr.raw)
+
+    gained = W_new & ~W_old_mapped
+    lost = W_old_mapped & ~W_new
+    lost_init = lost & init_new
+    XY = rel_n.XY
+    d.winning = (mgr.count(W_old_mapped, XY), mgr.count(W_new, XY))
+    d.gained, d.lost = mgr.count(gained, XY), mgr.count(lost, XY)
+    d.lost_initial = mgr.count(lost_init, XY)
+    d.removed_states = mgr.count(removed, old_bits)
+    nvars = new.variables
+    d.examples = {
+        "gained": _examples(mgr, rel_n.bb, gained, nvars, new),
+        "lost": _examples(mgr, rel_n.bb, lost, nvars, new),
+        "initial_lost": _examples(mgr, rel_n.bb, lost_init, nvars, new),
+    }
+    if d.removed_states:
+        ex = _examples(mgr, rel_o.bb, removed, old_r.variables, old_r)
+        d.examples["removed"] = [{k[len(OLD):]: val for k, val in row.items()} for row in ex]
+    t3 = time.process_time()
+
+    if not check_strategy:
+        d.strategy = {"checked": False, "reason": "not requested"}
+    elif res_old.strategy is None or res_old.strategy.kind != "strategy":
+        d.strategy = {"checked": False, "reason": "the old spec has no winning strategy"}
+    else:
+        from specc.verify.strategy_check import check_strategy_against
+
+        ok, reason = check_strategy_against(res_old.strategy, old, res_new, init)
+        d.strategy = {"checked": True, "ok": ok, "reason": reason,
+                      "nodes": len(res_old.strategy)}
+    t4 = time.process_time()
+    d.seconds = {"solve_old": round(t1 - t0, 3), "solve_new": round(t2 - t1, 3),
+                 "compare": round(t3 - t2, 3), "strategy_check": round(t4 - t3, 3)}
+    return d
+
+
+@dataclass
+class SpecDiff:
+    old: str
+    new: str
+    games: list[GameDiff]
+    only_old: list[str]
+    only_new: list[str]
+
+    def worse(self, fail_on=DEFAULT_FAIL_ON) -> list[str]:
+        out = []
+        for g in self.games:
+            out += [f"{g.name}: {w}" for w in g.worse(fail_on)]
+        if "realizability" in fail_on:
+            out += [f"{n}: game removed" for n in self.only_old]
+        return out
+
+
+def diff_files(old_path: str, new_path: str, init: InitMode = InitMode.SLUGS,
+               backend: str = "cudd", check_strategy: bool = True) -> SpecDiff:
+    from specc.frontend import load_games
+
+    old_games = {g.name: g for g in load_games(old_path)}
+    new_games = {g.name: g for g in load_games(new_path)}
+    if len(old_games) == 1 and len(new_games) == 1:
+        # one game each: compare them whatever their names (a renamed spec)
+        (og,), (ng,) = old_games.values(), new_games.values()
+        pairs = [(og, ng)]
+        only_old, only_new = [], []
+    else:
+        pairs = [(old_games[n], new_games[n]) for n in sorted(set(old_games) & set(new_games))]
+        only_old = sorted(set(old_games) - set(new_games))
+        only_new = sorted(set(new_games) - set(old_games))
+    games = [diff_games(o, n, init, backend, check_strategy) for o, n in pairs]
+    return SpecDiff(old_path, new_path, games, only_old, only_new)
+
+
+def parse_fail_on(text: str) -> tuple[str, ...]:
+    items = tuple(x.strip() for x in text.split(",") if x.strip())
+    if items == ("none",):
+        return ()
+    bad = [x for x in items if x not in CRITERIA]
+    if bad or not items:
+        raise SpeccError(Diagnostic(
+            "E0804", f"unknown --fail-on criterion {', '.join(bad) or '(empty)'}",
+            help="use a comma-separated subset of: " + ", ".join(CRITERIA) + ", or 'none'"))
+    return items
