@@ -67,13 +67,16 @@ def bench_planner(repeat):
 def bench_regions(repeat, quick):
     cases = [(0.416, (0.45, 0.7))] if quick else [(0.312, (0.2, 0.45)), (0.416, (0.45, 0.7)),
                                                    (0.52, (0.2, 0.45))]
-    fast, base = [], []
+    fast, base, cpu = [], [], []
     for d, m in cases:
         for _ in range(repeat):
+            c0 = time.process_time()
             fast.append(synthesize_step(d, m, RegionParams()).seconds)
+            cpu.append(time.process_time() - c0)
         base.append(synthesize_step(d, m, RegionParams(sweep=False)).seconds)
     f, b = statistics.median(fast), statistics.median(base)
-    return {"synthesis_median_s": round(f, 3), "fixpoint_baseline_median_s": round(b, 3),
+    return {"synthesis_median_s": round(f, 3), "synthesis_median_cpu_s":
+            round(statistics.median(cpu), 3), "fixpoint_baseline_median_s": round(b, 3),
             "speedup": round(b / f, 2), "goal_s": 0.5, "paper_s": 3.6,
             "transitions": [[d, list(m)] for d, m in cases]}
 
@@ -97,6 +100,7 @@ def main(argv=None) -> int:
           f"(x{d['speedup']:.1f}); goal 50 us, paper 500 us")
     print(f"online planner step: median {out['planner']['planner_step_median_us']:.1f} us")
     print(f"controllable-region synthesis (FHWS + SHWS): median {r['synthesis_median_s']:.3f} s "
+          f"wall ({r['synthesis_median_cpu_s']:.3f} s CPU) "
           f"vs {r['fixpoint_baseline_median_s']:.3f} s plain fixpoint (x{r['speedup']:.2f}); "
           f"goal 0.5 s, paper 3.6 s")
     print(f"load average {out['load_average_1min']} on {out['cpus']} cpus")

@@ -244,7 +244,9 @@ def synthesize_half(grid: Grid, x_foot, target, candidates, p: RegionParams) -> 
     rest = rest[np.argsort(-ci[rest], kind="stable")]
     ok, I0, I1, J0, J1 = _hulls(grid, x_foot, uc[rest], vc[rest], oms, p.tau, p)
     AREA = (I1 - I0 + 1) * (J1 - J0 + 1)
-    ok &= _window_count(static, W, I0, I1, J0, J1) == AREA  # never meets a non-domain cell
+    if not p.sweep:  # prune pairs whose box meets a non-domain cell (they are re-checked in
+        #              every fixpoint round; the sweep checks each pair once, so it skips this)
+        ok &= _window_count(static, W, I0, I1, J0, J1) == AREA
     live = ok.any(0)
     rest = rest[live]
     ok, I0, I1, J0, J1, AREA = ok[:, live], I0[:, live], I1[:, live], J0[:, live], J1[:, live], AREA[:, live]
