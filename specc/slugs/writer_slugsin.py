@@ -137,7 +137,7 @@ class _Circuit:
             return a
         if c is False:
             return b
-        if a == b:
+        if type(a) is type(b) and a == b:  # (gate id 0 == False in Python: compare types)
             return a
         return self.or_(self.and_(c, a), self.and_(self.neg(c), b))
 

@@ -164,7 +164,7 @@ def _infix(expr, types, extensions, clause) -> str:
         elif isinstance(n, Cmp):
             if isbool[id(n.lhs)]:
                 sym = " <-> " if n.op == "==" else " ^ "
-                seq = ["(", n.lhs, ")", sym, "(", n.rhs, ")"]
+                seq = ["((", n.lhs, ")", sym, "(", n.rhs, "))"]
             else:
                 sym = {"==": " = "}.get(n.op, f" {n.op} ")
                 seq = _wrap_num(n.lhs, None) + [sym] + _wrap_num(n.rhs, None)
