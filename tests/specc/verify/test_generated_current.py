@@ -1,0 +1,46 @@
+"""The committed generated/ matches specs/ (the project's own stale-artifact check), and the
+check really fails when a spec changes without recompiling (shown in a temporary clone)."""
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[3]
+SPECS = sorted((ROOT / "specs").glob("*.spec"))
+
+
+def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "specc", "compile", "--check", *specs,
+                           "-o", "generated"], cwd=cwd, capture_output=True, text=True)
+
+
+def test_generated_is_current():
+    assert SPECS, "specs/ has no .spec files"
+    proc = _check(ROOT, [str(p.relative_to(ROOT)) for p in SPECS])
+    assert proc.returncode == 0, (
+        "generated/ is stale; run: specc compile specs/*.spec -o generated\n"
+        + proc.stdout + proc.stderr)
+
+
+def test_every_generated_folder_has_its_spec():
+    folders = {p.name for p in (ROOT / "generated").iterdir() if p.is_dir()}
+    assert folders == {p.stem for p in SPECS}
+
+
+@pytest.mark.skipif(shutil.which("git") is None, reason="git not installed")
+def test_stale_check_fails_after_editing_a_spec(tmp_path):
+    if not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout")
+    clone = tmp_path / "clone"
+    subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+    spec = "specs/corridor.spec"
+    if not (clone / spec).exists() or not (clone / "generated" / "corridor").exists():
+        pytest.skip("corridor artifacts not committed yet")
+    assert _check(clone, [spec]).returncode == 0
+    path = clone / spec
+    path.write_text(path.read_text().replace("const N = 5;", "const N = 6;"))
+    proc = _check(clone, [spec])
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "corridor" in proc.stdout + proc.stderr
