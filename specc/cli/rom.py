@@ -113,6 +113,9 @@ def _step(args) -> int:
         raise _bad("apex velocities must be positive", "the PSP plans forward walking steps")
     if not args.h_apex > 0 or (args.h_apex_n is not None and not args.h_apex_n > 0):
         raise _bad("apex heights must be positive")
+    if not args.dy2 > 0:
+        raise _bad(f"--dy2 must be positive, got {args.dy2}",
+                   "dy2 is the lateral CoM-to-foot distance magnitude at the apex")
     p = plan_step(args.d, args.v_c, args.v_n, dtheta_deg=args.dtheta, dz_foot=args.dz,
                   h_apex=args.h_apex, h_apex_n=args.h_apex_n, g=args.g, dy2=args.dy2,
                   stance=1 if args.stance == "left" else -1, v_max=args.v_max)

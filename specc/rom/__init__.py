@@ -131,13 +131,13 @@ class StepPlan:
         out = {}
         for k, v in asdict(self).items():
             if isinstance(v, float):
-                out[k] = None if math.isnan(v) else round(v, ndigits)
+                out[k] = round(v, ndigits) if math.isfinite(v) else None
             elif isinstance(v, tuple):
                 out[k] = list(v)
             else:
                 out[k] = v
         out["viable"] = self.viable
-        out["t_step"] = None if math.isnan(self.t_step) else round(self.t_step, ndigits)
+        out["t_step"] = round(self.t_step, ndigits) if math.isfinite(self.t_step) else None
         return out
 
 
