@@ -46,7 +46,7 @@ from specc.ir.types import BoolType, EnumType, IntType, Variable
 
 __all__ = ["BitBlaster", "ORDERS", "IntVec", "nbits"]
 
-ORDERS = ("blocked", "env_first", "split")
+ORDERS = ("blocked", "blocked_msb", "env_first", "split")
 
 
 def nbits(size: int) -> int:
@@ -115,9 +115,12 @@ class BitBlaster:
         vs = list(self.variables)
         if order == "env_first":
             vs = [v for v in vs if v.owner.value == "env"] + [v for v in vs if v.owner.value == "sys"]
-        if order in ("blocked", "env_first"):
+        if order in ("blocked", "blocked_msb", "env_first"):
             for v in vs:
-                for a, b in zip(self.bits[v.name], self.pbits[v.name]):
+                pairs = list(zip(self.bits[v.name], self.pbits[v.name]))
+                if order == "blocked_msb":
+                    pairs.reverse()
+                for a, b in pairs:
                     self.mgr.declare(a, b)
         else:
             for v in vs:

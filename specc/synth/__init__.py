@@ -20,7 +20,7 @@ from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit
 __all__ = ["solve", "SynthOptions", "SynthResult", "SymbolicStrategy"]
 
 STRATEGIES = ("none", "symbolic", "explicit")
-REORDER = ("sift-once-then-freeze", "dynamic", "off")
+REORDER = ("auto", "sift-once-then-freeze", "dynamic", "off")
 
 
 @dataclass
@@ -112,6 +112,31 @@ def _check_options(o: SynthOptions) -> None:
         bad("init mode", o.init, [m.value for m in InitMode])
 
 
+def word_level_share(game: Game) -> float:
+    """Share of the state bits that belong to integer/enum variables of 3 or more bits."""
+    from specc.bitblast import nbits
+    from specc.ir import BoolType
+
+    total = wide = 0
+    for v in game.variables:
+        k = 1 if isinstance(v.type, BoolType) else nbits(len(v.domain))
+        total += k
+        if k >= 3:
+            wide += k
+    return wide / total if total else 0.0
+
+
+def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
+    if opts.reorder != "auto":
+        return opts
+    import dataclasses
+
+    if word_level_share(game) >= 0.5:
+        order = "blocked_msb" if opts.order == "blocked" else opts.order
+        return dataclasses.replace(opts, reorder="off", order=order)
+    return dataclasses.replace(opts, reorder="dynamic")
+
+
 def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     opts = options or SynthOptions()
     _check_options(opts)
@@ -128,6 +153,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
                                     help="install dd with CUDD, or use --backend autoref"))
     lim = _Limits(opts, mgr, t0)
     secs = {"parse": game.meta.get("parse_seconds", 0.0)}
+    opts = _resolve_auto(game, opts)
     dynamic = opts.reorder == "dynamic" or opts.algorithm == "plain"
     mgr.set_reordering(dynamic and opts.backend == "cudd")
     try:

@@ -31,9 +31,14 @@ Implementation (``algorithm="recycle"``, the default):
   fixpoint, fewer rounds).
 - Early exit: Z only shrinks, so once an initial condition fails against Z the game is
   unrealizable (when no strategy/counterstrategy is requested the solver stops there).
-- Reordering: ``"sift-once-then-freeze"`` (default) sifts once after building the relations and
-  then turns dynamic reordering off (DESIGN.md section 5 measured 2x over dynamic sifting);
-  ``"dynamic"`` leaves CUDD's sifting on; ``"off"`` never reorders.
+- Reordering (measured on the shared benchmarks, see the engine's benchmark note): ``"auto"``
+  (default) keeps the static order with reordering off when at least half of the state bits
+  belong to word-level integer/enum variables of 3+ bits (grid games: their blocked order,
+  most significant bit first, was 2-4x faster than any sifted order), and otherwise uses CUDD's
+  dynamic sifting (AMBA, robot_grid, SLUGS' bit-level benchmarks: 5-15x faster than the
+  declared order, and 1.5-6x faster than sifting once and freezing). ``"dynamic"``,
+  ``"sift-once-then-freeze"`` (sift after building the relations, then freeze) and ``"off"``
+  force one policy.
 
 ``algorithm="plain"`` is the benchmark baseline: monolithic relations, one fused product per
 CPre, no iterate reuse, Jacobi outer loop, dynamic sifting on.
@@ -61,10 +66,11 @@ class SynthOptions:
     timeout: float | None = None
     node_limit: int | None = None
     progress: bool | None = None
-    reorder: str = "sift-once-then-freeze"  # | "dynamic" | "off"
+    reorder: str = "auto"  # | "dynamic" | "sift-once-then-freeze" | "off"  (see module doc)
     algorithm: str = "recycle"  # | "plain" (benchmark baseline)
     order: str = "blocked"  # static variable order, see specc.bitblast.ORDERS
     cluster_nodes: int = 0  # 0: monolithic relations; >0: cluster size bound
+    group_primes: bool = True  # sift each bit together with its primed copy (CUDD groups)
     counterstrategy: bool = True  # compute the counterstrategy when unrealizable
     max_explicit_nodes: int | None = 5_000_000
 
@@ -122,6 +128,10 @@ class Relations:
         self.game = game
         self.mgr = mgr
         bb = self.bb = BitBlaster(mgr, game.variables, opts.order)
+        if opts.group_primes and opts.order != "split":
+            for v in game.variables:
+                for a, b in zip(bb.bits[v.name], bb.pbits[v.name]):
+                    mgr.group([a, b])
         ins, outs = game.inputs, game.outputs
         self.inputs, self.outputs = ins, outs
         self.X = bb.bit_names(ins, False)

@@ -181,6 +181,8 @@ class _Layout:
 
 
 def _keys(*arrays) -> list:
+    if arrays[0].shape[0] == 0:
+        return []
     m = np.concatenate([a.astype(np.uint8).reshape(a.shape[0], -1) for a in arrays], axis=1)
     packed = np.packbits(m, axis=1)
     if packed.shape[1] == 0:

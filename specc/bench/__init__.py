@@ -1,0 +1,206 @@
+"""Benchmarks of the synthesis engine (``specc bench``); never run as timed tests.
+
+For each spec: CPU seconds per phase (parse, build, fixpoint, strategy), peak BDD nodes,
+strategy size, and two ratios: to a baseline measured in the same run (``SynthOptions(
+algorithm="plain")``: a plain fused-product GR(1) loop on dd.cudd, no iterate reuse, CUDD's
+dynamic sifting on) and to SLUGS' CPU seconds recorded in ``../shared/bench/expected.json``.
+
+The shared suite reads ``../shared/bench`` (beside the project root; ``SPECC_BENCH_DIR``
+overrides) and generates the grid games on the fly with ``gridgame.py`` into a temporary
+directory; nothing is copied into the project.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+SHARED_FILES = [
+    "amba_gr1/amba_gr1_2.slugsin",
+    "amba_gr1/amba_gr1_3.slugsin",
+    "amba_gr1/amba_gr1_4.slugsin",
+    "amba_gr1/amba_gr1_5.slugsin",
+    "robot_grid_gr/robot_grid_gr_1.slugsin",
+    "robot_grid_gr/robot_grid_gr_2.slugsin",
+    "robot_grid_gr/robot_grid_gr_3.slugsin",
+    "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
+    "slugs_generated/moving_obstacle_16x16_3glitches.slugsin",
+    "slugs_generated/moving_obstacle_16x16_4glitches.slugsin",
+    "slugs_generated/moving_obstacle_24x24_7glitches.slugsin",
+    "slugs_generated/moving_obstacle_24x24_8glitches.slugsin",
+    "slugs_generated/moving_obstacle_32x32_11glitches.slugsin",
+    "slugs_generated/moving_obstacle_32x32_12glitches.slugsin",
+    "slugs_generated/factory_assembly_5x5_2_0errors.slugsin",
+]
+GRIDGAME_SIZES = (8, 16, 24, 32, 48, 64)
+# SLUGS CPU seconds for gridgame, measured side by side (../shared/bench/README.md)
+GRIDGAME_SLUGS = {24: 67.0, 32: 113.0}
+
+
+def bench_dir() -> Path | None:
+    env = os.environ.get("SPECC_BENCH_DIR")
+    if env:
+        p = Path(env)
+        return p if p.is_dir() else None
+    here = Path(__file__).resolve()
+    for parent in here.parents:
+        if (parent / "pyproject.toml").is_file():
+            p = parent.parent / "shared" / "bench"
+            return p if p.is_dir() else None
+    return None
+
+
+@dataclass
+class Case:
+    name: str
+    path: str
+    expected: str | None = None  # "realizable" | "unrealizable"
+    slugs_cpu: float | None = None
+    options: dict = field(default_factory=dict)
+
+
+def shared_suite(tmpdir: str, sizes=GRIDGAME_SIZES, files=SHARED_FILES) -> list[Case]:
+    root = bench_dir()
+    if root is None:
+        from specc.diagnostics import Diagnostic, SpeccError
+        raise SpeccError(Diagnostic("E0910", "the shared benchmark folder ../shared/bench is "
+                                             "not present",
+                                    help="set SPECC_BENCH_DIR, or pass spec files"))
+    exp = json.loads((root / "expected.json").read_text())
+    by_file = {e["file"]: e for e in exp["specs"]}
+    cases = []
+    for f in files:
+        e = by_file.get(f, {})
+        cases.append(Case(Path(f).stem, str(root / "specs" / f), e.get("verdict"),
+                          e.get("slugs_cpu_s_loaded_machine")))
+    gen = root / "gridgame.py"
+    for n in sizes:
+        out = Path(tmpdir) / f"gridgame_{n}.structuredslugs"
+        text = subprocess.run([sys.executable, str(gen), "--format", "slugs", "--size", str(n)],
+                              check=True, capture_output=True, text=True).stdout
+        out.write_text(text)
+        cases.append(Case(f"gridgame_{n}", str(out), "realizable", GRIDGAME_SLUGS.get(n)))
+    return cases
+
+
+def file_cases(paths) -> list[Case]:
+    root = bench_dir()
+    by_path = {}
+    if root is not None and (root / "expected.json").is_file():
+        for e in json.loads((root / "expected.json").read_text())["specs"]:
+            by_path[str((root / "specs" / e["file"]).resolve())] = e
+    cases = []
+    for p in paths:
+        e = by_path.get(str(Path(p).resolve()), {})
+        cases.append(Case(Path(p).stem, p, e.get("verdict"), e.get("slugs_cpu_s_loaded_machine")))
+    return cases
+
+
+def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
+             baseline: bool = True, **opts) -> dict:
+    from specc.diagnostics import SpeccError
+    from specc.frontend import load_games
+    from specc.synth import SynthOptions, solve
+
+    row: dict = {"spec": case.name, "expected": case.expected, "slugs_cpu": case.slugs_cpu}
+    c = time.process_time()
+    games = load_games(case.path)
+    parse = time.process_time() - c
+    row["parse"] = round(parse, 3)
+
+    def one(**kw):
+        tot = {"build": 0.0, "fixpoint": 0.0, "strategy": 0.0}
+        peak = 0
+        size = None
+        verdict = True
+        for g in games:
+            r = solve(g, SynthOptions(progress=False, timeout=timeout, **kw))
+            for k in tot:
+                tot[k] += r.stats["seconds"].get(k, 0.0)
+            peak = max(peak, r.stats["peak_nodes"])
+            if r.stats.get("explicit_nodes") is not None:
+                size = (size or 0) + r.stats["explicit_nodes"]
+            elif r.stats.get("strategy_nodes") is not None:
+                size = (size or 0) + r.stats["strategy_nodes"]
+            verdict = verdict and r.realizable
+        return tot, peak, size, verdict, r.stats.get("cpre_steps")
+
+    try:
+        tot, peak, size, verdict, steps = one(strategy=strategy, **opts)
+        row.update({k: round(v, 3) for k, v in tot.items()})
+        row["cpu"] = round(parse + sum(tot.values()), 3)
+        row["peak_nodes"] = peak
+        row["strategy_size"] = size
+        row["verdict"] = "realizable" if verdict else "unrealizable"
+        row["cpre_steps"] = steps
+    except SpeccError as e:
+        row["error"] = e.diagnostics[0].message
+        return row
+    if baseline:
+        try:
+            btot, _, _, bverdict, bsteps = one(strategy="none", algorithm="plain",
+                                               reorder="dynamic")
+            row["baseline_cpu"] = round(parse + btot["build"] + btot["fixpoint"], 3)
+            row["baseline_cpre_steps"] = bsteps
+            if bverdict != verdict:
+                row["error"] = "baseline disagrees on the verdict"
+        except SpeccError as e:
+            row["baseline_cpu"] = None
+            row["baseline_error"] = e.diagnostics[0].message
+    # ratios compare realizability (parse + build + fixpoint) like for like
+    real = parse + tot["build"] + tot["fixpoint"]
+    row["realizability_cpu"] = round(real, 3)
+    if row.get("baseline_cpu"):
+        row["ratio_baseline"] = round(real / row["baseline_cpu"], 3)
+    if case.slugs_cpu:
+        row["ratio_slugs"] = round(real / case.slugs_cpu, 3)
+    return row
+
+
+COLUMNS = [("spec", "spec", "{}"), ("verdict", "verdict", "{}"), ("ok", "ok", "{}"),
+           ("parse", "parse", "{:.2f}"), ("build", "build", "{:.2f}"),
+           ("fixpoint", "fixpt", "{:.2f}"), ("strategy", "strat", "{:.2f}"),
+           ("peak_nodes", "peak nodes", "{}"), ("strategy_size", "strat size", "{}"),
+           ("baseline_cpu", "plain s", "{:.2f}"), ("ratio_baseline", "/plain", "{:.3f}"),
+           ("slugs_cpu", "slugs s", "{:.2f}"), ("ratio_slugs", "/slugs", "{:.3f}")]
+
+
+def format_table(rows: list[dict]) -> str:
+    head = [h for _, h, _ in COLUMNS]
+    body = []
+    for r in rows:
+        r = dict(r)
+        if r.get("expected") and r.get("verdict"):
+            r["ok"] = "yes" if r["expected"] == r["verdict"] else "NO"
+        line = []
+        for key, _, fmt in COLUMNS:
+            v = r.get(key)
+            line.append("-" if v is None else fmt.format(v))
+        if r.get("error"):
+            line[1] = "error: " + r["error"][:60]
+        body.append(line)
+    widths = [max(len(x) for x in col) for col in zip(head, *body)]
+    out = ["  ".join(h.ljust(w) for h, w in zip(head, widths))]
+    for line in body:
+        out.append("  ".join(x.ljust(w) for x, w in zip(line, widths)))
+    return "\n".join(out)
+
+
+def run(cases: list[Case], stream=None, **kw) -> list[dict]:
+    rows = []
+    for c in cases:
+        row = run_case(c, **kw)
+        rows.append(row)
+        if stream is not None:
+            stream.write(json.dumps(row, sort_keys=True) + "\n")
+            stream.flush()
+    return rows
+
+
+def tempdir():
+    return tempfile.TemporaryDirectory(prefix="specc-bench-")
