@@ -8,8 +8,9 @@
 Builds the generated C with ``cc -O2`` twice (direct index + binary search, the default, and
 ``-DSPECC_BINARY_SEARCH_ONLY``), replays a precomputed random walk through the strategy (every
 call a valid ``step``, ``init`` after dead ends) for ``--seconds`` and prints one JSON object:
-nodes, edges, calls per second, artifact bytes, and seconds per phase. Single-threaded; on a
-shared machine run it when the machine is quiet and take the best of ``--repeat`` runs.
+nodes, edges, calls per second (wall clock, and per CPU second of the process, which is less
+sensitive to a loaded machine), artifact bytes, and seconds per phase. Single-threaded; on a
+shared machine take the best of ``--repeat`` runs.
 """
 from __future__ import annotations
 
@@ -43,6 +44,22 @@ def _load(path: str):
         return [read(path)]
 
 
+def _strategy_from_json(path: Path):
+    from specc.ir import BoolType, EnumType, ExplicitStrategy, IntType, Node, Owner, Variable
+    doc = json.loads(path.read_text())
+
+    def var(d):
+        t = {"bool": lambda: BoolType(), "int": lambda: IntType(d.get("lo", 0), d.get("hi", 0)),
+             "enum": lambda: EnumType(tuple(d.get("values", ())))}[d["type"]]()
+        return Variable(d["name"], t, Owner(d["owner"]))
+
+    nodes = [Node(i, g, tuple(x), tuple(y), tuple(sc), r)
+             for i, (g, x, y, sc, r) in enumerate(doc["nodes"])]
+    s = ExplicitStrategy(doc["kind"], tuple(map(var, doc["inputs"])),
+                         tuple(map(var, doc["outputs"])), nodes, tuple(doc["initial"]))
+    return s, doc["game"]
+
+
 def _python_table_rate(directory: Path, cname: str, steps: int = 200_000) -> float:
     from runtime.strategy import load
     ctl = load(directory / f"{cname}.strategy.json")
@@ -72,17 +89,23 @@ def main(argv=None) -> int:
     g.add_argument("--spec", help="a .spec / .structuredslugs / .slugsin file")
     g.add_argument("--grid", type=int, help="gridgame.py size N (needs ../shared/bench)")
     g.add_argument("--synthetic", type=int, help="a random strategy with this many nodes")
+    g.add_argument("--table", help="an existing <game>.strategy.json (no synthesis)")
     ap.add_argument("--seconds", type=float, default=1.0, help="timed seconds per variant")
     ap.add_argument("--repeat", type=int, default=3, help="runs per variant (best is kept)")
     ap.add_argument("--trace", type=int, default=1 << 20, help="random-walk length")
     ap.add_argument("--keep", help="keep the artifacts in this folder")
     ap.add_argument("-o", "--output", help="also write the JSON here")
     args = ap.parse_args(argv)
-    if not (args.spec or args.grid or args.synthetic):
+    if not (args.spec or args.grid or args.synthetic or args.table):
         args.grid = 16
     res: dict = {"seconds": {}}
     t0 = time.perf_counter()
-    if args.synthetic:
+    if args.table:
+        s, name = _strategy_from_json(Path(args.table))
+        result = fake_result(s, name)
+        source = Path(args.table).read_bytes()
+        res["source"] = f"table {Path(args.table).name}"
+    elif args.synthetic:
         s = random_strategy(args.synthetic, seed=1)
         result = fake_result(s, "synthetic")
         source = f"synthetic {args.synthetic}".encode()
@@ -129,6 +152,7 @@ def main(argv=None) -> int:
     res["object_bytes"] = (out / "strict.o").stat().st_size
     (out / "bench.c").write_text(bench_driver(table, cname))
     res["calls_per_second"] = {}
+    res["calls_per_cpu_second"] = {}
     for variant, flags in (("direct_then_binary", ()),
                            ("binary_only", ("-DSPECC_BINARY_SEARCH_ONLY",))):
         exe = out / f"bench_{variant}"
@@ -136,15 +160,18 @@ def main(argv=None) -> int:
         if r.returncode:
             print(r.stderr, file=sys.stderr)
             return 1
-        best = 0.0
+        best = best_cpu = 0.0
         for _ in range(args.repeat):
             p = subprocess.run([str(exe), str(args.trace), str(args.seconds)], capture_output=True,
                                text=True, timeout=120)
             if p.returncode:
                 print(p.stdout + p.stderr, file=sys.stderr)
                 return 1
-            best = max(best, json.loads(p.stdout)["calls_per_second"])
+            d = json.loads(p.stdout)
+            best = max(best, d["calls_per_second"])
+            best_cpu = max(best_cpu, d["calls_per_cpu_second"])
         res["calls_per_second"][variant] = round(best)
+        res["calls_per_cpu_second"][variant] = round(best_cpu)
     res["python_table_steps_per_second"] = round(_python_table_rate(out, cname))
     res["seconds"]["total"] = round(time.perf_counter() - t0, 3)
     text = json.dumps(res, indent=1, sort_keys=True)

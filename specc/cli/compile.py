@@ -47,13 +47,32 @@ def add_arguments(parser) -> None:
                         help="diagnostics format")
 
 
+# explicit strategies larger than this many nodes are not tabled: with --strategy-form auto or
+# bdd the game is solved again for the symbolic strategy only and the C code uses the BDD form
+MAX_EXPLICIT_NODES = 2_000_000
+
+
 def _solve(game, args):
+    from specc.diagnostics import SpeccError
     from specc.ir import InitMode
     from specc.synth import SynthOptions, solve
 
-    opts = SynthOptions(init=InitMode(args.init), strategy="explicit", backend=args.backend,
-                        timeout=args.timeout, node_limit=args.node_limit)
-    return solve(game, opts)
+    def opts(strategy):
+        o = SynthOptions(init=InitMode(args.init), strategy=strategy, backend=args.backend,
+                         timeout=args.timeout, node_limit=args.node_limit)
+        if hasattr(o, "max_explicit_nodes"):
+            o.max_explicit_nodes = MAX_EXPLICIT_NODES
+        return o
+
+    try:
+        return solve(game, opts("explicit"))
+    except SpeccError as e:
+        too_big = any(d.code == "E0904" for d in e.diagnostics)
+        if not too_big or args.strategy_form == "table":
+            raise
+        print(f"specc: game {game.name}: explicit strategy too large for a table; writing the "
+              "BDD form of the C code only", file=sys.stderr)
+        return solve(game, opts("symbolic"))
 
 
 def compile_file(path: str, args) -> tuple[dict, list, dict]:

@@ -36,8 +36,8 @@ STRATEGY_FORMS = ("table", "bdd", "auto")
 # auto: the table form up to this many successor entries, the BDD form beyond
 AUTO_TABLE_MAX_EDGES = 4_000_000
 # engine statistics copied into report.json (deterministic ones only; never "seconds")
-REPORT_STATS = ("peak_nodes", "iterations", "strategy_nodes", "winning_states",
-                "symbolic_strategy_nodes")
+REPORT_STATS = ("peak_nodes", "iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
+                "relation_nodes", "winning_states")
 
 __all__ = ["emit_file", "emit_game", "write_artifacts", "check_artifacts", "read_report",
            "c_name", "ERROR_CODES", "FORMAT", "VERSION", "REPORT", "STRATEGY_FORMS"]
@@ -45,6 +45,12 @@ __all__ = ["emit_file", "emit_game", "write_artifacts", "check_artifacts", "read
 
 def _dumps_report(obj) -> bytes:
     return (json.dumps(obj, sort_keys=True, indent=1, ensure_ascii=False) + "\n").encode("utf-8")
+
+
+def _bdd_nodes(header: bytes) -> int:
+    import re
+    m = re.search(rb"BDD form, (\d+) BDD nodes", header)
+    return int(m.group(1)) if m else 0
 
 
 def _n_goals(game) -> int:
@@ -69,6 +75,14 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
     if strategy is None:
         entry["kind"] = None
         entry["strategy_form"] = None
+        if result.realizable and getattr(result, "symbolic", None) is not None and \
+                strategy_form in ("bdd", "auto"):
+            # no explicit table (too large): the BDD form only
+            from specc.emit.bddc import generate_bdd_c
+            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256,
+                                        semantics=sem))
+            entry.update(kind="strategy", strategy_form="bdd")
+            entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         return files, entry
     table = build_table(strategy, game.name, _n_goals(game))
     entry.update(kind=table.kind, table_nodes=table.n_nodes, table_edges=table.n_edges,
@@ -86,6 +100,7 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
             from specc.emit.bddc import generate_bdd_c  # raises SpeccError if not available
             files.update(generate_bdd_c(result, cname, source_sha256=source_sha256,
                                         semantics=sem))
+            entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         else:
             files.update(generate_c(table, cname, source_sha256=source_sha256, semantics=sem))
         entry["strategy_form"] = form

@@ -166,7 +166,8 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         "semantics_c": c_comment(semantics), "var_doc": var_doc(view),
         "index_macros": _index_macros(cname, view), "form": "bdd", "state_size": 4 * words,
         "state_words": words,
-        "form_doc": f"BDD form, {len(var)} BDD nodes ({n_nodes} explicit nodes not tabled).",
+        "form_doc": f"BDD form, {len(var)} BDD nodes"
+                    + (f" (explicit strategy: {n_nodes} nodes)." if n_nodes else "."),
         "state_doc": "the current inputs, outputs, goal",
         "magic": magic, "nbits": nbits, "w_goal": ni + no, "w_check": ni + no + 1,
         "input_names": names(ins), "output_names": names(outs),

@@ -197,6 +197,11 @@ static double now(void) {
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
+static double cpu(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 int main(int argc, char **argv) {
     unsigned long len = argc > 1 ? strtoul(argv[1], NULL, 10) : (1ul << 20), i;
@@ -207,7 +212,7 @@ int main(int argc, char **argv) {
     long node;
     unsigned long calls = 0, reps = 0, inits = 0;
     uint64_t check = 0;
-    double t0, t1;
+    double t0, t1, c0, c1;
     if (!trace || NINIT == 0) { fprintf(stderr, "no trace\n"); return 2; }
     /* a random walk: entry [0] = 1 for init, then the inputs */
     node = -1;
@@ -225,6 +230,7 @@ int main(int argc, char **argv) {
     }
     memset(&st, 0, sizeof st);
     t0 = now();
+    c0 = cpu();
     do {
         for (i = 0; i < len; ++i) {
             const int32_t *e = &trace[i * (NI + 1)];
@@ -237,8 +243,11 @@ int main(int argc, char **argv) {
         reps++;
         t1 = now();
     } while (t1 - t0 < seconds);
-    printf("{\"calls\": %lu, \"inits\": %lu, \"seconds\": %.6f, \"calls_per_second\": %.1f, \"check\": %llu}\n",
-           calls, inits, t1 - t0, (double)calls / (t1 - t0), (unsigned long long)check);
+    c1 = cpu();
+    printf("{\"calls\": %lu, \"inits\": %lu, \"seconds\": %.6f, \"cpu_seconds\": %.6f, "
+           "\"calls_per_second\": %.1f, \"calls_per_cpu_second\": %.1f, \"check\": %llu}\n",
+           calls, inits, t1 - t0, c1 - c0, (double)calls / (t1 - t0), (double)calls / (c1 - c0),
+           (unsigned long long)check);
     free(trace);
     return 0;
 }

@@ -223,3 +223,35 @@ def test_shared_benchmarks(tmp_path, rel):
 @pytest.mark.parametrize("rel", BENCH + SLOW_BENCH)
 def test_shared_benchmarks_10k(tmp_path, rel):
     _bench_case(tmp_path, rel, 10_000)
+
+
+@pytest.mark.parametrize("form", ["table", "bdd"])
+def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
+    """1,000,000 calls of the generated C (both forms) with random, out-of-range and
+    assumption-violating inputs under ASan+UBSan, checked against the explicit table."""
+    import os
+    import subprocess
+    from specc.emit.cdriver import SANITIZE, STRICT, build, fuzz_driver
+    from specc.emit.table import build_table
+
+    p = tmp_path / "ring.structuredslugs"
+    p.write_text(OWN_SPECS["ring.structuredslugs"])
+    (game,) = _load_games(p)
+    result = _solve(game)
+    files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form=form)
+    write_artifacts(tmp_path, files)
+    c = tmp_path / "ring.c"
+    r = build([c], tmp_path / "x.o", STRICT + ("-O2", "-c"))
+    assert r.returncode == 0 and not r.stderr, r.stderr
+    t = build_table(result.strategy, game.name, max(len(game.sys_liveness), 1))
+    (tmp_path / "fuzz.c").write_text(fuzz_driver(t, "ring"))
+    r = build([tmp_path / "fuzz.c", c], tmp_path / "fuzz", ("-std=c99", "-O1", "-g") + SANITIZE)
+    assert r.returncode == 0, r.stderr
+    env = dict(os.environ, UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
+    r = subprocess.run([str(tmp_path / "fuzz"), "1000000", "3"], capture_output=True, text=True,
+                       timeout=120, env=env)
+    assert r.returncode == 0 and not r.stderr, r.stdout + r.stderr
+    fields = r.stdout.split()
+    counts = dict(zip(fields[0::2], map(int, fields[1::2])))
+    assert counts["calls"] == 1_000_000 and counts["mismatches"] == 0
+    assert min(counts["ok"], counts["domain"], counts["assumption"], counts["uninit"]) > 1000
