@@ -1,6 +1,78 @@
-"""``specc rom explain FILE``: every action the ROM constraints rule out, and why."""
+"""``specc rom explain FILE``: every action the ROM constraints rule out for a spec, and why.
+
+The text is deterministic (no timestamps, no absolute paths: the file is named as given). It
+lists the model's derived limits, then every ruled-out action with the theorem that decides it,
+then the fine abstraction the action games use. An infeasible model is explained, not rejected
+(the same model makes ``specc compile`` fail with the ROM's diagnostic).
+"""
 from __future__ import annotations
+
+from pathlib import Path
+
+from specc.diagnostics import SpeccError
 
 
 def explain(path: str) -> str:
-    raise NotImplementedError
+    from specc.lang import parse_domain
+
+    domain = parse_domain(path)
+    loco = domain.locomotion
+    name = Path(path).name
+    if loco is None:
+        return f"{name}: no robot/locomotion block: no locomotion constraints apply.\n"
+    return explain_model(loco, domain.map.cell_size if domain.map is not None else None, name)
+
+
+def explain_model(loco, cell_size=None, name="spec") -> str:
+    from specc.locomotion.model import PAPER_CELL_SIZE, build_model, rom_analysis
+
+    info = rom_analysis(loco, strict=False)
+    lim = info["limit"]
+    out = [f"{name}: locomotion constraints from the reduced-order model"]
+    out.append(f"  omega = sqrt(g / h_apex) = {lim.omega:.4f} rad/s (h_apex {loco.h_apex:g} m, "
+               f"g {loco.g:g} m/s^2)")
+    out.append(f"  maximal heading change: {lim.degrees:.2f} deg, decided by the {lim.bound} bound "
+               f"of Theorem IV.2 ({lim.explanation()})")
+    s90 = info["steps_per_90"]
+    out.append("  steps per 90-degree turn: " + (str(s90) if s90 else "none (no admissible turn)")
+               + f" (heading changes {_fmt(loco.heading_changes)} deg)")
+    ruled = info["ruled_out"]
+    out.append("")
+    if ruled:
+        out.append(f"ruled out ({len(ruled)}):")
+        for r in ruled:
+            out.append(f"  - {r['action']}: {r['reason']}")
+    else:
+        out.append("ruled out: nothing (every action of the model is viable)")
+    out.append("")
+    allowed = [float(h) for h in loco.heading_changes if float(h) in info["turns"]]
+    out.append(f"allowed heading changes: {_fmt(allowed)} deg")
+    ok_pairs = sum(1 for v in info["transitions"].values() if v)
+    out.append(f"viable step-length transitions: {ok_pairs} of {len(info['transitions'])}")
+    for r in info["library"]:
+        out.append(f"  turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot "
+                   f"({r.case}): step lengths {_fmt(r.step_lengths)} m")
+    out.append("step heights (no ROM restriction in this model): "
+               f"{_fmt(loco.step_heights)} m")
+    out.append("")
+    try:
+        m = build_model(loco, cell_size, strict=False)
+    except SpeccError as e:
+        out.append("fine abstraction: not buildable: " + "; ".join(d.message for d in e.diagnostics))
+        return "\n".join(out) + "\n"
+    L = m.cell_size
+    src = "map" if cell_size is not None else f"no map: the paper's {PAPER_CELL_SIZE:g} m"
+    out.append(f"fine abstraction: {m.N} x {m.N} fine cells of {m.c:.4f} m per {L:g} m coarse cell "
+               f"({src}); {m.H} headings of {m.g_deg:g} deg; waypoint domain "
+               f"{m.lo}..{m.hi} (one step reaches {m.margin} cells)")
+    band = [x for x in range(m.N) if m.safe(x, m.N // 2, "N")]
+    out.append(f"  b_safety {m.b_safety:g} m keeps the waypoint in columns {band[0]}..{band[-1]} "
+               f"of a straight move ({len(band)} of {m.N})")
+    out.append("  step table (fine cells per step along headings 0 and 1):")
+    for i, d in enumerate(m.step_lengths):
+        out.append(f"    {m.step_names[i]} = {d:g} m: {m.nominal[(0, i)]}, {m.nominal[(1, i)]}")
+    return "\n".join(out) + "\n"
+
+
+def _fmt(xs) -> str:
+    return "[" + ", ".join(f"{float(x):g}" for x in xs) + "]"

@@ -85,10 +85,11 @@ def build_model(loco, cell_size: float | None = None, strict: bool = True,
         raise _err("L0102", "the locomotion block has no step lengths", span)
     info = rom_analysis(loco, strict=strict)
     c = L / N
-    g = heading_granularity(loco.heading_changes)
+    # the granularity of the admissible heading changes (those within the Theorem IV.2 limit)
+    g = heading_granularity(info["turns"])
     H = 360 / g
     if H.denominator != 1 or int(H) % 4:
-        raise _err("L0103", f"heading changes {list(loco.heading_changes)} have granularity "
+        raise _err("L0103", f"heading changes {info['turns']} have granularity "
                    f"{float(g):g} deg, which does not divide 90 deg",
                    span, help="use heading changes whose gcd divides 90 (e.g. 22.5 or 18)")
     H = int(H)

@@ -1,0 +1,15 @@
+// action_paper.spec -- the action planner of the paper (Sec. VI-B, VI-C, Table III).
+spec action_paper;
+
+robot {
+  h_apex 0.985;
+  v_apex 0.2..0.7;
+  v_max 1.0;
+  dy1 0.10;
+  dy2 0.14;
+  step_lengths [0.21, 0.28, 0.31, 0.38, 0.42, 0.43, 0.47, 0.52];
+  heading_changes [-22.5, 0, 22.5];
+  step_heights [-0.2, -0.1, 0, 0.1, 0.2];
+  b_safety 0.52;
+  fine_cells 26;
+}

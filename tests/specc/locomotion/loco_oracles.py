@@ -1,0 +1,31 @@
+"""Independent geometric oracles for the action-game tests (no specc.locomotion imports)."""
+from __future__ import annotations
+
+import math
+
+SIDE = {"N": (-1, 0), "E": (0, 1), "S": (1, 0), "W": (0, -1)}
+EXIT = {"straight": "N", "right": "E", "left": "W"}
+
+
+def dist_rect(x, y, r0, c0, L):
+    ddx = max(c0 - x, 0.0, x - (c0 + L))
+    ddy = max(r0 - y, 0.0, y - (r0 + L))
+    return math.hypot(ddx, ddy)
+
+
+def clearance(fx, fy, N, L, exit_side):
+    """Smallest distance (m) from the centre of fine cell (fx, fy) (canonical frame, entered
+    from the south) to any neighbouring coarse cell other than the entry (S) and exit cells."""
+    c = L / N
+    x, y = (fx + 0.5) * c, (fy + 0.5) * c
+    out = math.inf
+    for dr in (-1, 0, 1):
+        for dc in (-1, 0, 1):
+            if (dr, dc) in ((0, 0), SIDE["S"], SIDE[exit_side]):
+                continue
+            out = min(out, dist_rect(x, y, dr * L, dc * L, L))
+    return out
+
+
+def coarse_of(fx, fy, N):
+    return (math.floor(fy / N), math.floor(fx / N))
