@@ -11,9 +11,8 @@ the foot placement and hyper-parameters for the low level (switching state, half
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
-import numpy as np
 
 from specc.rom import plan_step
 from runtime.psp.decision import TABLE_III, DecisionParams, decide, params_for

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from specc.rom import flow_matrix, omega_from_h
+from specc.rom import omega_from_h
 
 
 @dataclass(frozen=True)
@@ -111,7 +111,7 @@ class HalfStepRegion:
     x_foot: float
     target: np.ndarray  # (nx, nv) bool
     region: np.ndarray  # (nx, nv) bool: controllable, target included
-    layer: np.ndarray  # (nx, nv) int16: samples to the target (0 in the target, -1 outside)
+    layer: np.ndarray  # (nx, nv) int32: admission rank (0 target, 1 sub-sample arrival, -1 out)
     control: np.ndarray  # (nx, nv) int16: index into omegas (-1 where undefined)
     omegas: np.ndarray
     iterations: int

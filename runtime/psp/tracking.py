@@ -14,7 +14,6 @@ Sec. VI-B, Fig. 9, Fig. 15) and re-checked.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from specc.rom import dy2_viable_range

@@ -8,7 +8,6 @@ of the next apex), never by the closed-form switch position.
 import math
 
 import numpy as np
-import pytest
 from scipy.integrate import solve_ivp
 
 from specc import rom
