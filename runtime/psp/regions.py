@@ -388,7 +388,7 @@ def synthesize_step(d, v_target, p: RegionParams = RegionParams(), x_window=None
     return StepRegions(d, (v_lo, v_hi), (d - ex, d + ex), shws, fhws, t_switch, p, sec,
                        {"cells": nx * nv, "shws_cells": int(shws.region.sum()),
                         "fhws_cells": int(fhws.region.sum()), "t_switch_cells": int(t_switch.sum()),
-                        "shws_iterations": shws.iterations, "fhws_iterations": fhws.iterations})
+                        "shws_rounds": shws.iterations, "fhws_rounds": fhws.iterations})
 
 
 def composition_gaps(step_c: StepRegions, step_n: StepRegions) -> list:

@@ -132,3 +132,29 @@ def test_explain_delegates_or_exits_2(capsys, tmp_path, monkeypatch):
     assert capsys.readouterr().out == "ruled out in a.spec: nothing\n"
     monkeypatch.setitem(sys.modules, "specc.locomotion", types.ModuleType("specc.locomotion"))
     assert main(["rom", "explain", "a.spec"]) == 2
+
+
+def test_turning_library_against_step_violations():
+    """Oracle: the scalar step_violations (directional Thm IV.2, Corollary IV.3/IV.4,
+    v_switch) on the same velocity grid, one transition at a time."""
+    import types
+
+    model = types.SimpleNamespace(**{**Locomotion().__dict__, "v_inc": 0.05, "v_max": 0.95})
+    w = rom.omega_from_h(model.h_apex)
+    grid = rom.velocity_grid(model.v_apex_min, model.v_apex_max, 0.05)
+    rules = rom.turning_library(model)
+    assert len(rules) == 4
+    some_excluded = False
+    for r in rules:
+        st = 1 if r.stance == "left" else -1
+        dth = math.radians(r.dtheta_deg)
+        for d in model.step_lengths:
+            starts = [vc for vc in grid
+                      if not any("Theorem IV.2" in v for v in rom.step_violations(
+                          d, vc, vc, w, None, dth, model.dy2_d, st))]
+            ok = bool(starts) and all(
+                any(not rom.step_violations(d, vc, vn, w, model.v_max, dth, model.dy2_d, st)
+                    for vn in grid) for vc in starts)
+            assert (float(d) in r.step_lengths) == ok, (r, d)
+            some_excluded |= not ok
+    assert some_excluded
