@@ -216,3 +216,16 @@ write_artifacts({str(tmp_path)!r}, new)
     assert check_artifacts(tmp_path, old) == []
     write_artifacts(tmp_path, new)
     assert all(_tree(tmp_path)[k] == v for k, v in new.items())
+
+
+def test_strategy_form_bdd(specs, tmp_path, capsys):
+    spec, _ = specs
+    out = tmp_path / "gen"
+    assert main(["compile", str(spec), "-o", str(out), "--strategy-form", "bdd"]) == 0
+    h = (out / "corridor" / "corridor.h").read_text()
+    assert 'SPECC_CORRIDOR_FORM "bdd"' in h
+    rep = json.loads((out / "corridor" / "report.json").read_text())
+    assert rep["games"][0]["strategy_form"] == "bdd" and rep["games"][0]["bdd_nodes"] > 0
+    assert main(["compile", "--check", str(spec), "-o", str(out), "--strategy-form", "bdd"]) == 0
+    assert main(["compile", "--check", str(spec), "-o", str(out)]) == 1  # auto: table form
+    assert "corridor.c: stale" in capsys.readouterr().out

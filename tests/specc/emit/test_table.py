@@ -127,3 +127,20 @@ def test_bad_binary_is_rejected():
     wrong_version = bn[:8] + (2).to_bytes(4, "little") + bn[12:]
     with pytest.raises(ArtifactError, match="version"):
         parse_bin(wrong_version)
+
+
+def test_json_matches_its_schema():
+    jsonschema = pytest.importorskip("jsonschema")
+    from importlib import resources
+    schema = json.loads(resources.files("specc.emit").joinpath("strategy.schema.json")
+                        .read_text("utf-8"))
+    jsonschema.Draft202012Validator.check_schema(schema)
+    s = random_strategy(30, seed=4)
+    cs = ExplicitStrategy("counterstrategy", s.inputs, s.outputs, s.nodes, s.initial)
+    for strat in (s, cs):
+        _, js, _ = _tables(strat)
+        jsonschema.validate(json.loads(js), schema)
+    bad = json.loads(_tables(s)[1])
+    bad["nodes"][0] = bad["nodes"][0][:4]
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(bad, schema)
