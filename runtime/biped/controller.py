@@ -26,6 +26,10 @@ from .robot import SIDES, Robot, touch
 from .wbc import WBC
 
 
+def g_reach(g):
+    return g.sagittal_reach
+
+
 def rotz(th):
     c, s = math.cos(th), math.sin(th)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
@@ -54,7 +58,7 @@ def alip_predict(r, L, mh, lam, tau):
 
 
 def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
-                  foot_plan, heading, side, reach, absolute=True):
+                  foot_plan, heading, side, reach, absolute=True, kpos=0.0):
     """Nonperiodic ALIP foot placement on deviations from the plan.
 
     The full law picks the next foothold so that the angular momentum about the next contact
@@ -70,9 +74,10 @@ def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
     Rh = np.array([[math.cos(heading), math.sin(heading)], [-math.sin(heading), math.cos(heading)]])
     r_e, L_e = alip_predict(Rh @ (c_now - p_st), Rh @ L_now, mh, lam, tau)
     r_er, L_er = alip_predict(Rh @ (c_ref - p_st_ref), Rh @ L_ref, mh, lam, tau)
-    ce = Rh @ p_st + r_e if absolute else r_e
-    cer = Rh @ p_st_ref + r_er if absolute else r_er
-    delta = (ce - cer) + (L_e - L_er) / (math.tanh(lam * Tn) * mh * lam)
+    beta = float(absolute)   # weight of the stance-foot offset (1: the full ALIP law)
+    ce = beta * (Rh @ p_st) + r_e
+    cer = beta * (Rh @ p_st_ref) + r_er
+    delta = (1.0 + kpos) * (ce - cer) + (L_e - L_er) / (math.tanh(lam * Tn) * mh * lam)
     delta = np.clip(delta, -reach["max_correction"], reach["max_correction"])
     f = Rh @ foot_plan + delta
     rel = f - Rh @ p_st
@@ -98,8 +103,13 @@ class Gains:
     swing_kp: float = 900.0
     swing_kd: float = 60.0
     land_depth: float = 0.0
-    rel_com: bool = True
-    alip_abs: bool = False
+    rel_com: bool = False
+    alip_abs: float = 1.0
+    alip_kpos: float = 0.2
+    centroidal_L: bool = False
+    ankle_absorb: float = 0.03
+    max_correction: float = 0.3
+    sagittal_reach: float = 0.6
     post_kp: float = 40.0
     post_kd: float = 12.0
     w_com_xy_ds: float = 10.0
@@ -139,7 +149,8 @@ class Controller:
         self.g = gains or Gains()
         self.dt = ctrl_dt
         self.wbc = WBC(robot, ctrl_dt=ctrl_dt)
-        self.reach = reach or {"sagittal": 0.55, "lateral": (0.12, 0.45), "max_correction": 0.15}
+        self.reach = reach or {"sagittal": g_reach(self.g), "lateral": (0.12, 0.45),
+                               "max_correction": self.g.max_correction}
         self.use_alip = use_alip
         self.lam = plan.omega
         self.mh = robot.mass * plan.h
@@ -181,7 +192,7 @@ class Controller:
         return c, v, Lc
 
     def L_about(self, c, v, Lc, p):
-        L = Lc + self.r.mass * np.cross(c - p, v)
+        L = self.r.mass * np.cross(c - p, v) + (Lc if self.g.centroidal_L else 0.0)
         return np.array([L[1], -L[0]])   # (L_y, -L_x) = m h (vx, vy) for the LIP
 
     def t_ref(self):
@@ -217,7 +228,9 @@ class Controller:
             "step": self.k, "side": st.side, "t": round(self.t, 4),
             "t_plan": round(self.plan.t_switch[self.k] + st.T, 4),
             "planned": [float(x) for x in st.pos], "commanded": [float(x) for x in self.swing_cmd],
-            "landed": [float(x) for x in p]})
+            "landed": [float(x) for x in p],
+            "alip_delta": [float(x) for x in getattr(self, "alip_delta", (0.0, 0.0))],
+            "dbg": [list(map(float, a)) for a in getattr(self, "alip_dbg", ())]})
         if self.k + 1 < len(self.plan.steps):
             self._start_step(self.k + 1)
         else:
@@ -280,19 +293,35 @@ class Controller:
             ts = self.t - self.t_step0
             stance = "left" if self.swing_side == "right" else "right"
             p_st = self.wbc.sole_point(stance)
-            if self.use_alip and ts < g.freeze * T:
-                L_now = self.L_about(c, v, Lc, p_st)
+            if ts < g.freeze * T:
+                # pivot of the ALIP prediction: the planned stance foothold, moved with the
+                # actual foot only beyond what the ankle can absorb (g.ankle_absorb)
+                p_plan_st = self.plan.stance_pos[self.k][:2]
+                off = p_st[:2] - p_plan_st
+                piv = p_plan_st + off - np.clip(off, -g.ankle_absorb, g.ankle_absorb)
+                L_now = self.L_about(c, v, Lc, np.array([piv[0], piv[1], p_st[2]]))
                 L_ref = self.mh * v_ref[:2]
                 Tn = self.plan.steps[self.k + 1].T if self.k + 1 < len(self.plan.steps) else T
                 tau = max(T - ts, 0.0)
-                f, _ = alip_foothold(c[:2], p_st[:2], L_now, c_ref[:2],
+                f, _ = alip_foothold(c[:2], piv, L_now, c_ref[:2],
                                      self.plan.stance_pos[self.k][:2], L_ref, tau, Tn, self.mh,
                                      self.lam, np.asarray(st.pos[:2]), st.heading,
-                                     self.swing_side, self.reach, absolute=g.alip_abs)
-                self.swing_cmd = np.array([f[0], f[1], st.pos[2]])
+                                     self.swing_side, self.reach, absolute=g.alip_abs,
+                                     kpos=g.alip_kpos)
+                self.alip_delta = f - np.asarray(st.pos[:2])
+                self.alip_dbg = (c[:2] - c_ref[:2], L_now / self.mh - v_ref[:2], p_st[:2] - self.plan.stance_pos[self.k][:2])
+                if self.use_alip:
+                    self.swing_cmd = np.array([f[0], f[1], st.pos[2]])
             tgt = self.swing_cmd.copy()
             tgt[2] -= g.land_depth
-            s, sd, sdd = cos_blend(ts, T)
+            dz = tgt[2] - self.swing_p0[2]
+            if dz > 0.02:      # step up: lift first, then move over the edge
+                t_a, t_b = 0.3 * T, T
+            elif dz < -0.02:   # step down: clear the edge first, then descend
+                t_a, t_b = 0.0, 0.7 * T
+            else:
+                t_a, t_b = 0.0, T
+            s, sd, sdd = cos_blend(ts - t_a, t_b - t_a)
             pd = self.swing_p0 + s * (tgt - self.swing_p0)
             vd = sd * (tgt - self.swing_p0)
             ad = sdd * (tgt - self.swing_p0)

@@ -21,8 +21,8 @@ from .sim import run
 SCENARIOS = ("stand", "walk", "turn", "stairs", "stop", "push")
 PELVIS_Z = 1.04
 WIDTH = 0.22
-# terrain for "stairs": a 0.1 m platform from x=1.05 to x=2.25
-PLATFORM = (1.05, 2.25, 0.10)
+# terrain for "stairs": a 0.1 m platform from x=1.06 to x=2.26
+PLATFORM = (1.06, 2.26, 0.10)
 
 
 def _terrain(name):
