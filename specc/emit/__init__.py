@@ -155,6 +155,12 @@ def _listed_files(report: Optional[dict]) -> set[str]:
     return out
 
 
+def _umask() -> int:
+    m = os.umask(0o022)
+    os.umask(m)
+    return m
+
+
 def _fsync_dir(directory: Path) -> None:
     try:
         fd = os.open(directory, os.O_RDONLY)
@@ -196,6 +202,7 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
     _remove_stale_temps(directory, files)
     order = sorted(n for n in files if n != REPORT) + ([REPORT] if REPORT in files else [])
     temps: dict[str, str] = {}
+    mode = 0o666 & ~_umask()
     try:
         for name in order:
             data = files[name]
@@ -203,6 +210,7 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
                 data = data.encode("utf-8")
             fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
             temps[name] = tmp
+            os.fchmod(fd, mode)  # mkstemp makes 0600; artifacts get the usual 0666 & ~umask
             with os.fdopen(fd, "wb") as f:
                 f.write(data)
                 f.flush()

@@ -229,3 +229,12 @@ def test_strategy_form_bdd(specs, tmp_path, capsys):
     assert main(["compile", "--check", str(spec), "-o", str(out), "--strategy-form", "bdd"]) == 0
     assert main(["compile", "--check", str(spec), "-o", str(out)]) == 1  # auto: table form
     assert "corridor.c: stale" in capsys.readouterr().out
+
+
+def test_artifacts_get_umask_permissions(tmp_path):
+    old = os.umask(0o022)
+    try:
+        write_artifacts(tmp_path, {"a.c": b"x", "report.json": b"{}"})
+    finally:
+        os.umask(old)
+    assert all((p.stat().st_mode & 0o777) == 0o644 for p in tmp_path.iterdir())
