@@ -134,7 +134,11 @@ def run(args) -> int:
             if args.check:
                 problems = check_artifacts(target, files)
                 for name, reason in problems:
-                    print(f"{target / name}: {reason}")
+                    if args.output_format == "github":
+                        print(f"::error file={target / name}::{reason} artifact (compiled from "
+                              f"{f}); run specc compile to regenerate it")
+                    else:
+                        print(f"{target / name}: {reason}")
                 stale_total += len(problems)
             else:
                 tw = time.perf_counter()

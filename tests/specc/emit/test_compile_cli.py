@@ -238,3 +238,11 @@ def test_artifacts_get_umask_permissions(tmp_path):
     finally:
         os.umask(old)
     assert all((p.stat().st_mode & 0o777) == 0o644 for p in tmp_path.iterdir())
+
+
+def test_check_github_annotations(specs, tmp_path, capsys):
+    spec, _ = specs
+    out = tmp_path / "gen"
+    assert main(["compile", "--check", str(spec), "-o", str(out), "--output-format", "github"]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines and all(l.startswith("::error file=") and "missing artifact" in l for l in lines)
