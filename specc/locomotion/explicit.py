@@ -104,10 +104,12 @@ class ExplicitGame:
         m = self.m
         W, H, U, nd = self.W, m.H, self.U, self.nd
         shape = (W, W, H, 2, U, nd, U)
-        goal_state = np.broadcast_to(self.goalr[:, :, None, None, None, None, None], shape)
+        entering = self.entering()  # [fy, fx, h']
+        # a state in the exit cell is absorbing; it is winning iff the guarantee admits it
+        # (the crossing was admissible), as in the GR(1) game
+        goal_state = np.broadcast_to(entering[:, :, :, None, None, None, None], shape)
         win = goal_state.copy()
         rank = np.where(win, 0, UNREACHED).astype(np.int32)
-        entering = self.entering()  # [fy, fx, h']
         allowed = self.inside[:, :, None] | entering
         lt_turning = np.array([u != 0 for u in self.units])
         it = 0

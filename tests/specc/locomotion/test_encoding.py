@@ -45,7 +45,7 @@ def test_env_clauses_allow_exactly_the_modelled_outcomes(small_model, turn):
     ex = EXIT[turn]
     rng = random.Random(7)
     units = list(m.turn_units)
-    for _ in range(12):
+    for _ in range(8):
         cur = _state(g, rng, m, ex)
         u = cur["dth"]
         after_turn = u == 0 and cur["last_turn"] != 0

@@ -1,0 +1,83 @@
+"""Composition with the navigation game: frames, hand-over, game keys, and game names."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from specc.domain.model import DomainSpec, GridMap, Locomotion
+from specc.locomotion.compose import (
+    from_canonical, game_keys, relative_turn, to_canonical,
+)
+from loco_oracles import EXIT, SIDE
+
+
+def test_relative_turns():
+    # entered through S = heading N
+    assert relative_turn("S", "N") == "straight"
+    assert relative_turn("S", "E") == "right"
+    assert relative_turn("S", "W") == "left"
+    assert relative_turn("S", "S") == "back"
+    # entered through W = heading E
+    assert relative_turn("W", "E") == "straight"
+    assert relative_turn("W", "S") == "right"
+    assert relative_turn("W", "N") == "left"
+
+
+@pytest.mark.parametrize("entry", "NESW")
+def test_canonical_frame_round_trip_and_geometry(paper_model_raw, entry):
+    m = paper_model_raw
+    N = m.N
+    # clockwise quarter turns that bring the entry side to S (heading into the cell to N)
+    q = {"S": 0, "W": 3, "N": 2, "E": 1}[entry]
+    for fx, fy, h in [(0, 0, 0), (3, 17, 5), (25, 9, 13), (12, 25, 8)]:
+        cf = to_canonical(m, entry, fx, fy, h)
+        assert from_canonical(m, entry, *cf) == (fx, fy, h)
+        # oracle: rotate the cell centre about the coarse cell centre by q * 90 deg clockwise
+        # (x east, y south: clockwise on screen is (x, y) -> (-y, x) about the centre)
+        x, y = fx + 0.5 - N / 2, fy + 0.5 - N / 2
+        for _ in range(q):
+            x, y = -y, x
+        assert (cf[0], cf[1]) == (round(x + N / 2 - 0.5), round(y + N / 2 - 0.5))
+        assert cf[2] == (h + q * m.H // 4) % m.H
+    # the entry side itself maps to the canonical south edge
+    mid = {"N": (12, 0), "S": (12, N - 1), "E": (N - 1, 12), "W": (0, 12)}[entry]
+    assert to_canonical(m, entry, *mid, 0)[1] == N - 1
+
+
+@pytest.mark.parametrize("turn", ["straight", "left", "right"])
+def test_every_admissible_crossing_hands_over_into_the_entry_contract(small_model, turn):
+    """Geometric oracle: the crossing point, seen from the exit cell's own frame, lies within
+    `margin` cells of the side the robot came through, and the heading points into the cell."""
+    m = small_model
+    ex = EXIT[turn]
+    dr, dc = SIDE[ex]
+    n = 0
+    for fy in range(m.lo, m.hi + 1):
+        for fx in range(m.lo, m.hi + 1):
+            for h in range(m.H):
+                if not m.crossing_ok(fx, fy, h, ex):
+                    continue
+                n += 1
+                nfx, nfy, nh = m.hand_over(ex, fx, fy, h)
+                assert (nfx, nfy, nh) in m.entry_states()
+                # heading relative to the direction of travel is unchanged by the hand-over
+                travel = {"N": 0, "E": m.H // 4, "W": 3 * m.H // 4}[ex]
+                assert (nh - 0) % m.H == (h - travel) % m.H
+                # depth into the new cell equals depth past the crossed edge
+                depth = {"N": -fy, "E": fx - (m.N - 1), "W": -fx}[ex]
+                assert m.N - nfy == depth
+    assert n > 0
+
+
+def test_game_keys_follow_the_map_heights():
+    loco = Locomotion()
+    from specc.locomotion.model import build_model
+
+    m = build_model(loco, 2.7)
+    flat = DomainSpec(locomotion=loco)
+    assert game_keys(flat, m) == [("straight", 0.0), ("left", 0.0), ("right", 0.0)]
+    mp = GridMap("m", 1, 3, cell_size=2.7, heights=(((0, 1), 0.1), ((0, 2), 0.5)))
+    keys = game_keys(DomainSpec(map=mp, locomotion=loco), m)
+    dzs = sorted({dz for _, dz in keys})
+    assert dzs == [-0.1, 0.0, 0.1]  # 0.4 m (cells 1 -> 2) is not a step height: no game

@@ -1,0 +1,159 @@
+"""Must-show (3): random plays of the synthesized action strategies against random
+nondeterministic outcomes (nominal / forward / backward, lateral shift after a turn).
+
+Checked with independent geometry: the waypoint never comes closer than b_safety to a
+neighbouring coarse cell that may hold an obstacle (every neighbour but the entry and the exit
+cell), never enters another neighbour, and reaches the requested (exit) cell within K steps,
+K = the attractor depth of the game's initial states computed on the explicit model (the
+engine's strategy follows the attractor layers, so it needs at most that many steps). Plays are
+chained across cells with the hand-over of ``specc.locomotion.compose``: every final state maps
+to an initial state of the next game.
+"""
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from specc.locomotion.discrete import LAT, TND
+from specc.locomotion.explicit import ExplicitGame
+from specc.locomotion.game import action_game
+from loco_oracles import EXIT, SIDE, clearance, coarse_of
+
+synth = pytest.importorskip("specc.synth")
+
+
+def solve_symbolic(game):
+    res = synth.solve(game, synth.SynthOptions(strategy="symbolic", progress=False))
+    assert res.realizable
+    return res
+
+
+class Runner:
+    def __init__(self, model, turns):
+        self.m = model
+        self.games, self.res, self.bound = {}, {}, {}
+        for t in turns:
+            g = action_game(model, t)
+            self.games[t] = g
+            self.res[t] = solve_symbolic(g)
+            eg = ExplicitGame(model, t)
+            eg.solve()
+            self.bound[t] = eg.max_initial_rank()
+
+    def play(self, turn, start, rng, stats):
+        """One coarse move from env state ``start`` (dict); returns the final env state."""
+        m, g, sym = self.m, self.games[turn], self.res[turn].symbolic
+        names_in = [v.name for v in g.inputs]
+        names_out = [v.name for v in g.outputs]
+        x = dict(start)
+        first = sym.initial(tuple(x[n] for n in names_in))
+        assert first is not None, ("no initial action", turn, x)
+        y, mem = first
+        ys = dict(zip(names_out, y))
+        ex = EXIT[turn]
+        for step in range(1, self.bound[turn] + 1):
+            u, d = ys["dth"], ys["d"]
+            assert u in m.turn_units
+            h2 = (x["h"] + u) % m.H
+            after_turn = u == 0 and x["last_turn"] != 0
+            t = rng.choice(TND)
+            l = rng.choice(LAT) if after_turn else "none"
+            stats[(t, l)] = stats.get((t, l), 0) + 1
+            dx, dy = m.displacement(h2, d, t, l)
+            x2 = dict(tnd=TND.index(t), lat=LAT.index(l), st=1 - x["st"], last_d=d,
+                      last_turn=u, h=h2, fx=x["fx"] + dx, fy=x["fy"] + dy)
+            nxt = sym.step(mem, tuple(x[n] for n in names_in), y, tuple(x2[n] for n in names_in))
+            assert nxt is not None, ("strategy has no answer", turn, x, ys, x2)
+            y, mem = nxt
+            ys = dict(zip(names_out, y))
+            x = x2
+            cell = coarse_of(x["fx"], x["fy"], m.N)
+            assert clearance(x["fx"], x["fy"], m.N, m.cell_size, ex) >= m.b_safety - 1e-9, x
+            assert cell in ((0, 0), SIDE[ex]), ("entered a neighbour that was not requested", x)
+            if cell == SIDE[ex]:
+                stats["steps"] = stats.get("steps", []) + [step]
+                return x
+        raise AssertionError(f"{turn}: exit cell not reached within {self.bound[turn]} steps")
+
+    def chain(self, turns, rng, stats):
+        m = self.m
+        fx, fy, h = rng.choice(sorted(m.entry_states()))
+        x = dict(tnd=0, lat=0, st=rng.randrange(2), last_d=rng.randrange(len(m.step_lengths)),
+                 last_turn=rng.choice(m.turn_units), h=h, fx=fx, fy=fy)
+        for turn in turns:
+            x = self.play(turn, x, rng, stats)
+            fx, fy, h = m.hand_over(EXIT[turn], x["fx"], x["fy"], x["h"])
+            assert (fx, fy, h) in m.entry_states()
+            x = dict(x, tnd=0, lat=0, fx=fx, fy=fy, h=h)
+
+
+@pytest.fixture(scope="module")
+def straight_runner(small_model):
+    return Runner(small_model, ["straight"])
+
+
+def test_engine_and_explicit_model_agree_on_the_winning_region(small_model, straight_runner):
+    """Same verdict and the same winning states (sampled) from two independent solvers."""
+    m = small_model
+    res = straight_runner.res["straight"]
+    eg = ExplicitGame(m, "straight")
+    eg.solve()
+    assert eg.realizable() and res.realizable
+    g = straight_runner.games["straight"]
+    rng = random.Random(5)
+    off = m.margin
+    n_win = n = 0
+    while n < 300:
+        s = {v.name: rng.choice(list(v.domain)) for v in g.variables}
+        s["fx"], s["fy"] = rng.randrange(-1, m.N + 1), rng.randrange(-2, m.N)
+        if not (eg.inside[s["fy"] + off, s["fx"] + off] or eg.goalr[s["fy"] + off, s["fx"] + off]):
+            continue  # outside the allowed set the engine may win by an environment dead end
+        n += 1
+        lti, ui = eg.units.index(s["last_turn"]), eg.units.index(s["dth"])
+        want = bool(eg.win[s["fy"] + off, s["fx"] + off, s["h"], s["st"], lti, s["d"], ui])
+        assert res.is_winning(s) == want, s
+        n_win += want
+    assert 0 < n_win < n  # both kinds were sampled
+
+
+def test_random_plays_straight_small(straight_runner):
+    r = straight_runner
+    rng = random.Random(1)
+    stats = {}
+    for _ in range(12):
+        r.chain(["straight"] * 4, rng, stats)
+    assert len(stats["steps"]) == 48
+    assert max(stats["steps"]) <= r.bound["straight"]
+    assert stats.get(("forward", "none")) and stats.get(("backward", "none"))
+
+
+@pytest.mark.slow
+def test_random_plays_all_moves_small(small_model):
+    r = Runner(small_model, ["straight", "left", "right"])
+    rng = random.Random(2)
+    stats = {}
+    for _ in range(30):
+        r.chain([rng.choice(["straight", "left", "right"]) for _ in range(6)], rng, stats)
+    assert any(k[1] != "none" for k in stats if isinstance(k, tuple))  # lateral shifts happened
+
+
+@pytest.fixture(scope="module")
+def paper_model():
+    from specc.domain.model import Locomotion
+    from specc.locomotion.compose import entry_contract
+    from specc.locomotion.model import build_model
+
+    m = build_model(Locomotion())
+    entry_contract(m)
+    return m
+
+
+@pytest.mark.slow
+def test_random_plays_paper_26x26(paper_model):
+    r = Runner(paper_model, ["straight", "left", "right"])
+    rng = random.Random(3)
+    stats = {}
+    for _ in range(20):
+        r.chain([rng.choice(["straight", "left", "right"]) for _ in range(5)], rng, stats)
+    assert max(stats["steps"]) <= max(r.bound.values())
