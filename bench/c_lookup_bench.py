@@ -172,6 +172,31 @@ def main(argv=None) -> int:
             best_cpu = max(best_cpu, d["calls_per_cpu_second"])
         res["calls_per_second"][variant] = round(best)
         res["calls_per_cpu_second"][variant] = round(best_cpu)
+    if getattr(result, "symbolic", None) is not None:
+        bdir = out / "bdd"
+        bfiles = emit_file([result], source_name="bench", source_sha256=sha256_hex(source),
+                           strategy_form="bdd")
+        write_artifacts(bdir, bfiles)
+        res["bdd_form_bytes"] = {k: len(v) for k, v in sorted(bfiles.items()) if k.endswith((".c", ".h"))}
+        (bdir / "bench.c").write_text(bench_driver(table, cname))
+        exe = bdir / "bench_bdd"
+        tc = time.perf_counter()
+        r = build([bdir / "bench.c", bdir / f"{cname}.c"], exe, ("-std=c99", "-O2"))
+        res["seconds"]["cc_bdd_form_O2"] = round(time.perf_counter() - tc, 3)
+        if r.returncode:
+            print(r.stderr, file=sys.stderr)
+            return 1
+        best = best_cpu = 0.0
+        for _ in range(args.repeat):
+            p = subprocess.run([str(exe), str(args.trace), str(args.seconds)], capture_output=True,
+                               text=True, timeout=300)
+            if p.returncode:
+                print(p.stdout + p.stderr, file=sys.stderr)
+                return 1
+            d = json.loads(p.stdout)
+            best, best_cpu = max(best, d["calls_per_second"]), max(best_cpu, d["calls_per_cpu_second"])
+        res["calls_per_second"]["bdd_form"] = round(best)
+        res["calls_per_cpu_second"]["bdd_form"] = round(best_cpu)
     res["python_table_steps_per_second"] = round(_python_table_rate(out, cname))
     res["seconds"]["total"] = round(time.perf_counter() - t0, 3)
     text = json.dumps(res, indent=1, sort_keys=True)
