@@ -34,7 +34,7 @@ REPORT = "report.json"
 REPORT_FORMAT = "specc-report"
 STRATEGY_FORMS = ("table", "bdd", "auto")
 # auto: the table form up to this many successor entries, the BDD form beyond
-AUTO_TABLE_MAX_EDGES = 4_000_000
+AUTO_TABLE_MAX_EDGES = 2_000_000
 # engine statistics copied into report.json (deterministic ones only; never "seconds")
 REPORT_STATS = ("peak_nodes", "iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
                 "relation_nodes", "winning_states")

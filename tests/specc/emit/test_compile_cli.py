@@ -246,3 +246,18 @@ def test_check_github_annotations(specs, tmp_path, capsys):
     assert main(["compile", "--check", str(spec), "-o", str(out), "--output-format", "github"]) == 1
     lines = capsys.readouterr().out.splitlines()
     assert lines and all(l.startswith("::error file=") and "missing artifact" in l for l in lines)
+
+
+def test_too_large_for_a_table_falls_back_to_the_bdd_form(specs, tmp_path, monkeypatch, capsys):
+    import specc.cli.compile as comp
+    spec, _ = specs
+    monkeypatch.setattr(comp, "MAX_EXPLICIT_NODES", 5)  # corridor has 12 nodes
+    out = tmp_path / "gen"
+    assert main(["compile", str(spec), "-o", str(out)]) == 0
+    assert "BDD form of the C code only" in capsys.readouterr().err
+    assert sorted(p.name for p in (out / "corridor").iterdir()) == \
+        ["corridor.c", "corridor.h", "report.json"]
+    assert 'SPECC_CORRIDOR_FORM "bdd"' in (out / "corridor" / "corridor.h").read_text()
+    assert main(["compile", "--check", str(spec), "-o", str(out)]) == 0
+    # --strategy-form table refuses instead
+    assert main(["compile", str(spec), "-o", str(tmp_path / "t"), "--strategy-form", "table"]) == 2
