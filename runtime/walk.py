@@ -39,6 +39,7 @@ def main(argv=None) -> int:
         if k in met:
             summary[k] = {kk: v for kk, v in met[k].items() if kk != "per_step"}
     summary["real_time_factor"] = timing["real_time_factor"]
+    summary["real_time_factor_cpu"] = timing["real_time_factor_cpu"]
     summary["qp_solve_ms"] = timing["qp_solve_ms"]
     print(json.dumps(summary, sort_keys=True))
     return 0 if met["completed"] else 1

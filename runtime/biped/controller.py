@@ -37,8 +37,9 @@ def rotz(th):
 
 def rot_err(R, Rd):
     """Rotation vector (world frame, small-angle) that takes R toward Rd."""
-    return 0.5 * (np.cross(R[:, 0], Rd[:, 0]) + np.cross(R[:, 1], Rd[:, 1])
-                  + np.cross(R[:, 2], Rd[:, 2]))
+    # 0.5 * sum_i R[:, i] x Rd[:, i]  (written out: numpy.cross is slow for 3-vectors)
+    M = Rd @ R.T
+    return 0.5 * np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
 
 
 def cos_blend(t, T):
@@ -105,7 +106,7 @@ class Gains:
     land_depth: float = 0.0
     rel_com: bool = False
     alip_abs: float = 1.0
-    alip_kpos: float = 0.2
+    alip_kpos: float = 0.0
     centroidal_L: bool = False
     ankle_absorb: float = 0.03
     max_correction: float = 0.3
@@ -192,7 +193,11 @@ class Controller:
         return c, v, Lc
 
     def L_about(self, c, v, Lc, p):
-        L = self.r.mass * np.cross(c - p, v) + (Lc if self.g.centroidal_L else 0.0)
+        a = c - p
+        L = self.r.mass * np.array([a[1] * v[2] - a[2] * v[1], a[2] * v[0] - a[0] * v[2],
+                                    a[0] * v[1] - a[1] * v[0]])
+        if self.g.centroidal_L:
+            L = L + Lc
         return np.array([L[1], -L[0]])   # (L_y, -L_x) = m h (vx, vy) for the LIP
 
     def t_ref(self):

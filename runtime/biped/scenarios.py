@@ -81,9 +81,9 @@ def make_plan(name, feet, h, short=False, opts=None):
     opts = opts or {}
     T = float(opts.get("T", 0.4))
     if name == "stand":
-        pl = P.Plan(feet0=feet, heading0=0.0, steps=[], h=h, t_pre=1.5 if short else 5.0)
+        pl = P.Plan(feet0=feet, heading0=0.0, steps=[], h=h, t_pre=1.0 if short else 5.0)
     elif name == "walk":
-        dist = 1.2 if short else float(opts.get("distance", 10.0))
+        dist = 0.8 if short else float(opts.get("distance", 10.0))
         got = None if opts.get("no_psp") else psp_straight(dist, feet, h)
         if got is not None:
             steps, vap = got
@@ -114,10 +114,12 @@ def make_plan(name, feet, h, short=False, opts=None):
         pl = P.straight(n, 0.3, WIDTH, T, h, feet0=feet)
         pl.t_post = 1.0 if short else 3.0
     elif name == "push":
-        n = 6 if short else 10
+        n = 10 if short else 14
         pl = P.straight(n, float(opts.get("length", 0.25)), WIDTH, T, h, feet0=feet)
     else:
         raise ValueError(name)
+    if short and name != "stand":
+        pl.t_pre, pl.t_post = 0.8, 0.8
     return P.build_reference(pl)
 
 
@@ -131,7 +133,7 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
     ctl = Controller(r, pl, gains=Gains(**opts.get("gains", {})))
     push = None
     if name == "push":
-        k = int(opts.get("push_step", 3))
+        k = int(opts.get("push_step", 3 if short else 5))
         dv = float(opts.get("dv", 0.3))
         direction = opts.get("dir", "y")
         dur = 0.1
@@ -158,15 +160,21 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
         # CoM velocity jump actually produced by the push (measured over the push window)
         lt = np.array(ctl.log.t)
         v = np.array(ctl.log.vel)
+        vr = np.array(ctl.log.vel_ref)
         i0 = int(np.searchsorted(lt, ctl.push[0]))
         i1 = int(np.searchsorted(lt, ctl.push[0] + ctl.push[1]))
         if i1 < len(lt):
-            met["push"]["measured_dv"] = round(float(np.linalg.norm(v[i1, :2] - v[i0, :2])), 4)
+            # velocity change over the push window beyond the plan's own change
+            jump = (v[i1, :2] - v[i0, :2]) - (vr[i1, :2] - vr[i0, :2])
+            met["push"]["measured_dv"] = round(float(np.linalg.norm(jump)), 4)
     timing = {"wall_s": round(res["wall"], 3), "sim_s": round(res["sim_time"], 3),
               "real_time_factor": round(res["sim_time"] / res["wall"], 3),
+              "cpu_s": round(res["cpu"], 3),
+              "real_time_factor_cpu": round(res["sim_time"] / max(res["cpu"], 1e-9), 3),
               "qp_solve_ms": _stats(np.array(ctl.wbc.solve_times) * 1e3),
               "tick_ms": _stats(np.array(ctl.tick_times) * 1e3),
-              "note": "wall-clock numbers; not deterministic"}
+              "note": "wall-clock numbers; not deterministic. real_time_factor_cpu uses the "
+                      "process CPU time (what an unloaded core would give)"}
     if out:
         outp = Path(out)
         outp.mkdir(parents=True, exist_ok=True)

@@ -20,6 +20,7 @@ def run(robot, ctrl, duration: float, ctrl_every: int = 2, on_tick=None, ground_
     m, d = robot.m, robot.d
     n = int(round(duration / m.opt.timestep))
     t0 = time.perf_counter()
+    c0 = time.process_time()
     fell_t = None
     for i in range(n):
         if i % ctrl_every == 0:
@@ -40,4 +41,6 @@ def run(robot, ctrl, duration: float, ctrl_every: int = 2, on_tick=None, ground_
                 fell_t = float(d.time)
                 break
     wall = time.perf_counter() - t0
-    return {"wall": wall, "sim_time": float(d.time), "fell": fell_t is not None, "fell_t": fell_t}
+    cpu = time.process_time() - c0
+    return {"wall": wall, "cpu": cpu, "sim_time": float(d.time), "fell": fell_t is not None,
+            "fell_t": fell_t}

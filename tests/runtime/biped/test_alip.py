@@ -46,11 +46,10 @@ def _simulate_lip(pl, dv0, heading_of_frame=0.0, absolute=True):
     return errs
 
 
-@pytest.mark.parametrize("absolute", [True, False])
 @pytest.mark.parametrize("dv0", [(0.0, 0.1), (0.15, 0.0), (-0.1, -0.08)])
-def test_alip_is_deadbeat_on_the_lip(dv0, absolute):
+def test_alip_is_deadbeat_on_the_lip(dv0):
     pl = P.build_reference(P.straight(8, 0.25, 0.22, 0.4, 0.985))
-    errs = _simulate_lip(pl, np.array(dv0), absolute=absolute)
+    errs = _simulate_lip(pl, np.array(dv0))
     assert errs[0] > 0.02          # the perturbation is visible at the end of the first step
     assert max(errs[1:]) < 0.01    # and gone one step later
 

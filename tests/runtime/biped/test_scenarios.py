@@ -1,0 +1,109 @@
+"""Short versions of every scenario in closed loop (MuJoCo + ALIP + whole-body QP).
+
+Oracles are the simulator state (torso height/attitude, landed sole positions read from MuJoCo)
+against the plan handed to the controller; nothing here re-uses the controller's own estimates.
+"""
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from runtime.biped import model as M
+from runtime.biped import plan as P
+from runtime.biped.controller import Controller
+from runtime.biped.robot import default_map, load, load_default, standing_pose
+from runtime.biped.scenarios import run_scenario
+from runtime.biped.sim import run
+
+
+def _no_fall(met):
+    assert not met["fell"], met["fell_t"]
+    assert met["completed"]
+    assert met["torso_height_min"] > 0.9
+    assert met["torso_tilt_max_deg"] < 10.0
+    assert met["qp_failures"] == 0
+
+
+def test_stand_short():
+    met, _ = run_scenario("stand", short=True)
+    _no_fall(met)
+    assert np.linalg.norm(np.array(met["final_com"][:2])) < 0.01
+
+
+@pytest.mark.parametrize("name", ["walk", "turn"])
+def test_walks_track_footholds_and_apex_velocity(name):
+    met, _ = run_scenario(name, short=True)
+    _no_fall(met)
+    assert met["steps_taken"] == met["steps_planned"]
+    pe = met["placement_error_vs_plan_m"]
+    assert pe["median"] < 0.02 and pe["max"] < 0.05
+    assert met["apex_velocity"]["max_abs_err"] < 0.1
+    if name == "turn":
+        assert abs(met["final_torso_yaw_deg"] - met["final_heading_deg"]) < 5.0
+
+
+def test_stairs_up_short():
+    met, _ = run_scenario("stairs", short=True)
+    _no_fall(met)
+    assert met["steps_taken"] == met["steps_planned"]
+    assert met["placement_height_error_max_m"] < 0.01
+    assert met["final_com"][2] > 1.05     # standing on the 0.1 m platform
+
+
+def test_stop_short():
+    met, _ = run_scenario("stop", short=True)
+    _no_fall(met)
+    assert met["final_com_speed"] < 0.05
+    assert met["com_ref_error_final_m"] < 0.03
+
+
+@pytest.mark.parametrize("direction", ["-y", pytest.param("x", marks=pytest.mark.slow)])
+def test_push_short(direction):
+    met, _ = run_scenario("push", short=True, dv=0.3, dir=direction)
+    _no_fall(met)
+    assert met["push"]["measured_dv"] > 0.15   # the push really changed the CoM velocity
+
+
+def test_metrics_are_deterministic(tmp_path):
+    a, _ = run_scenario("stand", short=True, out=tmp_path / "a", frames=False)
+    b, _ = run_scenario("stand", short=True, out=tmp_path / "b", frames=False)
+    assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
+    assert (tmp_path / "a" / "com_footholds.png").exists()
+    assert (tmp_path / "a" / "velocity_tracking.png").exists()
+
+
+def test_same_controller_runs_a_renamed_model_identically():
+    xml = M.build_xml()
+    mp = default_map()
+    for logical in list(mp["joints"]):
+        new = "X" + logical[::-1]
+        for attr in ("name", "joint", "joint1", "joint2"):
+            xml = xml.replace(f'{attr}="{logical}"', f'{attr}="{new}"')
+        mp["joints"][logical] = new
+    out = []
+    for r in (load_default(), load(xml, mp, xml_string=True)):
+        standing_pose(r, 1.04, foot_y=0.11)
+        feet = {s: r.d.xpos[r.foot[s]] + r.d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s]
+                for s in ("left", "right")}
+        pl = P.build_reference(P.straight(2, 0.1, 0.22, 0.4, float(r.d.subtree_com[1][2]),
+                                          feet0=feet))
+        pl.t_pre = 0.5
+        P.build_reference(pl)
+        ctl = Controller(r, pl)
+        run(r, ctl, 0.9)
+        out.append(r.d.qpos.copy())
+    assert np.array_equal(out[0], out[1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["walk", "turn", "stairs", "stop"])
+def test_full_scenarios(name):
+    met, _ = run_scenario(name, short=False)
+    _no_fall(met)
+    if name in ("walk", "turn"):
+        pe = met["placement_error_vs_plan_m"]
+        assert pe["median"] < 0.02 and pe["max"] < 0.05
+        assert met["apex_velocity"]["max_abs_err"] < 0.1
+    if name == "walk":
+        assert met["distance_x"] > 9.9
