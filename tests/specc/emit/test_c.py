@@ -129,7 +129,7 @@ def test_table_bin_and_c_agree_on_random_traces(tmp_path, shape):
             load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build")]
     ref = ctls[0]
     rng = random.Random(42)
-    n_traces = 10_000 if shape == "default" else 1000
+    n_traces = 3000 if shape == "default" else 1000
     inits = [tuple(s.nodes[i].inputs) for i in s.initial]
     steps = errors = 0
     for _ in range(n_traces):

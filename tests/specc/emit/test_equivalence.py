@@ -183,8 +183,17 @@ def test_own_specs(tmp_path, name, init):
     (game,) = _load_games(p)
     result = _solve(game, init)
     assert result.realizable
-    n = 10_000 if (name.startswith("ring") and init is InitMode.SLUGS) else 2000
-    check_equivalence(result, tmp_path / "out", n_traces=n, seed=1)
+    check_equivalence(result, tmp_path / "out", n_traces=2000, seed=1)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(OWN_SPECS))
+@pytest.mark.parametrize("init", [InitMode.SLUGS, InitMode.ROBOTICS])
+def test_own_specs_10k(tmp_path, name, init):
+    p = tmp_path / name
+    p.write_text(OWN_SPECS[name])
+    (game,) = _load_games(p)
+    check_equivalence(_solve(game, init), tmp_path / "out", n_traces=10_000, seed=11)
 
 
 BENCH = [
@@ -193,11 +202,15 @@ BENCH = [
     "slugs_examples/water_reservoir.structuredslugs",
     "slugs_examples/specification_debugging_examples/multi_robot_scenario.structuredslugs",
     "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
-    "slugs_examples/two_customer_waiter.txt",
 ]
 SLOW_BENCH = [
+    "slugs_examples/two_customer_waiter.txt",
     "slugs_generated/factory_assembly_5x3_1_4errors.slugsin",
     "robot_grid_gr/robot_grid_gr_1.slugsin",
+    "amba_gr1/amba_gr1_2.slugsin",
+    "slugs_examples/fastslow/fastslow_orig.slugsin",
+    "slugs_examples/networks.slugsin",
+    "slugs_generated/factory_assembly_4x3_1_1errors.slugsin",
 ]
 
 
