@@ -12,7 +12,7 @@ from pathlib import Path
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Game
 
-SUFFIXES = (".spec", ".structuredslugs", ".slugsin", ".txt")
+SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt")
 
 
 def load_games(path: str) -> list[Game]:
@@ -25,7 +25,7 @@ def load_games(path: str) -> list[Game]:
     if suffix == ".spec":
         from specc.lang import load_games as load_spec
         return load_spec(path)
-    if suffix == ".structuredslugs":
+    if suffix in (".structuredslugs", ".structureslugs"):  # the latter: SLUGS' examples' typo
         from specc.slugs import read_structuredslugs
         return [read_structuredslugs(path)]
     if suffix in (".slugsin", ".txt"):

@@ -163,14 +163,18 @@ def _reachable(strat):
 def _edge_masks(ctx, strat, reach):
     """For each reachable node u: list of (w, envmask, sysmask) over its edges."""
     out = {}
+    memo: dict = {}
     for u in reach:
         n = strat.nodes[u]
         lst = []
         for w in n.successors:
             m = strat.nodes[w]
-            v = ctx.vals(n.inputs, n.outputs, m.inputs, m.outputs)
-            em = sum(1 << i for i, f in enumerate(ctx.env_live) if f(v))
-            sm = sum(1 << j for j, f in enumerate(ctx.sys_live) if f(v))
+            key = (n.inputs, n.outputs, m.inputs, m.outputs)
+            if key not in memo:
+                v = ctx.vals(*key)
+                memo[key] = (sum(1 << i for i, f in enumerate(ctx.env_live) if f(v)),
+                             sum(1 << j for j, f in enumerate(ctx.sys_live) if f(v)))
+            em, sm = memo[key]
             lst.append((w, em, sm))
         out[u] = lst
     return out
@@ -227,14 +231,20 @@ def check_strategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000):
     reach = _reachable(strat)
     if len(reach) * max(1, len(ctx.X)) > max_moves:
         raise ValueError("game too large for the explicit checker")
+    allowed_in: dict = {}  # state -> set of allowed env moves (nodes share states)
+    edge_ok: dict = {}
     for u in sorted(reach):
         n = nodes[u]
         by_in = {}
         for w in n.successors:
             by_in.setdefault(nodes[w].inputs, []).append(w)
+        key = (n.inputs, n.outputs)
+        if key not in allowed_in:
+            allowed_in[key] = {x2 for x2 in ctx.X
+                               if ctx.env_safe(ctx.vals(n.inputs, n.outputs, x2))}
+        env_ok = allowed_in[key]
         for x2 in ctx.X:
-            v = ctx.vals(n.inputs, n.outputs, x2)
-            allowed = bool(ctx.env_safe(v))
+            allowed = x2 in env_ok
             got = by_in.pop(x2, [])
             if allowed and len(got) != 1:
                 problems.append(f"node {u}: env move {x2} has {len(got)} successors, want 1")
@@ -242,7 +252,11 @@ def check_strategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000):
                 problems.append(f"node {u}: successor(s) {got} for disallowed env move {x2}")
             for w in got:
                 m = nodes[w]
-                if not ctx.sys_safe(ctx.vals(n.inputs, n.outputs, m.inputs, m.outputs)):
+                ek = (key, m.inputs, m.outputs)
+                if ek not in edge_ok:
+                    edge_ok[ek] = bool(ctx.sys_safe(ctx.vals(n.inputs, n.outputs, m.inputs,
+                                                             m.outputs)))
+                if not edge_ok[ek]:
                     problems.append(f"node {u} -> {w}: answer {m.outputs} violates SYS_TRANS")
         if by_in:
             problems.append(f"node {u}: successors with inputs outside the domain")
@@ -291,6 +305,7 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
     reach = _reachable(strat)
     if len(reach) * max(1, len(ctx.Y)) > max_moves:
         raise ValueError("game too large for the explicit checker")
+    answers: dict = {}  # (state, x') -> set of allowed system answers
     for u in sorted(reach):
         n = nodes[u]
         succ = [nodes[w] for w in n.successors]
@@ -314,8 +329,13 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
         by_out = {}
         for m in succ:
             by_out.setdefault(m.outputs, []).append(m.id)
+        key = (n.inputs, n.outputs, x2)
+        if key not in answers:
+            answers[key] = {y2 for y2 in ctx.Y
+                            if ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2))}
+        sys_ok = answers[key]
         for y2 in ctx.Y:
-            allowed = bool(ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2)))
+            allowed = y2 in sys_ok
             got = by_out.pop(y2, [])
             if allowed and len(got) != 1:
                 problems.append(f"node {u}: system answer {y2} has {len(got)} successors, "

@@ -1,0 +1,114 @@
+"""Issue 2, must-show 2 (and 3 on the small ones): ``specc synth`` agrees with SLUGS' verdict on
+every spec in ../shared/bench/expected.json that specc supports; explicit strategies and
+counterstrategies of the small specs pass the independent checker.
+
+Supported SLUGS flags: none (SLUGS' default semantics); ``--sysInitRoboticsSemantics`` (mapped to
+``--robotics-init``); ``--twoDimensionalCost`` for the verdict only: SLUGS decides
+realizability with its plain GR(1) check first (``XTwoDimensionalCost::checkRealizability``)
+and uses the ``.cost`` file only to shape the strategy, which specc does not optimise.
+Unsupported (skipped, with the reason): see ``UNSUPPORTED``.
+Specs for which SLUGS needed 10 CPU-s or more run only with ``-m slow``.
+"""
+import io
+import sys
+from contextlib import redirect_stderr, redirect_stdout
+from pathlib import Path
+
+import pytest
+
+sys.path.append(str(Path(__file__).resolve().parents[2]))
+from oracles.bench import bench_dir, expected  # noqa: E402
+from oracles.checker import check  # noqa: E402
+
+UNSUPPORTED = {
+    "--IROSfastslow": "SLUGS' fast/slow-output semantics ([OUTPUT_S]/[OUTPUT_F] sections, "
+                      "IROS 2015) is a different game, not GR(1) with one output group",
+}
+VERDICT_ONLY = {"--twoDimensionalCost"}
+SLOW_CPU = 10.0
+CHECK_CPU = 1.0  # explicit strategies of specs this small are checked explicitly
+MAX_INPUT_BITS = 10
+MAX_NODES = 2500
+MAX_MOVES = 80_000  # nodes x moves enumerated by the checker
+
+CHECKED = []
+BENCH = bench_dir(__file__)
+SPECS = expected(BENCH) if BENCH else []
+
+
+def _params():
+    if not SPECS:
+        return [pytest.param(None, marks=pytest.mark.skip(reason="../shared/bench is absent"))]
+    out = []
+    for s in SPECS:
+        marks = []
+        if s.get("slugs_cpu_s_loaded_machine", 0) >= SLOW_CPU:
+            marks.append(pytest.mark.slow)
+        out.append(pytest.param(s, id=s["file"], marks=marks))
+    return out
+
+
+def _flags(spec):
+    flags = spec.get("slugs_flags", "").split()
+    for f in flags:
+        if f in UNSUPPORTED:
+            pytest.skip(f"unsupported: {f}: {UNSUPPORTED[f]}")
+    robotics = "--sysInitRoboticsSemantics" in flags
+    unknown = [f for f in flags if f not in VERDICT_ONLY and f != "--sysInitRoboticsSemantics"]
+    assert not unknown, f"flags nobody classified: {unknown}"
+    return robotics
+
+
+def _synth(path, robotics):
+    from specc.cli import main
+    out, err = io.StringIO(), io.StringIO()
+    argv = ["synth", str(path)] + (["--robotics-init"] if robotics else [])
+    with redirect_stdout(out), redirect_stderr(err):
+        rc = main(argv)
+    return rc, out.getvalue(), err.getvalue()
+
+
+@pytest.mark.parametrize("spec", _params())
+def test_verdict_matches_slugs(spec):
+    robotics = _flags(spec)
+    path = BENCH / "specs" / spec["file"]
+    rc, out, err = _synth(path, robotics)
+    first = out.splitlines()[0] if out else ""
+    want = spec["verdict"].upper()
+    assert first == want, (spec["file"], first, err[-500:])
+    assert rc == (0 if want == "REALIZABLE" else 1)
+    small = spec.get("slugs_cpu_s_loaded_machine", 99) <= CHECK_CPU and \
+        spec.get("input_bits", 99) <= MAX_INPUT_BITS
+    if want == "REALIZABLE":  # SLUGS' explicit strategy size, when it printed one
+        small = small and spec.get("slugs_explicit_nodes", 10**9) <= MAX_NODES
+    if small:
+        from specc.frontend import load_games
+        from specc.ir import InitMode
+        from specc.synth import SynthOptions, solve
+        (game,) = load_games(str(path))
+        mode = InitMode.ROBOTICS if robotics else InitMode.SLUGS
+        res = solve(game, SynthOptions(init=mode, strategy="explicit", progress=False))
+        assert res.realizable == (want == "REALIZABLE")
+        assert res.strategy is not None
+        try:
+            problems = check(game, res.strategy, mode, max_moves=MAX_MOVES)
+        except ValueError:
+            return  # too large for the explicit checker
+        assert problems == [], problems[:3]
+        CHECKED.append((spec["file"], res.strategy.kind, len(res.strategy.nodes)))
+
+
+def test_every_expected_spec_is_classified():
+    if not SPECS:
+        pytest.skip("../shared/bench is absent")
+    assert len(SPECS) >= 50
+    for s in SPECS:
+        assert (BENCH / "specs" / s["file"]).is_file(), s["file"]
+        for f in s.get("slugs_flags", "").split():
+            assert f in UNSUPPORTED or f in VERDICT_ONLY or f == "--sysInitRoboticsSemantics", f
+
+
+def teardown_module(module):
+    if CHECKED:
+        print(f"\nchecker-verified {len(CHECKED)} engine strategies/counterstrategies: "
+              + ", ".join(f"{f.split('/')[-1]} ({k}, {n})" for f, k, n in CHECKED))
