@@ -24,9 +24,11 @@ def add_arguments(parser) -> None:
                         help="diagnostics format")
 
 
-def game_to_json(game) -> dict:
+def game_to_json(game, base: str = ".") -> dict:
     """The game as JSON data: variables, and per section its clauses, with expressions as one
-    node table (children before parents; shared sub-formulas appear once)."""
+    node table (children before parents; shared sub-formulas appear once). Span paths are
+    relative to ``base`` (the exported file's folder): no absolute paths."""
+    import os
     from specc.ir import expr as X
 
     ids: dict = {}
@@ -59,7 +61,7 @@ def game_to_json(game) -> dict:
             sp = c.span
             out.append({"expr": ids[id(c.expr)], "label": c.label,
                         "span": None if sp is None else
-                        {"path": sp.path, "line": sp.line, "col": sp.col,
+                        {"path": _rel(sp.path, base), "line": sp.line, "col": sp.col,
                          "end_line": sp.end_line, "end_col": sp.end_col}})
         sections[s] = out
     from specc import __version__
@@ -70,11 +72,19 @@ def game_to_json(game) -> dict:
                      if isinstance(v, (str, int, float, bool))}}
 
 
-def export_text(game, fmt: str) -> str:
+def _rel(path: str, base: str) -> str:
+    import os
+    try:
+        return os.path.relpath(path, base).replace(os.sep, "/")
+    except ValueError:
+        return os.path.basename(path)
+
+
+def export_text(game, fmt: str, base: str = ".") -> str:
     from specc.diagnostics import Diagnostic, SpeccError
 
     if fmt == "json":
-        return json.dumps(game_to_json(game), indent=1, sort_keys=True) + "\n"
+        return json.dumps(game_to_json(game, base), indent=1, sort_keys=True) + "\n"
     if fmt in ("slugsin", "structuredslugs"):
         try:
             import specc.slugs as slugs
@@ -84,13 +94,9 @@ def export_text(game, fmt: str) -> str:
                                                  "build (specc.slugs has no writer)",
                                         help="use --format json")) from None
         return fn(game)
-    # dot: solve, then draw the strategy
-    from specc.synth import SynthOptions, solve
-    r = solve(game, SynthOptions(strategy="explicit"))
-    from specc.emit import dot as D
-    from specc.emit import table as T
-    raise SpeccError(Diagnostic("E0601", "export to dot: use `specc compile --dot`",
-                                help="the dot drawing is written with the other artifacts"))
+    raise SpeccError(Diagnostic("E0601", "export to dot draws a strategy: use "
+                                         "`specc compile FILE -o DIR --dot`",
+                                help="compile writes <game>.dot with the other artifacts"))
 
 
 def run(args) -> int:
@@ -108,7 +114,8 @@ def run(args) -> int:
             raise SpeccError(Diagnostic("E0602", f"no game named {args.game!r} in {args.file}",
                                         help="games: " + ", ".join(g.name for g in games)))
         game = named[0]
-    text = export_text(game, args.format)
+    import os
+    text = export_text(game, args.format, os.path.dirname(args.file) or ".")
     if args.output:
         from specc.atomic import write_atomic
         write_atomic(args.output, text)

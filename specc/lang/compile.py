@@ -150,6 +150,7 @@ class _Checker:
         self.spec_name = ""
         self.root: Optional[A.SourceFile] = None
         self.seq: list = []
+        self.root_dir = "."
 
     # --- diagnostics
     def span(self, sp, file=None) -> Optional[Span]:
@@ -169,6 +170,15 @@ class _Checker:
         pool |= set(extra)
         m = difflib.get_close_matches(name, sorted(pool), n=1, cutoff=0.6)
         return m[0] if m else ""
+
+    def relpath(self, path: str) -> str:
+        """``path`` relative to the checked file's folder (labels must not depend on the
+        current directory or record absolute paths)."""
+        try:
+            rel = os.path.relpath(path, self.root_dir)
+        except ValueError:
+            rel = os.path.basename(path)
+        return rel.replace(os.sep, "/")
 
     # --- the iterative driver
     def run(self, node, env, primed=False, hint=None) -> V:
@@ -767,7 +777,7 @@ class _Checker:
                          body.sp, help="compare the value with something, e.g. `pos == 3`")
             return None
         label = (f"{cl.kind} '{cl.label}'" if cl.label
-                 else f"{cl.kind} at {self.file.path}:{cl.sp[0]}")
+                 else f"{cl.kind} at {self.relpath(self.file.path)}:{cl.sp[0]}")
         return section, Clause(v.ir, self.span(cl.sp), label)
 
 
@@ -843,6 +853,7 @@ def _load_files(root: str, ck: _Checker):
 def _analyse(path: str, with_games: bool, domain_only: bool = False):
     """Run every check on one root file. Returns (checker, domain, game or None)."""
     ck = _Checker()
+    ck.root_dir = os.path.dirname(path) or "."
     files = _load_files(path, ck)
     if not files:
         return ck, None, None
@@ -989,6 +1000,9 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
                 lst.append(typ)
 
 
+_NAV_VARS: dict = {}  # (repr(domain), name) -> navigation variables, for repeated checks
+
+
 def _navigation(ck: _Checker, domain, name, with_games):
     """Add the navigation stage's variables to the scope; return its game when lowering."""
     try:
@@ -997,8 +1011,11 @@ def _navigation(ck: _Checker, domain, name, with_games):
         if e.name and e.name.startswith("specc.domain"):
             return None
         raise
+    key = (repr(domain), name)
     try:
-        if not with_games and hasattr(nav, "navigation_variables"):
+        if not with_games and key in _NAV_VARS:
+            variables, game = _NAV_VARS[key], None
+        elif not with_games and hasattr(nav, "navigation_variables"):
             variables = nav.navigation_variables(domain, name)
             game = None
         else:
@@ -1007,6 +1024,9 @@ def _navigation(ck: _Checker, domain, name, with_games):
     except SpeccError as e:
         ck.diags.extend(e.diagnostics)
         return None
+    _NAV_VARS[key] = tuple(variables)
+    while len(_NAV_VARS) > 16:
+        _NAV_VARS.pop(next(iter(_NAV_VARS)))
     for v in variables:
         if v.name in ck.vars:
             uv = ck.vars[v.name]
