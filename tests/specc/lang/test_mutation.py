@@ -81,6 +81,8 @@ def check_once(root: Path, rel: str) -> tuple[int, str]:
 
 def assert_well_formed(rc: int, text: str, mutant: str):
     assert rc in (0, 1), f"exit {rc}\n{text}\n--- mutant:\n{mutant}"
+    for internal in ("__ANON", "$END", "Traceback", "internal error"):
+        assert internal not in text, f"{internal!r} shown to the user\n{text}"
     for line in text.splitlines():
         if line.startswith("Found ") or line == "All checks passed.":
             continue
