@@ -198,6 +198,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         "peak_nodes": max(lim.peak, mgr.peak_nodes()),
         "iterations": fp.iterations,
         "cpre_steps": fp.cpre_steps,
+        "round_steps": getattr(fp, "round_steps", None),
         "strategy_nodes": symbolic.nodes() if symbolic is not None else None,
         "explicit_nodes": len(strategy) if strategy is not None else None,
         "relation_nodes": list(rel.relation_nodes()),

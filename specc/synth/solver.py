@@ -274,11 +274,14 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
     n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
     Z = mgr.true
     recycled: dict = {}
+    converged: dict = {}
     layers = [None] * n_goals
     it = 0
     steps = 0
+    round_steps = []
     while True:
         it += 1
+        round_steps.append(steps)
         Z_old = Z
         Z_round = Z
         new_Z = mgr.true
@@ -289,6 +292,7 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
             Y = mgr.false
             r = 0
             rec = [] if record else None
+            conv = True
             while True:
                 Yp = rel.primed(Y)
                 A = rel.esys(GZ | Yp) if not plain else None
@@ -299,7 +303,11 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                         X = mgr.true
                     else:
                         prev = recycled.get(key)
-                        X = mgr.true if prev is None else prev[min(r, len(prev) - 1)]
+                        if prev is None or (r >= len(prev) and not converged.get(j)):
+                            X = mgr.true
+                        else:
+                            # the previous Y loop converged: its last X is the fixpoint value
+                            X = prev[min(r, len(prev) - 1)]
                     nA = ~rel.env_live[i]
                     while True:
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
@@ -323,7 +331,13 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                     break
                 Y = Ynew
                 r += 1
+                if not plain and (Zc & ~Y) == mgr.false:
+                    # Y already covers Z: further layers only add states outside Z, which
+                    # neither the update Z & Y nor the strategy (played inside Z) can use
+                    conv = False
+                    break
             if not plain:
+                converged[j] = conv
                 for i in range(n_asm):
                     recycled[(j, i)] = recycled.pop(("new", j, i))
             layers[j] = rec
@@ -339,7 +353,9 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                 return Fixpoint(Z, layers, it, steps, False, complete=False)
         if Z == Z_old:
             break
-    return Fixpoint(Z, layers, it, steps, init_ok(rel, Z, opts.init))
+    fp = Fixpoint(Z, layers, it, steps, init_ok(rel, Z, opts.init))
+    fp.round_steps = [b - a for a, b in zip(round_steps, round_steps[1:] + [steps])]
+    return fp
 
 
 @dataclass

@@ -172,10 +172,8 @@ class _Layout:
         out = np.zeros((bits.shape[0], len(w)), dtype=np.int64)
         c = 0
         for n, (k, lo) in enumerate(w):
-            val = np.zeros(bits.shape[0], dtype=np.int64)
-            for b in range(k):
-                val |= bits[:, c + b].astype(np.int64) << b
-            out[:, n] = val + lo
+            weights = np.int64(1) << np.arange(k, dtype=np.int64)
+            out[:, n] = bits[:, c:c + k].astype(np.int64) @ weights + lo
             c += k
         return out
 
@@ -183,11 +181,39 @@ class _Layout:
 def _keys(*arrays) -> list:
     if arrays[0].shape[0] == 0:
         return []
+    return [bytes(r) for r in _packed(*arrays)]
+
+
+def _packed(*arrays) -> np.ndarray:
+    if arrays[0].shape[0] == 0:
+        return np.zeros((0, 1), dtype=np.uint8)
     m = np.concatenate([a.astype(np.uint8).reshape(a.shape[0], -1) for a in arrays], axis=1)
     packed = np.packbits(m, axis=1)
     if packed.shape[1] == 0:
-        return [b""] * m.shape[0]
-    return [bytes(r) for r in packed]
+        packed = np.zeros((m.shape[0], 1), dtype=np.uint8)
+    return np.ascontiguousarray(packed)
+
+
+def _intern(ids: dict, packed: np.ndarray):
+    """Map each row of ``packed`` to a node id; unseen rows get new ids in order of first
+    occurrence. Returns (child ids per row, row indices of the new nodes in id order)."""
+    E = packed.shape[0]
+    if E == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    v = packed.view(np.dtype((np.void, packed.shape[1]))).ravel()
+    uniq, first, inv = np.unique(v, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")
+    uid = np.empty(len(uniq), dtype=np.int64)
+    new_rows = []
+    for u in order.tolist():
+        key = uniq[u].tobytes()
+        c = ids.get(key)
+        if c is None:
+            c = len(ids)
+            ids[key] = c
+            new_rows.append(first[u])
+        uid[u] = c
+    return uid[inv.ravel()], np.array(new_rows, dtype=np.int64)
 
 
 def _sort_rows(values: np.ndarray, first: np.ndarray | None = None) -> np.ndarray:
@@ -231,13 +257,13 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
     node_out: list = []
     node_goal: list = []
     succ: list = []
-    for key in _keys(U, np.zeros((len(U), 1), dtype=np.uint8)):
-        ids[key] = len(ids)
+    goal_bits = max(1, (max(n, 2) - 1).bit_length())
+    _, nr0 = _intern(ids, _packed(U, np.zeros((len(U), goal_bits), dtype=np.uint8)))
+    assert len(nr0) == len(U)
     node_in.extend(map(tuple, vin.tolist()))
     node_out.extend(map(tuple, vout.tolist()))
     node_goal.extend([0] * len(U))
     initial = tuple(range(len(U)))
-    goal_bits = max(1, (max(n, 2) - 1).bit_length())
 
     F = U
     Fg = np.zeros(len(U), dtype=np.int64)
@@ -266,22 +292,12 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
         vin2 = L.decode(xpb, L.win)
         order = _sort_rows(vin2, par)
         par, xpb, ypb, g2, vin2 = par[order], xpb[order], ypb[order], g2[order], vin2[order]
-        vout2 = L.decode(ypb, L.wout)
         gb = ((g2[:, None] >> np.arange(goal_bits)) & 1).astype(np.uint8)
-        keys = _keys(xpb, ypb, gb)
-        new_rows = []
-        child = np.empty(E, dtype=np.int64)
-        vin2l, vout2l, g2l = vin2.tolist(), vout2.tolist(), g2.tolist()
-        for e, key in enumerate(keys):
-            c = ids.get(key)
-            if c is None:
-                c = len(ids)
-                ids[key] = c
-                new_rows.append(e)
-                node_in.append(tuple(vin2l[e]))
-                node_out.append(tuple(vout2l[e]))
-                node_goal.append(g2l[e])
-            child[e] = c
+        child, nr = _intern(ids, _packed(xpb, ypb, gb))
+        if len(nr):
+            node_in.extend(map(tuple, vin2[nr].tolist()))
+            node_out.extend(map(tuple, L.decode(ypb[nr], L.wout).tolist()))
+            node_goal.extend(g2[nr].tolist())
         # successors of the frontier nodes, in frontier order
         bounds = np.searchsorted(par, np.arange(len(F) + 1))
         cl = child.tolist()
@@ -291,7 +307,6 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
             raise SpeccError(Diagnostic(
                 "E0904", f"explicit strategy exceeds {max_nodes} nodes",
                 help="use --strategy symbolic, or raise the limit"))
-        nr = np.array(new_rows, dtype=np.int64)
         F = np.concatenate([xpb[nr], ypb[nr]], axis=1) if len(nr) else F[:0]
         Fg = g2[nr] if len(nr) else Fg[:0]
     nodes = [Node(id=k, goal=node_goal[k], inputs=node_in[k], outputs=node_out[k],
@@ -435,21 +450,13 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
         order = _sort_rows(vout2, par)
         par, nxt, jj, ii, vin2, vout2 = (par[order], nxt[order], jj[order], ii[order],
                                          vin2[order], vout2[order])
-        keys = _keys(nxt, mem_bits(jj, ii))
-        child = []
-        new_rows = []
-        vin2l, vout2l = vin2.tolist(), vout2.tolist()
-        for e, key in enumerate(keys):
-            c = ids.get(key)
-            if c is None:
-                c = len(ids)
-                ids[key] = c
-                new_rows.append(e)
-                node_in.append(tuple(vin2l[e]))
-                node_out.append(tuple(vout2l[e]))
-                node_goal.append(int(max(jj[e], 0)))
-                node_rank.append(int(ii[e]))
-            child.append(c)
+        child, nr = _intern(ids, _packed(nxt, mem_bits(jj, ii)))
+        child = child.tolist()
+        if len(nr):
+            node_in.extend(map(tuple, vin2[nr].tolist()))
+            node_out.extend(map(tuple, vout2[nr].tolist()))
+            node_goal.extend(np.maximum(jj[nr], 0).tolist())
+            node_rank.extend(ii[nr].tolist())
         b = np.searchsorted(par, np.arange(len(F) + 1))
         for f in range(len(F)):
             succ.append(tuple(child[b[f]:b[f + 1]]))
@@ -457,7 +464,6 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
             raise SpeccError(Diagnostic(
                 "E0904", f"explicit counterstrategy exceeds {max_nodes} nodes",
                 help="use --strategy none, or raise the limit"))
-        nr = np.array(new_rows, dtype=np.int64)
         if len(nr):
             F, Fj, Fi = nxt[nr], jj[nr], ii[nr]
         else:

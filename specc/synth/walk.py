@@ -36,6 +36,64 @@ class Graph:
         node0, neg0 = self.exp.roots[root]
         M = known.shape[0]
         nf = len(free_levels)
+        if nf > 62:
+            return self._enumerate_wide(root, known, known_levels, free_levels)
+        kcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
+        kcol[known_levels] = np.arange(len(known_levels))
+        fcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
+        fcol[free_levels] = np.arange(nf)
+        row = np.arange(M, dtype=np.int64)
+        node = np.full(M, node0, dtype=np.int64)
+        neg = np.full(M, bool(neg0), dtype=bool)
+        code = np.zeros(M, dtype=np.int64)
+        if node0 == 0 and neg0:
+            return row[:0], np.zeros((0, nf), dtype=np.uint8)
+        levels = sorted(set(np.unique(self.pos[1:]).tolist()) | set(free_levels.tolist()))
+        for lev in levels:
+            if len(row) == 0:
+                break
+            p = self.pos[node]
+            at = p == lev
+            if fcol[lev] >= 0:
+                bitv = np.int64(1) << np.int64(fcol[lev])
+                # rows testing lev: split by child; other rows: don't care, both values
+                sel = node[at]
+                lo_n, hi_n = self.lo[sel], self.hi[sel]
+                lo_g = neg[at] ^ self.lo_neg[sel]
+                hi_g = neg[at] ^ self.hi_neg[sel]
+                dc = ~at
+                parts_row = [row[at], row[at], row[dc], row[dc]]
+                parts_node = [lo_n, hi_n, node[dc], node[dc]]
+                parts_neg = [lo_g, hi_g, neg[dc], neg[dc]]
+                parts_code = [code[at], code[at] | bitv, code[dc], code[dc] | bitv]
+                row = np.concatenate(parts_row)
+                node = np.concatenate(parts_node)
+                neg = np.concatenate(parts_neg)
+                code = np.concatenate(parts_code)
+                keep = ~((node == 0) & neg)
+                if not keep.all():
+                    row, node, neg, code = row[keep], node[keep], neg[keep], code[keep]
+            elif at.any():
+                kc = kcol[lev]
+                if kc < 0:
+                    raise ValueError(f"BDD depends on unassigned level {lev}")
+                sel = node[at]
+                b = known[row[at], kc].astype(bool)
+                node[at] = np.where(b, self.hi[sel], self.lo[sel])
+                neg[at] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
+                keep = ~((node == 0) & neg)
+                if not keep.all():
+                    row, node, neg, code = row[keep], node[keep], neg[keep], code[keep]
+        # keep the rows in input order (stable), as callers group by parent
+        order = np.argsort(row, kind="stable")
+        row, code = row[order], code[order]
+        fb = ((code[:, None] >> np.arange(nf, dtype=np.int64)) & 1).astype(np.uint8)
+        return row, fb
+
+    def _enumerate_wide(self, root, known, known_levels, free_levels):
+        node0, neg0 = self.exp.roots[root]
+        M = known.shape[0]
+        nf = len(free_levels)
         kcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
         kcol[known_levels] = np.arange(len(known_levels))
         fcol = np.full(self.nlevels + 1, -1, dtype=np.int64)
@@ -44,9 +102,8 @@ class Graph:
         node = np.full(M, node0, dtype=np.int64)
         neg = np.full(M, bool(neg0), dtype=bool)
         fb = np.zeros((M, nf), dtype=np.uint8)
-        if node0 == 0:
-            if neg0:
-                return row[:0], fb[:0]
+        if node0 == 0 and neg0:
+            return row[:0], fb[:0]
         levels = sorted(set(np.unique(self.pos[1:]).tolist()) | set(free_levels.tolist()))
         for lev in levels:
             if len(row) == 0:
@@ -55,7 +112,6 @@ class Graph:
             at = p == lev
             if fcol[lev] >= 0:
                 c = fcol[lev]
-                # duplicate every row: rows testing lev branch, others are don't-care
                 n = len(row)
                 node2 = np.concatenate([node, node])
                 neg2 = np.concatenate([neg, neg])
@@ -81,9 +137,8 @@ class Graph:
                 keep = ~((node == 0) & neg)
                 if not keep.all():
                     row, node, neg, fb = row[keep], node[keep], neg[keep], fb[keep]
-        # remaining rows end at TRUE
-        assert (node == 0).all()
-        return row, fb
+        order = np.argsort(row, kind="stable")
+        return row[order], fb[order]
 
     def evaluate(self, root: int, known: np.ndarray, known_levels: np.ndarray) -> np.ndarray:
         """Truth value of root for every row of ``known``."""

@@ -1,0 +1,96 @@
+"""``specc synth`` and ``specc bench``: output contract and exit codes."""
+import json
+
+import pytest
+
+from specc.cli import main
+
+REAL = """[INPUT]
+door
+
+[OUTPUT]
+pos:0...3
+
+[SYS_INIT]
+pos = 0
+
+[SYS_TRANS]
+pos' = pos | pos' = pos + 1 | pos' + 1 = pos
+door' -> !(pos' = 2)
+
+[ENV_LIVENESS]
+!door
+
+[SYS_LIVENESS]
+pos = 3
+pos = 0
+"""
+
+UNREAL = REAL.replace("[ENV_LIVENESS]\n!door\n", "")
+
+
+def write(tmp_path, text, name="g.structuredslugs"):
+    p = tmp_path / name
+    p.write_text(text)
+    return str(p)
+
+
+def test_realizable_first_line_and_exit(tmp_path, capsys):
+    f = write(tmp_path, REAL)
+    assert main(["synth", f]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "REALIZABLE"
+    assert any("peak BDD nodes" in line for line in out)
+    assert out[-1].startswith("semantics: GR(1), Mealy")
+
+
+def test_unrealizable_exit_1_and_counterstrategy(tmp_path, capsys):
+    f = write(tmp_path, UNREAL)
+    o = tmp_path / "cs.json"
+    assert main(["synth", f, "-o", str(o), "--json-strategy"]) == 1
+    assert capsys.readouterr().out.splitlines()[0] == "UNREALIZABLE"
+    d = json.loads(o.read_text())
+    assert d["kind"] == "counterstrategy" and d["nodes"]
+
+
+def test_explicit_strategy_json_is_deterministic(tmp_path, capsys):
+    f = write(tmp_path, REAL)
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    assert main(["synth", f, "-o", str(a), "--json-strategy", "--bias-for-action"]) == 0
+    assert main(["synth", f, "-o", str(b), "--json-strategy", "--bias-for-action",
+                 "--backend", "autoref"]) == 0
+    assert a.read_bytes() == b.read_bytes()
+    d = json.loads(a.read_text())
+    assert d["kind"] == "strategy" and len(d["nodes"]) >= 4
+
+
+def test_slugs_json_output(tmp_path, capsys):
+    pytest.importorskip("specc.slugs")
+    from specc import slugs
+    if not hasattr(slugs, "strategy_to_slugs_json"):
+        pytest.skip("specc.slugs.strategy_to_slugs_json not available yet")
+    f = write(tmp_path, REAL)
+    o = tmp_path / "s.json"
+    assert main(["synth", f, "-o", str(o), "--robotics-init"]) == 0
+    assert json.loads(o.read_text())
+
+
+def test_errors_exit_2(tmp_path, capsys):
+    assert main(["synth", str(tmp_path / "missing.slugsin")]) == 2
+    f = write(tmp_path, "[INPUT]\nx\n[SYS_TRANS]\n(x & \n")
+    assert main(["synth", f]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "g.structuredslugs" in err
+    f = write(tmp_path, REAL)
+    assert main(["synth", f, "--timeout", "0"]) == 2
+    assert "timed out" in capsys.readouterr().err
+    assert main(["synth", f, "--node-limit", "3"]) == 2
+    assert "node limit" in capsys.readouterr().err
+
+
+def test_bench_on_files(tmp_path, capsys):
+    f = write(tmp_path, REAL)
+    assert main(["bench", f, "--json"]) == 0
+    row = json.loads(capsys.readouterr().out.splitlines()[0])
+    assert row["verdict"] == "realizable" and row["baseline_cpu"] is not None
+    assert {"parse", "build", "fixpoint", "strategy", "peak_nodes"} <= set(row)
