@@ -16,7 +16,7 @@ from importlib import resources
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.emit.c import (
-    ERROR_CODES, _array, _fill, _index_macros, _template, c_comment, c_int, c_string, var_doc,
+    ERROR_CODES, _array, _fill, _wrap, _index_macros, _template, c_comment, c_int, c_string, var_doc,
 )
 from specc.emit.table import INT32_MAX, INT32_MIN, VERSION, compiler_id
 
@@ -163,7 +163,7 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         "cname": cname, "CNAME": cname.upper(), "game_c": c_comment(result.game.name),
         "generator": compiler_id(), "sha": source_sha256, "format_version": VERSION,
         "n_nodes": n_nodes, "n_goals": ng, "n_inputs": ni, "n_outputs": no,
-        "semantics_c": c_comment(semantics), "var_doc": var_doc(view),
+        "semantics_c": _wrap(c_comment(semantics)), "var_doc": var_doc(view),
         "index_macros": _index_macros(cname, view), "form": "bdd", "state_size": 4 * words,
         "state_words": words,
         "form_doc": f"BDD form, {len(var)} BDD nodes"

@@ -58,6 +58,12 @@ def c_comment(s: str) -> str:
     return s.replace("*/", "* /").replace("/*", "/ *").replace("??", "?\\?")
 
 
+def _wrap(text: str) -> str:
+    """A long comment paragraph wrapped to 96 columns, continuation lines starting with ` * `."""
+    import textwrap
+    return "\n *   ".join(textwrap.wrap(text, 84, break_on_hyphens=False))
+
+
 def c_int(v: int) -> str:
     if v == INT32_MIN:
         return "(-2147483647 - 1)"
@@ -218,7 +224,7 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
         "cname": cname, "CNAME": up, "game_c": c_comment(t.game), "generator": compiler_id(),
         "sha": source_sha256, "format_version": VERSION, "n_nodes": n, "n_goals": t.n_goals,
         "n_inputs": ni, "n_outputs": no, "form": "table", "state_size": 8, "state_words": 2,
-        "form_doc": f"table form, {n} nodes.", "state_doc": "the current strategy node", "semantics_c": c_comment(semantics),
+        "form_doc": f"table form, {n} nodes.", "state_doc": "the current strategy node", "semantics_c": _wrap(c_comment(semantics)),
         "var_doc": var_doc(t), "index_macros": _index_macros(cname, t),
         "key_t": key_t, "node_t": _uint_type(max(n - 1, 0)), "out_t": _int_type(out_lo, out_hi),
         "goal_t": _uint_type(max(int(t.goal.max()) if n else 0, 0)), "magic": magic,
