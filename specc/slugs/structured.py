@@ -181,8 +181,9 @@ def _is_prefix_line(toks, scope: _Scope) -> bool:
     return depth == 1
 
 
-def _prime(expr, path, sp):
-    """Rebuild ``expr`` with every variable primed (iteratively); error if one already is."""
+def _prime(expr, path, sp, check=None):
+    """Rebuild ``expr`` with every variable primed (iteratively); error if one already is.
+    ``check(name)`` vets each newly primed variable against the section."""
     from specc.ir import postorder, Ite
     done = {}
     for node in postorder(expr):
@@ -190,6 +191,8 @@ def _prime(expr, path, sp):
             if node.primed:
                 raise error("E0110", f"{node.name}' is primed inside next(...)", sp,
                             "write either x' or next(x), not both")
+            if check is not None:
+                check(node.name)
             done[id(node)] = Var(node.name, True)
         elif isinstance(node, Const):
             done[id(node)] = node
@@ -242,7 +245,11 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                 if a[2]:
                     raise error("E0110", "nested next operators", s,
                                 "GR(1) transition formulas look one step ahead only")
-                operands.append((_prime(a[0], path, s), a[1], True, col, a[4]))
+                def vet(name, s=s):
+                    v = scope.vars.get(name)
+                    if v is not None:
+                        _check_allowed(v.owner, True, section, f"next({name})", s)
+                operands.append((_prime(a[0], path, s, vet), a[1], True, col, a[4]))
             elif canon == "neg":
                 need(a, "i", "unary '-'")
                 e = a[0]

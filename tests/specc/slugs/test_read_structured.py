@@ -125,6 +125,8 @@ def test_infix_diagnostics(line, code, col):
     ("[INPUT]\na\n[OUTPUT]\na\n", "E0106"),
     ("[INPUT]\na\n[ENV_TRANS]\nc' & a\n[OUTPUT]\nc\n", "E0103"),
     ("[INPUT]\na\n[ENV_INIT]\nc\n[OUTPUT]\nc\n", "E0103"),
+    ("[INPUT]\na\n[ENV_TRANS]\nX (c & a)\n[OUTPUT]\nc\n", "E0103"),
+    ("[INPUT]\na\n[SYS_INIT]\nnext(a)\n[OUTPUT]\nc\n", "E0103"),
 ])
 def test_declaration_diagnostics(decl, code):
     with pytest.raises(SpeccError) as ei:

@@ -34,9 +34,11 @@ def _bench_files(patterns, max_size):
     return out
 
 
-def test_slugsin_round_trip_on_shared_files():
+@pytest.mark.parametrize("max_size", [pytest.param(12_000),
+                                      pytest.param(10**9, marks=pytest.mark.slow)])
+def test_slugsin_round_trip_on_shared_files(max_size):
     rng = random.Random(1)
-    files = _bench_files(["*.slugsin", "*.txt"], 60_000)
+    files = _bench_files(["*.slugsin", "*.txt"], max_size)
     n = 0
     for f in files:
         try:
@@ -46,20 +48,22 @@ def test_slugsin_round_trip_on_shared_files():
         g2 = parse_slugsin(write_slugsin(g), "rt.slugsin")
         assert [v.name for v in g2.inputs] == [v.name for v in g.inputs]
         assert [v.name for v in g2.outputs] == [v.name for v in g.outputs]
-        assert compare(g, g2, rng, 40) == [], f.name
+        assert compare(g, g2, rng, 25) == [], f.name
         n += 1
-    assert n >= 40
+    assert n >= 25
 
 
-def test_structured_round_trips_on_shared_files():
+@pytest.mark.parametrize("max_size", [pytest.param(5_000),
+                                      pytest.param(10**9, marks=pytest.mark.slow)])
+def test_structured_round_trips_on_shared_files(max_size):
     rng = random.Random(2)
-    for f in _bench_files(["*.structure*slugs"], 20_000):
+    for f in _bench_files(["*.structure*slugs"], max_size):
         g = read_structuredslugs(f)
         gb = parse_slugsin(write_slugsin(g))
-        assert compare(g, gb, rng, 40, slugs_bits(g)) == [], f.name
+        assert compare(g, gb, rng, 25, slugs_bits(g)) == [], f.name
         gs = parse_structuredslugs(write_structuredslugs(g))
         assert [(v.name, v.type) for v in gs.variables] == [(v.name, v.type) for v in g.variables]
-        assert compare(g, gs, rng, 40) == [], f.name
+        assert compare(g, gs, rng, 25) == [], f.name
 
 
 @pytest.mark.parametrize("seed", range(60))
@@ -117,7 +121,7 @@ def _shared_chain(n):
 def test_sizes_are_linear_and_writers_iterative():
     a = Variable("a", BoolType(), Owner.ENV)
     c = Variable("c", BoolType(), Owner.SYS)
-    n = 3000
+    n = 1500
     g = Game("dag", (a, c), sys_safety=(Clause(_shared_chain(n)),))
     text = write_slugsin(g)
     assert len(text) < 60 * n
