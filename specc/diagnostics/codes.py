@@ -124,6 +124,11 @@ and `next` are not allowed there."""),
     "E1212": ("duplicate label", """\
 Clause labels (`guarantee no_collision: always ...;`) name clauses in reports, strategies and
 unrealizability cores, so each label is used once."""),
+    "E1213": ("expansion too large", """\
+Quantifiers and definitions are expanded in place, so `forall i in 0..999: forall j in 0..999: F`
+makes a million copies of F, and a definition that uses a parameter twice, nested twenty deep,
+makes a million copies of its argument. specc stops at a million quantifier copies (or 50 million
+evaluation steps per formula). Use smaller ranges, or introduce variables for shared parts."""),
     "W1201": ("unused variable", """\
 The variable is declared but no assumption or guarantee mentions it. It still adds to the state
 space (each Boolean doubles it). Remove it, or constrain it."""),

@@ -30,6 +30,10 @@ WARN = Severity.WARNING
 
 # ----------------------------------------------------------------------------- values
 
+QUANT_LIMIT = 1_000_000  # copies of a quantifier body (nested quantifiers multiply)
+STEP_LIMIT = 50_000_000  # evaluation steps of one formula
+
+
 class V:
     """The value of a checked expression: its type, its IR (None for unresolved enum literals),
     its constant value (or None) and, for integers, the interval of its values."""
@@ -151,6 +155,8 @@ class _Checker:
         self.root: Optional[A.SourceFile] = None
         self.seq: list = []
         self.root_dir = "."
+        self.qmult = 1  # product of the sizes of the quantifiers being expanded
+        self.steps = 0  # evaluation steps of the current clause (expansion budget)
 
     # --- diagnostics
     def span(self, sp, file=None) -> Optional[Span]:
@@ -184,7 +190,18 @@ class _Checker:
     def run(self, node, env, primed=False, hint=None) -> V:
         stack = [self.ev(node, env, primed, hint)]
         result = None
+        steps = 0
         while stack:
+            steps += 1
+            if steps > STEP_LIMIT:
+                for g in reversed(stack):
+                    g.close()
+                self.err("E1213", f"this formula expands to more than {STEP_LIMIT:,} "
+                                  "operations", node.sp,
+                         help="definitions and quantifiers are expanded in place; a definition "
+                              "that uses a parameter several times, nested many times, grows "
+                              "exponentially; split the formula")
+                return ERR
             try:
                 req = stack[-1].send(result)
             except StopIteration as s:
@@ -648,19 +665,29 @@ class _Checker:
                              help="write e.g. `exists m in {walk, stop}: ...` or "
                                   "`forall i in {1, 3, 5}: ...`")
                     return ERR
+        if self.qmult * max(len(values), 1) > QUANT_LIMIT:
+            self.err("E1213", f"expanding this quantifier gives more than {QUANT_LIMIT:,} "
+                              "copies of its body", n.sp,
+                     help="quantifiers are expanded in place (nested ones multiply); use smaller "
+                          "ranges, or split the formula")
+            return ERR
         if var in self.vars:
             self.warn("W1202", f"the quantifier variable `{var}` hides the variable `{var}`", vsp,
                       help="inside the quantifier, the name means the bound value; rename one")
         parts = []
-        for val in values:
-            e2 = dict(env)
-            e2[var] = ("val", val)
-            v = yield (body, e2, primed, None)
-            if v.t == "err":
-                return ERR
-            if not self.want_bool(v, body, f"`{q}`"):
-                return ERR
-            parts.append(v)
+        self.qmult *= max(len(values), 1)
+        try:
+            for val in values:
+                e2 = dict(env)
+                e2[var] = ("val", val)
+                v = yield (body, e2, primed, None)
+                if v.t == "err":
+                    return ERR
+                if not self.want_bool(v, body, f"`{q}`"):
+                    return ERR
+                parts.append(v)
+        finally:
+            self.qmult //= max(len(values), 1)
         return mk_nary("and" if q == "forall" else "or", parts)
 
     # ------------------------------------------------------------------ clauses

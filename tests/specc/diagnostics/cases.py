@@ -38,6 +38,8 @@ CASES = {
                            "guarantee always eventually walk;\n"},
     "E1211": {"case.spec": "env n: 0..3;\nsys x: 0..n;\n"},
     "E1212": {"case.spec": "sys x: bool;\nguarantee g: always x;\nguarantee g: always eventually x;\n"},
+    "E1213": {"case.spec": "sys x: 0..3;\nguarantee always forall i in 0..999: "
+                           "forall j in 0..1000: x != i - j;\n"},
     "W1201": {"case.spec": "env door: bool;\nsys pos: 0..3;\nguarantee always pos' != pos;\n"},
     "W1202": {"case.spec": "sys i: 0..3;\nguarantee always forall i in 0..2: i >= 0;\n"
                            "guarantee always i' == i;\n"},
