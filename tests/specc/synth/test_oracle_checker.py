@@ -1,0 +1,124 @@
+"""The oracles themselves: the checker rejects broken strategies and counterstrategies (so a
+passing check means something), accepts the brute-force solver's strategies, and its cycle test
+is the exact GR(1) one (a sub-cycle that misses a goal is caught even when its SCC visits every
+goal somewhere)."""
+import dataclasses
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.append(str(Path(__file__).resolve().parents[2]))
+from oracles.bruteforce import BruteForce  # noqa: E402
+from oracles.checker import check  # noqa: E402
+from oracles.randgames import random_game  # noqa: E402
+
+from specc.ir import (  # noqa: E402
+    Clause, ExplicitStrategy, Game, Iff, Implies, InitMode, Node, Not, Var, Variable,
+)
+from specc.ir.types import BoolType, Owner  # noqa: E402
+
+E = Variable("e", BoolType(), Owner.ENV)
+S = Variable("s", BoolType(), Owner.SYS)
+
+
+def game(**sections):
+    return Game("hand", (E, S), **{k: tuple(Clause(x) for x in v) for k, v in sections.items()})
+
+
+def strat(kind, nodes, initial):
+    return ExplicitStrategy(kind, (E,), (S,), [Node(k, 0, (a,), (b,), tuple(succ))
+                                               for k, (a, b, succ) in enumerate(nodes)],
+                            tuple(initial))
+
+
+def test_brute_force_strategies_pass_and_mutants_fail():
+    n_checked = n_mutants = 0
+    for seed in range(60):
+        g = random_game(seed)
+        for mode in InitMode:
+            bf = BruteForce(g, mode)
+            if not bf.realizable():
+                continue
+            st = bf.strategy()
+            assert check(g, st, mode) == [], (seed, mode)
+            n_checked += 1
+            # mutant 1: drop an initial node whose env state has no other initial node
+            ins = [st.nodes[t].inputs for t in st.initial]
+            for t in st.initial:
+                if ins.count(st.nodes[t].inputs) == 1 and mode is InitMode.SLUGS:
+                    m = dataclasses.replace(st, initial=tuple(x for x in st.initial if x != t))
+                    assert check(g, m, mode) != []
+                    n_mutants += 1
+                    break
+            # mutant 2: drop one successor of a node that has some
+            for n in st.nodes:
+                if n.successors:
+                    nodes = list(st.nodes)
+                    nodes[n.id] = dataclasses.replace(n, successors=n.successors[1:])
+                    assert check(g, dataclasses.replace(st, nodes=nodes), mode) != []
+                    n_mutants += 1
+                    break
+    assert n_checked >= 20 and n_mutants >= 20
+
+
+def test_sub_cycle_missing_a_goal_is_caught():
+    # node 0: s=0; env move e'=0 stays in node 0, e'=1 goes to node 1 (s=1), which returns.
+    nodes = [(0, 0, [0, 1]), (1, 1, [0, 1])]
+    st = strat("strategy", nodes, [0, 1])
+    no_assumption = game(sys_liveness=[Var("s")])
+    # the SCC {0, 1} satisfies the goal on some edge, but the self-loop 0 -> 0 never does
+    assert any("never system liveness" in p for p in check(no_assumption, st))
+    # with the assumption GF e, the self-loop (e stays 0) violates the assumption: fine
+    with_assumption = game(sys_liveness=[Var("s")], env_liveness=[Var("e")])
+    assert check(with_assumption, st) == []
+
+
+def test_transition_and_initial_problems_are_caught():
+    g = game(sys_safety=[Iff(Var("s", True), Var("e", True))], sys_liveness=[Var("s")],
+             env_liveness=[Var("e")])
+    good = strat("strategy", [(0, 0, [0, 1]), (1, 1, [0, 1])], [0, 1])
+    assert check(g, good) == []
+    bad_answer = strat("strategy", [(0, 0, [0, 1]), (1, 0, [0, 1])], [0, 1])
+    assert any("SYS_TRANS" in p for p in check(g, bad_answer))
+    missing_move = strat("strategy", [(0, 0, [0]), (1, 1, [0, 1])], [0, 1])
+    assert any("0 successors" in p for p in check(g, missing_move))
+    assert any("no initial node" in p for p in check(g, dataclasses.replace(good,
+                                                                           initial=(0,))))
+    # robotics reading: every allowed initial state needs a node: (e=0, s=1) has none
+    assert any("allowed initial state" in p for p in check(g, good, InitMode.ROBOTICS))
+
+
+def test_counterstrategy_checks():
+    # the system may raise s only together with the environment's e; GF s is the only goal
+    g = game(sys_safety=[Implies(Var("s", True), Var("e", True))], sys_liveness=[Var("s")])
+    # env picks e=0 initially and forever; the system's answers: s'=0 only
+    cs = strat("counterstrategy", [(0, 0, [2]), (0, 1, [2]), (0, 0, [2])], [0, 1])
+    assert check(g, cs) == []
+    assert BruteForce(g).realizable() is False
+    # an env liveness GF e makes the same counterstrategy violate the assumptions
+    g2 = game(sys_safety=[Implies(Var("s", True), Var("e", True))], sys_liveness=[Var("s")],
+              env_liveness=[Var("e")])
+    assert any("never satisfies environment liveness" in p for p in check(g2, cs))
+    # a missing initial system choice, and an env move that ENV_TRANS forbids
+    assert any("has no node" in p for p in check(g, dataclasses.replace(cs, initial=(0,))))
+    g3 = game(env_safety=[Var("e", True)], sys_safety=[Implies(Var("s", True),
+                                                               Var("e", True))],
+              sys_liveness=[Not(Var("s"))])
+    assert any("violates ENV_TRANS" in p for p in check(g3, cs))
+    # a counterstrategy whose cycle lets the system visit every goal
+    g4 = game(sys_liveness=[Not(Var("s"))])
+    assert any("satisfies every system liveness" in p for p in check(g4, cs))
+
+
+def test_brute_force_dead_ends():
+    # the system has no legal answer when e' is true: realizable only if the env can avoid it
+    g = game(sys_safety=[Not(Var("e", True))])
+    assert BruteForce(g).realizable() is False
+    g2 = game(env_safety=[Not(Var("e", True))], sys_safety=[Not(Var("e", True))])
+    assert BruteForce(g2).realizable() is True
+    # an environment without legal moves loses everywhere
+    g3 = game(env_safety=[Var("e", True), Not(Var("e", True))], sys_liveness=[Var("s")],
+              sys_safety=[Not(Var("s", True))])
+    bf = BruteForce(g3)
+    assert bf.realizable() and len(bf.winning) == 4
