@@ -354,8 +354,8 @@ def _word(name: str) -> str:
 def expected_words(expected) -> list[str]:
     exp = set(expected)
     words: list[str] = []
-    if {"NAME", "INT", "LPAR"} <= exp and "BANG" in exp:
-        words.append("an expression")
+    if {"NAME", "INT", "LPAR"} <= exp:
+        words.append("an expression" if "BANG" in exp else "a number or name")
         exp -= _EXPR_START
     ops = {n for n in exp if _terminal_text().get(n) in ("&&", "||", "->", "<->", "*", "+", "-")}
     ops |= exp & {"CMPOP", "PRIME", "PLUS", "MINUS", "STAR"}
