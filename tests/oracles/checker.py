@@ -360,3 +360,57 @@ def check(game, strat, init=InitMode.SLUGS, **kw):
     if strat.kind == "strategy":
         return check_strategy(game, strat, init, **kw)
     return check_counterstrategy(game, strat, init, **kw)
+
+
+def unroll_symbolic(game, sym, max_nodes=20000):
+    """The explicit strategy that a symbolic strategy (``initial``/``step``, contracts.md)
+    plays from every initial environment state (SLUGS reading) against every env move that
+    ENV_TRANS allows, as an ExplicitStrategy for ``check_strategy``. Returns (strategy,
+    problems): problems list env states or moves for which the symbolic strategy had no answer.
+    """
+    from collections import deque
+
+    from specc.ir import ExplicitStrategy, Node
+
+    ctx = _Ctx(game)
+    problems = []
+    ids, order, queue = {}, [], deque()
+    initial = []
+    for x in ctx.X:
+        if not ctx.env_init(dict(zip(ctx.inames, x))):
+            continue
+        r = sym.initial(x)
+        if r is None:
+            problems.append(f"no initial answer for env state {x}")
+            continue
+        y, mem = r
+        key = (tuple(x), tuple(y), mem)
+        if key not in ids:
+            ids[key] = len(order)
+            order.append(key)
+            queue.append(key)
+        initial.append(ids[key])
+    succ = {}
+    while queue:
+        key = queue.popleft()
+        x, y, mem = key
+        out = []
+        for x2 in ctx.X:
+            if not ctx.env_safe(ctx.vals(x, y, x2)):
+                continue
+            r = sym.step(mem, x, y, x2)
+            if r is None:
+                problems.append(f"no answer from {x}/{y} (memory {mem}) to env move {x2}")
+                continue
+            y2, mem2 = r
+            k2 = (tuple(x2), tuple(y2), mem2)
+            if k2 not in ids:
+                if len(order) >= max_nodes:
+                    raise ValueError("symbolic strategy too large to unroll")
+                ids[k2] = len(order)
+                order.append(k2)
+                queue.append(k2)
+            out.append(ids[k2])
+        succ[key] = tuple(out)
+    nodes = [Node(k, m, x, y, succ[(x, y, m)]) for k, (x, y, m) in enumerate(order)]
+    return ExplicitStrategy("strategy", ctx.inputs, ctx.outputs, nodes, tuple(initial)), problems

@@ -65,3 +65,25 @@ def teardown_module(module):
         print(f"\noracle property test: {SEEN['games']} games, {SEEN['strategies']} strategies "
               f"and {SEEN['counterstrategies']} counterstrategies checked, "
               f"{time.perf_counter() - SEEN['t0']:.1f} s")
+
+
+@settings(max_examples=120, deadline=None, derandomize=True, database=None,
+          suppress_health_check=list(HealthCheck))
+@given(seed=st.integers(min_value=0, max_value=2**31 - 1))
+def test_options_keep_strategies_correct(seed):
+    """--bias-for-action, the autoref backend and the symbolic strategy (unrolled by the
+    oracle and checked) on random games; verdicts equal the brute force's."""
+    from oracles.checker import unroll_symbolic
+    game = random_game(seed ^ 0x5EED)
+    bf = BruteForce(game, InitMode.SLUGS)
+    want = bf.realizable()
+    for opts in (SynthOptions(strategy="explicit", bias_for_action=True, progress=False),
+                 SynthOptions(strategy="explicit", backend="autoref", progress=False)):
+        res = solve(game, opts)
+        assert res.realizable == want, (game.name, opts)
+        assert check(game, res.strategy, InitMode.SLUGS) == [], (game.name, opts)
+        if want:
+            assert res.symbolic is not None
+            st_, problems = unroll_symbolic(game, res.symbolic)
+            assert problems == [], (game.name, opts, problems[:3])
+            assert check(game, st_, InitMode.SLUGS) == [], (game.name, opts)
