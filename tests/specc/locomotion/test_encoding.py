@@ -98,3 +98,28 @@ def test_initial_states_are_the_entry_contract(small_model):
             for h in range(m.H):
                 cur = dict(fx=fx, fy=fy, h=h, tnd=0, lat=0, st=0, last_d=0, last_turn=0)
                 assert holds(g.env_init, cur) == ((fx, fy, h) in E)
+
+
+def test_step_height_follows_the_terrain_of_the_landing_cell(paper_model_raw):
+    """Exit cell 0.1 m higher: dz = up10 exactly when the nominal landing is in the exit cell,
+    flat otherwise, and no step whose perturbed landings disagree about the height change."""
+    m = paper_model_raw
+    g = action_game(m, "straight", 0.1)
+    (rule,) = [c for c in g.sys_init if c.label.startswith("step height from the terrain")]
+    up, flat = m.height_names.index("up10"), m.height_names.index("flat")
+    rng = random.Random(11)
+    seen = set()
+    for _ in range(50):
+        fx, fy = rng.randrange(5, 21), rng.randrange(0, 8)
+        h, u, d = rng.choice([0, 1, 15]), rng.choice(m.turn_units), rng.randrange(8)
+        k2 = (h + u) % m.H
+        lands = [fy + m.displacement(k2, d, t, l)[1] for t in TND for l in LAT]
+        nominal = fy + m.nominal[(k2, d)][1]
+        ambiguous = min(lands) < 0 <= max(lands)
+        for z in (up, flat):
+            cur = dict(fx=fx, fy=fy, h=h, dth=u, d=d, dz=z)
+            ok = evaluate(rule.expr, cur)
+            want = (not ambiguous) and (z == (up if nominal < 0 else flat))
+            assert ok == want, (cur, lands)
+            seen.add((ok, ambiguous))
+    assert (True, False) in seen and (False, True) in seen
