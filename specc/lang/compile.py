@@ -1049,7 +1049,7 @@ def _navigation(ck: _Checker, domain, name, with_games):
             game = nav.navigation_game(domain, name)
             variables = game.variables
     except SpeccError as e:
-        ck.diags.extend(e.diagnostics)
+        ck.diags.extend(_located(e.diagnostics, domain))
         return None
     _NAV_VARS[key] = tuple(variables)
     while len(_NAV_VARS) > 16:
@@ -1070,6 +1070,19 @@ def _navigation(ck: _Checker, domain, name, with_games):
                 if v.type not in lst:
                     lst.append(v.type)
     return game
+
+
+def _located(diags, domain):
+    """Give a domain stage's diagnostics without a location the map's (its `map` keyword):
+    every diagnostic line of `specc check` starts with path:line:col."""
+    import dataclasses
+    sp = domain.map.span if domain.map is not None else None
+    out = []
+    for d in diags:
+        if d.span is None and sp is not None:
+            d = dataclasses.replace(d, span=Span(sp.path, sp.line, sp.col, sp.line, sp.col + 3))
+        out.append(d)
+    return out
 
 
 def _domain(ck: _Checker, blocks):

@@ -98,3 +98,46 @@ def test_domain_errors_are_collected(tmp_path):
     got = [(d.code, d.span.line) for d in check_files([str(p)])]
     # the map is broken, so the cells of the obstacle and the task's goals are not checked
     assert got == [("E1504", 1), ("E1502", 1), ("E1505", 2), ("E1506", 3), ("E1506", 4)]
+
+
+SMALL = """
+map m {
+  legend { 'A' goal A; 'B' goal B; }
+  grid {
+    "A..."
+    "...B"
+  }
+}
+task { visit A, B; belief none; }
+"""
+
+
+def test_user_clauses_see_the_navigation_variables(tmp_path):
+    pytest.importorskip("specc.domain.navigation")
+    from specc.lang import load_games
+    p = tmp_path / "n.spec"
+    p.write_text(SMALL)
+    (base,) = load_games(str(p))
+    p.write_text(SMALL + "sys lamp: bool;\nguarantee lamp_on: always lamp' <-> robot' == 0;\n")
+    (g,) = load_games(str(p))
+    names = [v.name for v in g.variables]
+    assert "robot" in names and names[-1] == "lamp"
+    assert names[:-1] == [v.name for v in base.variables]
+    assert len(g.sys_safety) == len(base.sys_safety) + 1
+    assert g.sys_safety[-1].label == "guarantee 'lamp_on'"
+
+
+def test_a_user_variable_may_not_shadow_a_navigation_variable(tmp_path):
+    pytest.importorskip("specc.domain.navigation")
+    p = tmp_path / "n.spec"
+    p.write_text(SMALL + "sys robot: bool;\nguarantee always robot;\n")
+    codes = [d.code for d in check_files([str(p)])]
+    assert codes == ["E1202"], codes
+
+
+def test_domain_stage_errors_get_a_location(tmp_path):
+    pytest.importorskip("specc.domain.navigation")
+    p = tmp_path / "n.spec"
+    p.write_text(SMALL + "obstacle bob { start (0, 3); }\n")  # obstacles need a sensor
+    diags = check_files([str(p)])
+    assert diags and all(d.span is not None for d in diags), diags
