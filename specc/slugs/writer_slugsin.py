@@ -291,6 +291,8 @@ class _Blaster:
                     r = ([c.mux(cond, p, q) for p, q in zip(xb, yb)], lo, hi)
                 else:
                     r = c.mux(cond, a[1], a[2])
+            elif isinstance(node, Cmp) and self._var_const(node) is not None:
+                r = self._cmp_var_const(*self._var_const(node))
             elif isinstance(node, Cmp):
                 x, y = self.as_vec(a[0]), self.as_vec(a[1])
                 op = node.op
@@ -324,6 +326,53 @@ class _Blaster:
                 raise error("E0120", f"unknown IR node {type(node).__name__}")
             val[id(node)] = r
         return self.as_bit(val[id(expr)])
+
+    _FLIP = {"==": "==", "!=": "!=", "<": ">", ">": "<", "<=": ">=", ">=": "<="}
+
+    def _var_const(self, node):
+        """(var node, op, constant) for an integer variable compared with a constant."""
+        lhs, rhs, op = node.lhs, node.rhs, node.op
+        if isinstance(rhs, Var) and isinstance(lhs, Const):
+            lhs, rhs, op = rhs, lhs, self._FLIP[op]
+        if isinstance(lhs, Var) and isinstance(rhs, Const) and not isinstance(rhs.value, bool):
+            t = self.types.get(lhs.name)
+            if t is not None and not isinstance(t, BoolType):
+                return lhs, op, int(rhs.value)
+        return None
+
+    def _cmp_var_const(self, var, op, k):
+        """Offset-binary bits compared with a constant directly (SLUGS' own limit encoding)."""
+        c = self.c
+        lo, hi = _int_range(self.types[var.name])
+        p = "'" if var.primed else ""
+        bits = [c.var(n + p) for n in self.names[var.name]]
+        off = k - lo
+
+        def below(m):  # unsigned bits < m
+            if m <= 0:
+                return False
+            if m >= 1 << len(bits):
+                return True
+            r = False
+            for i, b in enumerate(bits):
+                r = c.or_(c.neg(b), r) if (m >> i) & 1 else c.and_(c.neg(b), r)
+            return r
+
+        if op in ("==", "!="):
+            if 0 <= off < 1 << len(bits):
+                r = True
+                for i, b in enumerate(bits):
+                    r = c.and_(r, b if (off >> i) & 1 else c.neg(b))
+            else:
+                r = False
+            return r if op == "==" else c.neg(r)
+        if op == "<":
+            return below(off)
+        if op == "<=":
+            return below(off + 1)
+        if op == ">":
+            return c.neg(below(off + 1))
+        return c.neg(below(off))
 
     def emit(self, root) -> str:
         """The prefix text of one line for literal ``root``, with a ``$`` buffer for shared
