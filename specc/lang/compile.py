@@ -812,7 +812,7 @@ class _Checker:
 
 def _read(path: str) -> Optional[str]:
     try:
-        with open(path, encoding="utf-8") as f:
+        with open(path, encoding="utf-8-sig") as f:  # a leading BOM is not part of the text
             return f.read()
     except (OSError, UnicodeDecodeError):
         return None
