@@ -181,7 +181,8 @@ def test_100k_conjuncts_and_deep_chains_do_not_recurse():
     bb = BitBlaster(mgr, vs)
     n = 100_000
     lits = [Var(f"v{k % 20}", k % 3 == 0) if k % 7 else Not(Var(f"v{k % 20}")) for k in range(n)]
-    f = And(tuple(Or((lit, Cmp("<=", Var("y"), Const(k % 5)))) for k, lit in enumerate(lits)))
+    cmps = [Cmp("<=", Var("y"), Const(k)) for k in range(5)]  # shared: lowered once each
+    f = And(tuple(Or((lit, cmps[k % 5])) for k, lit in enumerate(lits)))
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(1000)
     try:
