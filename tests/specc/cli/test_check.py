@@ -150,3 +150,18 @@ def test_explain():
 def test_explain_knows_other_stages_codes():
     rc, out, _ = run("explain", "R0101")  # the reduced-order model's table
     assert rc == 0 and "heading" in out.lower()
+
+
+def test_github_escapes_properties_and_messages():
+    from specc.diagnostics import Diagnostic, Span
+    from specc.diagnostics.emit import render
+    d = Diagnostic("E1201", "100% wrong\nreally", Span("a,b:c.spec", 2, 3, 2, 5), help="x")
+    line = render([d], "github")
+    assert line == ("::error file=a%2Cb%3Ac.spec,line=2,col=3,endLine=2,endColumn=5,"
+                    "title=E1201::E1201 100%25 wrong%0Areally%0A%0Ahelp: x\n")
+
+
+def test_render_rejects_unknown_formats():
+    from specc.diagnostics.emit import render
+    with pytest.raises(ValueError):
+        render([], "xml")
