@@ -155,6 +155,7 @@ class _Checker:
         self.root: Optional[A.SourceFile] = None
         self.seq: list = []
         self.root_dir = "."
+        self.broken: set = set()  # names whose declaration failed (no cascades)
         self.qmult = 1  # product of the sizes of the quantifiers being expanded
         self.steps = 0  # evaluation steps of the current clause (expansion budget)
 
@@ -426,6 +427,8 @@ class _Checker:
         c = self.consts.get(name)
         if c is not None:
             return c[0]
+        if name in self.broken:
+            return ERR
         d = self.defines.get(name)
         if d is not None:
             define, dfile = d
@@ -907,9 +910,12 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
                     ck.spec_name = it.name
             elif isinstance(it, A.ConstDecl):
                 v = ck.const_value(it.expr, f"the value of `{it.name}`")
-                if ck.declare(it.name, "constant", it.name_sp) and v is not None:
-                    ck.consts[it.name] = (V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
-                                          it.name_sp, f)
+                if ck.declare(it.name, "constant", it.name_sp):
+                    if v is not None:
+                        ck.consts[it.name] = (V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
+                                              it.name_sp, f)
+                    else:
+                        ck.broken.add(it.name)
                 ck.later.pop(it.name, None)
             elif isinstance(it, A.VarDecl):
                 _declare_vars(ck, it, f)
@@ -1020,6 +1026,8 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
             continue
         if typ is not None:
             ck.vars[nm] = _Var(nm, owner, typ, sp, f)
+        else:
+            ck.broken.add(nm)  # its type has an error: uses are not errors of their own
     if isinstance(typ, EnumType):
         for vn in typ.values:
             lst = ck.enum_lits.setdefault(vn, [])
