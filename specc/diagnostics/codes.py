@@ -213,6 +213,12 @@ initial state first). Constrain system variables with `guarantee initially`.""")
 `eventually always F` (from some point on, F forever) is not a GR(1) formula. Use
 `always eventually F` (infinitely often) or `always F` (from the start)."""),
 
+    "W1501": ("the navigation stage failed", """\
+`specc check` asks the navigation stage (specc.domain.navigation) for the variables a map adds
+(robot cell, action, obstacles, belief). It failed with an internal error on this map, so those
+variables are not in scope and clauses that use them may report undeclared names. This is a bug
+in specc: please report it with the spec. `specc compile` and `specc synth` stop with exit 2."""),
+
     # ------------------------------------------------------------------ E15xx domain blocks
     "E1501": ("ragged map rows", """\
 All rows of a `grid` have the same number of cells. Pad the short rows with '.' (free) or '#'

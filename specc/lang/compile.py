@@ -1059,6 +1059,18 @@ def _navigation(ck: _Checker, domain, name, with_games):
     except SpeccError as e:
         ck.diags.extend(_located(e.diagnostics, domain))
         return None
+    except Exception as e:  # noqa: BLE001 - a bug in the domain stage, see below
+        if with_games:
+            raise  # compile/synth: an internal error (exit 2), as the CLI contract says
+        # check: say so, and go on checking the rest of the spec without the map's variables
+        m = domain.map.span
+        ck.diags.append(Diagnostic(
+            "W1501", f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
+                     "its variables are not in scope", Span(m.path, m.line, m.col, m.line,
+                                                            m.col + 3),
+            help="this is a bug in specc (specc.domain.navigation); please report it with this "
+                 "spec", severity=WARN))
+        return None
     _NAV_VARS[key] = tuple(variables)
     while len(_NAV_VARS) > 16:
         _NAV_VARS.pop(next(iter(_NAV_VARS)))
