@@ -141,3 +141,21 @@ def test_domain_stage_errors_get_a_location(tmp_path):
     p.write_text(SMALL + "obstacle bob { start (0, 3); }\n")  # obstacles need a sensor
     diags = check_files([str(p)])
     assert diags and all(d.span is not None for d in diags), diags
+
+
+def test_a_crashing_navigation_stage_is_a_warning_in_check(tmp_path, monkeypatch):
+    nav = pytest.importorskip("specc.domain.navigation")
+
+    def boom(domain, name):
+        raise ZeroDivisionError("division by zero")
+
+    monkeypatch.setattr(nav, "navigation_game", boom)
+    monkeypatch.delattr(nav, "navigation_variables", raising=False)
+    p = tmp_path / "crash.spec"
+    p.write_text(SMALL.replace('"A..."', '"A.#."'))
+    diags = check_files([str(p)])
+    assert [d.code for d in diags] == ["W1501"]
+    assert "ZeroDivisionError" in diags[0].message and diags[0].span.line == 2
+    from specc.lang import load_games
+    with pytest.raises(ZeroDivisionError):
+        load_games(str(p))
