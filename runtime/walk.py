@@ -25,8 +25,18 @@ def main(argv=None) -> int:
     ap.add_argument("--dv", type=float, default=0.3, help="push: CoM velocity jump (m/s)")
     ap.add_argument("--dir", default="y", choices=["x", "-x", "y", "-y"], help="push direction")
     ap.add_argument("--no-psp", action="store_true", help="walk: hand-written keyframes")
+    ap.add_argument("--sweep", action="store_true",
+                    help="push: sweep dv per direction, write push_sweep.json")
     a = ap.parse_args(argv)
     out = a.out or os.path.join("out", "walk", a.scenario)
+    if a.sweep and a.scenario == "push":
+        from pathlib import Path
+        from runtime.biped.scenarios import push_sweep
+        res = push_sweep(short=a.short)
+        Path(out).mkdir(parents=True, exist_ok=True)
+        (Path(out) / "push_sweep.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
+        print(json.dumps({d: v["largest_survived"] for d, v in res.items()}, sort_keys=True))
+        return 0
     try:
         met, timing = run_scenario(a.scenario, short=a.short, out=out, frames=not a.no_frames,
                                    dv=a.dv, dir=a.dir, no_psp=a.no_psp)

@@ -195,3 +195,23 @@ def _stats(a):
         return {}
     return {"median": round(float(np.median(a)), 3), "p95": round(float(np.percentile(a, 95)), 3),
             "max": round(float(np.max(a)), 3), "n": int(len(a))}
+
+
+def push_sweep(directions=("x", "-x", "y", "-y"), dvs=(0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0),
+               short=True):
+    """For each direction, run the push scenario with increasing dv until the robot falls;
+    report the largest commanded dv (and the measured CoM velocity jump) it survived."""
+    out = {}
+    for d in directions:
+        rows = []
+        best = None
+        for dv in dvs:
+            met, _ = run_scenario("push", short=short, dv=dv, dir=d)
+            ok = bool(met["completed"])
+            rows.append({"dv": dv, "survived": ok, "measured_dv": met["push"].get("measured_dv"),
+                         "max_placement_dev_m": met.get("placement_error_vs_plan_m", {}).get("max")})
+            if not ok:
+                break
+            best = rows[-1]
+        out[d] = {"largest_survived": best, "runs": rows}
+    return out

@@ -24,6 +24,7 @@ import mujoco
 import numpy as np
 import scipy.sparse as sp
 
+TOL = {"gap": 1e-6, "feas": 1e-6, "equilibrate": False}
 MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 
 
@@ -91,14 +92,20 @@ class _ModeQP:
         if neq:
             self.A[0:nv, self.il] = -r.eq_rows.T
             self.A[nv + 6 * len(feet):nv + 6 * len(feet) + neq, self.iq] = r.eq_rows
+        # constant regularisation of tau, beta, lam (the qdd block is rewritten each tick)
+        self.diag_q = np.arange(nv)
+        for sl, w in ((self.it, 1e-5), (self.ib, 1e-7), (self.il, 1e-8)):
+            idx = np.arange(sl.start, sl.stop)
+            self.P[idx, idx] = w
         self.cones = [clarabel.ZeroConeT(self.neq_rows), clarabel.NonnegativeConeT(self.nin)]
         s = clarabel.DefaultSettings()
         s.verbose = False
         s.presolve_enable = False
         s.max_iter = 60
-        s.tol_gap_abs = 1e-7
-        s.tol_gap_rel = 1e-7
-        s.tol_feas = 1e-7
+        s.tol_gap_abs = TOL["gap"]
+        s.tol_gap_rel = TOL["gap"]
+        s.tol_feas = TOL["feas"]
+        s.equilibrate_enable = TOL["equilibrate"]
         self.settings = s
         self.solver = None
         self._rows_A = None
@@ -144,10 +151,10 @@ class WBC:
     # --- kinematic helpers -------------------------------------------------------------
     def body_jac(self, body, point):
         m, d = self.r.m, self.r.d
-        mujoco.mj_jac(m, d, self.jacp, self.jacr, point, body)
-        mujoco.mj_jacDot(m, d, self.jdp, self.jdr, point, body)
-        J = np.vstack([self.jacp, self.jacr])
-        Jd = np.vstack([self.jdp, self.jdr])
+        J = np.empty((6, m.nv))
+        Jd = np.empty((6, m.nv))
+        mujoco.mj_jac(m, d, J[:3], J[3:], point, body)
+        mujoco.mj_jacDot(m, d, Jd[:3], Jd[3:], point, body)
         return J, Jd @ d.qvel
 
     def com_jac(self):
@@ -194,7 +201,6 @@ class WBC:
             b[row:row + neq] = -400.0 * e - 40.0 * ed
         # cost
         P, q = qp.P, qp.q
-        P[:] = 0.0
         q[:] = 0.0
         H = np.zeros((nv, nv))
         g = np.zeros(nv)
@@ -206,15 +212,9 @@ class WBC:
         dofs, a_post, w_post = posture
         H[dofs, dofs] += w_post
         g[dofs] -= w_post * a_post
-        H[np.arange(nv), np.arange(nv)] += 1e-6
+        H[qp.diag_q, qp.diag_q] += 1e-6
         P[qp.iq, qp.iq] = np.triu(H)
         q[qp.iq] = g
-        idx = np.arange(qp.it.start, qp.it.stop)
-        P[idx, idx] = 1e-5
-        idx = np.arange(qp.ib.start, qp.ib.stop)
-        P[idx, idx] = 1e-7
-        idx = np.arange(qp.il.start, qp.il.stop)
-        P[idx, idx] = 1e-8
         t0 = time.perf_counter()
         res = qp.solve()
         self.solve_times.append(time.perf_counter() - t0)
