@@ -97,9 +97,12 @@ def compile_file(path: str, args) -> tuple[dict, list, dict]:
         t = time.perf_counter()
         r = _solve(g, args)
         timings[f"synth:{g.name}"] = time.perf_counter() - t
-        sec = (getattr(r, "stats", None) or {}).get("seconds")
-        if isinstance(sec, dict):
-            timings[f"engine:{g.name}"] = sec
+        stats = getattr(r, "stats", None) or {}
+        if isinstance(stats.get("seconds"), dict):
+            timings[f"engine:{g.name}"] = stats["seconds"]
+        for k in ("peak_nodes", "wall_seconds"):  # nondeterministic: not in report.json
+            if k in stats:
+                timings[f"{k}:{g.name}"] = stats[k]
         results.append(r)
     t = time.perf_counter()
     files = emit_file(results, source_name=Path(path).name, source_sha256=sha,

@@ -35,8 +35,10 @@ REPORT_FORMAT = "specc-report"
 STRATEGY_FORMS = ("table", "bdd", "auto")
 # auto: the table form up to this many successor entries, the BDD form beyond
 AUTO_TABLE_MAX_EDGES = 2_000_000
-# engine statistics copied into report.json (deterministic ones only; never "seconds")
-REPORT_STATS = ("peak_nodes", "iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
+# engine statistics copied into report.json: deterministic ones only. Never "seconds", and not
+# "peak_nodes" (it depends on when CUDD collects garbage: measured to differ by a few nodes
+# between runs); those go to ``specc compile --timings FILE``.
+REPORT_STATS = ("iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
                 "relation_nodes", "winning_states")
 
 __all__ = ["emit_file", "emit_game", "write_artifacts", "check_artifacts", "read_report",
