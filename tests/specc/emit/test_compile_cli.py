@@ -77,7 +77,8 @@ def test_compile_writes_artifacts_and_is_deterministic(specs, tmp_path, capsys):
     assert t[str(spec)]["parse"] >= 0
     # another process, same bytes (no timestamps, no paths, deterministic engine statistics)
     r = subprocess.run([sys.executable, "-m", "specc", "compile", str(spec), "-o", str(out2),
-                        "--dot"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+                        "--dot"], cwd=ROOT, capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ, PYTHONHASHSEED="12345"))
     assert r.returncode == 0, r.stderr
     assert _tree(out1) == _tree(out2)
     report = json.loads((out1 / "corridor" / "report.json").read_text())
@@ -261,3 +262,23 @@ def test_too_large_for_a_table_falls_back_to_the_bdd_form(specs, tmp_path, monke
     assert main(["compile", "--check", str(spec), "-o", str(out)]) == 0
     # --strategy-form table refuses instead
     assert main(["compile", str(spec), "-o", str(tmp_path / "t"), "--strategy-form", "table"]) == 2
+
+
+@pytest.mark.slow
+def test_deterministic_across_processes_on_shared_benchmarks(tmp_path):
+    """Three processes with different hash seeds, both C forms, byte-identical trees."""
+    bench = ROOT.parent / "shared" / "bench" / "specs"
+    if not bench.is_dir():
+        pytest.skip("../shared/bench not present")
+    specs = [str(bench / p) for p in ("slugs_examples/two_customer_waiter.txt",
+                                      "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
+                                      "slugs_generated/factory_assembly_3x3_1_1errors.slugsin")]
+    trees = []
+    for seed, form in (("0", "auto"), ("1", "auto"), ("2", "auto"), ("0", "bdd"), ("3", "bdd")):
+        out = tmp_path / f"{seed}{form}"
+        r = subprocess.run([sys.executable, "-m", "specc", "compile", *specs, "-o", str(out),
+                            "--dot", "--strategy-form", form], cwd=ROOT, capture_output=True,
+                           text=True, timeout=600, env=dict(os.environ, PYTHONHASHSEED=seed))
+        assert r.returncode == 1, r.stderr  # one spec is unrealizable
+        trees.append(_tree(out))
+    assert trees[0] == trees[1] == trees[2] and trees[3] == trees[4]
