@@ -87,9 +87,17 @@ class CController(Controller):
             meta = None
         self.library_path = so
         self.cname = cname
-        lib = ctypes.CDLL(str(so))
+        try:
+            lib = ctypes.CDLL(str(so))
+        except OSError as e:
+            raise ArtifactError(f"{so}: cannot load: {e}") from None
         self._lib = lib
         p = f"specc_{cname}_"
+        try:
+            lib[p + "state_words"]
+        except AttributeError:
+            raise ArtifactError(f"{so}: no specc_{cname}_* symbols (a generated strategy for a "
+                                f"game named {cname!r} expected)") from None
         in_names = _names(lib, p + "input_names")
         out_names = _names(lib, p + "output_names")
         ni, no = len(in_names), len(out_names)

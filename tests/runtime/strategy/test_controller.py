@@ -146,3 +146,19 @@ def test_runtime_imports_nothing_from_the_compiler():
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
+
+
+@pytest.mark.skipif(not HAVE_CC, reason="no C compiler")
+def test_c_with_wrong_name_is_an_artifact_error(door_dir, tmp_path):
+    d = tmp_path / "renamed"
+    d.mkdir()
+    shutil.copy(door_dir / "door.c", d / "other.c")
+    shutil.copy(door_dir / "door.h", d / "other.h")
+    (d / "other.c").write_text((d / "other.c").read_text().replace('#include "door.h"',
+                                                                   '#include "other.h"'))
+    with pytest.raises(ArtifactError, match="no specc_other_"):
+        load(d / "other.c", build_dir=tmp_path / "build")
+    (d / "broken.c").write_text("this is not C\n")
+    (d / "broken.h").write_text("\n")
+    with pytest.raises(ArtifactError, match="C compiler failed"):
+        load(d / "broken.c", build_dir=tmp_path / "build")
