@@ -8,6 +8,7 @@ error (the input's own errors included: export is not a checker)."""
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 HELP = "translate a spec to slugsin, structuredslugs, json (the game) or dot (its strategy)"
@@ -28,7 +29,6 @@ def game_to_json(game, base: str = ".") -> dict:
     """The game as JSON data: variables, and per section its clauses, with expressions as one
     node table (children before parents; shared sub-formulas appear once). Span paths are
     relative to ``base`` (the exported file's folder): no absolute paths."""
-    import os
     from specc.ir import expr as X
 
     ids: dict = {}
@@ -73,7 +73,6 @@ def game_to_json(game, base: str = ".") -> dict:
 
 
 def _rel(path: str, base: str) -> str:
-    import os
     try:
         return os.path.relpath(path, base).replace(os.sep, "/")
     except ValueError:
@@ -114,7 +113,6 @@ def run(args) -> int:
             raise SpeccError(Diagnostic("E0602", f"no game named {args.game!r} in {args.file}",
                                         help="games: " + ", ".join(g.name for g in games)))
         game = named[0]
-    import os
     text = export_text(game, args.format, os.path.dirname(args.file) or ".")
     if args.output:
         from specc.atomic import write_atomic

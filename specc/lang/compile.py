@@ -892,47 +892,45 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
     blocks = []
     # pass 0: names declared anywhere (for "used before declared")
     for it, f in ck.seq:
-        if True:
-            if isinstance(it, (A.ConstDecl, A.Define)):
-                ck.later.setdefault(it.name, Span(f.path, *it.name_sp))
-            elif isinstance(it, A.VarDecl):
-                for nm, sp in it.names:
-                    ck.later.setdefault(nm, Span(f.path, *sp))
+        if isinstance(it, (A.ConstDecl, A.Define)):
+            ck.later.setdefault(it.name, Span(f.path, *it.name_sp))
+        elif isinstance(it, A.VarDecl):
+            for nm, sp in it.names:
+                ck.later.setdefault(nm, Span(f.path, *sp))
     # pass 1: declarations, in order (an import's items where the import is)
     for it, f in ck.seq:
         ck.file = f
-        if True:
-            if isinstance(it, A.SpecDecl):
-                if f is ck.root:
-                    if ck.spec_name:
-                        ck.err("E1202", "the spec name is given twice", it.sp,
-                               help="keep one `spec NAME;`")
-                    ck.spec_name = it.name
-            elif isinstance(it, A.ConstDecl):
-                v = ck.const_value(it.expr, f"the value of `{it.name}`")
-                if ck.declare(it.name, "constant", it.name_sp):
-                    if v is not None:
-                        ck.consts[it.name] = (V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
-                                              it.name_sp, f)
-                    else:
-                        ck.broken.add(it.name)
-                ck.later.pop(it.name, None)
-            elif isinstance(it, A.VarDecl):
-                _declare_vars(ck, it, f)
-            elif isinstance(it, A.Define):
-                if ck.declare(it.name, "definition", it.name_sp):
-                    seen = set()
-                    for p, psp in it.params or ():
-                        if p in seen:
-                            ck.err("E1202", f"parameter `{p}` appears twice", psp,
-                                   help="give each parameter its own name")
-                        seen.add(p)
-                    ck.defines[it.name] = (it, f)
-                ck.later.pop(it.name, None)
-            elif isinstance(it, A.ClauseDecl):
-                clauses.append((it, f))
-            elif isinstance(it, A.Block):
-                blocks.append((it, f))
+        if isinstance(it, A.SpecDecl):
+            if f is ck.root:
+                if ck.spec_name:
+                    ck.err("E1202", "the spec name is given twice", it.sp,
+                           help="keep one `spec NAME;`")
+                ck.spec_name = it.name
+        elif isinstance(it, A.ConstDecl):
+            v = ck.const_value(it.expr, f"the value of `{it.name}`")
+            if ck.declare(it.name, "constant", it.name_sp):
+                if v is not None:
+                    ck.consts[it.name] = (V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
+                                          it.name_sp, f)
+                else:
+                    ck.broken.add(it.name)
+            ck.later.pop(it.name, None)
+        elif isinstance(it, A.VarDecl):
+            _declare_vars(ck, it, f)
+        elif isinstance(it, A.Define):
+            if ck.declare(it.name, "definition", it.name_sp):
+                seen = set()
+                for p, psp in it.params or ():
+                    if p in seen:
+                        ck.err("E1202", f"parameter `{p}` appears twice", psp,
+                               help="give each parameter its own name")
+                    seen.add(p)
+                ck.defines[it.name] = (it, f)
+            ck.later.pop(it.name, None)
+        elif isinstance(it, A.ClauseDecl):
+            clauses.append((it, f))
+        elif isinstance(it, A.Block):
+            blocks.append((it, f))
     # domain blocks
     domain = _domain(ck, blocks)
     if domain_only:
