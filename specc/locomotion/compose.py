@@ -100,6 +100,11 @@ def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_round
     """
     from specc.locomotion.explicit import ExplicitGame
 
+    key = _contract_key(model, dzs, turns)
+    if key in _CONTRACTS:
+        model.entry_set = _CONTRACTS[key][0]
+        return _CONTRACTS[key]
+    model.entry_set = None
     E = set(model.entry_states())
     rounds = 0
     while True:
@@ -117,7 +122,19 @@ def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_round
         if not E:
             break
     model.entry_set = frozenset(E)
+    _CONTRACTS[key] = (model.entry_set, rounds)
     return model.entry_set, rounds
+
+
+_CONTRACTS: dict = {}  # in-process memo: the contract is a pure function of the model
+
+
+def _contract_key(model, dzs, turns):
+    rules = tuple(sorted((r.stance or "", r.turn, tuple(sorted(r.steps))) for r in model.turn_rules))
+    viable = tuple(sorted((i, tuple(sorted(js))) for i, js in model.viable.items()))
+    return (model.N, round(model.cell_size, 9), model.H, model.step_lengths, model.turn_units,
+            model.heights, round(model.b_safety, 9), model.cross_units, rules, viable,
+            tuple(sorted(round(z, 6) for z in dzs)), tuple(turns))
 
 
 def game_keys(domain: DomainSpec, model: FineModel) -> list:

@@ -13,23 +13,33 @@ of ``specc.locomotion.discrete`` for (h', d, tnd', lat'). The system then picks 
 seeing the new state. Once the waypoint is in the exit cell the state is absorbing and the
 system's choices are free: the runtime switches to the next game there.
 
+Initial states: the entry contract ``model.entry_states()`` (waypoint in the entry band, heading
+into the cell), with any stance foot, last step length and last turn.
+
 Guarantees: the waypoint stays in safe cells (b_safety from every neighbour that may hold an
-obstacle) or crosses into the exit cell with a heading within ``cross_units`` of the exit
-direction; step-length transitions and heading changes only as the ROM allows; the turning
-library; the step height equals the terrain change of the nominal landing cell, and a step whose
-outcomes would disagree about crossing a height change is not taken. Liveness: reach the exit
-cell. No environment liveness is needed: every allowed step length advances at least one fine
-cell under any perturbation (checked in ``build_model``).
+obstacle) or crosses into the exit cell at a state whose image in the next cell is in the entry
+contract (heading within ``cross_units`` of the exit direction); step-length transitions and
+heading changes only as the ROM allows; the turning library (the step length of a turning
+keyframe must be viable for that stance foot and direction; the paper's eqs. (8)-(9) pick one
+such length, the game allows every viable one); the step height equals the terrain change of the
+nominal landing cell, and a step whose perturbed landings would disagree about crossing a height
+change is not taken. Liveness: reach the exit cell. There is no environment liveness: the
+environment may perturb every step; where an outcome makes no progress (a backward-perturbed
+short diagonal step) the strategy has to choose other actions, and the solver decides whether it
+can.
+
+Encoding: fine ``fx``/``fy`` are bounded ints (binary in the BDD), the heading an int, the
+waypoint update one clause per heading and axis, grouping the (step length, tnd, lat) selectors
+by the table's displacement: ``h' = k -> AND_a (selectors with displacement a -> fx' = fx + a)``.
+Regions (safe cells, exit crossings, entry band) are per-row interval tests.
 """
 from __future__ import annotations
 
 from specc.ir import (
-    And, Arith, BoolType, Clause, Cmp, Const, EnumType, Game, Implies, IntType, Not, Or, Owner,
-    Var, Variable, conj, disj,
+    And, Arith, Clause, Cmp, Const, EnumType, Game, Implies, IntType, Not, Or, Owner, Var,
+    Variable, conj, disj,
 )
-from specc.locomotion.discrete import (
-    LAT, SIDES, TND, TURNS, FineModel, height_name, intervals,
-)
+from specc.locomotion.discrete import LAT, SIDES, TND, TURNS, FineModel, intervals
 
 STANCE = ("left", "right")
 

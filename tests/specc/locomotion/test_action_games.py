@@ -1,0 +1,34 @@
+"""The front-end contract: a spec with a robot block yields ``<name>_action_<k>`` games."""
+from __future__ import annotations
+
+import pytest
+
+from specc.diagnostics import SpeccError
+
+
+def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
+    from specc.lang import load_games
+
+    p = tmp_path / "walker.spec"
+    p.write_text("spec walker;\nrobot { fine_cells 13; }\n")
+    games = load_games(str(p))
+    names = [g.name for g in games]
+    assert names[0] == "walker"
+    assert names[1:] == ["walker_action_0", "walker_action_1", "walker_action_2"]
+    turns = [g.meta["turn"] for g in games[1:]]
+    assert turns == ["straight", "left", "right"]
+    for g in games[1:]:
+        assert g.validate() == []
+        assert g.meta["exit"] == {"straight": "N", "left": "W", "right": "E"}[g.meta["turn"]]
+        assert g.meta["fine_cells"] == 13 and g.meta["headings"] == 16
+
+
+def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
+    from specc.locomotion import action_games
+    from specc.domain.model import DomainSpec, GridMap, Locomotion
+
+    d = DomainSpec(map=GridMap("m", 2, 2, cell_size=1.0), locomotion=Locomotion())
+    with pytest.raises(SpeccError) as e:
+        action_games(d, "x")
+    assert e.value.diagnostics[0].code == "L0105"
+    assert "b_safety 0.52 m leaves no room in a 1 m cell" in e.value.diagnostics[0].message
