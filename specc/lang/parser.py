@@ -354,9 +354,18 @@ def _word(name: str) -> str:
 def expected_words(expected) -> list[str]:
     exp = set(expected)
     words: list[str] = []
-    if {"NAME", "INT", "LPAR"} <= exp:
+    if exp == {"NAME", "OBSTACLE"}:
+        return ["a legend attribute such as `free`, `obstacle`, `goal A` or `height 0.1`"]
+    if {"NAME", "INT", "FLOAT", "LSQB"} <= exp:
+        words.append("a value (a number, a name, a cell `(row, col)`, a range `lo..hi` or a "
+                     "list `[...]`)")
+        exp -= {"NAME", "INT", "FLOAT", "LSQB", "LPAR", "MINUS", "CHAR", "STRING"}
+    elif {"NAME", "INT", "LPAR"} <= exp:
         words.append("an expression" if "BANG" in exp else "a number or name")
         exp -= _EXPR_START
+    if {"INT", "FLOAT"} <= exp:
+        words.append("a number")
+        exp -= {"INT", "FLOAT"}
     ops = {n for n in exp if _terminal_text().get(n) in ("&&", "||", "->", "<->", "*", "+", "-")}
     ops |= exp & {"CMPOP", "PRIME", "PLUS", "MINUS", "STAR"}
     if len(ops) >= 3:
@@ -479,8 +488,9 @@ def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
                 _abs_span(text, base, rel, 1, path),
                 help="write the symbol as 'X' (one character); outside legends `'` marks the next "
                      "value of a variable, as in `pos'`")
+        shown = f"'{ch}'" if ch == "`" else f"`{ch}`"
         return Diagnostic(
-            "E1102", f"unexpected character `{ch}`",
+            "E1102", f"unexpected character {shown}",
             _abs_span(text, base, rel, 1, path),
             help="this character is not part of the .spec language here; see "
                  "`specc explain E1102` for the operators and symbols it has")
