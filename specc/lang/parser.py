@@ -17,8 +17,8 @@ from functools import lru_cache
 from importlib import resources
 from typing import Optional
 
-from lark import Lark, Token, Transformer
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+# lark is imported lazily: the fast path (specc.lang.fastparse) parses most items, and `specc
+# check` on a clean spec should not pay for importing lark and loading its tables.
 
 from specc.diagnostics import Diagnostic, Span
 from specc.lang import ast as A
@@ -33,7 +33,8 @@ _SCAN = re.compile(
 
 
 @lru_cache(maxsize=1)
-def _lark() -> Lark:
+def _lark():
+    from lark import Lark
     grammar = resources.files("specc.lang").joinpath("spec.lark").read_text(encoding="utf-8")
     kw = dict(parser="lalr", lexer="contextual", maybe_placeholders=True, transformer=_BUILD)
     try:  # lark caches the LALR tables in the temp directory (keyed by grammar and version)
@@ -88,17 +89,17 @@ def split_items(text: str) -> list[tuple[int, int]]:
     return chunks
 
 
-class _Build(Transformer):
-    """Builds AST nodes at each LALR reduction. ``l0``/``c0`` is where the current item starts in
-    its file (lark counts positions from the item's own start)."""
+class _Build:
+    """Builds AST nodes at each LALR reduction (lark calls the method named after each rule).
+    ``l0``/``c0`` is where the current item starts in its file (lark counts positions from the
+    item's own start). Tokens are lark ``Token``s (a ``str`` subclass); nodes are not strings."""
 
     def __init__(self):
-        super().__init__(visit_tokens=False)
         self.l0 = 1
         self.c0 = 1
 
     # --- positions
-    def tsp(self, t: Token) -> tuple:
+    def tsp(self, t) -> tuple:
         l0, c0 = self.l0, self.c0
         line, end_line = t.line, t.end_line
         col = t.column + (c0 - 1 if line == 1 else 0)
@@ -106,7 +107,7 @@ class _Build(Transformer):
         return (line + l0 - 1, col, end_line + l0 - 1, end_col)
 
     def sp(self, x) -> tuple:
-        if isinstance(x, Token):
+        if isinstance(x, str):
             return self.tsp(x)
         return x.sp
 
@@ -139,7 +140,7 @@ class _Build(Transformer):
 
     def t_range(self, c):
         first = c[0]
-        if isinstance(first, Token):
+        if isinstance(first, str):
             c = c[1:]
         return A.TypeNode("range", lo=c[0], hi=c[1], sp=self.join(first, c[1]))
 
@@ -391,7 +392,7 @@ def _join_words(words: list[str]) -> str:
     return ", ".join(words[:-1]) + " or " + words[-1]
 
 
-def _describe(tok: Token) -> str:
+def _describe(tok) -> str:
     if tok.type == "$END":
         return "the end of the file"
     v = str(tok)
@@ -446,8 +447,10 @@ def parse_text(text: str, path: str, fast: bool = True) -> tuple[A.SourceFile, l
                 continue
             except Fallback:
                 pass
+        lk = _lark()
+        from lark.exceptions import UnexpectedInput
         try:
-            items = _lark().parse(chunk)
+            items = lk.parse(chunk)
         except UnexpectedInput as e:
             diags.append(_syntax_diagnostic(e, text, start, chunk, path))
             continue
@@ -467,8 +470,8 @@ def _abs_span(text: str, base: int, rel: int, width: int, path: str) -> Span:
     return Span(path, l, c, l, c + max(1, width))
 
 
-def _syntax_diagnostic(e: UnexpectedInput, text: str, base: int, chunk: str,
-                       path: str) -> Diagnostic:
+def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagnostic:
+    from lark.exceptions import UnexpectedCharacters, UnexpectedToken
     first_word = re.match(r"\s*(?://[^\n]*\s*|/\*.*?\*/\s*)*([A-Za-z_]\w*)?", chunk, re.S)
     head = first_word.group(1) if first_word else None
     if isinstance(e, UnexpectedCharacters):
