@@ -88,3 +88,32 @@ def test_fast_path_is_taken_for_ordinary_items():
 def test_mutants(which, kind, a, b, c):
     text = SPECS[which % len(SPECS)].read_text()
     same(mutate(text, kind, a, b, c))
+
+
+ATOMS = ["x", "y'", "3", "true", "f(x, 2)", "next(y)", "(x)", "-x", "!a", "x''", "N"]
+BIN = ["&&", "||", "->", "<->", "==", "=", "!=", "<", "<=", ">", ">=", "+", "-", "*"]
+PREFIX = ["always ", "eventually ", "initially ", "forall i in 0..2: ", "exists j in {a, b}: ",
+          "if a then x else "]
+
+
+@st.composite
+def expressions(draw, depth=0):
+    """Random operator soup (valid or not): both parsers must agree on it."""
+    n = draw(st.integers(1, 5))
+    parts = []
+    for k in range(n):
+        if draw(st.booleans()) and depth < 3:
+            parts.append(draw(st.sampled_from(PREFIX)))
+        if draw(st.integers(0, 4)) == 0 and depth < 3:
+            parts.append("(" + draw(expressions(depth + 1)) + ")")
+        else:
+            parts.append(draw(st.sampled_from(ATOMS)))
+        if k < n - 1:
+            parts.append(" " + draw(st.sampled_from(BIN)) + " ")
+    return "".join(parts)
+
+
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(e=expressions())
+def test_random_expressions(e):
+    same(f"guarantee g: {e};\nassume always {e};\ndefine d(p, q) := {e};\n")
