@@ -54,3 +54,17 @@ def test_golden(code, tmp_path, monkeypatch):
 def test_every_code_has_long_help():
     for code, (title, text) in CODES.items():
         assert title and len(text) > 40, code
+
+
+def test_every_code_the_front_end_emits_is_documented():
+    import specc.lang
+    src = Path(specc.lang.__file__).parent
+    used = set()
+    for f in src.glob("*.py"):
+        used |= set(re.findall(r'"([EW]1\d{3})"', f.read_text()))
+    assert used, "no codes found"
+    assert used <= set(CODES), used - set(CODES)
+    # E1106 is a guard the iterative parser never meets; W1501 needs a crashing domain stage
+    # (tests/specc/lang/test_domain.py)
+    undocumented_cases = {c for c in used if c not in CASES} - {"E1106", "W1501"}
+    assert undocumented_cases == set(), undocumented_cases
