@@ -157,6 +157,17 @@ def game_keys(domain: DomainSpec, model: FineModel) -> list:
     return [(t, dz) for dz in sorted(dzs, key=lambda z: (abs(z), z)) for t in order]
 
 
+def select_game(keys: list, entry: str, exit: str, dz_exit: float = 0.0) -> int:
+    """Index ``k`` of the game ``<name>_action_<k>`` that serves the navigation request to leave
+    through ``exit`` after entering through ``entry`` (absolute sides), climbing ``dz_exit``.
+    Raises ``KeyError`` for a request no game serves (a U-turn, or an unsupported height)."""
+    key = (relative_turn(entry, exit), round(float(dz_exit), 6))
+    for k, (t, dz) in enumerate(keys):
+        if (t, round(dz, 6)) == key:
+            return k
+    raise KeyError(f"no action game for entry {entry}, exit {exit}, height change {dz_exit:g} m")
+
+
 def action_games(domain: DomainSpec, name: str) -> list:
     """The action-planner games of a spec (contract with ``specc.lang``)."""
     from specc.locomotion.game import action_game

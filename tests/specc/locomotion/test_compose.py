@@ -7,7 +7,7 @@ import pytest
 
 from specc.domain.model import DomainSpec, GridMap, Locomotion
 from specc.locomotion.compose import (
-    from_canonical, game_keys, relative_turn, to_canonical,
+    from_canonical, game_keys, relative_turn, select_game, to_canonical,
 )
 from loco_oracles import EXIT, SIDE
 
@@ -81,3 +81,13 @@ def test_game_keys_follow_the_map_heights():
     keys = game_keys(DomainSpec(map=mp, locomotion=loco), m)
     dzs = sorted({dz for _, dz in keys})
     assert dzs == [-0.1, 0.0, 0.1]  # 0.4 m (cells 1 -> 2) is not a step height: no game
+
+
+def test_select_game_serves_every_request_but_u_turns():
+    keys = [("straight", 0.0), ("left", 0.0), ("right", 0.0), ("straight", 0.1)]
+    assert select_game(keys, "W", "E") == 0
+    assert select_game(keys, "N", "E") == 1  # entered from the north = heading south; E is left
+    assert select_game(keys, "E", "N") == 2
+    assert select_game(keys, "S", "N", 0.1) == 3
+    with pytest.raises(KeyError):
+        select_game(keys, "S", "S")
