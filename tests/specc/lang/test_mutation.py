@@ -7,6 +7,7 @@ run (250 examples x 8 mutants each).
 """
 import contextlib
 import io
+import os
 import re
 import shutil
 import sys
@@ -20,6 +21,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from shipped import ROOT, shipped_specs  # noqa: E402
 
 from specc.cli import main  # noqa: E402
+from specc.lang import compile as compile_mod  # noqa: E402
 
 SPECS = shipped_specs()
 TOKEN = re.compile(r"\s+|//[^\n]*|/\*.*?\*/|\"[^\"\n]*\"|'[^'\n]'|[A-Za-z_]\w*|\d+(?:\.\d+)?|"
@@ -113,17 +115,24 @@ def test_check_never_crashes_on_mutants(tree, monkeypatch, which, muts):
     spec = SPECS[which % len(SPECS)]
     rel = str(spec.relative_to(ROOT))
     original = (ROOT / rel).read_text(encoding="utf-8")
-    target = tree / rel
-    try:
-        for kind, a, b, c, times in muts:
-            text = original
-            for t in range(times):  # 1-3 stacked mutations per mutant
-                text = mutate(text, kind, a + 7919 * t, b + 104729 * t, c + t)
-            target.write_text(text, encoding="utf-8")
-            rc, out = check_once(tree, rel)
-            assert_well_formed(rc, out, text)
-    finally:
-        target.write_text(original, encoding="utf-8")
+    # The mutant is served in memory by the front end's file reader (a shared machine's disk
+    # is slow); everything else is the real `specc check` on the copied tree.
+    current = {"text": original}
+    real_read = compile_mod._read
+
+    def read(path):
+        if os.path.normpath(path) == os.path.normpath(rel):
+            return current["text"]
+        return real_read(path)
+
+    monkeypatch.setattr(compile_mod, "_read", read)
+    for kind, a, b, c, times in muts:
+        text = original
+        for t in range(times):  # 1-3 stacked mutations per mutant
+            text = mutate(text, kind, a + 7919 * t, b + 104729 * t, c + t)
+        current["text"] = text
+        rc, out = check_once(tree, rel)
+        assert_well_formed(rc, out, text)
 
 
 def test_mutation_count():
