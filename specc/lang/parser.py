@@ -412,6 +412,22 @@ def _describe(tok) -> str:
 _SIG = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"|'[^'\n]'|\S", re.S)
 
 
+_CHAR_HINTS = {
+    "&": "`and` is written `&&`",
+    "|": "`or` is written `||`",
+    "~": "`not` is written `!`",
+    "[]": "write `always` for `[]`",
+    "<>": "write `eventually` for `<>`",
+    "^": "exclusive or is written `!(a <-> b)` (or `a != b` on Booleans)",
+    "/": "there is no division; multiply by constants only, or use a comment `//`",
+    "%": "there is no modulo operator",
+    "#": "comments start with `//` (legend symbols are quoted: '#')",
+    ".": "ranges are written `lo..hi`",
+    "$": "`$` is SLUGS syntax; write formulas in infix (`a && b`)",
+    "\"": "a string must end on the same line",
+}
+
+
 def _prev_token_end(text: str, pos: int) -> Optional[int]:
     end = None
     for m in _SIG.finditer(text, 0, pos):
@@ -492,11 +508,13 @@ def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagno
                 help="write the symbol as 'X' (one character); outside legends `'` marks the next "
                      "value of a variable, as in `pos'`")
         shown = f"'{ch}'" if ch == "`" else f"`{ch}`"
+        two = chunk[rel:rel + 2]
+        hint = _CHAR_HINTS.get(two) or _CHAR_HINTS.get(ch)
         return Diagnostic(
             "E1102", f"unexpected character {shown}",
             _abs_span(text, base, rel, 1, path),
-            help="this character is not part of the .spec language here; see "
-                 "`specc explain E1102` for the operators and symbols it has")
+            help=hint or "this character is not part of the .spec language here; see "
+                         "`specc explain E1102` for the operators and symbols it has")
     assert isinstance(e, UnexpectedToken)
     tok = e.token
     expected = set(e.expected or ())
@@ -538,6 +556,13 @@ def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagno
     help_ = "see the syntax reference (specc/lang/REFERENCE.md) for the form of each item"
     if tok.type in ("NAME",) and str(tok) in ("and", "or", "not", "implies"):
         help_ = "write `&&` for and, `||` for or, `!` for not and `->` for implies"
+    elif tok.type == "NAME" and str(tok) in ("G", "F", "X", "U", "W", "GF", "FG"):
+        help_ = ("LTL operators are words here: `always` (G), `always eventually` (G F), "
+                 "`next(...)` or `x'` (X); `U` and `W` are outside GR(1)")
+    elif str(tok) in ("[", "<") and chunk[rel:rel + 2] in ("[]", "<>"):
+        help_ = "write `always` for `[]` and `eventually` for `<>`"
+    elif chunk[rel:rel + 2] == "=>" or (str(tok).startswith(">") and chunk[rel - 1:rel] == "="):
+        help_ = "implication is `->` (and equivalence `<->`)"
     elif tok.type == "CMPOP" and str(tok) == "=" and "EQUAL" not in expected:
         help_ = "`=` compares values here; check the operators around it"
     elif words == ["an expression"]:
