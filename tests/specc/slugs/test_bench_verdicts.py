@@ -112,3 +112,41 @@ def teardown_module(module):
     if CHECKED:
         print(f"\nchecker-verified {len(CHECKED)} engine strategies/counterstrategies: "
               + ", ".join(f"{f.split('/')[-1]} ({k}, {n})" for f, k, n in CHECKED))
+
+
+def _sibling_params():
+    out = []
+    for s in SPECS:
+        f = BENCH / "specs" / s["file"]
+        sib = f.with_suffix(".structuredslugs")
+        if f.suffix == ".slugsin" and sib.is_file() and not s.get("slugs_flags"):
+            marks = [pytest.mark.slow] if s.get("slugs_cpu_s_loaded_machine", 0) > 0.35 else []
+            out.append(pytest.param(s, sib, id=str(sib.relative_to(BENCH / "specs")),
+                                    marks=marks))
+    return out or [pytest.param(None, None, marks=pytest.mark.skip(reason="no bench"))]
+
+
+@pytest.mark.parametrize("spec, structured", _sibling_params())
+def test_structured_source_has_the_same_verdict(spec, structured):
+    """The .structuredslugs source of a benchmark (integers, read by specc's own reader and
+    bit-blasted by the engine) gets SLUGS' verdict on the compiled .slugsin."""
+    rc, out, err = _synth(structured, False)
+    assert out.splitlines()[:1] == [spec["verdict"].upper()], (structured.name, err[-400:])
+
+
+@pytest.mark.slow
+def test_integer_source_is_not_much_slower_than_its_bits():
+    """Engine performance (reported to the lead): the .structuredslugs source of
+    cinderella_stepmother_n5c3_12_by_9 (sums of five 0..9 integers) must not take more than 10x
+    the CPU time of the same game compiled to bits by SLUGS (measured: 75 s against 0.7 s)."""
+    import time
+    if BENCH is None:
+        pytest.skip("../shared/bench is absent")
+    base = BENCH / "specs" / "slugs_generated" / "cinderella_stepmother_n5c3_12_by_9"
+    times = {}
+    for ext in (".slugsin", ".structuredslugs"):
+        t = time.process_time()
+        rc, out, err = _synth(base.with_suffix(ext), False)
+        times[ext] = time.process_time() - t
+        assert out.startswith("UNREALIZABLE"), err[-300:]
+    assert times[".structuredslugs"] <= 10 * times[".slugsin"] + 2.0, times
