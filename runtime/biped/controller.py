@@ -26,6 +26,10 @@ from .robot import SIDES, Robot, touch
 from .wbc import WBC
 
 
+def g_replan(g):
+    return g.replan_dist
+
+
 def g_reach(g):
     return g.sagittal_reach
 
@@ -111,6 +115,7 @@ class Gains:
     ankle_absorb: float = 0.03
     max_correction: float = 0.3
     sagittal_reach: float = 0.6
+    replan_dist: float = 0.05
     post_kp: float = 40.0
     post_kd: float = 12.0
     w_com_xy_ds: float = 10.0
@@ -182,6 +187,9 @@ class Controller:
         self.done = False
         self.push = None   # (t0, duration, force xyz)
         self.tick_times = []
+        # re-anchoring: after a landing more than g.replan_dist off the (shifted) plan, the
+        # rest of the plan (footholds and CoM reference) is translated to the landed foot
+        self.shift = np.zeros(2)
 
     # ---------------------------------------------------------------- state estimates
     def com_state(self):
@@ -208,6 +216,17 @@ class Controller:
         ts = self.plan.t_switch[self.k]
         return ts + min(self.t - self.t_step0, self.plan.steps[self.k].T - 1e-3)
 
+    # ---------------------------------------------------------------- plan with re-anchoring
+    def _foot_plan(self, k):
+        p = np.asarray(self.plan.steps[k].pos, float).copy()
+        p[:2] += self.shift
+        return p
+
+    def _stance_plan(self, k):
+        p = np.asarray(self.plan.stance_pos[k], float).copy()
+        p[:2] += self.shift
+        return p
+
     # ---------------------------------------------------------------- phase machine
     def _start_step(self, k):
         self.k = k
@@ -216,7 +235,7 @@ class Controller:
         self.mode = "left" if st.side == "right" else "right"
         self.t_step0 = self.t
         self.swing_p0 = self.wbc.sole_point(st.side).copy()
-        self.swing_target = np.asarray(st.pos, float).copy()
+        self.swing_target = self._foot_plan(k)
         self.swing_cmd = self.swing_target.copy()
         self.heading_prev = self.heading
         self.heading = st.heading
@@ -235,7 +254,12 @@ class Controller:
             "planned": [float(x) for x in st.pos], "commanded": [float(x) for x in self.swing_cmd],
             "landed": [float(x) for x in p],
             "alip_delta": [float(x) for x in getattr(self, "alip_delta", (0.0, 0.0))],
-            "dbg": [list(map(float, a)) for a in getattr(self, "alip_dbg", ())]})
+            })
+        dev = p[:2] - self._foot_plan(self.k)[:2]
+        if np.linalg.norm(dev) > g_replan(self.g):
+            self.shift = self.shift + dev
+            self.log.stance_events.append({"t": round(self.t, 4), "replan_shift":
+                                           [round(float(x), 4) for x in self.shift]})
         if self.k + 1 < len(self.plan.steps):
             self._start_step(self.k + 1)
         else:
@@ -264,6 +288,9 @@ class Controller:
                 self._touchdown()
         tr = self.t_ref()
         c_ref, v_ref, a_ref = P.ref_at(self.plan, tr)
+        if self.shift.any():
+            c_ref = c_ref.copy()
+            c_ref[:2] += self.shift
         tasks = []
         Jcom = self.wbc.com_jac()
         zero3 = np.zeros(3)
@@ -273,7 +300,7 @@ class Controller:
         else:
             stance = "left" if self.swing_side == "right" else "right"
             p_st = self.wbc.sole_point(stance)
-            p_ref = self.plan.stance_pos[self.k]
+            p_ref = self._stance_plan(self.k)
             e_c = (c_ref[:2] - p_ref[:2]) - (c[:2] - p_st[:2]) if g.rel_com else c_ref[:2] - c[:2]
             a_xy = (9.81 / self.plan.h) * (c[:2] - p_st[:2]) \
                 + g.ss_com_kp * e_c + g.ss_com_kd * (v_ref[:2] - v[:2])
@@ -301,7 +328,7 @@ class Controller:
             if ts < g.freeze * T:
                 # pivot of the ALIP prediction: the planned stance foothold, moved with the
                 # actual foot only beyond what the ankle can absorb (g.ankle_absorb)
-                p_plan_st = self.plan.stance_pos[self.k][:2]
+                p_plan_st = self._stance_plan(self.k)[:2]
                 off = p_st[:2] - p_plan_st
                 piv = p_plan_st + off - np.clip(off, -g.ankle_absorb, g.ankle_absorb)
                 L_now = self.L_about(c, v, Lc, np.array([piv[0], piv[1], p_st[2]]))
@@ -309,12 +336,11 @@ class Controller:
                 Tn = self.plan.steps[self.k + 1].T if self.k + 1 < len(self.plan.steps) else T
                 tau = max(T - ts, 0.0)
                 f, _ = alip_foothold(c[:2], piv, L_now, c_ref[:2],
-                                     self.plan.stance_pos[self.k][:2], L_ref, tau, Tn, self.mh,
-                                     self.lam, np.asarray(st.pos[:2]), st.heading,
+                                     p_plan_st, L_ref, tau, Tn, self.mh,
+                                     self.lam, self._foot_plan(self.k)[:2], st.heading,
                                      self.swing_side, self.reach, absolute=g.alip_abs,
                                      kpos=g.alip_kpos)
-                self.alip_delta = f - np.asarray(st.pos[:2])
-                self.alip_dbg = (c[:2] - c_ref[:2], L_now / self.mh - v_ref[:2], p_st[:2] - self.plan.stance_pos[self.k][:2])
+                self.alip_delta = f - self._foot_plan(self.k)[:2]
                 if self.use_alip:
                     self.swing_cmd = np.array([f[0], f[1], st.pos[2]])
             tgt = self.swing_cmd.copy()

@@ -70,7 +70,7 @@ def compute(name, r, pl, ctl, res, short):
         "scenario": name, "short": bool(short), "plan_source": pl.source,
         "fell": res["fell"], "fell_t": res["fell_t"],
         "sim_time": _r(res["sim_time"], 3), "planned_duration": _r(pl.duration, 3),
-        "completed": (not res["fell"]) and res["sim_time"] >= pl.duration - 0.01,
+        "completed": (not res["fell"]) and res["sim_time"] >= res.get("duration", pl.duration) - 0.01,
         "steps_planned": len(pl.steps), "steps_taken": len(tds),
         "torso_height_min": _r(tz.min()), "torso_height_max": _r(tz.max()),
         "torso_tilt_max_deg": _r(tilt.max(), 2),

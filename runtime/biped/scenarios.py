@@ -81,7 +81,8 @@ def make_plan(name, feet, h, short=False, opts=None):
     opts = opts or {}
     T = float(opts.get("T", 0.4))
     if name == "stand":
-        pl = P.Plan(feet0=feet, heading0=0.0, steps=[], h=h, t_pre=1.0 if short else 5.0)
+        pl = P.Plan(feet0=feet, heading0=0.0, steps=[], h=h, t_pre=0.6 if short else 5.0,
+                    t_post=0.4 if short else 1.5)
     elif name == "walk":
         dist = 0.8 if short else float(opts.get("distance", 10.0))
         got = None if opts.get("no_psp") else psp_straight(dist, feet, h)
@@ -114,7 +115,7 @@ def make_plan(name, feet, h, short=False, opts=None):
         pl = P.straight(n, 0.3, WIDTH, T, h, feet0=feet)
         pl.t_post = 1.0 if short else 3.0
     elif name == "push":
-        n = 10 if short else 14
+        n = 8 if short else 14
         pl = P.straight(n, float(opts.get("length", 0.25)), WIDTH, T, h, feet0=feet)
     else:
         raise ValueError(name)
@@ -133,7 +134,7 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
     ctl = Controller(r, pl, gains=Gains(**opts.get("gains", {})))
     push = None
     if name == "push":
-        k = int(opts.get("push_step", 3 if short else 5))
+        k = int(opts.get("push_step", 2 if short else 5))
         dv = float(opts.get("dv", 0.3))
         direction = opts.get("dir", "y")
         dur = 0.1
@@ -151,7 +152,8 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
             snap_times.pop(0)
             snaps.append((round(t, 3), r.d.qpos.copy()))
 
-    res = run(r, ctl, pl.duration, on_tick=on_tick,
+    duration = min(pl.duration, float(opts.get("duration", pl.duration)))
+    res = run(r, ctl, duration, on_tick=on_tick,
               ground_fn=lambda xy: ground_height(name, xy))
     from .metrics import compute
     met = compute(name, r, pl, ctl, res, short)

@@ -42,5 +42,6 @@ def run(robot, ctrl, duration: float, ctrl_every: int = 2, on_tick=None, ground_
                 break
     wall = time.perf_counter() - t0
     cpu = time.process_time() - c0
-    return {"wall": wall, "cpu": cpu, "sim_time": float(d.time), "fell": fell_t is not None,
+    return {"wall": wall, "cpu": cpu, "sim_time": float(d.time), "duration": float(duration),
+            "fell": fell_t is not None,
             "fell_t": fell_t}

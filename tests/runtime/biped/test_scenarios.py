@@ -66,6 +66,7 @@ def test_push_short(direction):
 
 
 def test_metrics_are_deterministic(tmp_path):
+    # (stepping runs are checked bit-for-bit in the renamed-model test below)
     a, _ = run_scenario("stand", short=True, out=tmp_path / "a", frames=False)
     b, _ = run_scenario("stand", short=True, out=tmp_path / "b", frames=False)
     assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
