@@ -21,7 +21,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-baseline", action="store_true", help="skip the plain baseline")
     parser.add_argument("--timeout", type=float, default=600.0, metavar="S",
                         help="per solver run (default 600)")
-    parser.add_argument("--reorder", choices=("auto", "sift-once-then-freeze", "dynamic", "off"),
+    parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
                         default=None)
     parser.add_argument("--json", action="store_true", help="one JSON object per spec")
 

@@ -40,7 +40,7 @@ def add_arguments(parser) -> None:
                         help="stop with exit 2 when the BDD manager holds more than N nodes")
     parser.add_argument("--json-strategy", action="store_true",
                         help="with -o: write specc's own strategy JSON instead of SLUGS'")
-    parser.add_argument("--reorder", choices=("auto", "sift-once-then-freeze", "dynamic", "off"),
+    parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
                         default=None, help="BDD variable reordering policy (expert)")
     parser.add_argument("--stats-json", action="store_true",
                         help="print the statistics as one JSON object per game after the summary")

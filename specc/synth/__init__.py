@@ -20,7 +20,7 @@ from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit
 __all__ = ["solve", "SynthOptions", "SynthResult", "SymbolicStrategy"]
 
 STRATEGIES = ("none", "symbolic", "explicit")
-REORDER = ("auto", "sift-once-then-freeze", "dynamic", "off")
+REORDER = ("auto", "managed", "sift-once-then-freeze", "dynamic", "off")
 
 
 @dataclass
@@ -157,14 +157,16 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     dynamic = opts.reorder == "dynamic" or opts.algorithm == "plain"
     mgr.set_reordering(dynamic and opts.backend == "cudd")
     try:
-        if opts.reorder == "sift-once-then-freeze" and opts.algorithm != "plain" \
-                and opts.backend == "cudd":
+        sift_once = opts.reorder in ("sift-once-then-freeze", "managed") \
+            and opts.algorithm != "plain" and opts.backend == "cudd"
+        if sift_once:
             mgr.set_reordering(True)  # sifting while building keeps big conjunctions small
         rel = Relations(game, mgr, opts)
-        if opts.reorder == "sift-once-then-freeze" and opts.algorithm != "plain" \
-                and opts.backend == "cudd":
+        if sift_once:
             mgr.reorder()
             mgr.set_reordering(False)
+            if opts.reorder == "managed":
+                lim.start_managed()
         c1 = time.process_time()
         secs["build"] = c1 - c0
         want_strategy = opts.strategy != "none"
@@ -176,6 +178,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         symbolic = None
         complete = fp.complete
         Z = fp.Z
+        lim.managed = False
         if fp.realizable and want_strategy:
             if opts.backend == "cudd":
                 mgr.set_reordering(False)
@@ -203,6 +206,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         "explicit_nodes": len(strategy) if strategy is not None else None,
         "relation_nodes": list(rel.relation_nodes()),
         "wall_seconds": round(time.perf_counter() - t0, 3),
+        "managed_reorders": lim.reorders,
     }
     res = SynthResult(game, fp.realizable, strategy, symbolic, stats, _rel=rel, _Z=Z,
                       _complete=complete, _mode=opts.init, _opts=opts)

@@ -70,7 +70,10 @@ class SynthOptions:
     algorithm: str = "recycle"  # | "plain" (benchmark baseline)
     order: str = "blocked"  # static variable order, see specc.bitblast.ORDERS
     cluster_nodes: int = 0  # 0: monolithic relations; >0: cluster size bound
-    group_primes: bool = True  # sift each bit together with its primed copy (CUDD groups)
+    reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
+    reorder_min_nodes: int = 20_000  # ... and this many nodes
+    group_primes: bool = True
+    distribute: bool = True  # exists y' over the disjunction: reuse E(G&Z' | Y') per Y step  # sift each bit together with its primed copy (CUDD groups)
     counterstrategy: bool = True  # compute the counterstrategy when unrealizable
     max_explicit_nodes: int | None = 5_000_000
 
@@ -89,8 +92,22 @@ class _Limits:
         self.peak = 0
         self._counter = 0
 
+    managed = False  # sift between fixpoint steps when the live nodes grow (reorder="managed")
+    reorder_base = 0
+    reorders = 0
+
+    def start_managed(self) -> None:
+        self.managed = True
+        self.reorder_base = self.mgr.node_count()
+
     def check(self, what: str) -> None:
         self._counter += 1
+        if self.managed:
+            n = self.mgr.node_count()
+            if n > self.opts.reorder_growth * max(self.reorder_base, self.opts.reorder_min_nodes):
+                self.mgr.reorder()
+                self.reorders += 1
+                self.reorder_base = self.mgr.node_count()
         now = time.perf_counter()
         if self.deadline is not None and now > self.deadline:
             self._clear()
@@ -288,6 +305,16 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
         for j in range(n_goals):
             Zc = Z_round if plain else Z
             Zp = rel.primed(Zc)
+            if not plain and rel.sys_live[j] == mgr.true:
+                # a goal that always holds: the system only has to stay in Z (safety);
+                # Z & CPre(Z') narrows Z soundly and has the same greatest fixpoint
+                lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals} (safety)")
+                Z = Z & rel.cpre(Zp)
+                steps += 1
+                layers[j] = [] if record else None
+                if early_exit and not init_ok(rel, Z, opts.init):
+                    return Fixpoint(Z, layers, it, steps, False, complete=False)
+                continue
             GZ = rel.sys_live[j] & Zp
             Y = mgr.false
             r = 0
@@ -309,11 +336,17 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                             # the previous Y loop converged: its last X is the fixpoint value
                             X = prev[min(r, len(prev) - 1)]
                     nA = ~rel.env_live[i]
-                    while True:
+                    if not plain and nA == mgr.false:
+                        # an assumption that always holds: waiting never helps, one step
+                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
+                                  f"Y step {r + 1}")
+                        X = rel.forall_env(A)
+                        steps += 1
+                    while not (not plain and nA == mgr.false):
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
                                   f"Y step {r + 1}, assumption {i + 1}/{n_asm}")
                         Xp = rel.primed(X)
-                        if plain:
+                        if plain or not opts.distribute:
                             Xn = rel.cpre(GZ | Yp | (nA & Xp))
                         else:
                             Xn = rel.forall_env(A | rel.esys(nA & Xp))
