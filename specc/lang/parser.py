@@ -412,6 +412,30 @@ def _describe(tok) -> str:
 _SIG = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"|'[^'\n]'|\S", re.S)
 
 
+_KEYWORDS = ("spec", "import", "const", "define", "env", "sys", "assume", "guarantee", "always",
+             "eventually", "initially", "forall", "exists", "next", "bool", "int", "map",
+             "regions", "obstacle", "sensor", "task", "robot", "locomotion", "legend", "grid")
+
+
+def _keyword_hint(chunk: str, rel: int, tok) -> str:
+    """"did you mean `guarantee`?" for a misspelled keyword: the unexpected name itself, or the
+    name just before it (`guarantee alway x;` fails at `x`)."""
+    import difflib
+    cands = []
+    if tok.type == "NAME":
+        cands.append(str(tok))
+    m = re.search(r"([A-Za-z_]\w*)\s*$", chunk[:rel])
+    if m:
+        cands.append(m.group(1))
+    for w in cands:
+        if w in _KEYWORDS:
+            continue
+        near = difflib.get_close_matches(w, _KEYWORDS, n=1, cutoff=0.75)
+        if near:
+            return f"did you mean `{near[0]}` (instead of `{w}`)?"
+    return ""
+
+
 _CHAR_HINTS = {
     "&": "`and` is written `&&`",
     "|": "`or` is written `||`",
@@ -567,5 +591,8 @@ def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagno
         help_ = "`=` compares values here; check the operators around it"
     elif words == ["an expression"]:
         help_ = "an operand is missing here"
+    hint = _keyword_hint(chunk, rel, tok)
+    if hint:
+        help_ = hint
     return Diagnostic("E1101", f"syntax error: expected {_join_words(words)}, found {found}",
                       _abs_span(text, base, rel, max(1, len(str(tok))), path), help=help_)
