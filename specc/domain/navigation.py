@@ -379,7 +379,11 @@ def navigation_game(domain: DomainSpec, name: str) -> Game:
     return build_game(lay, name, domain)
 
 
-def build_game(lay: Layout, name: str, domain: DomainSpec | None = None) -> Game:
+VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first")
+
+
+def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
+               var_order: str = "robot_first") -> Game:
     n = len(lay.cells)
     nv = lay.nv
     R = "robot"
@@ -523,18 +527,22 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None) -> Game
         cl(sys_safety, Not(And((vars_equal(O, False, R, True, range(n)),
                                 vars_equal(O, True, R, False, range(n))))),
            f"no swap with {ob.name}")
-        # fairness
+        # init
+        _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of)
+
+    # --- fairness: all obstacles out of the way at the same time, infinitely often -------------
+    if lay.obstacles:
         alts = []
         for p in sorted(lay.robot_allowed):
             cn = lay.closed_nbhd(p)
-            far = {o for o in A_i if not (ob.reach[o] & cn)}
-            if not (lay.reach_set(ob, hidden_of[p] & A_i) & cn):
-                far.add(nv)
-            if far:
-                alts.append(And((_eq(R, p), obs_in(far))))
-        cl(env_live, disj(alts), f"{ob.name} eventually gets out of the way")
-        # init
-        _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of)
+            per = []
+            for i, ob in enumerate(lay.obstacles):
+                far = {o for o in ob.allowed if not (ob.reach[o] & cn)}
+                if not (lay.reach_set(ob, hidden_of[p] & ob.allowed) & cn):
+                    far.add(nv)
+                per.append(in_set(obs_names[i], far, 0, nv))
+            alts.append(And((_eq(R, p), conj(per))))
+        cl(env_live, disj(alts), "the obstacles eventually get out of the way")
 
     # --- belief update (system bookkeeping) ---------------------------------------------------
     if lay.belief == "individual":
@@ -544,8 +552,17 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None) -> Game
         _belief_update(lay, list(range(len(lay.obstacles))), bnames_per[0], obs_names,
                        sys_safety, cl, hidden_of)
 
+    def group(v):
+        if v.name.startswith("obs_"):
+            return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
+        if v.name.startswith("belief_"):
+            return {"robot_first": 2, "obstacles_first": 2, "beliefs_first": 0}[var_order]
+        return {"robot_first": 0, "obstacles_first": 1, "beliefs_first": 2}[var_order]
+    variables = sorted(variables, key=group)  # stable: declaration order inside a group
+
     meta = {
         "generator": "specc.domain.navigation",
+        "var_order": var_order,
         "belief": lay.belief,
         "cells": [list(c) for c in lay.cells],
         "not_visible": nv,

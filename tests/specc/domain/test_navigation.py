@@ -1,0 +1,310 @@
+"""The navigation game's clauses, checked on concrete states without the engine.
+
+An independent evaluator of IR expressions evaluates the game's clauses on concrete states built
+from a brute-force world model (true obstacle cells, exact sets of possible cells), so the tests
+check the *meaning* of the encoding: every physically possible obstacle move is allowed by the
+assumptions (soundness), the belief guarantee holds for exactly one belief (determinism) and that
+belief contains every cell the obstacle can truly be in (over-approximation).
+"""
+import random
+
+import pytest
+
+from specc.diagnostics import SpeccError
+from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec, GridMap, Obstacle, Regions, Sensor, Task
+from specc.domain.navigation import (
+    ACTIONS, STOP, BeliefTracker, layout, navigation_game, in_set,
+)
+from specc.domain.scenarios import SCENARIOS, grid_map, occlusion, two_rooms
+from specc.domain.visibility import visible
+from specc.ir import And, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor, postorder
+
+
+def evaluate(expr, env: dict) -> int:
+    """Evaluate an IR expression; ``env`` maps (name, primed) to an integer."""
+    val = {}
+    for n in postorder(expr):
+        if isinstance(n, Const):
+            val[id(n)] = int(n.value)
+        elif isinstance(n, Var):
+            val[id(n)] = env[(n.name, n.primed)]
+        elif isinstance(n, Not):
+            val[id(n)] = int(not val[id(n.arg)])
+        elif isinstance(n, And):
+            val[id(n)] = int(all(val[id(a)] for a in n.args))
+        elif isinstance(n, Or):
+            val[id(n)] = int(any(val[id(a)] for a in n.args))
+        elif isinstance(n, Implies):
+            val[id(n)] = int((not val[id(n.lhs)]) or val[id(n.rhs)])
+        elif isinstance(n, Iff):
+            val[id(n)] = int(bool(val[id(n.lhs)]) == bool(val[id(n.rhs)]))
+        elif isinstance(n, Xor):
+            val[id(n)] = int(bool(val[id(n.lhs)]) != bool(val[id(n.rhs)]))
+        elif isinstance(n, Ite):
+            val[id(n)] = val[id(n.then)] if val[id(n.cond)] else val[id(n.other)]
+        elif isinstance(n, Cmp):
+            a, b = val[id(n.lhs)], val[id(n.rhs)]
+            val[id(n)] = int({"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b,
+                              ">": a > b, ">=": a >= b}[n.op])
+        else:
+            raise TypeError(type(n))
+    return val[id(expr)]
+
+
+def to_python(expr) -> str:
+    """Translate an IR expression to Python source over a dict ``e`` keyed (name, primed)."""
+    src = {}
+    for n in postorder(expr):
+        if isinstance(n, Const):
+            s = str(int(n.value))
+        elif isinstance(n, Var):
+            s = f"e[{(n.name, n.primed)!r}]"
+        elif isinstance(n, Not):
+            s = f"(not {src[id(n.arg)]})"
+        elif isinstance(n, And):
+            s = "(" + " and ".join(src[id(a)] for a in n.args) + ")"
+        elif isinstance(n, Or):
+            s = "(" + " or ".join(src[id(a)] for a in n.args) + ")"
+        elif isinstance(n, Implies):
+            s = f"((not {src[id(n.lhs)]}) or {src[id(n.rhs)]})"
+        elif isinstance(n, Iff):
+            s = f"(bool({src[id(n.lhs)]}) == bool({src[id(n.rhs)]}))"
+        elif isinstance(n, Cmp):
+            op = n.op
+            s = f"({src[id(n.lhs)]} {op} {src[id(n.rhs)]})"
+        else:
+            raise TypeError(type(n))
+        src[id(n)] = s
+    return src[id(expr)]
+
+
+_compiled = {}
+
+
+def _fns(clauses):
+    key = id(clauses)
+    if key not in _compiled:
+        _compiled[key] = (clauses, [(c.label, eval("lambda e: " + to_python(c.expr)))
+                                    for c in clauses])
+    return _compiled[key][1]
+
+
+def holds(clauses, env) -> bool:
+    return all(f(env) for _, f in _fns(clauses))
+
+
+def failing(clauses, env):
+    return [lab for lab, f in _fns(clauses) if not f(env)]
+
+
+def test_compiled_evaluator_agrees_with_interpreter():
+    dom = occlusion("individual")
+    game = navigation_game(dom, "t")
+    rnd = random.Random(3)
+    lay = layout(dom)
+    for _ in range(20):
+        env = {(v.name, pr): rnd.choice(list(v.domain)) for v in game.variables
+               for pr in (False, True)}
+        for c in game.env_safety[:60] + game.sys_safety[:60]:
+            assert bool(evaluate(c.expr, env)) == bool(eval("lambda e: " + to_python(c.expr))(env))
+
+
+def test_in_set_is_membership():
+    rnd = random.Random(1)
+    for _ in range(200):
+        lo, hi = 0, rnd.randrange(1, 40)
+        s = {v for v in range(lo, hi + 1) if rnd.random() < 0.5}
+        e = in_set("x", s, lo, hi)
+        for v in range(lo, hi + 1):
+            assert evaluate(e, {("x", False): v}) == int(v in s)
+
+
+def test_layout_moves_respect_map():
+    dom = two_rooms(2)
+    lay = layout(dom)
+    g = dom.map
+    stairs = dict(g.stairs)
+    for i, p in enumerate(lay.cells):
+        assert p not in g.static
+        for a, d in enumerate(DIRECTIONS):
+            q = (p[0] + DELTAS[d][0], p[1] + DELTAS[d][1])
+            ok = (g.in_bounds(q) and q not in g.static and q not in g.forbidden
+                  and p not in g.forbidden)
+            for s in (p, q):
+                if s in stairs and d not in (stairs[s], {"N": "S", "S": "N", "E": "W",
+                                                         "W": "E"}[stairs[s]]):
+                    ok = False
+            assert (a in lay.moves[i]) == ok, (p, d)
+            if ok:
+                assert lay.cells[lay.moves[i][a]] == q
+        assert lay.moves[i][STOP] == i
+    # the stair (2, 4) goes east: reachable from (2, 3) and (2, 5) only
+    st = lay.index[(2, 4)]
+    assert sorted(lay.cells[q] for a, q in lay.moves[st].items() if a != STOP) == [(2, 3), (2, 5)]
+
+
+def _region(dom, cell):
+    for n, cs in zip(dom.regions.names, dom.regions.cells):
+        if cell in cs:
+            return n
+
+
+def _moves(dom, ob, cell):
+    free = set(dom.map.free_cells()) - set(ob.forbidden)
+    out = {cell}
+    for d in DELTAS.values():
+        q = (cell[0] + d[0], cell[1] + d[1])
+        if q in free:
+            out.add(q)
+    return out
+
+
+@pytest.mark.parametrize("belief", ["individual", "none"])
+def test_true_plays_satisfy_assumptions_and_belief_guarantee(belief):
+    """Random true plays on the occlusion map: each step's concrete (x, y, x', y') must satisfy
+    every env safety clause (soundness of the assumptions); the belief guarantees hold for the
+    BeliefTracker's belief and fail when any bit is flipped (determinism); and the belief holds
+    every cell the obstacle may truly be in (brute-force tracking of the exact possible set)."""
+    dom = occlusion(belief)
+    lay = layout(dom)
+    game = navigation_game(dom, "t")
+    tracker = BeliefTracker(lay)
+    ob = dom.obstacles[0]
+    nv = lay.nv
+    g = dom.map
+    sensor = dom.sensor
+    bnames = [v.name for v in game.variables if v.name.startswith("belief_")]
+    rnd = random.Random(7)
+    n_checked = 0
+    for play in range(25):
+        robot, o = g.start, ob.start
+        obs = lay.index[o] if visible(robot, o, g, sensor) else nv
+        poss = {o}  # exact set of cells the obstacle may be in, given the observations
+        b = tuple(int(obs == nv and lay.index[o] in lay.region_cells[k])
+                  for k in range(len(lay.region_names)))
+        state = {"robot": lay.index[robot], "action": STOP, "heading": 0, "next_goal": 0,
+                 "obs_bob": obs}
+        state.update({n: b[k] for k, n in enumerate(bnames)})
+        env0 = {(k, False): v for k, v in state.items()}
+        assert holds(game.env_init, env0), failing(game.env_init, env0)
+        assert holds(game.sys_init, env0), failing(game.sys_init, env0)
+        for t in range(40):
+            p, a = state["robot"], state["action"]
+            c = lay.moves[p][a]
+            target = lay.cells[c]
+            cand = sorted(q for q in _moves(dom, ob, o) if not (a == STOP and q == robot))
+            rnd.shuffle(cand)
+            cur = {(k, False): v for k, v in state.items()}
+            chosen = None
+            for o2 in cand:
+                obs2 = lay.index[o2] if visible(target, o2, g, sensor) else nv
+                env = dict(cur)
+                env[("obs_bob", True)] = obs2
+                # every physically possible obstacle move is allowed by the assumptions
+                assert holds(game.env_safety, env), (t, o, o2, failing(game.env_safety, env))
+                if o2 != target and not (o2 == robot and o == target) and chosen is None:
+                    chosen = (o2, obs2)
+            if chosen is None:
+                break
+            o2, obs2 = chosen
+            nxt = set()
+            for x in poss:
+                nxt |= {q for q in _moves(dom, ob, x) if not (a == STOP and q == robot)}
+            poss = {o2} if obs2 != nv else {q for q in nxt if not visible(target, q, g, sensor)}
+            assert o2 in poss
+            b2 = tracker.step(p, a, [state["obs_bob"]], b, [obs2], [0]) if bnames else ()
+            gcells = lay.goals[state["next_goal"]][1]
+            nstate = {"robot": c, "action": rnd.choice(sorted(lay.moves[c])),
+                      "heading": a if a != STOP else state["heading"],
+                      "next_goal": (state["next_goal"] + (p in gcells)) % 2, "obs_bob": obs2}
+            nstate.update({n: int(b2[k]) for k, n in enumerate(bnames)})
+            env = dict(cur)
+            env.update({(k, True): v for k, v in nstate.items()})
+            assert holds(game.env_safety, env)
+            assert holds(game.sys_safety, env), (t, failing(game.sys_safety, env))
+            if bnames:
+                if obs2 == nv:
+                    for q in poss:
+                        assert b2[lay.region_names.index(_region(dom, q))], (t, q, b2)
+                else:
+                    assert not any(b2)
+                for n in bnames:
+                    env2 = dict(env)
+                    env2[(n, True)] = 1 - env[(n, True)]
+                    assert not holds(game.sys_safety, env2)
+            n_checked += 1
+            state, robot, o, b = nstate, target, o2, b2
+    assert n_checked > 300
+
+
+def test_collision_and_swap_are_forbidden():
+    dom = occlusion("none")
+    lay = layout(dom)
+    game = navigation_game(dom, "t")
+    p = lay.index[(1, 1)]
+    east = lay.moves[p][1]
+    base = {("robot", False): p, ("action", False): 1, ("heading", False): 0,
+            ("next_goal", False): 0, ("robot", True): east, ("action", True): STOP,
+            ("heading", True): 1, ("next_goal", True): 0}
+    # obstacle ends in the robot's next cell: collision
+    env = dict(base)
+    env[("obs_bob", False)] = lay.index[(1, 3)]
+    env[("obs_bob", True)] = east
+    assert "no collision with bob" in failing(game.sys_safety, env)
+    # swap: obstacle in the robot's next cell moves into the robot's cell
+    env = dict(base)
+    env[("obs_bob", False)] = east
+    env[("obs_bob", True)] = p
+    assert "no swap with bob" in failing(game.sys_safety, env)
+    # moving away from a visible obstacle: fine
+    env = dict(base)
+    env[("obs_bob", False)] = lay.index[(3, 1)]
+    env[("obs_bob", True)] = lay.index[(3, 1)]
+    assert holds(game.sys_safety, env)
+
+
+def test_obstacle_never_enters_standing_robot_cell():
+    dom = occlusion("none")
+    lay = layout(dom)
+    game = navigation_game(dom, "t")
+    p = lay.index[(1, 1)]
+    env = {("robot", False): p, ("action", False): STOP, ("heading", False): 0,
+           ("next_goal", False): 0, ("obs_bob", False): lay.index[(1, 2)],
+           ("obs_bob", True): p}
+    assert not holds(game.env_safety, env)
+    env[("obs_bob", True)] = lay.index[(0, 2)]
+    assert holds(game.env_safety, env)
+    # jumping two cells is not allowed
+    env[("obs_bob", True)] = lay.index[(1, 4)] if (1, 4) in lay.index else lay.index[(0, 0)]
+    assert not holds(game.env_safety, env)
+
+
+def test_bad_domains_are_diagnosed():
+    g = grid_map("m", ["S..", ".#.", "..A"])
+    regs = Regions(("a",), (frozenset({(0, 0), (0, 1)}),))
+    dom = DomainSpec(g, regs, (Obstacle("o"),), Sensor(2), Task(("A",), "individual"))
+    with pytest.raises(SpeccError) as e:
+        navigation_game(dom, "m")
+    assert e.value.diagnostics[0].code == "E0874"  # regions do not cover
+    dom = DomainSpec(g, None, (Obstacle("o"),), Sensor(0), Task(("A",), "none"))
+    with pytest.raises(SpeccError) as e:
+        navigation_game(dom, "m")
+    assert e.value.diagnostics[0].code == "E0863"
+    dom = DomainSpec(g, None, (Obstacle("o"),), Sensor(1), Task(("Z",), "none"))
+    with pytest.raises(SpeccError) as e:
+        navigation_game(dom, "m")
+    assert e.value.diagnostics[0].code == "E0875"
+    dom = DomainSpec(g, None, (Obstacle("o"),), Sensor(1), Task(("A",), "individual"))
+    with pytest.raises(SpeccError) as e:
+        navigation_game(dom, "m")
+    assert e.value.diagnostics[0].code == "E0871"
+
+
+@pytest.mark.parametrize("name", sorted(SCENARIOS))
+def test_scenarios_build_well_formed_games(name):
+    game = navigation_game(SCENARIOS[name](), name)
+    assert game.validate() == []
+    meta = game.meta
+    assert meta["not_visible"] == len(meta["cells"])
+    import json
+    json.dumps(meta, sort_keys=True)  # serialisable provenance
