@@ -116,7 +116,7 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
             idx += 1
         oc.append(f"        y[{k}] = (int32_t)((int64_t){c_int(v.domain.start)} + (int64_t)v);\n    }}")
     if not outs:
-        oc = ["    (void)bits;\n    (void)first;\n    (void)y;"]
+        oc = [f"    (void)bits;\n    (void)first;\n    (void)y;\n    (void)specc_{cname}_ybit_;"]
     ni, no = len(ins), len(outs)
     dc = []
     for i, v in enumerate(ins):

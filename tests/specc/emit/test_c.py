@@ -34,6 +34,8 @@ def _shape(name):
     if name == "no_outputs":
         ins = default_variables()[0]
         return "noout", random_strategy(30, seed=2, inputs=ins, outputs=())
+    if name == "nothing":  # a game without variables (e.g. a spec with only domain blocks)
+        return "nothing", ExplicitStrategy("strategy", (), (), [Node(0, 0, (), (), (0,))], (0,))
     if name == "empty":
         ins, outs = default_variables()
         return "empty", ExplicitStrategy("strategy", ins, outs, [], ())
@@ -53,7 +55,7 @@ def _shape(name):
     raise KeyError(name)
 
 
-SHAPES = ["default", "no_inputs", "no_outputs", "empty", "wide", "extreme", "weird_names"]
+SHAPES = ["default", "no_inputs", "no_outputs", "nothing", "empty", "wide", "extreme", "weird_names"]
 
 
 def _emit(tmp_path, name):

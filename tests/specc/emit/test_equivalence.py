@@ -268,3 +268,16 @@ def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
     counts = dict(zip(fields[0::2], map(int, fields[1::2])))
     assert counts["calls"] == 1_000_000 and counts["mismatches"] == 0
     assert min(counts["ok"], counts["domain"], counts["assumption"], counts["uninit"]) > 1000
+
+
+@pytest.mark.parametrize("form", ["table", "bdd"])
+def test_game_without_variables(tmp_path, form):
+    from specc.emit.cdriver import STRICT, build
+    from specc.ir import Game
+    result = _solve(Game(name="nothing", variables=()))
+    files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form=form)
+    write_artifacts(tmp_path, files)
+    r = build([tmp_path / "nothing.c"], tmp_path / "x.o", STRICT + ("-c",))
+    assert r.returncode == 0 and not r.stderr, r.stderr
+    c = load(tmp_path / "nothing.c", build_dir=tmp_path / "build")
+    assert c.init(()) == () and c.step(()) == () and c.goal == 0
