@@ -120,7 +120,7 @@ def _sibling_params():
         f = BENCH / "specs" / s["file"]
         sib = f.with_suffix(".structuredslugs")
         if f.suffix == ".slugsin" and sib.is_file() and not s.get("slugs_flags"):
-            marks = [pytest.mark.slow] if s.get("slugs_cpu_s_loaded_machine", 0) > 0.35 else []
+            marks = [pytest.mark.slow] if s.get("slugs_cpu_s_loaded_machine", 0) > 0.3 else []
             out.append(pytest.param(s, sib, id=str(sib.relative_to(BENCH / "specs")),
                                     marks=marks))
     return out or [pytest.param(None, None, marks=pytest.mark.skip(reason="no bench"))]

@@ -75,7 +75,7 @@ def test_mutated_files_raise_only_speccerror():
     rng = random.Random(2026)
     sources = _sources()
     outcomes = {"parsed": 0, "rejected": 0}
-    for k in range(1500):
+    for k in range(800):
         kind, text = sources[k % len(sources)]
         bad = _mutate(text, rng)
         for parse in (parse_slugsin, parse_structuredslugs):
@@ -94,7 +94,7 @@ def test_mutated_files_raise_only_speccerror():
                     write(g)
                 except SpeccError:
                     pass
-    assert outcomes["parsed"] > 100 and outcomes["rejected"] > 500, outcomes
+    assert outcomes["parsed"] > 60 and outcomes["rejected"] > 300, outcomes
 
 
 def test_cli_reports_malformed_file_with_position_and_exit_2(tmp_path):

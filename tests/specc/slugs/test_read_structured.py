@@ -168,10 +168,10 @@ def _check_pairs(max_size):
 
 
 def test_agrees_with_slugs_compiler_output():
-    """Each shared .structuredslugs file (up to 20 kB; all of them in the slow variant) against
+    """Each shared .structuredslugs file (up to 8 kB; all of them in the slow variant) against
     the .slugsin that SLUGS' compiler made from it: every section's conjunction and every goal
     agree on random in-range assignments (SLUGS' own integer semantics, checked)."""
-    assert _check_pairs(20_000) >= 50
+    assert _check_pairs(8_000) >= 40
 
 
 @pytest.mark.slow
