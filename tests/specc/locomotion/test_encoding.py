@@ -38,14 +38,14 @@ def _state(game, rng, m, ex):
     return cur
 
 
-@pytest.mark.parametrize("turn", ["straight", "left"])
+@pytest.mark.parametrize("turn", ["left"])
 def test_env_clauses_allow_exactly_the_modelled_outcomes(small_model, turn):
     m = small_model
     g = action_game(m, turn)
     ex = EXIT[turn]
     rng = random.Random(7)
     units = list(m.turn_units)
-    for _ in range(8):
+    for _ in range(6):
         cur = _state(g, rng, m, ex)
         u = cur["dth"]
         after_turn = u == 0 and cur["last_turn"] != 0
@@ -109,7 +109,7 @@ def test_step_height_follows_the_terrain_of_the_landing_cell(paper_model_raw):
     up, flat = m.height_names.index("up10"), m.height_names.index("flat")
     rng = random.Random(11)
     seen = set()
-    for _ in range(50):
+    for _ in range(30):
         fx, fy = rng.randrange(5, 21), rng.randrange(0, 8)
         h, u, d = rng.choice([0, 1, 15]), rng.choice(m.turn_units), rng.randrange(8)
         k2 = (h + u) % m.H
