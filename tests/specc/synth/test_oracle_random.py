@@ -31,6 +31,10 @@ def run_one(game):
         for (x, y) in bf.states:
             assert res.is_winning(dict(zip(names, x + y))) == bf.is_winning(x, y), \
                 (game.name, mode, x, y)
+        assert res.count_winning() == len(bf.winning), (game.name, mode)
+        for ex in res.winning_examples(3):
+            assert bf.is_winning(tuple(ex[n] for n in names[:len(game.inputs)]),
+                                 tuple(ex[n] for n in names[len(game.inputs):]))
         assert res.strategy is not None, (game.name, mode)
         assert res.strategy.kind == ("strategy" if want else "counterstrategy")
         problems = check(game, res.strategy, mode)
