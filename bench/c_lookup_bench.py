@@ -5,8 +5,8 @@
     python bench/c_lookup_bench.py --grid 16              # ../shared/bench/gridgame.py N=16
     python bench/c_lookup_bench.py --synthetic 50000      # a random 50,000-node table
 
-Builds the generated C with ``cc -O2`` twice (direct index + binary search, the default, and
-``-DSPECC_BINARY_SEARCH_ONLY``), replays a precomputed random walk through the strategy (every
+Builds the generated C with ``cc -O2`` three times (as generated, ``-DSPECC_DIRECT_INDEX``:
+direct index then binary search, ``-DSPECC_BINARY_SEARCH_ONLY``), replays a precomputed random walk through the strategy (every
 call a valid ``step``, ``init`` after dead ends) for ``--seconds`` and prints one JSON object:
 nodes, edges, calls per second (wall clock, and per CPU second of the process, which is less
 sensitive to a loaded machine), artifact bytes, and seconds per phase. Single-threaded; on a
@@ -133,7 +133,8 @@ def main(argv=None) -> int:
         res["seconds"]["synthesis"] = round(time.perf_counter() - tp, 3)
         res["engine_seconds"] = result.stats.get("seconds")
     te = time.perf_counter()
-    files = emit_file([result], source_name="bench", source_sha256=sha256_hex(source))
+    files = emit_file([result], source_name="bench", source_sha256=sha256_hex(source),
+                      strategy_form="table")
     res["seconds"]["emit"] = round(time.perf_counter() - te, 3)
     cname = [f for f in files if f.endswith(".c")][0][:-2]
     out = Path(args.keep) if args.keep else Path(tempfile.mkdtemp())
@@ -150,10 +151,14 @@ def main(argv=None) -> int:
         print(r.stderr, file=sys.stderr)
         return 1
     res["object_bytes"] = (out / "strict.o").stat().st_size
+    import re
+    m = re.search(r"Direct index: (on|off) \((\d+)% of the edges\)", c.read_text())
+    res["direct_index"] = {"generated": m.group(1), "hit_percent": int(m.group(2))} if m else None
     (out / "bench.c").write_text(bench_driver(table, cname))
     res["calls_per_second"] = {}
     res["calls_per_cpu_second"] = {}
-    for variant, flags in (("direct_then_binary", ()),
+    for variant, flags in (("generated_default", ()),
+                           ("direct_then_binary", ("-DSPECC_DIRECT_INDEX",)),
                            ("binary_only", ("-DSPECC_BINARY_SEARCH_ONLY",))):
         exe = out / f"bench_{variant}"
         r = build([out / "bench.c", c], exe, ("-std=c99", "-O2") + flags)

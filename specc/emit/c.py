@@ -23,6 +23,11 @@ ERROR_CODES = {"SPECC_OK": 0, "SPECC_E_NULL": 1, "SPECC_E_DOMAIN": 2, "SPECC_E_A
                "SPECC_E_UNINIT": 4}
 
 
+# the generated lookup tries the direct index first when it hits for at least this share of the
+# table's edges (else binary search only); see specc/emit/README.md for the measurements
+DIRECT_INDEX_MIN_PCT = 50
+
+
 def _template(name: str) -> str:
     return resources.files("specc.emit").joinpath("templates", name).read_text("utf-8")
 
@@ -166,6 +171,16 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
     keys = input_keys(t.node_inputs, t.inputs)
     succ = t.succ.tolist()
     succ_key = [keys[s] for s in succ]
+    # the direct index pays when it hits for most edges (measured: bench/c_lookup_bench.py)
+    starts_l = t.succ_start.tolist()
+    hits = 0
+    for i in range(n):
+        a, b = starts_l[i], starts_l[i + 1]
+        if a < b:
+            k0 = succ_key[a]
+            hits += sum(1 for j in range(a, b) if succ_key[j] - k0 == j - a)
+    direct_pct = (100 * hits // len(succ)) if succ else 100
+    direct = 1 if direct_pct >= DIRECT_INDEX_MIN_PCT else 0
     # initial lookup: first initial node for each key, in the order of `initial`
     first: dict[int, int] = {}
     for s in t.initial.tolist():
@@ -240,6 +255,8 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
         "node_out": _array(t.node_outputs.reshape(-1).tolist(), 24),
         "node_goal": _array(t.goal.tolist(), 32, "u"),
         "init_key": _array(init_keys, 12, key_suffix), "init_node": _array(init_nodes, 16, "u"),
+        "direct_index": direct, "direct_pct": direct_pct,
+        "direct_onoff": "on" if direct else "off",
         "key_code": key_code, "valid_code": valid_code, "out_code": out_code,
         "null_in": f" || in == NULL" if ni else "", "null_out": f" || out == NULL" if no else "",
     }
