@@ -1,6 +1,6 @@
 """Parsing .spec text into the AST (``specc.lang.ast``), with syntax errors in words.
 
-The grammar is ``spec.lark`` (package data, LALR(1) with lark's contextual lexer). The AST is
+The grammar is ``spec.lark`` (package data, LALR(1) with lark's contextual lexer), the one parser. The AST is
 built while parsing (lark calls the ``_Build`` callbacks at each reduction), so no pass over a
 parse tree is needed and nothing recurses: ``a && b && ...`` with 100,000 operands becomes one
 flat n-ary node.
@@ -17,12 +17,10 @@ from functools import lru_cache
 from importlib import resources
 from typing import Optional
 
-# lark is imported lazily: the fast path (specc.lang.fastparse) parses most items, and `specc
-# check` on a clean spec should not pay for importing lark and loading its tables.
+# lark is imported lazily (``_lark``), so modules that only need the AST types stay cheap.
 
 from specc.diagnostics import Diagnostic, Span
 from specc.lang import ast as A
-from specc.lang.fastparse import Fallback, parse_item as fast_parse
 
 # Keywords that can only begin a top-level item: seeing one ends the item before it.
 STMT_KWS = frozenset(("spec", "import", "const", "define", "env", "sys", "assume", "guarantee"))
@@ -466,12 +464,23 @@ def _pos_to_linecol(text: str, pos: int) -> tuple[int, int]:
     return line, col
 
 
-def parse_text(text: str, path: str, fast: bool = True) -> tuple[A.SourceFile, list[Diagnostic]]:
+def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
     """Parse a whole file. Returns the AST (items that parsed) and the syntax diagnostics.
 
-    ``fast``: try ``specc.lang.fastparse`` on each item first (same AST, lark when it declines).
+    A clean file is parsed by one lark call over the whole text (the common case, and the fast
+    one: no per-item parser start-up). Only when that fails is the file split into items and
+    each parsed on its own, so that every syntax error is reported (module docstring).
     """
+    from lark.exceptions import UnexpectedInput
+
     src = A.SourceFile(path, text)
+    lk = _lark()
+    _BUILD.l0, _BUILD.c0 = 1, 1
+    try:
+        src.items.extend(lk.parse(text))
+        return src, []
+    except (UnexpectedInput, RecursionError):
+        pass
     diags: list[Diagnostic] = []
     line = 1
     last = 0
@@ -481,14 +490,6 @@ def parse_text(text: str, path: str, fast: bool = True) -> tuple[A.SourceFile, l
         col = start - (text.rfind("\n", 0, start) + 1) + 1
         _BUILD.l0, _BUILD.c0 = line, col
         chunk = text[start:end]
-        if fast:
-            try:
-                src.items.extend(fast_parse(chunk, line, col))
-                continue
-            except Fallback:
-                pass
-        lk = _lark()
-        from lark.exceptions import UnexpectedInput
         try:
             items = lk.parse(chunk)
         except UnexpectedInput as e:

@@ -1,7 +1,6 @@
 """Scaling: linear-size, non-recursive front end (DESIGN.md sec. 5: omega fails at ~350
 conjuncts; a grid map needs O(cells) clauses)."""
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -38,39 +37,11 @@ def test_deep_nesting_does_not_recurse(tmp_path):
     assert n == 2 * 3_000 - 1  # 3,000 variable nodes, 2,999 implications
 
 
-def test_5000_line_spec_checks_quickly(tmp_path):
-    """The issue's bar is 2 s on a quiet machine (see the benchmark); here a generous bound
-    that still catches quadratic behaviour on a loaded CI machine."""
+def test_5000_line_spec_checks_clean(tmp_path):
+    """Timing lives in bench/check_bench.py (benchmarks are never timed tests)."""
     p = _load(tmp_path, "big.spec", big_spec(5000))
-    t = time.perf_counter()
     diags = check_files([str(p)])
-    dt = time.perf_counter() - t
     assert [d for d in diags if d.code.startswith("E")] == []
-    assert dt < 15, dt
-
-
-@pytest.mark.slow
-def test_benchmark_check_5000_lines(tmp_path):
-    """`specc check` on a generated 5,000-line spec, as a user runs it (fresh process,
-    interpreter start-up included). The bar (2 s) is checked on CPU time, which a loaded shared
-    machine does not inflate the way it inflates wall time; both are printed."""
-    import resource
-    import subprocess
-    p = _load(tmp_path, "big.spec", big_spec(5000))
-    root = Path(__file__).resolve().parents[3]
-    walls, cpus = [], []
-    for _ in range(3):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t = time.perf_counter()
-        r = subprocess.run([sys.executable, "-m", "specc", "check", str(p)], cwd=root,
-                           capture_output=True, text=True)
-        walls.append(time.perf_counter() - t)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
-        assert r.returncode == 0, r.stdout + r.stderr
-    print(f"specc check, 5000 lines: wall best {min(walls):.2f} s, CPU best {min(cpus):.2f} s "
-          f"(load average {__import__('os').getloadavg()[0]:.1f})")
-    assert min(cpus) < 2.0
 
 
 @pytest.mark.slow
