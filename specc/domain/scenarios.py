@@ -28,7 +28,7 @@ def grid_map(name: str, rows: list, cell_size: float = 1.0, stairs: dict | None 
                 start = (r, c)
             elif ch.isupper():
                 goals.setdefault(ch, set()).add((r, c))
-    hs = tuple(sorted((heights or {}).items()))
+    hs = tuple(sorted((c, h) for c, h in (heights or {}).items() if c not in static))
     return GridMap(name, len(rows), len(rows[0]), cell_size, frozenset(static),
                    tuple((g, frozenset(cs)) for g, cs in sorted(goals.items())), hs,
                    tuple(sorted(stair_cells)), frozenset(forbidden), start)
@@ -80,32 +80,34 @@ def two_rooms(n_obstacles: int = 1, belief: str = "individual") -> DomainSpec:
 
 # --- Figs. 10 and 16: occlusion around a static block, 6 belief regions ---------------------------
 OCCLUSION = [
-    "A.......",
-    "........",
-    "...##...",
-    "S..##...",
-    "...##...",
-    "........",
-    ".......B",
+    "A......",
+    ".......",
+    "S..##..",
+    "...##..",
+    ".......",
+    "......B",
 ]
 OCCLUSION_REGIONS = [
-    "nnnnnnnn",
-    "nnnnnnnn",
-    "wwa##bee",
-    "wwa##bee",
-    "wwa##bee",
-    "ssssssss",
-    "ssssssss",
+    "nnnnnnn",
+    "nnnnnnn",
+    "wwa##be",
+    "wwa##be",
+    "sssssss",
+    "sssssss",
 ]
 OCCLUSION_LEGEND = {"n": "north", "s": "south", "w": "west", "a": "west_near",
                     "b": "east_near", "e": "east"}
 
 
-def occlusion(belief: str = "individual") -> DomainSpec:
+def occlusion(belief: str = "individual", neighbourhood: int = 8) -> DomainSpec:
+    """The obstacle moves in the 8-neighbourhood: a hidden obstacle behind a corner of the block
+    can then reach the cell the robot moves into (with 4-neighbour moves and range >= 2, every
+    cell that can reach the robot's next cell in one move is always visible, so belief could not
+    matter for the next step)."""
     g = grid_map("occlusion", OCCLUSION, 1.0)
     regs = regions_from(OCCLUSION_REGIONS, OCCLUSION_LEGEND)
-    return DomainSpec(g, regs, (Obstacle("bob", start=(6, 4)),), Sensor(2, "chebyshev", True),
-                      Task(("A", "B"), belief))
+    return DomainSpec(g, regs, (Obstacle("bob", start=(5, 3), neighbourhood=neighbourhood),),
+                      Sensor(2, "chebyshev", True), Task(("A", "B"), belief))
 
 
 # --- Sec. IX-D: 6x6 hardware map, two obstacles ---------------------------------------------------

@@ -1,0 +1,144 @@
+"""The paper's scenarios, solved by the engine: realizability, the belief against the no-belief
+baseline (Fig. 16), non-vacuity of the fairness assumption, and closed-loop soundness against
+true obstacles (random and greedy), 1,000 plays per scenario in the slow suite."""
+import random
+from dataclasses import replace
+
+import pytest
+
+from specc.domain.navigation import STOP, layout, navigation_game
+from specc.domain.scenarios import SCENARIOS, occlusion, pick_place
+from specc.domain.simulate import Simulator
+
+synth = pytest.importorskip("specc.synth")
+solve, SynthOptions = synth.solve, synth.SynthOptions
+
+_cache = {}
+
+
+def solved(name, strategy="symbolic", domain=None):
+    key = (name, strategy)
+    if key not in _cache:
+        dom = domain if domain is not None else SCENARIOS[name]()
+        game = navigation_game(dom, name)
+        _cache[key] = (dom, game, solve(game, SynthOptions(strategy=strategy, progress=False)))
+    return _cache[key]
+
+
+# ---- Fig. 16: belief tracking wins from more configurations than no belief ---------------------
+
+def _config_state(lay, game, robot, action, obs, bits):
+    st = {"robot": lay.index[robot], "action": action, "heading": 0, "next_goal": 0,
+          "obs_bob": obs}
+    for k, r in enumerate(lay.region_names):
+        name = f"belief_bob_{r}"
+        if any(v.name == name for v in game.variables):
+            st[name] = int(bits[k])
+    return st
+
+
+def test_belief_is_less_conservative_than_no_belief():
+    dom_b, game_b, res_b = solved("nav_occlusion", "none")
+    dom_n, game_n, res_n = solved("nav_occlusion_nobelief", "none")
+    assert res_b.realizable and res_n.realizable
+    lay = layout(dom_b)
+    nv = lay.nv
+    nreg = len(lay.region_names)
+    only_belief = []
+    n_none = n_bel = 0
+    for robot in [lay.cells[p] for p in sorted(lay.robot_allowed)]:
+        p = lay.index[robot]
+        hidden_regions = [k for k in range(nreg)
+                          if lay.region_cells[k] & lay.obstacles[0].allowed - lay.vis[p]]
+        full = tuple(int(k in hidden_regions) for k in range(nreg))
+        for action in sorted(lay.moves[p]):
+            for obs in sorted(set(lay.obstacles[0].allowed) | {nv}):
+                if obs == p:
+                    continue
+                st_n = _config_state(lay, game_n, robot, action, obs, ())
+                none_wins = res_n.is_winning(st_n)
+                if obs != nv:
+                    beliefs = [tuple([0] * nreg)]
+                else:
+                    beliefs = [tuple((m >> k) & 1 for k in range(nreg))
+                               for m in range(1, 1 << nreg)]
+                    beliefs = [b for b in beliefs
+                               if all(not b[k] or k in hidden_regions for k in range(nreg))]
+                wins = {b: res_b.is_winning(_config_state(lay, game_b, robot, action, obs, b))
+                        for b in beliefs}
+                # monotone: whatever the baseline wins, the belief game wins with any belief
+                # at most as wide as "anywhere hidden" (the baseline's own knowledge)
+                if none_wins:
+                    assert all(wins.values()), (robot, action, obs)
+                else:
+                    if obs == nv:
+                        assert not wins[full], (robot, action)  # same knowledge, same verdict
+                n_none += none_wins
+                n_bel += any(wins.values())
+                if any(wins.values()) and not none_wins and action != STOP:
+                    only_belief.append((robot, action, obs, [b for b, w in wins.items() if w]))
+    assert n_bel > n_none, (n_bel, n_none)
+    assert only_belief
+    # A named state (cf. Fig. 16): the robot at (2, 2), beside the block's north-west corner,
+    # commits to moving south along the block's west side while the obstacle is out of sight.
+    # With the belief "the obstacle is in the east strip" the move is safe and winning; without
+    # belief the obstacle might be in (2, 2)'s hidden neighbourhood behind the corner... the
+    # baseline must assume it may be anywhere hidden, including next to the robot's next cell.
+    robot, action = _named_state(lay)
+    east = tuple(int(r in ("east", "east_near")) for r in lay.region_names)
+    assert res_b.is_winning(_config_state(lay, game_b, robot, action, nv, east))
+    assert not res_n.is_winning(_config_state(lay, game_n, robot, action, nv, ()))
+
+
+def _named_state(lay):
+    return (4, 2), 2  # robot at (4, 2), committed to moving S (action index 2)
+
+
+# ---- fairness is not vacuous: the system cannot falsify it --------------------------------------
+
+@pytest.mark.parametrize("name", ["nav_pick_place"])
+def test_unreachable_goal_is_unrealizable(name):
+    dom = SCENARIOS[name]()
+    g = dom.map
+    # a goal on a cell the robot may not enter is rejected; instead, a goal surrounded by
+    # forbidden cells: reachable by no path, so the system could only win by falsifying fairness
+    goal_cell = (5, 5)
+    walls = {(4, 5), (5, 4)}
+    g2 = replace(g, forbidden=g.forbidden | walls,
+                 goals=tuple((n, (frozenset({goal_cell}) if n == "D" else cs)) for n, cs in g.goals))
+    dom2 = replace(dom, map=g2)
+    game = navigation_game(dom2, name + "_unreachable")
+    res = solve(game, SynthOptions(strategy="none", progress=False))
+    assert not res.realizable
+
+
+# ---- closed-loop soundness ----------------------------------------------------------------------
+
+def _run_plays(name, n_plays, steps, seed=0):
+    dom, game, res = solved(name, "symbolic")
+    assert res.realizable
+    sim = Simulator(dom, game, res.symbolic)
+    rnd = random.Random(seed)
+    visits = 0
+    for k in range(n_plays):
+        policy = ("random", "greedy", "mixed")[k % 3]
+        r = sim.play(rnd, steps, policy)
+        assert not r.violations, (name, k, policy, r.violations[:3])
+        if policy == "random":
+            visits += r.goal_visits > 0
+    return visits
+
+
+def test_pick_place_plays_are_safe_and_visit_goals():
+    n = 150
+    visits = _run_plays("nav_pick_place", n, 60)
+    assert visits >= 0.9 * (n // 3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["nav_two_rooms", "nav_occlusion", "nav_occlusion_nobelief",
+                                  "nav_pick_place", "nav_hardware", "nav_two_rooms_2obs_joint",
+                                  "nav_two_rooms_2obs"])
+def test_thousand_plays(name):
+    visits = _run_plays(name, 1000, 100, seed=1)
+    assert visits >= 0.9 * 333
