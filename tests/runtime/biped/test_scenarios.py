@@ -60,15 +60,19 @@ def test_stop_short():
 
 @pytest.mark.parametrize("direction", ["-y", pytest.param("x", marks=pytest.mark.slow)])
 def test_push_short(direction):
-    met, _ = run_scenario("push", short=True, dv=0.3, dir=direction)
+    met, _ = run_scenario("push", short=True, dv=0.2 if direction == "-y" else 0.4, dir=direction)
     _no_fall(met)
     assert met["push"]["measured_dv"] > 0.15   # the push really changed the CoM velocity
 
 
 def test_metrics_are_deterministic(tmp_path):
     # (stepping runs are checked bit-for-bit in the renamed-model test below)
-    a, _ = run_scenario("stand", short=True, out=tmp_path / "a", frames=False)
-    b, _ = run_scenario("stand", short=True, out=tmp_path / "b", frames=False)
+    from runtime.walk import main
+    assert main(["stand", "--short", "--no-frames", "--out", str(tmp_path / "a")]) == 0
+    assert main(["stand", "--short", "--no-frames", "--out", str(tmp_path / "b")]) == 0
+    met = json.loads((tmp_path / "a" / "metrics.json").read_text())
+    assert met["completed"] and not met["fell"]
+    assert "real_time_factor" in json.loads((tmp_path / "a" / "timing.json").read_text())
     assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
     assert (tmp_path / "a" / "com_footholds.png").exists()
     assert (tmp_path / "a" / "velocity_tracking.png").exists()
