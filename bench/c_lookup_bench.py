@@ -155,13 +155,18 @@ def main(argv=None) -> int:
     m = re.search(r"Direct index: (on|off) \((\d+)% of the edges\)", c.read_text())
     res["direct_index"] = {"generated": m.group(1), "hit_percent": int(m.group(2))} if m else None
     (out / "bench.c").write_text(bench_driver(table, cname))
+    # the driver (with its oracle copy of the table) is compiled once, the strategy per variant
+    r = build([out / "bench.c"], out / "driver.o", ("-std=c99", "-O2", "-c", f"-I{out}"))
+    if r.returncode:
+        print(r.stderr, file=sys.stderr)
+        return 1
     res["calls_per_second"] = {}
     res["calls_per_cpu_second"] = {}
     for variant, flags in (("generated_default", ()),
                            ("direct_then_binary", ("-DSPECC_DIRECT_INDEX",)),
                            ("binary_only", ("-DSPECC_BINARY_SEARCH_ONLY",))):
         exe = out / f"bench_{variant}"
-        r = build([out / "bench.c", c], exe, ("-std=c99", "-O2") + flags)
+        r = build([out / "driver.o", c], exe, ("-std=c99", "-O2") + flags)
         if r.returncode:
             print(r.stderr, file=sys.stderr)
             return 1
@@ -183,11 +188,13 @@ def main(argv=None) -> int:
                            strategy_form="bdd")
         write_artifacts(bdir, bfiles)
         res["bdd_form_bytes"] = {k: len(v) for k, v in sorted(bfiles.items()) if k.endswith((".c", ".h"))}
-        (bdir / "bench.c").write_text(bench_driver(table, cname))
         exe = bdir / "bench_bdd"
         tc = time.perf_counter()
-        r = build([bdir / "bench.c", bdir / f"{cname}.c"], exe, ("-std=c99", "-O2"))
+        r = build([bdir / f"{cname}.c"], bdir / "strategy.o", ("-std=c99", "-O2", "-c"))
         res["seconds"]["cc_bdd_form_O2"] = round(time.perf_counter() - tc, 3)
+        if r.returncode == 0:  # the driver again, against this form's header (state size)
+            (bdir / "bench.c").write_text(bench_driver(table, cname))
+            r = build([bdir / "bench.c", bdir / "strategy.o"], exe, ("-std=c99", "-O2"))
         if r.returncode:
             print(r.stderr, file=sys.stderr)
             return 1
