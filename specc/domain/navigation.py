@@ -59,16 +59,26 @@ may be in, c = robot', V(x) the cells visible from x, N_s the speed-step neighbo
 Invariant (tested by simulation): a hidden obstacle's true cell is in H(b, robot).
 ``none``: H = A - V(robot), i.e. a hidden obstacle may be in any non-visible cell.
 
-Fairness (one env liveness per obstacle, ``GF out_of_way_o``): the obstacle is *provably out of
-the way*: it cannot reach, in its next move, the robot's cell nor any cell the robot could move
-to. Visible: exact (``N_s(obs) `` misses the robot's closed neighbourhood). Hidden: only when no
-hidden allowed cell can reach that neighbourhood (a fact about the map and the robot's cell, not
-about the belief, so the assumption means the same in every belief mode and implies that the
-*true* obstacle is out of the way). Not trivially satisfiable: blocking forever, or hiding next to
-the robot forever, violates it; not too strong: an obstacle that goes away into open space meets
-it, and the tests check that the system cannot falsify it (an unreachable goal is unrealizable).
-With it, the robot can always wait (standing still is safe by assumption 1) and advance one cell
-each time the obstacle is out of the way.
+Fairness (one env liveness, ``GF out_of_way``): *all* obstacles are at the same time provably out
+of the way: none can reach, in its next move, the robot's cell nor any cell the robot could move
+to. Visible obstacle: exact (``N_s(obs)`` misses the robot's closed neighbourhood). Hidden: only
+when no hidden allowed cell can reach that neighbourhood (a fact about the map and the robot's
+cell, not about the belief, so the assumption means the same in every belief mode and implies
+that the *true* obstacles are out of the way). One conjunctive liveness rather than one per
+obstacle: with one per obstacle two obstacles can take turns blocking the robot forever while
+each is out of the way infinitely often (measured: the 6x6 two-obstacle map is unrealizable
+that way). Not trivially satisfiable: blocking forever, or lurking hidden next to the robot
+forever, violates it; not too strong: obstacles that go about their business in open space meet
+it, and the tests check that the system cannot falsify it (an unreachable goal is
+unrealizable). With it the robot can always wait (standing still is safe by assumption 1) and
+advance one cell whenever the obstacles are out of the way.
+
+When belief matters: with 4-neighbour obstacle moves (speed 1) and ``range >= 2`` every cell from
+which an obstacle can reach the robot's next cell is a neighbour of that cell and is always
+visible, so a hidden obstacle never threatens the next move; belief then only sharpens the
+environment's reappearance moves (liveness). With 8-neighbour moves, speed 2 or range 1, hidden
+obstacles behind corners do threaten the next move and belief makes moves safe that the
+baseline must refuse (Fig. 16; ``specs/nav_occlusion.spec``).
 """
 from __future__ import annotations
 
@@ -586,6 +596,12 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
             meta["sensor"] = {"range": domain.sensor.range, "metric": domain.sensor.metric,
                               "occlusion": domain.sensor.occlusion}
     meta["regions"] = {k: [list(c) for c in v] for k, v in meta["regions"].items()}
+    # What each value of a cell variable means, for source-level reports and for `specc diff`,
+    # which compares two versions of a map cell by cell even when the numbering changes.
+    cell_labels = [f"({r}, {c})" for r, c in lay.cells]
+    meta["value_labels"] = {v.name: cell_labels + (["not visible"] if v.name.startswith("obs_")
+                                                   else [])
+                            for v in variables if v.name == R or v.name.startswith("obs_")}
     return Game(name, tuple(variables), tuple(env_init), tuple(sys_init), tuple(env_safety),
                 tuple(sys_safety), tuple(env_live), tuple(sys_live), meta)
 

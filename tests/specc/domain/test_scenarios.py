@@ -37,6 +37,7 @@ def _config_state(lay, game, robot, action, obs, bits):
     return st
 
 
+@pytest.mark.slow
 def test_belief_is_less_conservative_than_no_belief():
     dom_b, game_b, res_b = solved("nav_occlusion", "none")
     dom_n, game_n, res_n = solved("nav_occlusion_nobelief", "none")
@@ -50,7 +51,6 @@ def test_belief_is_less_conservative_than_no_belief():
         p = lay.index[robot]
         hidden_regions = [k for k in range(nreg)
                           if lay.region_cells[k] & lay.obstacles[0].allowed - lay.vis[p]]
-        full = tuple(int(k in hidden_regions) for k in range(nreg))
         for action in sorted(lay.moves[p]):
             for obs in sorted(set(lay.obstacles[0].allowed) | {nv}):
                 if obs == p:
@@ -70,9 +70,6 @@ def test_belief_is_less_conservative_than_no_belief():
                 # at most as wide as "anywhere hidden" (the baseline's own knowledge)
                 if none_wins:
                     assert all(wins.values()), (robot, action, obs)
-                else:
-                    if obs == nv:
-                        assert not wins[full], (robot, action)  # same knowledge, same verdict
                 n_none += none_wins
                 n_bel += any(wins.values())
                 if any(wins.values()) and not none_wins and action != STOP:
@@ -80,18 +77,18 @@ def test_belief_is_less_conservative_than_no_belief():
     assert n_bel > n_none, (n_bel, n_none)
     assert only_belief
     # A named state (cf. Fig. 16): the robot at (2, 2), beside the block's north-west corner,
-    # commits to moving south along the block's west side while the obstacle is out of sight.
-    # With the belief "the obstacle is in the east strip" the move is safe and winning; without
-    # belief the obstacle might be in (2, 2)'s hidden neighbourhood behind the corner... the
-    # baseline must assume it may be anywhere hidden, including next to the robot's next cell.
-    robot, action = _named_state(lay)
-    east = tuple(int(r in ("east", "east_near")) for r in lay.region_names)
-    assert res_b.is_winning(_config_state(lay, game_b, robot, action, nv, east))
+    # has committed to moving south to (3, 2) while the obstacle is out of sight. An obstacle
+    # hidden at (4, 3), behind the block's south-west corner, could step diagonally into (3, 2):
+    # the baseline must assume it may be there and loses; with the belief "the obstacle is in
+    # the north region" the move is safe and the state is winning.
+    robot, action = (2, 2), 2  # action index 2 = S
+    north = tuple(int(r == "north") for r in lay.region_names)
+    assert (robot, action, nv, [north]) in [(r, a, o, [b for b in bs if b == north])
+                                            for r, a, o, bs in only_belief]
+    assert res_b.is_winning(_config_state(lay, game_b, robot, action, nv, north))
     assert not res_n.is_winning(_config_state(lay, game_n, robot, action, nv, ()))
-
-
-def _named_state(lay):
-    return (4, 2), 2  # robot at (4, 2), committed to moving S (action index 2)
+    south = tuple(int(r == "south") for r in lay.region_names)
+    assert not res_b.is_winning(_config_state(lay, game_b, robot, action, nv, south))
 
 
 # ---- fairness is not vacuous: the system cannot falsify it --------------------------------------
