@@ -1,7 +1,6 @@
 """Matplotlib plots: CoM path and foot placements; sagittal velocity tracking (as Fig. 17)."""
 from __future__ import annotations
 
-import math
 
 import matplotlib
 

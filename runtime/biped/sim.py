@@ -5,7 +5,6 @@ import math
 import time
 
 import mujoco
-import numpy as np
 
 
 def fallen(robot, ground_z: float = 0.0, min_height: float = 0.55, max_tilt_deg: float = 35.0):

@@ -5,7 +5,6 @@ against the plan handed to the controller; nothing here re-uses the controller's
 """
 import json
 
-import mujoco
 import numpy as np
 import pytest
 
