@@ -159,82 +159,128 @@ def _moves(dom, ob, cell):
     return out
 
 
-@pytest.mark.parametrize("belief", ["individual", "none"])
-def test_true_plays_satisfy_assumptions_and_belief_guarantee(belief):
-    """Random true plays on the occlusion map: each step's concrete (x, y, x', y') must satisfy
-    every env safety clause (soundness of the assumptions); the belief guarantees hold for the
-    BeliefTracker's belief and fail when any bit is flipped (determinism); and the belief holds
-    every cell the obstacle may truly be in (brute-force tracking of the exact possible set)."""
-    dom = occlusion(belief)
+@pytest.mark.parametrize("make", [
+    lambda: occlusion("individual"), lambda: occlusion("none"),
+    lambda: two_rooms(2, "joint"), lambda: two_rooms(2, "individual")],
+    ids=["occlusion-individual", "occlusion-none", "two-rooms-joint", "two-rooms-individual"])
+def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
+    """Random true plays: each step's concrete (x, y, x', y') must satisfy every env safety
+    clause (soundness of the assumptions); the belief guarantees hold for the BeliefTracker's
+    belief and fail when any bit is flipped (determinism); and the belief holds every cell each
+    obstacle may truly be in (brute-force tracking of the exact possible sets)."""
+    dom = make()
     lay = layout(dom)
     game = navigation_game(dom, "t")
     tracker = BeliefTracker(lay)
-    ob = dom.obstacles[0]
     nv = lay.nv
     g = dom.map
     sensor = dom.sensor
-    bnames = [v.name for v in game.variables if v.name.startswith("belief_")]
+    obs_names = [f"obs_{o.name}" for o in dom.obstacles]
+    m = len(obs_names)
+    nreg = len(lay.region_names)
+    if lay.belief == "individual":
+        bnames = [[f"belief_{o.name}_{r}" for r in lay.region_names] for o in dom.obstacles]
+    elif lay.belief == "joint":
+        bnames = [[f"belief_{r}" for r in lay.region_names]]
+    else:
+        bnames = []
     rnd = random.Random(7)
     n_checked = 0
-    for play in range(25):
-        robot, o = g.start, ob.start
-        obs = lay.index[o] if visible(robot, o, g, sensor) else nv
-        poss = {o}  # exact set of cells the obstacle may be in, given the observations
-        b = tuple(int(obs == nv and lay.index[o] in lay.region_cells[k])
-                  for k in range(len(lay.region_names)))
-        state = {"robot": lay.index[robot], "action": STOP, "heading": 0, "next_goal": 0,
-                 "obs_bob": obs}
-        state.update({n: b[k] for k, n in enumerate(bnames)})
+    for play in range(12):
+        robot = g.start
+        os_ = [o.start for o in dom.obstacles]
+        obs = [lay.index[o] if visible(robot, o, g, sensor) else nv for o in os_]
+        poss = [{o} for o in os_]
+        if lay.belief == "individual":
+            bel = [tuple(int(obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k])
+                         for k in range(nreg)) for i in range(m)]
+        elif lay.belief == "joint":
+            bel = [tuple(int(any(obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k]
+                                 for i in range(m))) for k in range(nreg))]
+        else:
+            bel = []
+        state = {"robot": lay.index[robot], "action": STOP, "heading": 0, "next_goal": 0}
+        state.update({obs_names[i]: obs[i] for i in range(m)})
+        for bn, b in zip(bnames, bel):
+            state.update({n: b[k] for k, n in enumerate(bn)})
         env0 = {(k, False): v for k, v in state.items()}
         assert holds(game.env_init, env0), failing(game.env_init, env0)
         assert holds(game.sys_init, env0), failing(game.sys_init, env0)
-        for t in range(40):
+        for t in range(30):
             p, a = state["robot"], state["action"]
             c = lay.moves[p][a]
             target = lay.cells[c]
-            cand = sorted(q for q in _moves(dom, ob, o) if not (a == STOP and q == robot))
-            rnd.shuffle(cand)
             cur = {(k, False): v for k, v in state.items()}
-            chosen = None
-            for o2 in cand:
-                obs2 = lay.index[o2] if visible(target, o2, g, sensor) else nv
-                env = dict(cur)
-                env[("obs_bob", True)] = obs2
-                # every physically possible obstacle move is allowed by the assumptions
-                assert holds(game.env_safety, env), (t, o, o2, failing(game.env_safety, env))
-                if o2 != target and not (o2 == robot and o == target) and chosen is None:
-                    chosen = (o2, obs2)
-            if chosen is None:
+            new, new_obs = [], []
+            for i, ob in enumerate(dom.obstacles):
+                cand = sorted(q for q in _moves(dom, ob, os_[i])
+                              if not (a == STOP and q == robot))
+                rnd.shuffle(cand)
+                ok = [q for q in cand if q != target and not (q == robot and os_[i] == target)]
+                new.append(ok[0] if ok else None)
+                new_obs.append(cand)
+            if None in new:
                 break
-            o2, obs2 = chosen
-            nxt = set()
-            for x in poss:
-                nxt |= {q for q in _moves(dom, ob, x) if not (a == STOP and q == robot)}
-            poss = {o2} if obs2 != nv else {q for q in nxt if not visible(target, q, g, sensor)}
-            assert o2 in poss
-            b2 = tracker.step(p, a, [state["obs_bob"]], b, [obs2], [0]) if bnames else ()
+            nobs = [lay.index[q] if visible(target, q, g, sensor) else nv for q in new]
+            # every physically possible move of each obstacle (others fixed) is allowed
+            for i in range(m):
+                for q in new_obs[i]:
+                    env = dict(cur)
+                    for j in range(m):
+                        env[(obs_names[j], True)] = nobs[j]
+                    env[(obs_names[i], True)] = (lay.index[q] if visible(target, q, g, sensor)
+                                                 else nv)
+                    assert holds(game.env_safety, env), (t, i, q, failing(game.env_safety, env))
+            for i, ob in enumerate(dom.obstacles):
+                nxt = set()
+                for x in poss[i]:
+                    nxt |= {q for q in _moves(dom, ob, x) if not (a == STOP and q == robot)}
+                poss[i] = ({new[i]} if nobs[i] != nv
+                           else {q for q in nxt if not visible(target, q, g, sensor)})
+                assert new[i] in poss[i]
+            if lay.belief == "individual":
+                bel2 = [_individual_step(tracker, p, a, state, obs_names, bel, nobs, i)
+                        for i in range(m)]
+            elif lay.belief == "joint":
+                bel2 = [tracker.step(p, a, [state[n] for n in obs_names], bel[0], nobs,
+                                     list(range(m)))]
+            else:
+                bel2 = []
             gcells = lay.goals[state["next_goal"]][1]
             nstate = {"robot": c, "action": rnd.choice(sorted(lay.moves[c])),
                       "heading": a if a != STOP else state["heading"],
-                      "next_goal": (state["next_goal"] + (p in gcells)) % 2, "obs_bob": obs2}
-            nstate.update({n: int(b2[k]) for k, n in enumerate(bnames)})
+                      "next_goal": (state["next_goal"] + (p in gcells)) % 2}
+            nstate.update({obs_names[i]: nobs[i] for i in range(m)})
+            for bn, b in zip(bnames, bel2):
+                nstate.update({n: int(b[k]) for k, n in enumerate(bn)})
             env = dict(cur)
             env.update({(k, True): v for k, v in nstate.items()})
             assert holds(game.env_safety, env)
             assert holds(game.sys_safety, env), (t, failing(game.sys_safety, env))
-            if bnames:
-                if obs2 == nv:
-                    for q in poss:
-                        assert b2[lay.region_names.index(_region(dom, q))], (t, q, b2)
-                else:
-                    assert not any(b2)
-                for n in bnames:
+            # over-approximation: every possible hidden cell's region is believed
+            for i in range(m):
+                if nobs[i] == nv and bel2:
+                    b = bel2[i] if lay.belief == "individual" else bel2[0]
+                    for q in poss[i]:
+                        assert b[lay.region_names.index(_region(dom, q))], (t, i, q, b)
+            if lay.belief == "individual":
+                for i in range(m):
+                    if nobs[i] != nv:
+                        assert not any(bel2[i])
+            for bn in bnames:
+                for n in bn:
                     env2 = dict(env)
                     env2[(n, True)] = 1 - env[(n, True)]
                     assert not holds(game.sys_safety, env2)
             n_checked += 1
-            state, robot, o, b = nstate, target, o2, b2
-    assert n_checked > 300
+            state, robot, os_, bel = nstate, target, new, bel2
+    assert n_checked > 150
+
+
+def _individual_step(tracker, p, a, state, obs_names, bel, nobs, i):
+    """The tracker for obstacle i alone (its own observation history and belief)."""
+    obs = [state[n] for n in obs_names]
+    return tracker.step(p, a, obs, bel[i], nobs, [i])
 
 
 def test_collision_and_swap_are_forbidden():
