@@ -18,7 +18,7 @@ def add_arguments(p) -> None:
     p.add_argument("--fail-on", default=None, metavar="LIST",
                    help="what counts as worse (exit 1): comma-separated subset of "
                         "realizability, initial, winning, removed, strategy, clauses; or 'none' "
-                        "(default: realizability,initial,winning,strategy)")
+                        "(default: realizability,initial,winning)")
     p.add_argument("--robotics-init", action="store_true",
                    help="robotics reading of the initial condition")
     p.add_argument("--no-strategy-check", action="store_true",
@@ -68,6 +68,9 @@ def run(args) -> int:
     return 1 if worse else 0
 
 
+SHOW = 8  # clauses listed per kind in human output
+
+
 def _fmt_state(row: dict) -> str:
     return ", ".join(f"{k}={v}" for k, v in row.items())
 
@@ -88,10 +91,16 @@ def _human(d, fail_on) -> str:
         for c in v.get("changed", []):
             lines.append(f"  variable {c['name']}: {c['old']} -> {c['new']}")
         for tag, rows in (("+", g.added), ("-", g.removed)):
-            for r in rows:
+            for r in rows[:SHOW]:
                 label = f" [{r['label']}]" if r["label"] else ""
                 where = f"  ({r['where']})" if r["where"] else ""
                 lines.append(f"  {tag} {r['section']}{label}: {r['text']}{where}")
+            if len(rows) > SHOW:
+                lines.append(f"  {tag} ... and {len(rows) - SHOW} more (--format json lists all)")
+        for r in g.changed[:SHOW]:
+            lines.append(f"  ~ {r['section']} [{r['label']}]: changed")
+        if len(g.changed) > SHOW:
+            lines.append(f"  ~ ... and {len(g.changed) - SHOW} more changed clauses")
         lines.append(f"  winning states: {g.winning[0]} -> {g.winning[1]} "
                      f"(+{g.gained} gained, -{g.lost} lost, {g.removed_states} no longer exist)")
         if g.lost_initial:

@@ -45,7 +45,10 @@ CRITERIA = {
     "strategy": "the old strategy does not satisfy the new spec",
     "clauses": "assumptions or guarantees were added or removed",
 }
-DEFAULT_FAIL_ON = ("realizability", "initial", "winning", "strategy")
+# The old strategy failing the new spec is reported but not "worse" by default: any change to
+# what the environment reports (a wider sensor, a renamed cell) invalidates an old table while
+# the spec itself got better; the stale-artifact check already asks for recompiling.
+DEFAULT_FAIL_ON = ("realizability", "initial", "winning")
 
 
 @dataclass
@@ -54,6 +57,7 @@ class GameDiff:
     realizable: tuple[bool, bool]
     added: list[dict] = field(default_factory=list)  # clauses: section, text, label, where
     removed: list[dict] = field(default_factory=list)
+    changed: list[dict] = field(default_factory=list)  # labelled clauses whose text changed
     variables: dict = field(default_factory=dict)  # added / removed / changed
     winning: tuple[int, int] = (0, 0)  # counts in the new state space (old mapped)
     gained: int = 0
@@ -76,7 +80,7 @@ class GameDiff:
             got.append("removed")
         if "strategy" in fail_on and self.strategy.get("checked") and not self.strategy.get("ok"):
             got.append("strategy")
-        if "clauses" in fail_on and (self.added or self.removed):
+        if "clauses" in fail_on and (self.added or self.removed or self.changed):
             got.append("clauses")
         return got
 
@@ -84,7 +88,8 @@ class GameDiff:
         return {
             "game": self.name,
             "realizable": {"old": self.realizable[0], "new": self.realizable[1]},
-            "clauses": {"added": self.added, "removed": self.removed},
+            "clauses": {"added": self.added, "removed": self.removed,
+                        "changed": self.changed},
             "variables": self.variables,
             "winning_states": {"old": self.winning[0], "new": self.winning[1],
                                "gained": self.gained, "lost": self.lost,
@@ -126,11 +131,14 @@ def _type_text(t) -> str:
 
 def _renamed_old(old: Game) -> Game:
     mapping = {v.name: OLD + v.name for v in old.variables}
+    meta = dict(old.meta)
+    if "value_labels" in meta:
+        meta["value_labels"] = {OLD + k: v for k, v in meta["value_labels"].items()}
     ren = lambda cs: tuple(Clause(rename_vars(c.expr, mapping), c.span, c.label) for c in cs)
     return Game(old.name, tuple(Variable(OLD + v.name, v.type, v.owner, v.span)
                                 for v in old.variables),
                 ren(old.env_init), ren(old.sys_init), ren(old.env_safety), ren(old.sys_safety),
-                ren(old.env_liveness), ren(old.sys_liveness), dict(old.meta))
+                ren(old.env_liveness), ren(old.sys_liveness), meta)
 
 
 def _bridge(res_new, old: Game, new: Game, old_bb):
@@ -201,6 +209,14 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     a, b = _clause_set(old), _clause_set(new)
     d.added = [_clause_row(s, t, b[(s, t)]) for (s, t) in sorted(set(b) - set(a))]
     d.removed = [_clause_row(s, t, a[(s, t)]) for (s, t) in sorted(set(a) - set(b))]
+    # a labelled clause whose text changed (e.g. a generated clause after cell renumbering) is
+    # one change, not an addition and a removal
+    old_labels = {(r["section"], r["label"]) for r in d.removed if r["label"]}
+    new_labels = {(r["section"], r["label"]) for r in d.added if r["label"]}
+    both = old_labels & new_labels
+    d.changed = [{"section": s_, "label": l_} for s_, l_ in sorted(both)]
+    d.added = [r for r in d.added if (r["section"], r["label"]) not in both]
+    d.removed = [r for r in d.removed if (r["section"], r["label"]) not in both]
     ov = {v.name: v for v in old.variables}
     nv = {v.name: v for v in new.variables}
     d.variables = {

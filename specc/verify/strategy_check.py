@@ -111,8 +111,14 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
             a.update(bb.assignment(nxt, True))
         return mgr.let(a, u) == mgr.true
 
+    labels = {v.name: _labels(new, v) for v in new.variables}
+
     def describe(vals: dict) -> str:
-        return ", ".join(f"{k}={v}" for k, v in vals.items())
+        def show(k, x):
+            lab = labels.get(k)
+            lo = new.variable(k).domain.start
+            return lab[x - lo] if lab is not None and 0 <= x - lo < len(lab) else x
+        return ", ".join(f"{k}={show(k, v)}" for k, v in vals.items())
 
     # 1. initial coverage
     init_states = [states[i] for i in strategy.initial if states[i] is not None]

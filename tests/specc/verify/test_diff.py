@@ -66,8 +66,9 @@ def test_tightening_a_guarantee_until_unrealizable(tmp_path, capsys):
     g = doc["games"][0]
     assert g["realizable"] == {"old": True, "new": False}
     assert "realizability" in g["worse"] and "initial" in g["worse"]
-    assert [c["label"] for c in g["clauses"]["added"]] == ["guarantee 'doorway'"]
-    assert [c["label"] for c in g["clauses"]["removed"]] == ["guarantee 'doorway'"]
+    # same label, new text: one changed clause
+    assert g["clauses"]["changed"] == [{"section": "sys_safety", "label": "guarantee 'doorway'"}]
+    assert g["clauses"]["added"] == g["clauses"]["removed"] == []
     assert g["winning_states"]["new"] == 0
     assert g["old_strategy"]["ok"] is False
     # every initial state (door open, pos 0) was winning and is no more
@@ -131,3 +132,54 @@ def test_diff_against_a_git_revision(tmp_path, capsys):
     assert "realizable -> UNREALIZABLE" in out
     assert "@HEAD" in out
     assert main(["diff", str(spec), "--rev", "no-such-rev"]) == 2
+
+
+ROOM = """
+spec room;
+map room {
+  legend { 'S' start; 'A' goal A; 'B' goal B; }
+  grid {
+    "A...."
+    "S...."
+    "....."
+    "....B"
+  }
+}
+obstacle bob { start (3, 0); speed 1; moves 4; }
+sensor { range 1; metric chebyshev; occlusion on; }
+task { visit A, B; belief none; }
+"""
+
+
+def test_adding_an_obstacle_cell(tmp_path, capsys):
+    """The free cells are renumbered; states are still compared cell by cell (labels)."""
+    a = _write(tmp_path, "a.spec", ROOM)
+    b = _write(tmp_path, "b.spec", ROOM.replace('    "....."\n    "....B"',
+                                                '    "..#.."\n    "....B"'))
+    code, doc = _json(capsys, a, b)
+    g = doc["games"][0]
+    ws = g["winning_states"]
+    # states with the robot or the obstacle on the new obstacle cell no longer exist
+    assert ws["removed"] > 0
+    assert all("(2, 2)" in (row["robot"], row["obs_bob"]) for row in g["examples"]["removed"])
+    # a robot at (1, 2) committed to move south would now walk into the obstacle: lost
+    assert ws["lost"] > 0
+    assert all(row["robot"] == "(1, 2)" and row["action"] == "S"
+               for row in g["examples"]["lost"])
+    assert code == 1 and "winning" in g["worse"]
+    assert {c["label"] for c in g["clauses"]["removed"]} >= {"bob moves from (2, 2)"}
+    # with removed states only as the policy, it is also worse; with realizability only not
+    assert _json(capsys, a, b, "--fail-on", "realizability")[0] == 0
+
+
+def test_widening_the_sensor_range_only_gains(tmp_path, capsys):
+    a = _write(tmp_path, "a.spec", ROOM)
+    b = _write(tmp_path, "b.spec", ROOM.replace("range 1;", "range 2;"))
+    code, doc = _json(capsys, a, b)
+    g = doc["games"][0]
+    ws = g["winning_states"]
+    assert code == 0, g["worse"]
+    assert ws["lost"] == 0 and ws["gained"] > 0 and ws["new"] > ws["old"]
+    # what the environment reports changed, so the old table does not fit the new game
+    assert g["old_strategy"]["checked"] and g["old_strategy"]["ok"] is False
+    assert _json(capsys, a, b, "--fail-on", "strategy")[0] == 1
