@@ -41,3 +41,17 @@ def test_spec_matches_python_scenario(path):
         assert a[k] == b[k], k
     game = navigation_game(dom, path.stem)
     assert game.validate() == []
+
+
+def test_load_games_uses_the_navigation_stage():
+    lang = pytest.importorskip("specc.lang")
+    path = ROOT / "specs" / "nav_pick_place.spec"
+    try:
+        games = lang.load_games(str(path))
+    except (ImportError, ModuleNotFoundError) as e:
+        pytest.skip(f"specc.lang.load_games unavailable: {e}")
+    nav = [g for g in games if g.meta.get("generator") == "specc.domain.navigation"]
+    assert len(nav) == 1 and nav[0].name == "nav_pick_place"
+    ref = navigation_game(SCENARIOS["nav_pick_place"](), "nav_pick_place")
+    assert sorted(v.name for v in nav[0].variables) == sorted(v.name for v in ref.variables)
+    assert len(nav[0].env_safety) == len(ref.env_safety)
