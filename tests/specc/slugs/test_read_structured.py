@@ -1,7 +1,6 @@
 """The .structuredslugs reader: SLUGS' precedence and integer semantics, prefix lines, errors,
 and agreement with the .slugsin files SLUGS' own compiler produced from the shared specs."""
 import itertools
-import os
 import random
 import sys
 from pathlib import Path
@@ -18,7 +17,6 @@ from specc.ir.types import IntType  # noqa: E402
 from specc.slugs import parse_structuredslugs, read_slugsin, read_structuredslugs  # noqa: E402
 
 HEAD = "[INPUT]\na\nb\nx:0...3\n\n[OUTPUT]\nc\ny:-2...2\nz:1...1\n"
-NAMES = ("a", "b", "c")
 
 
 def one(line, section="SYS_TRANS"):

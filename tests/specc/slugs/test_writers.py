@@ -142,9 +142,8 @@ def test_integer_arithmetic_is_exact_in_slugsin():
     from specc.ir import Arith
     e = And((Cmp("==", Arith("-", Var("x"), Var("y", True)), Const(-8)),
              Cmp("<", Arith("*", Const(-3), Var("x", True)), Arith("+", Var("y"), Const(1)))))
-    g = Game("arith", (x, y), sys_safety=(Clause(e),),
-             sys_init=(Clause(Cmp("==", Ite(Var("x") == Var("x"), Var("y"), Const(7)),
-                                  Const(7))),) if False else ())
+    ite = Cmp(">=", Ite(Var("x", True), Arith("-", Var("y"), Const(2)), Const(-7)), Var("x"))
+    g = Game("arith", (x, y), sys_safety=(Clause(e), Clause(ite)))
     gb = parse_slugsin(write_slugsin(g))
     assert compare(g, gb, random.Random(5), 400, slugs_bits(g)) == []
 
