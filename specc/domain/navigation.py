@@ -534,9 +534,16 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
                        f"{ob.name} stays hidden only where it can ({lay.cells[p]}, {ACTIONS[a]})")
         # safety guarantees
         cl(sys_safety, Not(vars_equal(R, True, O, True, range(n))), f"no collision with {ob.name}")
-        cl(sys_safety, Not(And((vars_equal(O, False, R, True, range(n)),
-                                vars_equal(O, True, R, False, range(n))))),
-           f"no swap with {ob.name}")
+        # swap: obs = robot' and obs' = robot; robot' = target(robot, action) by the move
+        # guarantee, so it is written per (robot, action) (small cubes instead of a comparison
+        # of robot' with obs across the whole variable order)
+        swaps = []
+        for p in sorted(lay.robot_allowed):
+            parts = [Implies(_eq(A, a), Not(And((_eq(O, c), _eq(O, p, True)))))
+                     for a, c in sorted(lay.moves[p].items()) if a != STOP and c in A_i]
+            if parts and p in A_i:
+                swaps.append(Implies(_eq(R, p), conj(parts)))
+        cl(sys_safety, conj(swaps), f"no swap with {ob.name}")
         # init
         _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of)
 
