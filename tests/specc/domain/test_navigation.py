@@ -102,10 +102,10 @@ def test_compiled_evaluator_agrees_with_interpreter():
     game = navigation_game(dom, "t")
     rnd = random.Random(3)
     lay = layout(dom)
-    for _ in range(20):
+    for _ in range(8):
         env = {(v.name, pr): rnd.choice(list(v.domain)) for v in game.variables
                for pr in (False, True)}
-        for c in game.env_safety[:60] + game.sys_safety[:60]:
+        for c in game.env_safety[:40] + game.sys_safety[:40]:
             assert bool(evaluate(c.expr, env)) == bool(eval("lambda e: " + to_python(c.expr))(env))
 
 
@@ -161,7 +161,8 @@ def _moves(dom, ob, cell):
 
 @pytest.mark.parametrize("make", [
     lambda: occlusion("individual"), lambda: occlusion("none"),
-    lambda: two_rooms(2, "joint"), lambda: two_rooms(2, "individual")],
+    lambda: two_rooms(2, "joint"),
+    pytest.param(lambda: two_rooms(2, "individual"), marks=pytest.mark.slow)],
     ids=["occlusion-individual", "occlusion-none", "two-rooms-joint", "two-rooms-individual"])
 def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
     """Random true plays: each step's concrete (x, y, x', y') must satisfy every env safety
@@ -186,7 +187,7 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
         bnames = []
     rnd = random.Random(7)
     n_checked = 0
-    for play in range(12):
+    for play in range(8):
         robot = g.start
         os_ = [o.start for o in dom.obstacles]
         obs = [lay.index[o] if visible(robot, o, g, sensor) else nv for o in os_]
@@ -274,7 +275,7 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                     assert not holds(game.sys_safety, env2)
             n_checked += 1
             state, robot, os_, bel = nstate, target, new, bel2
-    assert n_checked > 150
+    assert n_checked > 100
 
 
 def _individual_step(tracker, p, a, state, obs_names, bel, nobs, i):

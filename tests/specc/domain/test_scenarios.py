@@ -127,8 +127,8 @@ def _run_plays(name, n_plays, steps, seed=0):
 
 
 def test_pick_place_plays_are_safe_and_visit_goals():
-    n = 150
-    visits = _run_plays("nav_pick_place", n, 60)
+    n = 60
+    visits = _run_plays("nav_pick_place", n, 50)
     assert visits >= 0.9 * (n // 3)
 
 

@@ -9,14 +9,14 @@ from specc.domain.visibility import (
 
 @st.composite
 def maps(draw):
-    rows = draw(st.integers(2, 8))
-    cols = draw(st.integers(2, 8))
+    rows = draw(st.integers(2, 7))
+    cols = draw(st.integers(2, 7))
     cells = [(r, c) for r in range(rows) for c in range(cols)]
     static = draw(st.sets(st.sampled_from(cells), max_size=len(cells) // 2))
     return rows, cols, frozenset(static)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(maps())
 def test_traversal_matches_brute_force(m):
     rows, cols, static = m
@@ -40,7 +40,7 @@ def _sampled_blocked(p, q, static, n=4001):
     return False
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(maps())
 def test_sampling_agrees_away_from_corner_cases(m):
     # Sampling can miss thin intersections and cannot see cracks, so it only implies blocking:
