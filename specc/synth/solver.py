@@ -30,7 +30,13 @@ Implementation (``algorithm="recycle"``, the default):
 - Gauss-Seidel outer loop: Z is narrowed after every goal, not once per round (same greatest
   fixpoint, fewer rounds).
 - Early exit: Z only shrinks, so once an initial condition fails against Z the game is
-  unrealizable (when no strategy/counterstrategy is requested the solver stops there).
+  unrealizable (the solver stops there; the counterstrategy comes from the dual fixpoint).
+- The mu Y loop stops as soon as Y covers Z (later layers only add states outside Z, which
+  neither Z & Y nor the strategy can use); recycling then starts X from TRUE for the layers the
+  cut loop never computed.
+- A system goal that is TRUE (pure safety games, SLUGS' generated benchmarks) costs one
+  ``Z & CPre(Z')`` per round instead of a nested loop; an environment assumption that is TRUE
+  makes the X loop a single CPre (waiting on it never helps).
 - Reordering (measured on the shared benchmarks, see the engine's benchmark note): ``"auto"``
   (default) keeps the static order with reordering off when at least half of the state bits
   belong to word-level integer/enum variables of 3+ bits (grid games: their blocked order,
