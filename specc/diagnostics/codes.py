@@ -286,7 +286,7 @@ def _other_tables():
     for mod, attr in (("specc.slugs._common", "CODES_HELP"), ("specc.rom.limits", "CODES"),
                       ("specc.locomotion", "CODES"), ("specc.domain.navigation", "CODES"),
                       ("specc.synth", "CODES"), ("specc.emit", "CODES"),
-                      ("specc.bitblast", "CODES")):
+                      ("specc.bitblast", "CODES"), ("specc.diagnostics.stage_codes", "CODES")):
         try:
             table = getattr(importlib.import_module(mod), attr, None)
         except Exception:  # noqa: BLE001 - a broken stage must not break `explain`
