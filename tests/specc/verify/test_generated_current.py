@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[3]
-SPECS = sorted((ROOT / "specs").glob("*.spec"))
+GEN = ROOT / "generated"
+SOURCES = [ln.strip() for ln in (GEN / "SOURCES").read_text().splitlines() if ln.strip()]
 
 
 def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
@@ -17,16 +18,24 @@ def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
 
 
 def test_generated_is_current():
-    assert SPECS, "specs/ has no .spec files"
-    proc = _check(ROOT, [str(p.relative_to(ROOT)) for p in SPECS])
+    assert SOURCES, "generated/SOURCES lists no spec"
+    proc = _check(ROOT, SOURCES)
     assert proc.returncode == 0, (
-        "generated/ is stale; run: specc compile specs/*.spec -o generated\n"
+        "generated/ is stale; run: specc compile $(cat generated/SOURCES) -o generated\n"
         + proc.stdout + proc.stderr)
 
 
 def test_every_generated_folder_has_its_spec():
-    folders = {p.name for p in (ROOT / "generated").iterdir() if p.is_dir()}
-    assert folders == {p.stem for p in SPECS}
+    folders = {p.name for p in GEN.iterdir() if p.is_dir()}
+    assert folders == {Path(s).stem for s in SOURCES}
+
+
+def test_every_other_spec_says_why_it_is_not_compiled_here():
+    listed = {Path(s).name for s in SOURCES}
+    readme = (GEN / "README.md").read_text()
+    missing = [p.name for p in sorted((ROOT / "specs").glob("*.spec"))
+               if p.name not in listed and f"`{p.name}`" not in readme]
+    assert missing == []
 
 
 @pytest.mark.skipif(shutil.which("git") is None, reason="git not installed")
