@@ -1,7 +1,7 @@
 """The navigation game of Sec. VI-A/D/E/F: a robot on a grid map, dynamic obstacles seen through a
 sensor with occlusion, and a belief abstraction of the obstacles out of sight.
 
-Entry point (contracts.md): ``navigation_game(domain, name) -> Game``. ``layout(domain)`` gives the
+Entry point (specc/CONTRACTS.md): ``navigation_game(domain, name) -> Game``. ``layout(domain)`` gives the
 numbering and the precomputed sets the game is built from (for the runtime, the tests and the
 simulator); ``BeliefTracker`` is the reference (Python) belief update, identical by construction to
 the one the game encodes.

@@ -1,7 +1,7 @@
 """The .spec language front end: grammar (``spec.lark``), parser, AST with spans, checks and
 lowering to the GR(1) IR. Syntax reference: ``specc/lang/REFERENCE.md``.
 
-Public interface (``.team/contracts.md``)::
+Public interface (``specc/CONTRACTS.md``)::
 
     load_games(path) -> list[Game]       # SpeccError(diagnostics, exit_code=1) on errors
     check_files(paths) -> list[Diagnostic]

@@ -1,6 +1,6 @@
 """GR(1) synthesis on BDDs: winning region, realizability, strategies and counterstrategies.
 
-``solve(game, SynthOptions(...)) -> SynthResult`` (contracts.md). The fixpoint and its
+``solve(game, SynthOptions(...)) -> SynthResult`` (specc/CONTRACTS.md). The fixpoint and its
 optimisations are described in ``specc.synth.solver``, strategy construction in
 ``specc.synth.strategy``. Semantics: ``specc.ir.semantics_text``.
 """

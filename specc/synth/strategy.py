@@ -13,7 +13,7 @@ comes a progress-only candidate ``SYS_TRANS & Y_{r-1}'``: a move that gets close
 preferred to one that waits for the environment's liveness. The ranking (r, i) never increases
 along a play and stays constant only while assumption i is violated, so both orders win.
 
-Determinism rule (contracts.md): among the allowed answers the lexicographically smallest tuple of
+Determinism rule (specc/CONTRACTS.md): among the allowed answers the lexicographically smallest tuple of
 integer output values (``game.outputs`` order) is chosen; symbolically, output bits are fixed from
 the first output's most significant bit down. Memory: the goal counter j advances to j+1 (mod the
 number of goals) when the chosen transition satisfies G_j.
@@ -88,7 +88,7 @@ def build_symbolic(rel, fp, bias: bool):
 
 
 class SymbolicStrategy:
-    """The strategy as BDDs, with the goal counter as memory (contracts.md)."""
+    """The strategy as BDDs, with the goal counter as memory (specc/CONTRACTS.md)."""
 
     def __init__(self, rel, strategies, init, Z):
         self.rel = rel

@@ -363,7 +363,7 @@ def check(game, strat, init=InitMode.SLUGS, **kw):
 
 
 def unroll_symbolic(game, sym, max_nodes=20000):
-    """The explicit strategy that a symbolic strategy (``initial``/``step``, contracts.md)
+    """The explicit strategy that a symbolic strategy (``initial``/``step``, specc/CONTRACTS.md)
     plays from every initial environment state (SLUGS reading) against every env move that
     ENV_TRANS allows, as an ExplicitStrategy for ``check_strategy``. Returns (strategy,
     problems): problems list env states or moves for which the symbolic strategy had no answer.
