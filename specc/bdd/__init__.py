@@ -280,6 +280,13 @@ class Manager:
         if self.backend == "autoref":
             self._bdd.collect_garbage()
 
+    # ---- transfer between managers ---------------------------------------------------------
+    def copy_to(self, u, other: "Manager"):
+        """The same function in ``other`` (its variables are declared there first, at the bottom
+        of its order). Used to compare games solved in separate managers (``specc diff``)."""
+        other.declare(*sorted(self.support(u)))
+        return self._bdd.copy(u, other._bdd)
+
     # ---- graph export (for vectorised evaluation) ------------------------------------------
     def export(self, roots: Sequence) -> "Exported":
         """The graph below ``roots`` as flat arrays (see ``Exported``)."""

@@ -234,7 +234,7 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     W_new = res_new._winning()
     W_old_src = res_old._winning()
     mgr.declare(*rel_o.bb.all_bits(False))
-    W_old = rel_o.mgr.raw.copy(W_old_src, mgr.raw)
+    W_old = rel_o.mgr.copy_to(W_old_src, mgr)
     init_new = rel_n.env_init & rel_n.sys_init
 
     def old_cube(v_old: Variable, value: int):
@@ -251,7 +251,7 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     old_bits = rel_o.bb.all_bits(False)
     W_old_mapped = mgr.and_exists(W_old, bridge, old_bits) & rel_n.dom_x & rel_n.dom_y
     has_image = mgr.exist(rel_n.XY, bridge)
-    removed = W_old & ~has_image & rel_o.mgr.raw.copy(rel_o.dom_x & rel_o.dom_y, mgr.raw)
+    removed = W_old & ~has_image & rel_o.mgr.copy_to(rel_o.dom_x & rel_o.dom_y, mgr)
 
     gained = W_new & ~W_old_mapped
     lost = W_old_mapped & ~W_new

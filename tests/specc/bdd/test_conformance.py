@@ -127,3 +127,20 @@ def test_export_matches_function(mgr):
 def test_unknown_backend():
     with pytest.raises(ValueError):
         Manager("nope")
+
+
+@pytest.mark.parametrize("backend", ["cudd", "autoref"])
+def test_copy_to_another_manager_keeps_the_function(backend):
+    """Oracle: the truth table over every assignment, before and after the copy."""
+    import itertools
+
+    from specc.bdd import Manager
+
+    a, b = Manager(backend), Manager(backend)
+    a.declare("x", "y", "z")
+    b.declare("z", "w")  # different order, a variable a lacks
+    u = (a.var("x") & ~a.var("y")) | a.var("z")
+    v = a.copy_to(u, b)
+    for xs in itertools.product([False, True], repeat=3):
+        env = dict(zip("xyz", xs))
+        assert (a.let(env, u) == a.true) == (b.let(env, v) == b.true)
