@@ -18,8 +18,10 @@ one are unconstrained. An old winning state with no counterpart (its value has n
 new version, e.g. the robot on a cell that became an obstacle) is counted as *removed*, not lost.
 
 The winning regions are computed by the engine (``specc.synth``) in two managers and the old one
-is copied into the new one's manager, with the old variables renamed (``@old.x``) so both
-encodings coexist.
+is copied into the new one's manager. When both versions have the same variables with the same
+types and labels, it lands directly on the new bits; otherwise the old variables are renamed
+(``@old.x``) so both encodings coexist, and a bridge relation maps one onto the other (slower:
+the renamed bits sit below the new ones in the order).
 """
 from __future__ import annotations
 
@@ -196,7 +198,10 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     from specc.synth import SynthOptions, solve
 
     t0 = time.process_time()
-    old_r = _renamed_old(old)
+    # Same variables with the same meaning: the old region copies straight onto the new bits
+    # (same names, the new manager's order), no renaming and no bridge relation.
+    identity = _same_encoding(old, new)
+    old_r = old if identity else _renamed_old(old)
     want = "explicit" if check_strategy else "none"
     res_old = solve(old_r, SynthOptions(init=init, strategy=want, backend=backend,
                                         progress=False, max_explicit_nodes=max_strategy_nodes))
@@ -233,9 +238,36 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     rel_o = res_old._rel
     W_new = res_new._winning()
     W_old_src = res_old._winning()
-    mgr.declare(*rel_o.bb.all_bits(False))
     W_old = rel_o.mgr.copy_to(W_old_src, mgr)
-    init_new = rel_n.env_init & rel_n.sys_init
+    if identity:
+        W_old_mapped = W_old & rel_n.dom_x & rel_n.dom_y
+        removed = mgr.false
+        old_bits = rel_n.XY
+    else:
+        W_old_mapped, removed, old_bits = _map_old_region(res_new, res_old, old, new, old_r,
+                                                           W_old)
+    _compare(d, mgr, rel_n, W_new, W_old_mapped, removed, old_bits, new, res_old, old_r)
+    t3 = time.process_time()
+    _strategy_part(d, check_strategy, res_old, old, res_new, init)
+    t4 = time.process_time()
+    d.seconds = {"solve_old": round(t1 - t0, 3), "solve_new": round(t2 - t1, 3),
+                 "compare": round(t3 - t2, 3), "strategy_check": round(t4 - t3, 3)}
+    return d
+
+
+def _same_encoding(old: Game, new: Game) -> bool:
+    ov = {v.name: v for v in old.variables}
+    if set(ov) != {v.name for v in new.variables}:
+        return False
+    return all(ov[v.name].type == v.type and ov[v.name].owner is v.owner
+               and _labels(old, ov[v.name]) == _labels(new, v) for v in new.variables)
+
+
+def _map_old_region(res_new, res_old, old, new, old_r, W_old):
+    """Map the (renamed) old winning region onto the new variables through the labels."""
+    rel_n, rel_o = res_new._rel, res_old._rel
+    mgr = rel_n.mgr
+    mgr.declare(*rel_o.bb.all_bits(False))  # bits the old region does not mention, too
 
     def old_cube(v_old: Variable, value: int):
         # the cube of the renamed old variable in the *new* manager
@@ -252,7 +284,11 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     W_old_mapped = mgr.and_exists(W_old, bridge, old_bits) & rel_n.dom_x & rel_n.dom_y
     has_image = mgr.exist(rel_n.XY, bridge)
     removed = W_old & ~has_image & rel_o.mgr.copy_to(rel_o.dom_x & rel_o.dom_y, mgr)
+    return W_old_mapped, removed, old_bits
 
+
+def _compare(d, mgr, rel_n, W_new, W_old_mapped, removed, old_bits, new, res_old, old_r):
+    init_new = rel_n.env_init & rel_n.sys_init
     gained = W_new & ~W_old_mapped
     lost = W_old_mapped & ~W_new
     lost_init = lost & init_new
@@ -268,10 +304,11 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
         "initial_lost": _examples(mgr, rel_n.bb, lost_init, nvars, new),
     }
     if d.removed_states:
-        ex = _examples(mgr, rel_o.bb, removed, old_r.variables, old_r)
+        ex = _examples(mgr, res_old._rel.bb, removed, old_r.variables, old_r)
         d.examples["removed"] = [{k[len(OLD):]: val for k, val in row.items()} for row in ex]
-    t3 = time.process_time()
 
+
+def _strategy_part(d, check_strategy, res_old, old, res_new, init):
     if not check_strategy:
         d.strategy = {"checked": False, "reason": "not requested"}
     elif res_old.strategy is None or res_old.strategy.kind != "strategy":
@@ -282,10 +319,6 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
         ok, reason = check_strategy_against(res_old.strategy, old, res_new, init)
         d.strategy = {"checked": True, "ok": ok, "reason": reason,
                       "nodes": len(res_old.strategy)}
-    t4 = time.process_time()
-    d.seconds = {"solve_old": round(t1 - t0, 3), "solve_new": round(t2 - t1, 3),
-                 "compare": round(t3 - t2, 3), "strategy_check": round(t4 - t3, 3)}
-    return d
 
 
 @dataclass
