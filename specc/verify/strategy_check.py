@@ -187,14 +187,20 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
         for e in edges:
             if not sat_sys[e][j]:
                 adj[index[e[0]]].append(index[e[1]])
-        for comp in _sccs(len(order), adj):
-            members = set(comp)
-            inner = [e for e in edges if index[e[0]] in members and index[e[1]] in members
-                     and not sat_sys[e][j]]
-            if not inner:
-                continue
+        comps = _sccs(len(order), adj)
+        comp_of = {}
+        for k, comp in enumerate(comps):
+            for v in comp:
+                comp_of[v] = k
+        inner_of: dict[int, list] = {}
+        for e in edges:  # edges inside one component that miss goal j, in one pass
+            a, b = comp_of[index[e[0]]], comp_of[index[e[1]]]
+            if a == b and not sat_sys[e][j]:
+                inner_of.setdefault(a, []).append(e)
+        for k in sorted(inner_of):
+            inner = inner_of[k]
             if all(any(sat_env[e][i] for e in inner) for i in range(len(env_live))):
-                s = states[order[comp[0]]]
+                s = states[order[comps[k][0]]]
                 return False, (f"a run through {describe(s)} meets every assumption infinitely "
                                f"often but never reaches system goal {j}")
     return True, f"checked {len(seen)} reachable nodes, {len(edges)} edges"

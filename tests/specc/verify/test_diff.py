@@ -86,6 +86,10 @@ def test_weakening_an_assumption_loses_states(tmp_path, capsys):
     assert [c["label"] for c in g["clauses"]["removed"]] == ["assume 'fair_door'"]
     assert g["realizable"]["new"] is False
     assert g["winning_states"]["lost"] == g["winning_states"]["old"] > 0
+    # the old strategy waits at a closed door: with no fairness that is a run that never
+    # reaches a goal (the Streett check on the strategy graph finds it)
+    assert g["old_strategy"]["ok"] is False
+    assert "never reaches system goal" in g["old_strategy"]["reason"]
     # the policy is configurable: with only 'clauses' the same change still fails, with none
     # it passes
     code, _ = _json(capsys, a, b, "--fail-on", "none")
