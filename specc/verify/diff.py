@@ -33,7 +33,7 @@ from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Clause, Game, InitMode, Variable
 from specc.ir.printer import to_text
 from specc.ir.transform import rename_vars
-from specc.ir.types import BoolType, EnumType, IntType
+from specc.ir.types import BoolType, EnumType
 
 OLD = "@old."
 EXAMPLES = 3
