@@ -127,10 +127,6 @@ def _labels(game: Game, v: Variable) -> Optional[list[str]]:
     return None
 
 
-def _type_text(t) -> str:
-    return str(t)
-
-
 def _renamed_old(old: Game) -> Game:
     mapping = {v.name: OLD + v.name for v in old.variables}
     meta = dict(old.meta)
@@ -143,26 +139,39 @@ def _renamed_old(old: Game) -> Game:
                 ren(old.env_liveness), ren(old.sys_liveness), meta)
 
 
+def value_map(old: Game, new: Game, name: str) -> dict[int, int]:
+    """Old value -> new value of variable ``name``: by label where both versions label it,
+    by integer value otherwise; values with no counterpart are left out."""
+    ov, nv = old.variable(name), new.variable(name)
+    lo, ln = _labels(old, ov), _labels(new, nv)
+    if lo is not None and ln is not None:
+        where = {lab: i for i, lab in enumerate(ln)}
+        nd = list(nv.domain)
+        return {x: nd[where[lab]] for x, lab in zip(ov.domain, lo) if lab in where}
+    dom = set(nv.domain)
+    return {x: x for x in ov.domain if x in dom}
+
+
+def render_value(game: Game, v: Variable, x: int):
+    """A value as users read it: bools as bools, labelled values by their label."""
+    if isinstance(v.type, BoolType):
+        return bool(x)
+    labels = _labels(game, v)
+    i = x - v.domain.start
+    return labels[i] if labels is not None and 0 <= i < len(labels) else x
+
+
 def _bridge(res_new, old: Game, new: Game, old_bb):
     """BDD relating old (renamed) bits to new bits: 'the old state maps to the new state'."""
     mgr = res_new._rel.mgr
     bb = res_new._rel.bb
-    olds = {v.name: v for v in old.variables}
+    olds = {v.name for v in old.variables}
     parts = []
     for v in new.variables:
-        ov = olds.get(v.name)
-        if ov is None:
+        if v.name not in olds:
             continue
-        lo, ln = _labels(old, ov), _labels(new, v)
-        pairs = []
-        if lo is not None and ln is not None:
-            where = {lab: i for i, lab in enumerate(ln)}
-            for i, lab in enumerate(lo):
-                if lab in where:
-                    pairs.append((list(ov.domain)[i], list(v.domain)[where[lab]]))
-        else:
-            dom_new = set(v.domain)
-            pairs = [(x, x) for x in ov.domain if x in dom_new]
+        ov = old.variable(v.name)
+        pairs = value_map(old, new, v.name).items()
         parts.append(mgr.disj(old_bb(ov, a) & bb.value_cube(v, b) for a, b in pairs))
     return mgr.conj(parts)
 
@@ -175,16 +184,7 @@ def _examples(mgr, bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
         if pick is None:
             break
         vals = bb.decode(pick, variables, False)
-        row = {}
-        for v, x in zip(variables, vals):
-            labels = _labels(game, v)
-            if isinstance(v.type, BoolType):
-                row[v.name] = bool(x)
-            elif labels is not None and 0 <= x - v.domain.start < len(labels):
-                row[v.name] = labels[x - v.domain.start]
-            else:
-                row[v.name] = x
-        out.append(row)
+        out.append({v.name: render_value(game, v, x) for v, x in zip(variables, vals)})
         cube = mgr.true
         for b in bb.bit_names(variables, False):
             cube = cube & (mgr.var(b) if pick.get(b, False) else ~mgr.var(b))
@@ -227,8 +227,8 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     d.variables = {
         "added": sorted(set(nv) - set(ov)),
         "removed": sorted(set(ov) - set(nv)),
-        "changed": [{"name": n, "old": f"{ov[n].owner.value} {_type_text(ov[n].type)}",
-                     "new": f"{nv[n].owner.value} {_type_text(nv[n].type)}"}
+        "changed": [{"name": n, "old": f"{ov[n].owner.value} {ov[n].type}",
+                     "new": f"{nv[n].owner.value} {nv[n].type}"}
                     for n in sorted(set(ov) & set(nv))
                     if (ov[n].type, ov[n].owner) != (nv[n].type, nv[n].owner)],
     }

@@ -18,18 +18,7 @@ from __future__ import annotations
 from typing import Optional
 
 from specc.ir import ExplicitStrategy, Game, InitMode
-from specc.verify.diff import OLD, _labels
-
-
-def _value_map(old: Game, new: Game, name: str):
-    ov, nv = old.variable(name), new.variable(name)
-    lo, ln = _labels(old, ov), _labels(new, nv)
-    if lo is not None and ln is not None:
-        where = {lab: i for i, lab in enumerate(ln)}
-        nd = list(nv.domain)
-        return {x: nd[where[lab]] for x, lab in zip(ov.domain, lo) if lab in where}
-    dom = set(nv.domain)
-    return {x: x for x in ov.domain if x in dom}
+from specc.verify.diff import OLD, render_value, value_map
 
 
 def _sccs(n: int, succ: list[list[int]]) -> list[list[int]]:
@@ -85,7 +74,7 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
     if sorted(in_names) != sorted(v.name for v in new.inputs) or \
             sorted(out_names) != sorted(v.name for v in new.outputs):
         return False, "not comparable: the variables changed (names or owners)"
-    maps = {n: _value_map(old, new, n) for n in in_names + out_names}
+    maps = {n: value_map(old, new, n) for n in in_names + out_names}
     rel = res_new._rel
     mgr, bb = rel.mgr, rel.bb
 
@@ -111,14 +100,8 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
             a.update(bb.assignment(nxt, True))
         return mgr.let(a, u) == mgr.true
 
-    labels = {v.name: _labels(new, v) for v in new.variables}
-
     def describe(vals: dict) -> str:
-        def show(k, x):
-            lab = labels.get(k)
-            lo = new.variable(k).domain.start
-            return lab[x - lo] if lab is not None and 0 <= x - lo < len(lab) else x
-        return ", ".join(f"{k}={show(k, v)}" for k, v in vals.items())
+        return ", ".join(f"{k}={render_value(new, new.variable(k), x)}" for k, x in vals.items())
 
     # 1. initial coverage
     init_states = [states[i] for i in strategy.initial if states[i] is not None]
