@@ -18,7 +18,7 @@ from typing import Optional
 
 from runtime.strategy.controller import Controller
 from runtime.strategy.errors import (
-    ArtifactError, AssumptionViolation, BY_CODE, NotInitialised, SPECC_OK, StrategyError,
+    ArtifactError, BY_CODE, SPECC_OK, StrategyError,
 )
 from runtime.strategy.table import VarInfo
 

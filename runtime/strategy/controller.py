@@ -19,7 +19,7 @@ from typing import Mapping, Optional, Sequence
 from runtime.strategy.errors import (
     AssumptionViolation, InputDomainError, NotInitialised,
 )
-from runtime.strategy.table import INT32_MAX, INT32_MIN, StrategyTable, VarInfo, input_keys
+from runtime.strategy.table import StrategyTable, VarInfo, input_keys
 
 
 class Controller:

@@ -2,7 +2,6 @@
 running the table in Python. Standalone: imports nothing from the compiler (numpy only)."""
 from __future__ import annotations
 
-import bisect
 import json
 import struct
 from dataclasses import dataclass

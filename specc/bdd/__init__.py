@@ -198,7 +198,6 @@ class Manager:
             if k == len(care):
                 yield dict(acc)
                 return
-            v = self._bdd.var(care[k])
             for val in (False, True):
                 acc[care[k]] = val
                 yield from rec(self._bdd.let({care[k]: val}, f), k + 1, acc)

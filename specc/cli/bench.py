@@ -3,7 +3,6 @@ strategy size, and ratios to a same-run baseline (plain fused-product loop with 
 to SLUGS (``../shared/bench/expected.json``). See ``specc.bench``."""
 from __future__ import annotations
 
-import json
 import sys
 
 HELP = "benchmark the synthesis engine on spec files or the shared suite (CPU s per phase)"

@@ -83,14 +83,13 @@ baseline must refuse (Fig. 16; ``specs/nav_occlusion.spec``).
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from specc.diagnostics import Diagnostic, SpeccError
-from specc.domain.model import DELTAS, DIRECTIONS, Cell, DomainSpec, Obstacle, Regions
+from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
 from specc.domain.visibility import visibility_table
 from specc.ir import (
-    And, BoolType, Clause, Cmp, Const, EnumType, FALSE, Game, Iff, Implies, IntType, Not, Or,
-    Owner, TRUE, Var, Variable, conj, disj,
+    And, BoolType, Clause, Cmp, Const, EnumType, FALSE, Game, Iff, Implies, IntType, Not, Owner, TRUE, Var, Variable, conj, disj,
 )
 
 ACTIONS = ("N", "E", "S", "W", "stop")
@@ -614,7 +613,7 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
 
 
 def _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of):
-    n, nv = len(lay.cells), lay.nv
+    nv = lay.nv
     obs_in = lambda s: in_set(O, s, 0, nv)  # noqa: E731
     R = "robot"
     starts = {ob.start} if ob.start is not None else set(ob.allowed)

@@ -21,12 +21,11 @@ import tempfile
 from pathlib import Path
 from typing import Iterable, Mapping, Optional
 
-from specc.diagnostics import Diagnostic, SpeccError
 from specc.emit.c import ERROR_CODES, generate_c
 from specc.emit.dot import generate_dot
 from specc.emit.names import c_name, check_unique
 from specc.emit.table import (
-    FORMAT, VERSION, Table, build_table, compiler_id, sha256_hex, table_bin, table_json,
+    FORMAT, VERSION, build_table, compiler_id, sha256_hex, table_bin, table_json,
 )
 from specc.ir import InitMode, semantics_text
 

@@ -12,11 +12,10 @@ table form; the state holds the current values, the goal and a check word.
 from __future__ import annotations
 
 import hashlib
-from importlib import resources
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.emit.c import (
-    ERROR_CODES, _array, _fill, _wrap, _index_macros, _template, c_comment, c_int, c_string, var_doc,
+    _array, _fill, _wrap, _index_macros, _template, c_comment, c_int, c_string, var_doc,
 )
 from specc.emit.table import INT32_MAX, INT32_MIN, VERSION, compiler_id
 

@@ -128,7 +128,6 @@ def var_doc(t: Table) -> str:
         if not vs:
             lines.append(" *   (none)")
         for i, v in enumerate(vs):
-            d = v.domain
             if isinstance(v.type, EnumType):
                 dom = "enum " + ", ".join(f"{j} = {n}" for j, n in enumerate(v.type.values))
             else:
@@ -258,7 +257,7 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
         "direct_index": direct, "direct_pct": direct_pct,
         "direct_onoff": "on" if direct else "off",
         "key_code": key_code, "valid_code": valid_code, "out_code": out_code,
-        "null_in": f" || in == NULL" if ni else "", "null_out": f" || out == NULL" if no else "",
+        "null_in": " || in == NULL" if ni else "", "null_out": " || out == NULL" if no else "",
     }
     if key_t == "uint64_t":
         values["succ_key"] = _array(succ_key, 6, "u").replace("u,", "ull,")

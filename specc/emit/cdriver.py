@@ -15,7 +15,6 @@ from __future__ import annotations
 import os
 import shlex
 import subprocess
-from pathlib import Path
 
 from specc.emit.c import _array, c_int
 from specc.emit.table import Table

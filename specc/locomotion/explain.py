@@ -68,8 +68,8 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     band = [x for x in range(m.N) if m.safe(x, m.N // 2, "N")]
     out.append(f"  b_safety {m.b_safety:g} m keeps the waypoint in columns {band[0]}..{band[-1]} "
                f"of a straight move ({len(band)} of {m.N})")
-    out.append(f"  perturbations (environment): forward/backward one fine cell on every step; a "
-               f"lateral shift of one fine cell on the first straight step after a turn")
+    out.append("  perturbations (environment): forward/backward one fine cell on every step; a "
+               "lateral shift of one fine cell on the first straight step after a turn")
     out.append("  action games: one per relative move (straight, left, right) and exit height "
                "change; a U-turn (leaving through the entry side) has no game")
     out.append("  step table (fine cells per step along headings 0 and 1):")

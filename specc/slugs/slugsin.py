@@ -274,7 +274,6 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
         current["section"] = section
         expr = parser.parse(toks, lineno)
         end = toks[-1][1] + len(toks[-1][0])
-        k = len(clauses[section])
         clauses[section].append(Clause(expr, span(path, lineno, toks[0][1], end),
                                        f"{SECTION_WORDS[section]} line {lineno}"))
     return Game(

@@ -177,7 +177,6 @@ class _Circuit:
         shift = 0
         while m:
             if m & 1:
-                w = len(a[0])
                 shifted = ([False] * shift + a[0], a[1] << shift, a[2] << shift)
                 acc = shifted if acc is None else self.add(acc, shifted)
             m >>= 1

@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 
 from specc.ir import And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor
-from specc.ir.types import BoolType, EnumType, IntType, Owner
+from specc.ir.types import BoolType, IntType, Owner
 from specc.slugs._common import HEADER_OF_SECTION, error
 
 MAX_TOKENS = 2_000_000

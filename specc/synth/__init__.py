@@ -13,7 +13,7 @@ from specc.bdd import Manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.synth.solver import (
-    Relations, SynthOptions, _Limits, env_fixpoint, gr1_fixpoint, init_ok,
+    Relations, SynthOptions, _Limits, env_fixpoint, gr1_fixpoint,
 )
 from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit, build_symbolic
 

@@ -60,7 +60,6 @@ from specc.bdd import Manager
 from specc.bitblast import BitBlaster
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Game, InitMode
-from specc.ir.types import Owner
 
 
 @dataclass

@@ -267,7 +267,6 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
 
     F = U
     Fg = np.zeros(len(U), dtype=np.int64)
-    Fid = np.arange(len(U))
     while len(F):
         lim.check(f"explicit strategy: {len(ids)} nodes")
         par, xpb = graph.enumerate(R_ENV, F, L.XY, L.Xp)

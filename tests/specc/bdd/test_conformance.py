@@ -103,7 +103,6 @@ def test_sizes_and_order(mgr):
 
 
 def test_export_matches_function(mgr):
-    import numpy as np
 
     a, b, c, d = (mgr.var(x) for x in "abcd")
     fs = [(a & ~b) | c, ~((a & ~b) | c), mgr.xor(a, d), mgr.true, mgr.false, ~c]

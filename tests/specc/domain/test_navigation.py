@@ -11,9 +11,9 @@ import random
 import pytest
 
 from specc.diagnostics import SpeccError
-from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec, GridMap, Obstacle, Regions, Sensor, Task
+from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec, Obstacle, Regions, Sensor, Task
 from specc.domain.navigation import (
-    ACTIONS, STOP, BeliefTracker, layout, navigation_game, in_set,
+    STOP, BeliefTracker, layout, navigation_game, in_set,
 )
 from specc.domain.scenarios import SCENARIOS, grid_map, occlusion, two_rooms
 from specc.domain.visibility import visible
@@ -101,7 +101,6 @@ def test_compiled_evaluator_agrees_with_interpreter():
     dom = occlusion("individual")
     game = navigation_game(dom, "t")
     rnd = random.Random(3)
-    lay = layout(dom)
     for _ in range(8):
         env = {(v.name, pr): rnd.choice(list(v.domain)) for v in game.variables
                for pr in (False, True)}

@@ -7,7 +7,7 @@ from dataclasses import replace
 import pytest
 
 from specc.domain.navigation import STOP, layout, navigation_game
-from specc.domain.scenarios import SCENARIOS, occlusion, pick_place
+from specc.domain.scenarios import SCENARIOS
 from specc.domain.simulate import Simulator
 
 synth = pytest.importorskip("specc.synth")

@@ -17,7 +17,6 @@ from oracles.equiv import compare  # noqa: E402
 from shipped import ROOT, shipped_specs  # noqa: E402
 
 from specc.cli import main  # noqa: E402
-from specc.diagnostics import SpeccError  # noqa: E402
 from specc.ir import Clause, Game, Variable  # noqa: E402
 from specc.ir import expr as X  # noqa: E402
 from specc.ir.types import BoolType, EnumType, IntType, Owner  # noqa: E402

@@ -1,7 +1,6 @@
 """Composition with the navigation game: frames, hand-over, game keys, and game names."""
 from __future__ import annotations
 
-import math
 
 import pytest
 

@@ -7,7 +7,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bench import bench_dir  # noqa: E402

@@ -6,7 +6,6 @@ import dataclasses
 import sys
 from pathlib import Path
 
-import pytest
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bruteforce import BruteForce  # noqa: E402

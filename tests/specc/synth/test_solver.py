@@ -8,7 +8,7 @@ import pytest
 from specc.diagnostics import SpeccError
 from specc.ir import (
     And, Arith, BoolType, Clause, Cmp, Const, FALSE, Game, Iff, Implies, InitMode, IntType, Not,
-    Or, Owner, TRUE, Var, Variable,
+    Or, Owner, Var, Variable,
 )
 from specc.synth import SynthOptions, solve
 

@@ -6,10 +6,7 @@ help), and the counts are checked against an explicit enumeration where the game
 """
 import json
 import subprocess
-import sys
-from pathlib import Path
 
-import pytest
 
 from specc.cli import main
 
