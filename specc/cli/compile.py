@@ -6,8 +6,10 @@
 Exit status: compile 0 all realizable, 1 some game unrealizable (its counterstrategy table is
 written), 2 error; ``--check`` 0 current, 1 stale, 2 error.
 
-Timings are not written to report.json (they differ on every run, and report.json must be
-byte-identical across runs): ``--timings FILE`` writes them as JSON to FILE, ``-v`` prints them.
+report.json is byte-identical across runs by default. ``--measure`` fills its "measured"
+entries (CPU seconds per phase, wall seconds, peak BDD nodes, per game and for parsing), which
+differ on every run; ``--check`` ignores them. ``--timings FILE`` writes wall timings of every
+stage as JSON to a separate file, ``-v`` prints them.
 """
 from __future__ import annotations
 
@@ -41,6 +43,9 @@ def add_arguments(parser) -> None:
                         help="live BDD node limit (exit 2 when exceeded)")
     parser.add_argument("--timings", metavar="FILE",
                         help="write seconds per phase as JSON to FILE (not an artifact)")
+    parser.add_argument("--measure", action="store_true",
+                        help="record CPU seconds per phase and peak BDD nodes in report.json "
+                             "(its 'measured' entries; nondeterministic, ignored by --check)")
     parser.add_argument("-v", "--verbose", action="store_true", help="print timings to stderr")
     parser.add_argument("--output-format", default="full",
                         choices=("full", "concise", "json", "github", "sarif"),
@@ -89,9 +94,10 @@ def compile_file(path: str, args) -> tuple[dict, list, dict]:
         raise SpeccError(Diagnostic("E0001", f"cannot read {path}: {e.strerror}",
                                     help="check the path")) from None
     sha = hashlib.sha256(data).hexdigest()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     games = load_games(path)
     timings["parse"] = time.perf_counter() - t0
+    parse_cpu = time.process_time() - c0
     results = []
     for g in games:
         t = time.perf_counter()
@@ -107,7 +113,9 @@ def compile_file(path: str, args) -> tuple[dict, list, dict]:
     t = time.perf_counter()
     files = emit_file(results, source_name=Path(path).name, source_sha256=sha,
                       init_mode=InitMode(args.init), dot=args.dot,
-                      strategy_form=args.strategy_form)
+                      strategy_form=args.strategy_form,
+                      measured={"parse_cpu_seconds": round(parse_cpu, 3)}
+                      if getattr(args, "measure", False) else None)
     timings["emit"] = time.perf_counter() - t
     return files, results, timings
 

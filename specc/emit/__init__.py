@@ -9,12 +9,12 @@ gives byte-identical files and ``specc compile --check`` can recompile in memory
   each (``report.json`` last); an interrupted run leaves each previous file intact.
 - ``check_artifacts(directory, files) -> [(name, reason)]``: stale files (hash, then bytes).
 
-``report.json`` holds no timings (they would make it differ on every run): ``specc compile
---timings FILE`` writes them to a separate file, ``-v`` prints them.
+``report.json`` is deterministic by default: its "measured" entries (CPU seconds per phase, wall
+seconds, peak BDD nodes: all differ run to run) are null unless ``specc compile --measure`` asks
+for them, and ``check_artifacts`` ignores them, so a measured report is never "stale".
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import tempfile
@@ -36,7 +36,9 @@ STRATEGY_FORMS = ("table", "bdd", "auto")
 AUTO_TABLE_MAX_EDGES = 2_000_000
 # engine statistics copied into report.json: deterministic ones only. Never "seconds", and not
 # "peak_nodes" (it depends on when CUDD collects garbage: measured to differ by a few nodes
-# between runs); those go to ``specc compile --timings FILE``.
+# between runs); those go to the report's "measured" entries, written only on request
+# (``specc compile --measure``) and ignored by ``--check``.
+MEASURED = "measured"
 REPORT_STATS = ("iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
                 "relation_nodes", "winning_states")
 
@@ -58,9 +60,25 @@ def _n_goals(game) -> int:
     return max(len(game.sys_liveness), 1)
 
 
+def measured_entry(stats: Mapping) -> dict:
+    """The nondeterministic engine statistics of one game: CPU seconds per phase, wall seconds,
+    peak BDD nodes."""
+    out: dict = {}
+    if isinstance(stats.get("seconds"), Mapping):
+        # parsing is measured per input file (the report's own "measured" entry)
+        out["cpu_seconds"] = {k: round(float(v), 3) for k, v in stats["seconds"].items()
+                              if k != "parse"}
+    if stats.get("wall_seconds") is not None:
+        out["wall_seconds"] = round(float(stats["wall_seconds"]), 3)
+    if stats.get("peak_nodes") is not None:
+        out["peak_nodes"] = int(stats["peak_nodes"])
+    return out
+
+
 def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = InitMode.SLUGS,
-              dot: bool = False, strategy_form: str = "auto") -> tuple[dict[str, bytes], dict]:
-    """The files of one game and its report entry."""
+              dot: bool = False, strategy_form: str = "auto",
+              measured: bool = False) -> tuple[dict[str, bytes], dict]:
+    """The files of one game and its report entry (with ``measured`` statistics on request)."""
     if strategy_form not in STRATEGY_FORMS:
         raise ValueError(f"unknown strategy form {strategy_form!r}")
     game = result.game
@@ -72,6 +90,7 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
     for k in REPORT_STATS:
         if k in stats and stats[k] is not None:
             entry[k] = stats[k]
+    entry[MEASURED] = measured_entry(stats) if measured else None
     strategy = result.strategy
     if strategy is None:
         entry["kind"] = None
@@ -112,15 +131,18 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
 
 def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
               init_mode: InitMode = InitMode.SLUGS, dot: bool = False,
-              strategy_form: str = "auto") -> dict[str, bytes]:
-    """All files of one input file, ``report.json`` included."""
+              strategy_form: str = "auto", measured: Optional[Mapping] = None) -> dict[str, bytes]:
+    """All files of one input file, ``report.json`` included. ``measured`` (file-level timings,
+    e.g. parse CPU seconds) turns on the nondeterministic "measured" entries of the report;
+    without it the report is byte-identical across runs."""
     results = list(results)
     names = check_unique([r.game.name for r in results])
     files: dict[str, bytes] = {}
     games = []
     for r in results:
         f, entry = emit_game(r, names[r.game.name], source_sha256=source_sha256,
-                             init_mode=init_mode, dot=dot, strategy_form=strategy_form)
+                             init_mode=init_mode, dot=dot, strategy_form=strategy_form,
+                             measured=measured is not None)
         entry["files"] = {n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(f.items())}
         files.update(f)
         games.append(entry)
@@ -131,7 +153,7 @@ def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
         "realizable": all(g["realizable"] for g in games),
         "games": games,
         "error_codes": ERROR_CODES,
-        "timings": "not recorded here (nondeterministic); see specc compile --timings",
+        MEASURED: dict(measured) if measured is not None else None,
     }
     files[REPORT] = _dumps_report(report)
     return files
@@ -234,10 +256,25 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
                 pass
 
 
+def _without_measured(data: bytes) -> Optional[bytes]:
+    """A report's canonical bytes with every "measured" entry set to null (None if unreadable)."""
+    try:
+        obj = json.loads(data)
+    except ValueError:
+        return None
+    if not isinstance(obj, dict):
+        return None
+    obj[MEASURED] = None
+    for g in obj.get("games") or []:
+        if isinstance(g, dict):
+            g[MEASURED] = None
+    return _dumps_report(obj)
+
+
 def check_artifacts(directory, files: Mapping[str, bytes]) -> list[tuple[str, str]]:
     """``[(name, reason)]`` for each file that differs from ``files``: reason ``missing``,
     ``stale`` (content differs) or ``obsolete`` (listed by the committed report, no longer
-    produced). Compares SHA-256 first, then the bytes."""
+    produced). A report that differs only in its "measured" entries is current."""
     directory = Path(directory)
     problems = []
     for name in sorted(files):
@@ -251,8 +288,13 @@ def check_artifacts(directory, files: Mapping[str, bytes]) -> list[tuple[str, st
         except OSError as e:
             problems.append((name, f"unreadable ({e.strerror})"))
             continue
-        if hashlib.sha256(have).digest() != hashlib.sha256(want).digest() or have != want:
-            problems.append((name, "stale"))
+        if have == want:
+            continue
+        if name == REPORT:
+            canon = _without_measured(have)
+            if canon is not None and canon == _without_measured(want):
+                continue  # only the measured (nondeterministic) entries differ
+        problems.append((name, "stale"))
     for name in sorted(_listed_files(read_report(directory)) - set(files)):
         if (directory / name).exists():
             problems.append((name, "obsolete"))

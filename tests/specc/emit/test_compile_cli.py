@@ -88,6 +88,35 @@ def test_compile_writes_artifacts_and_is_deterministic(specs, tmp_path, capsys):
     assert str(tmp_path) not in json.dumps(report)
     h = (out1 / "corridor" / "corridor.h").read_text()
     assert report["source_sha256"] in h and "SPECC_CORRIDOR_GENERATOR" in h
+    assert report["measured"] is None and g["measured"] is None
+
+
+def test_measure_records_seconds_and_peak_nodes_and_check_ignores_them(specs, tmp_path, capsys):
+    spec, _ = specs
+    out = tmp_path / "o"
+    c0 = os.times()
+    assert main(["compile", str(spec), "-o", str(out), "--measure"]) == 0
+    c1 = os.times()
+    report = json.loads((out / "corridor" / "report.json").read_text())
+    g = report["games"][0]
+    m = g["measured"]
+    assert set(m["cpu_seconds"]) == {"build", "fixpoint", "strategy"}
+    # the phases are CPU time of this process: together at most what the process spent
+    spent = (c1.user + c1.system) - (c0.user + c0.system)
+    assert sum(m["cpu_seconds"].values()) + report["measured"]["parse_cpu_seconds"] \
+        <= spent + 0.05
+    # every relation BDD was alive at once with the iterates: the peak is at least the largest
+    assert m["peak_nodes"] >= max(g["relation_nodes"]) > 0
+    # the deterministic part is unchanged, and --check calls a measured report current...
+    assert main(["compile", str(spec), "-o", str(out), "--check"]) == 0
+    capsys.readouterr()
+    # ...but not one whose deterministic part was edited
+    p = out / "corridor" / "report.json"
+    edited = json.loads(p.read_text())
+    edited["games"][0]["winning_states"] += 1
+    p.write_text(json.dumps(edited))
+    assert main(["compile", str(spec), "-o", str(out), "--check"]) == 1
+    assert "report.json: stale" in capsys.readouterr().out
 
 
 def test_check_current_stale_missing_obsolete(specs, tmp_path, capsys):
