@@ -15,7 +15,9 @@ from specc.ir import Game
 SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt")
 
 
-def load_games(path: str) -> list[Game]:
+def load_games(path: str, warnings: list | None = None) -> list[Game]:
+    """The games of ``path``; a ``.spec``'s warnings are appended to ``warnings`` when given
+    (the SLUGS formats have none)."""
     p = Path(path)
     if not p.is_file():
         raise SpeccError(Diagnostic("E0001", f"cannot read {path}: no such file",
@@ -24,7 +26,7 @@ def load_games(path: str) -> list[Game]:
     suffix = p.suffix.lower()
     if suffix == ".spec":
         from specc.lang import load_games as load_spec
-        return load_spec(path)
+        return load_spec(path, warnings)
     if suffix in (".structuredslugs", ".structureslugs"):  # the latter: SLUGS' examples' typo
         from specc.slugs import read_structuredslugs
         return [read_structuredslugs(path)]

@@ -95,7 +95,11 @@ def compile_file(path: str, args) -> tuple[dict, list, dict]:
                                     help="check the path")) from None
     sha = hashlib.sha256(data).hexdigest()
     t0, c0 = time.perf_counter(), time.process_time()
-    games = load_games(path)
+    warnings: list = []
+    games = load_games(path, warnings)
+    if warnings:
+        from specc.cli.output import print_diagnostics
+        print_diagnostics(warnings, getattr(args, "output_format", "full"))
     timings["parse"] = time.perf_counter() - t0
     parse_cpu = time.process_time() - c0
     results = []

@@ -3,7 +3,8 @@ lowering to the GR(1) IR. Syntax reference: ``specc/lang/REFERENCE.md``.
 
 Public interface (``specc/CONTRACTS.md``)::
 
-    load_games(path) -> list[Game]       # SpeccError(diagnostics, exit_code=1) on errors
+    load_games(path, warnings=None) -> list[Game]  # SpeccError(diagnostics, exit_code=1) on
+                                                   # errors; warnings appended to the list
     check_files(paths) -> list[Diagnostic]
     parse_domain(path) -> DomainSpec
 """
@@ -17,9 +18,9 @@ def parse_text(text: str, path: str = "<input>"):
     return _p(text, path)
 
 
-def load_games(path: str):
+def load_games(path: str, warnings: list | None = None):
     from specc.lang.compile import load_games as _l
-    return _l(path)
+    return _l(path, warnings)
 
 
 def check_files(paths):

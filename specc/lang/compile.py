@@ -1133,9 +1133,12 @@ def _dedupe(diags):
     return out
 
 
-def load_games(path: str) -> list:
+def load_games(path: str, warnings: list | None = None) -> list:
+    """The games of ``path``; its warnings are appended to ``warnings`` when given."""
     ck, domain, game = _analyse(str(path), with_games=True)
     errors = [d for d in _dedupe(ck.diags) if d.severity is Severity.ERROR]
+    if warnings is not None:
+        warnings.extend(d for d in _dedupe(ck.diags) if d.severity is not Severity.ERROR)
     if errors or game is None:
         raise SpeccError(errors or _dedupe(ck.diags), exit_code=1)
     games = [game]

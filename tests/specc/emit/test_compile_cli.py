@@ -310,3 +310,16 @@ def test_deterministic_across_processes_on_shared_benchmarks(tmp_path):
         assert r.returncode == 1, r.stderr  # one spec is unrealizable
         trees.append(_tree(out))
     assert trees[0] == trees[1] == trees[2] and trees[3] == trees[4]
+
+
+def test_compile_prints_the_specs_warnings_and_still_compiles(tmp_path, capsys):
+    spec = tmp_path / "w.spec"
+    spec.write_text("env door: bool;\nsys pos: 0..3;\nguarantee always pos' != pos;\n")
+    assert main(["compile", str(spec), "-o", str(tmp_path / "o")]) == 0
+    out = capsys.readouterr()
+    assert "REALIZABLE" in out.out
+    assert f"{spec}:1:5: W1201 the variable `door` is never used" in out.err
+    # a warning-free spec prints none
+    spec.write_text("sys pos: 0..3;\nguarantee always pos' != pos;\n")
+    assert main(["compile", str(spec), "-o", str(tmp_path / "o")]) == 0
+    assert "W1" not in capsys.readouterr().err
