@@ -81,7 +81,8 @@ def build_symbolic(rel, fp, bias: bool):
                 continue
             strat = strat | cand
             covered = covered | mgr.exist(rel.Yp, cand)
-        strat = strat & fp.Z
+        # not conjoined with Z: inside Z the choice is the same, and Z(x, y) over bits
+        # interleaved with the targets' (x', y') multiplied the BDD (action game: 10.9k -> 1.37M)
         strategies.append(lexmin(rel, strat, rel.outputs, primed=True))
     init = lexmin(rel, rel.sys_init & fp.Z, rel.outputs, primed=False)
     return SymbolicStrategy(rel, strategies, init, fp.Z)
