@@ -20,18 +20,15 @@
  * No dynamic memory, no mutable globals: any number of states may run in parallel.
  *
  * inputs:
- *   in[0] obs_cart: int 0..41
+ *   in[0] obs_cart: int 0..22
  * outputs:
  *   out[0] robot: int 0..40
  *   out[1] action: enum 0 = N, 1 = E, 2 = S, 3 = W, 4 = stop
  *   out[2] heading: enum 0 = N, 1 = E, 2 = S, 3 = W
  *   out[3] next_goal: int 0..1
- *   out[4] belief_cart_left_north: bool (0, 1)
- *   out[5] belief_cart_right_north: bool (0, 1)
- *   out[6] belief_cart_left_mid: bool (0, 1)
- *   out[7] belief_cart_right_mid: bool (0, 1)
- *   out[8] belief_cart_left_south: bool (0, 1)
- *   out[9] belief_cart_right_south: bool (0, 1)
+ *   out[4] belief_cart_right_north: bool (0, 1)
+ *   out[5] belief_cart_right_mid: bool (0, 1)
+ *   out[6] belief_cart_right_south: bool (0, 1)
  */
 #ifndef SPECC_NAV_TWO_ROOMS_H
 #define SPECC_NAV_TWO_ROOMS_H
@@ -46,7 +43,7 @@ extern "C" {
 #define SPECC_NAV_TWO_ROOMS_FORMAT_VERSION 1
 #define SPECC_NAV_TWO_ROOMS_SPEC_SHA256 "1308276e48888e78bcd9f050434f5210a5422f197e561719319aa097055942b1"
 #define SPECC_NAV_TWO_ROOMS_N_INPUTS 1
-#define SPECC_NAV_TWO_ROOMS_N_OUTPUTS 10
+#define SPECC_NAV_TWO_ROOMS_N_OUTPUTS 7
 #define SPECC_NAV_TWO_ROOMS_N_NODES 496u
 #define SPECC_NAV_TWO_ROOMS_N_GOALS 2
 #define SPECC_NAV_TWO_ROOMS_FORM "table"
@@ -56,12 +53,9 @@ extern "C" {
 #define SPECC_NAV_TWO_ROOMS_OUT_ACTION 1
 #define SPECC_NAV_TWO_ROOMS_OUT_HEADING 2
 #define SPECC_NAV_TWO_ROOMS_OUT_NEXT_GOAL 3
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_LEFT_NORTH 4
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_NORTH 5
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_LEFT_MID 6
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_MID 7
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_LEFT_SOUTH 8
-#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_SOUTH 9
+#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_NORTH 4
+#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_MID 5
+#define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_SOUTH 6
 
 #ifndef SPECC_ERROR_CODES_
 #define SPECC_ERROR_CODES_ 1

@@ -14,9 +14,16 @@ Encoding (chosen for BDD size; documented in the game's ``meta``)
 - ``action`` in {N, E, S, W, stop} is the move the robot *commits to* for the next turn;
   ``heading`` in {N, E, S, W} is the last direction moved. ``next_goal`` ``0..G-1`` is the GT1/GT2
   memory of the paper (only when there are at least two goals).
-- Obstacle ``o``: env int ``obs_o`` in ``0..n``; the value ``n`` ("NV") means not visible.
+- Obstacle ``o``: env int ``obs_o`` over **its own** allowed cells (numbered in the order of the
+  free cells), then one more value "NV", not visible (``obstacle_codes``; ``meta.obstacles[i]``
+  lists the cells and the NV value). An obstacle confined to one room needs fewer bits and no
+  domain constraint for cells it can never be in: on the two-obstacle 10x5 map 28 state bits
+  instead of 36, compile 162 -> 39 CPU s (fixpoint 118 -> 28 s, peak 4.1M -> 1.1M nodes), same
+  explicit strategy (1,519 nodes). In the text below, ``obs = x`` means "the code of cell x".
 - Belief (``individual``): sys Booleans ``belief_o_R`` per obstacle and region R ("o may be in
   R"); ``joint``: one set ``belief_R`` for all hidden obstacles; ``none``: no belief variables.
+  Only regions the obstacle (joint: some obstacle) may enter get a bit; the others' bits would
+  be always false (``belief_regions``).
 
 Turn (Mealy, the engine's semantics): in state t the robot is at ``robot`` and has committed
 ``action``; the environment moves every obstacle and reports ``obs'`` as seen **from the robot's
@@ -89,7 +96,8 @@ from specc.diagnostics import Diagnostic, SpeccError
 from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
 from specc.domain.visibility import visibility_table
 from specc.ir import (
-    And, BoolType, Clause, Cmp, Const, EnumType, FALSE, Game, Iff, Implies, IntType, Not, Owner, TRUE, Var, Variable, conj, disj,
+    And, BoolType, Clause, Cmp, Const, EnumType, FALSE, Game, Iff, Implies, IntType, Not, Owner,
+    TRUE, Var, Variable, conj, disj,
 )
 
 ACTIONS = ("N", "E", "S", "W", "stop")
@@ -373,14 +381,36 @@ def obs_var(ob_name: str) -> str:
     return f"obs_{ob_name}"
 
 
-def belief_vars(lay: Layout, ob_index: int | None) -> list:
-    """Names of the belief Booleans of obstacle ``ob_index`` (individual) or the joint ones."""
+def belief_regions(lay: Layout, ob_index: int | None) -> list:
+    """Indices of the regions with a belief bit: those obstacle ``ob_index`` (individual) or
+    some obstacle (joint) may enter. A region no obstacle can enter would have a bit that is
+    always false: leaving it out keeps the game's meaning and saves a state bit."""
     if lay.belief == "none" or not lay.obstacles:
         return []
+    obs = lay.obstacles if ob_index is None else [lay.obstacles[ob_index]]
+    return [k for k, cs in enumerate(lay.region_cells) if any(cs & o.allowed for o in obs)]
+
+
+def belief_vars(lay: Layout, ob_index: int | None) -> list:
+    """Names of the belief Booleans of obstacle ``ob_index`` (individual) or the joint ones
+    (``ob_index`` None), one per region of ``belief_regions``."""
     if lay.belief == "joint":
-        return [f"belief_{r}" for r in lay.region_names]
+        return [f"belief_{lay.region_names[k]}" for k in belief_regions(lay, None)]
+    if lay.belief == "none" or not lay.obstacles:
+        return []
     ob = lay.obstacles[ob_index]
-    return [f"belief_{ob.name}_{r}" for r in lay.region_names]
+    return [f"belief_{ob.name}_{lay.region_names[k]}" for k in belief_regions(lay, ob_index)]
+
+
+def obstacle_codes(lay: Layout, ob_index: int) -> dict:
+    """Cell index -> value of ``obs_<name>``: the obstacle's own allowed cells numbered in the
+    order of ``lay.cells``, then "not visible" (``lay.nv`` maps to ``len(allowed)``). Fewer values
+    than the free cells when the obstacle is confined (fewer bits, smaller domain constraints);
+    the same numbering as the robot's when it may go anywhere."""
+    ob = lay.obstacles[ob_index]
+    code = {c: k for k, c in enumerate(sorted(ob.allowed))}
+    code[lay.nv] = len(ob.allowed)
+    return code
 
 
 def navigation_game(domain: DomainSpec, name: str) -> Game:
@@ -388,11 +418,15 @@ def navigation_game(domain: DomainSpec, name: str) -> Game:
     return build_game(lay, name, domain)
 
 
-VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first")
+VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved")
 
 
 def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
-               var_order: str = "robot_first") -> Game:
+               var_order: str = "robot_first", compact: bool = True) -> Game:
+    """``compact`` (default): each obstacle numbered over its own allowed cells
+    (``obstacle_codes``) and belief bits only for regions it may enter (``belief_regions``);
+    ``compact=False`` is the older encoding (every obstacle over all free cells, a bit per
+    region), kept for benchmarks. Both describe the same game."""
     n = len(lay.cells)
     nv = lay.nv
     R = "robot"
@@ -408,21 +442,47 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     if ngoals >= 2:
         variables.append(Variable(G, IntType(0, ngoals - 1), Owner.SYS))
     obs_names = [obs_var(o.name) for o in lay.obstacles]
+    if compact:
+        codes = [obstacle_codes(lay, i) for i in range(len(lay.obstacles))]
+    else:
+        codes = [{c: c for c in range(n + 1)} for _ in lay.obstacles]
+    nvs = [codes[i][nv] for i in range(len(lay.obstacles))]
+
+    def breg(i):
+        if lay.belief == "none" or not lay.obstacles:
+            return []
+        if not compact:
+            return list(range(len(lay.region_names)))
+        return belief_regions(lay, None if lay.belief == "joint" else i)
+
+    def bnames(i):
+        ob = lay.obstacles[i]
+        if lay.belief == "joint":
+            return {k: f"belief_{lay.region_names[k]}" for k in breg(i)}
+        return {k: f"belief_{ob.name}_{lay.region_names[k]}" for k in breg(i)}
+
     bnames_per = []
-    if lay.belief == "joint" and lay.obstacles:
-        jb = belief_vars(lay, None)
     for i, o in enumerate(lay.obstacles):
-        variables.append(Variable(obs_names[i], IntType(0, nv), Owner.ENV))
+        variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
-            bn = belief_vars(lay, i)
+            bn = bnames(i)
             bnames_per.append(bn)
-            variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bn)
+            variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bn.values())
         elif lay.belief == "joint":
-            bnames_per.append(jb)
+            bnames_per.append(bnames(i))
         else:
-            bnames_per.append([])
+            bnames_per.append({})
     if lay.belief == "joint" and lay.obstacles:
-        variables.extend(Variable(b, BoolType(), Owner.SYS) for b in jb)
+        variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[0].values())
+
+    def oin(i, cells, primed=False):
+        """obs_i in cells (cell indices, ``nv`` for not visible; cells it cannot occupy are
+        dropped: its domain constraint already excludes them)."""
+        cd = codes[i]
+        return in_set(obs_names[i], {cd[c] for c in cells if c in cd}, 0, nvs[i], primed)
+
+    def oeq(i, cell, primed=False):
+        return _eq(obs_names[i], codes[i][cell], primed)
 
     env_init, sys_init, env_safety, sys_safety, env_live, sys_live = [], [], [], [], [], []
 
@@ -480,12 +540,11 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     hidden_of = {p: lay.hidden(p) for p in range(n)}
 
     for i, ob in enumerate(lay.obstacles):
-        O = obs_names[i]
-        obs_in = lambda s, primed=False, O=O: in_set(O, s, 0, nv, primed)  # noqa: E731
-        NVe = lambda primed=False, O=O: _eq(O, nv, primed)  # noqa: E731
+        obs_in = lambda s, primed=False, i=i: oin(i, s, primed)  # noqa: E731
+        NVe = lambda primed=False, i=i: oeq(i, nv, primed)  # noqa: E731
         bn = bnames_per[i]
         A_i = ob.allowed
-        # (4) domain: allowed cells or NV
+        # (4) domain: allowed cells or NV (with the obstacle's own numbering, its domain)
         cl(env_safety, obs_in(set(A_i) | {nv}, True), f"{ob.name} stays in its allowed cells")
         # (5) observation relative to the robot's next cell
         for c in sorted(by_target):
@@ -493,11 +552,12 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
             cl(env_safety, Implies(target_is(c), obs_in(vis_c, True)),
                f"{ob.name} seen from {lay.cells[c]}")
         # (1) never onto a standing robot
-        cl(env_safety, Implies(_eq(A, STOP), Not(vars_equal(O, True, R, False, range(n)))),
+        cl(env_safety, Implies(_eq(A, STOP), Not(disj([And((oeq(i, x, True), _eq(R, x)))
+                                                       for x in sorted(A_i)]))),
            f"{ob.name} does not run into a standing robot")
         # (2) visible moves
         for o in sorted(A_i):
-            cl(env_safety, Implies(_eq(O, o), obs_in(set(ob.reach[o]) | {nv}, True)),
+            cl(env_safety, Implies(oeq(i, o), obs_in(set(ob.reach[o]) | {nv}, True)),
                f"{ob.name} moves from {lay.cells[o]}")
         # visible -> hidden only if a reachable cell is hidden from the target
         for c in sorted(by_target):
@@ -517,34 +577,39 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
                            f"{ob.name} cannot stay hidden ({lay.cells[p]}, {ACTIONS[a]})")
         else:
             for p in sorted(lay.robot_allowed):
-                Hk = [lay.region_cells[k] & A_i & hidden_of[p] for k in range(len(bn))]
-                reach_k = [lay.reach_set(ob, h) for h in Hk]
+                Hk = {k: lay.region_cells[k] & A_i & hidden_of[p] for k in bn}
+                reach_k = {k: lay.reach_set(ob, h) for k, h in Hk.items()}
                 # belief -> visible
                 alts = [NVe(True)]
-                for k, b in enumerate(bn):
+                for k, b in bn.items():
                     if reach_k[k]:
                         alts.append(And((_b(b), obs_in(reach_k[k], True))))
                 cl(env_safety, Implies(And((_eq(R, p), NVe())), disj(alts)),
                    f"{ob.name} reappears from its belief near {lay.cells[p]}")
                 # belief -> belief needs an escape
                 for a, c in sorted(lay.moves[p].items()):
-                    esc = [_b(b) for k, b in enumerate(bn) if reach_k[k] - lay.vis[c]]
+                    esc = [_b(b) for k, b in bn.items() if reach_k[k] - lay.vis[c]]
                     cl(env_safety, Implies(And((at_pa(p, a), NVe(), NVe(True))), disj(esc)),
                        f"{ob.name} stays hidden only where it can ({lay.cells[p]}, {ACTIONS[a]})")
         # safety guarantees
-        cl(sys_safety, Not(vars_equal(R, True, O, True, range(n))), f"no collision with {ob.name}")
+        cl(sys_safety, Not(disj([And((_eq(R, x, True), oeq(i, x, True))) for x in sorted(A_i)])),
+           f"no collision with {ob.name}")
         # swap: obs = robot' and obs' = robot; robot' = target(robot, action) by the move
         # guarantee, so it is written per (robot, action) (small cubes instead of a comparison
         # of robot' with obs across the whole variable order)
         swaps = []
-        for p in sorted(lay.robot_allowed):
-            parts = [Implies(_eq(A, a), Not(And((_eq(O, c), _eq(O, p, True)))))
+        for p in sorted(lay.robot_allowed & A_i):
+            parts = [Implies(_eq(A, a), Not(And((oeq(i, c), oeq(i, p, True)))))
                      for a, c in sorted(lay.moves[p].items()) if a != STOP and c in A_i]
-            if parts and p in A_i:
+            if parts:
                 swaps.append(Implies(_eq(R, p), conj(parts)))
         cl(sys_safety, conj(swaps), f"no swap with {ob.name}")
         # init
-        _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of)
+        _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl)
+
+    if lay.belief == "joint" and lay.obstacles:
+        _joint_init(lay, [lambda primed=False, i=i: oeq(i, nv, primed)
+                          for i in range(len(lay.obstacles))], bnames_per[0], sys_init, cl)
 
     # --- fairness: all obstacles out of the way at the same time, infinitely often -------------
     if lay.obstacles:
@@ -556,19 +621,24 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
                 far = {o for o in ob.allowed if not (ob.reach[o] & cn)}
                 if not (lay.reach_set(ob, hidden_of[p] & ob.allowed) & cn):
                     far.add(nv)
-                per.append(in_set(obs_names[i], far, 0, nv))
+                per.append(oin(i, far))
             alts.append(And((_eq(R, p), conj(per))))
         cl(env_live, disj(alts), "the obstacles eventually get out of the way")
 
     # --- belief update (system bookkeeping) ---------------------------------------------------
     if lay.belief == "individual":
         for i, ob in enumerate(lay.obstacles):
-            _belief_update(lay, [i], bnames_per[i], obs_names, sys_safety, cl, hidden_of)
+            _belief_update(lay, [i], bnames_per[i], oin, oeq, sys_safety, cl, hidden_of)
     elif lay.belief == "joint" and lay.obstacles:
-        _belief_update(lay, list(range(len(lay.obstacles))), bnames_per[0], obs_names,
+        _belief_update(lay, list(range(len(lay.obstacles))), bnames_per[0], oin, oeq,
                        sys_safety, cl, hidden_of)
 
+    if var_order not in VAR_ORDERS:
+        raise ValueError(f"unknown var_order {var_order!r}")
+
     def group(v):
+        if var_order == "interleaved":  # robot, then each obstacle with its own belief
+            return 0
         if v.name.startswith("obs_"):
             return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
         if v.name.startswith("belief_"):
@@ -581,17 +651,22 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
         "var_order": var_order,
         "belief": lay.belief,
         "cells": [list(c) for c in lay.cells],
-        "not_visible": nv,
         "actions": list(ACTIONS),
         "regions": {nm: sorted(lay.cells[x] for x in cs)
                     for nm, cs in zip(lay.region_names, lay.region_cells)},
         "obstacles": [{"name": o.name, "speed": o.speed, "neighbourhood": o.neighbourhood,
-                       "start": (list(lay.cells[o.start]) if o.start is not None else None)}
-                      for o in lay.obstacles],
+                       "start": (list(lay.cells[o.start]) if o.start is not None else None),
+                       "variable": obs_names[i],
+                       "cells": [list(lay.cells[x]) for x, _ in
+                                 sorted((x, k) for x, k in codes[i].items() if x != nv)],
+                       "not_visible": nvs[i]}
+                      for i, o in enumerate(lay.obstacles)],
         "goals": [[gname, sorted(list(lay.cells[x]) for x in cs)] for gname, cs in lay.goals],
         "visibility_rule": VISIBILITY_RULE,
-        "encoding": "robot/obs: index into the row-major list of free cells (meta.cells); "
-                    "obs == not_visible: out of sight; action: committed move of the next turn",
+        "encoding": "robot: index into the row-major list of free cells (meta.cells); "
+                    "obs_<name>: index into that obstacle's own cells (meta.obstacles[i].cells), "
+                    "its not_visible value: out of sight; action: committed move of the next "
+                    "turn; belief bits only for regions the obstacle(s) may enter",
         "fairness": "GF out_of_way: the obstacle provably cannot reach the robot's closed "
                     "neighbourhood in its next move",
     }
@@ -604,17 +679,16 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     meta["regions"] = {k: [list(c) for c in v] for k, v in meta["regions"].items()}
     # What each value of a cell variable means, for source-level reports and for `specc diff`,
     # which compares two versions of a map cell by cell even when the numbering changes.
-    cell_labels = [f"({r}, {c})" for r, c in lay.cells]
-    meta["value_labels"] = {v.name: cell_labels + (["not visible"] if v.name.startswith("obs_")
-                                                   else [])
-                            for v in variables if v.name == R or v.name.startswith("obs_")}
+    meta["value_labels"] = {R: [f"({r}, {c})" for r, c in lay.cells]}
+    for ob in meta["obstacles"]:
+        meta["value_labels"][ob["variable"]] = ([f"({r}, {c})" for r, c in ob["cells"]]
+                                                + ["not visible"])
     return Game(name, tuple(variables), tuple(env_init), tuple(sys_init), tuple(env_safety),
                 tuple(sys_safety), tuple(env_live), tuple(sys_live), meta)
 
 
-def _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of):
+def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
     nv = lay.nv
-    obs_in = lambda s: in_set(O, s, 0, nv)  # noqa: E731
     R = "robot"
     starts = {ob.start} if ob.start is not None else set(ob.allowed)
     if lay.robot_start is not None:
@@ -634,56 +708,60 @@ def _obstacle_init(lay, i, ob, O, bn, env_init, sys_init, cl, hidden_of):
         ok = obs_in(vis_starts | ({nv} if hid_starts else set()))
         parts = [ok]
         if bn and lay.belief == "individual":
-            for k, b in enumerate(bn):
+            for k, b in bn.items():
                 val = bool(lay.region_cells[k] & hid_starts)
-                parts.append(Implies(_eq(O, nv), _b(b) if val else Not(_b(b))))
-                parts.append(Implies(Not(_eq(O, nv)), Not(_b(b))))
-        cl(sys_init, Implies(_eq(R, p), conj(parts)), f"{ob.name} initial observation at {lay.cells[p]}")
-    if bn and lay.belief == "joint" and i == len(lay.obstacles) - 1:
-        # joint initial belief: regions holding a possible start of some hidden obstacle
-        for p in sorted(lay.robot_allowed):
-            parts = []
-            for k, b in enumerate(bn):
-                alts = []
-                for j, obj in enumerate(lay.obstacles):
-                    st = {obj.start} if obj.start is not None else set(obj.allowed)
-                    if lay.region_cells[k] & {s for s in st if s not in lay.vis[p]}:
-                        alts.append(_eq(obs_var(obj.name), nv))
-                parts.append(Iff(_b(b), disj(alts)))
-            cl(sys_init, Implies(_eq(R, p), conj(parts)), f"joint initial belief at {lay.cells[p]}")
+                parts.append(Implies(NVe(), _b(b) if val else Not(_b(b))))
+                parts.append(Implies(Not(NVe()), Not(_b(b))))
+        cl(sys_init, Implies(_eq(R, p), conj(parts)),
+           f"{ob.name} initial observation at {lay.cells[p]}")
 
 
-def _belief_update(lay, obs_idx, bn, obs_names, sys_safety, cl, hidden_of):
+def _joint_init(lay, nves, bn, sys_init, cl):
+    """Joint initial belief: the regions holding a possible start of some hidden obstacle."""
+    for p in sorted(lay.robot_allowed):
+        parts = []
+        for k, b in bn.items():
+            alts = []
+            for j, obj in enumerate(lay.obstacles):
+                st = {obj.start} if obj.start is not None else set(obj.allowed)
+                if lay.region_cells[k] & {s for s in st if s not in lay.vis[p]}:
+                    alts.append(nves[j]())
+            parts.append(Iff(_b(b), disj(alts)))
+        cl(sys_init, Implies(_eq("robot", p), conj(parts)),
+           f"joint initial belief at {lay.cells[p]}")
+
+
+def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
     """b'_k <-> OR over obstacles i in obs_idx of (obs_i' = NV and (obs_i in O_ik(c) or
-    (obs_i = NV and OR_{j in J_ik(p,c)} b_j))), for every committed (p, action) with c = target."""
+    (obs_i = NV and OR_{j in J_ik(p,c)} b_j))), for every committed (p, action) with c = target.
+    ``bn``: region index -> belief bit name (regions no obstacle of ``obs_idx`` can enter have
+    no bit; they would be always false)."""
     nv = lay.nv
     R, A = "robot", "action"
-    nreg = len(bn)
     for p in sorted(lay.robot_allowed):
         for a, c in sorted(lay.moves[p].items()):
             hid_c = hidden_of[c]
             parts = []
-            for k in range(nreg):
+            for k in bn:
                 alts = []
                 for i in obs_idx:
                     ob = lay.obstacles[i]
-                    O = obs_names[i]
                     Rk_c = lay.region_cells[k] & ob.allowed & hid_c
                     if not Rk_c:
                         continue
                     from_vis = {o for o in ob.allowed if ob.reach[o] & Rk_c}
                     from_bel = []
-                    for j in range(nreg):
+                    for j in bn:
                         Hj = lay.region_cells[j] & ob.allowed & hidden_of[p]
                         if lay.reach_set(ob, Hj) & Rk_c:
                             from_bel.append(_b(bn[j]))
                     src = []
                     if from_vis:
-                        src.append(in_set(O, from_vis, 0, nv))
+                        src.append(oin(i, from_vis))
                     if from_bel:
-                        src.append(And((_eq(O, nv), disj(from_bel))))
+                        src.append(And((oeq(i, nv), disj(from_bel))))
                     if src:
-                        alts.append(And((_eq(O, nv, True), disj(src))))
+                        alts.append(And((oeq(i, nv, True), disj(src))))
                 parts.append(Iff(_b(bn[k], True), disj(alts)))
             cl(sys_safety, Implies(And((_eq(R, p), _eq(A, a))), conj(parts)),
                f"belief update ({lay.cells[p]}, {ACTIONS[a]})")

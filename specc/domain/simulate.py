@@ -56,8 +56,10 @@ class Simulator:
         self.strategy = strategy
         meta = game.meta
         self.cells = [tuple(c) for c in meta["cells"]]
-        self.index = {c: i for i, c in enumerate(self.cells)}
-        self.nv = meta["not_visible"]
+        # each obstacle's own numbering of its cells, and its "not visible" value
+        self.codes = [{tuple(c): k for k, c in enumerate(ob["cells"])}
+                      for ob in meta["obstacles"]]
+        self.nvs = [ob["not_visible"] for ob in meta["obstacles"]]
         self.belief = meta["belief"]
         g = domain.map
         self.free = set(g.free_cells())
@@ -77,7 +79,8 @@ class Simulator:
         return visible(p, q, self.domain.map, self.domain.sensor)
 
     def observe(self, robot, obst):
-        return tuple(self.index[o] if self.vis(robot, o) else self.nv for o in obst)
+        return tuple(self.codes[i][o] if self.vis(robot, o) else self.nvs[i]
+                     for i, o in enumerate(obst))
 
     def _step(self, mem, inputs, outputs, nxt):
         key = (mem, inputs, outputs, nxt)
@@ -91,11 +94,12 @@ class Simulator:
     def _belief_bits(self, out: dict, i: int):
         if self.belief == "none":
             return None
+        # a region without a bit is one the obstacle(s) can never enter: never believed
         regs = self.domain.regions.names
         if self.belief == "joint":
-            return {r for r in regs if out[f"belief_{r}"]}
+            return {r for r in regs if out.get(f"belief_{r}")}
         name = self.domain.obstacles[i].name
-        return {r for r in regs if out[f"belief_{name}_{r}"]}
+        return {r for r in regs if out.get(f"belief_{name}_{r}")}
 
     def play(self, rng: random.Random, steps: int, policy: str = "random",
              starts=None) -> PlayResult:
@@ -158,7 +162,7 @@ class Simulator:
                     res.violations.append(("collision", t, target, i))
                 if new[i] == robot and obst[i] == target and target != robot:
                     res.violations.append(("swap", t, robot, target, i))
-                if nxt[i] == self.nv:
+                if nxt[i] == self.nvs[i]:
                     bits = self._belief_bits(out2, i)
                     if bits is not None and self.region_of.get(new[i]) not in bits:
                         res.violations.append(("obstacle outside belief", t, i, new[i], bits))

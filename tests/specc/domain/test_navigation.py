@@ -184,6 +184,21 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
         bnames = [[f"belief_{r}" for r in lay.region_names]]
     else:
         bnames = []
+    # a region an obstacle can never enter has no bit: the tracker must keep it false
+    present = {v.name for v in game.variables}
+    codes = [{tuple(c): k for k, c in enumerate(o["cells"])} for o in game.meta["obstacles"]]
+    nvs = [o["not_visible"] for o in game.meta["obstacles"]]
+
+    def enc(i, x):  # global cell index (or nv) -> value of obs_i in the game
+        return nvs[i] if x == nv else codes[i][lay.cells[x]]
+
+    def put(st, bel):
+        for bn, b in zip(bnames, bel):
+            for k, nme in enumerate(bn):
+                if nme in present:
+                    st[nme] = int(b[k])
+                else:
+                    assert not b[k], (nme, b)
     rnd = random.Random(7)
     n_checked = 0
     for play in range(8):
@@ -200,9 +215,9 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
         else:
             bel = []
         state = {"robot": lay.index[robot], "action": STOP, "heading": 0, "next_goal": 0}
-        state.update({obs_names[i]: obs[i] for i in range(m)})
-        for bn, b in zip(bnames, bel):
-            state.update({n: b[k] for k, n in enumerate(bn)})
+        state.update({obs_names[i]: enc(i, obs[i]) for i in range(m)})
+        put(state, bel)
+        gobs = list(obs)  # global cell indices (the tracker's), state holds the game's values
         env0 = {(k, False): v for k, v in state.items()}
         assert holds(game.env_init, env0), failing(game.env_init, env0)
         assert holds(game.sys_init, env0), failing(game.sys_init, env0)
@@ -227,9 +242,9 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                 for q in new_obs[i]:
                     env = dict(cur)
                     for j in range(m):
-                        env[(obs_names[j], True)] = nobs[j]
-                    env[(obs_names[i], True)] = (lay.index[q] if visible(target, q, g, sensor)
-                                                 else nv)
+                        env[(obs_names[j], True)] = enc(j, nobs[j])
+                    env[(obs_names[i], True)] = enc(i, lay.index[q] if visible(target, q, g,
+                                                                                sensor) else nv)
                     assert holds(game.env_safety, env), (t, i, q, failing(game.env_safety, env))
             for i, ob in enumerate(dom.obstacles):
                 nxt = set()
@@ -239,20 +254,17 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                            else {q for q in nxt if not visible(target, q, g, sensor)})
                 assert new[i] in poss[i]
             if lay.belief == "individual":
-                bel2 = [_individual_step(tracker, p, a, state, obs_names, bel, nobs, i)
-                        for i in range(m)]
+                bel2 = [tracker.step(p, a, gobs, bel[i], nobs, [i]) for i in range(m)]
             elif lay.belief == "joint":
-                bel2 = [tracker.step(p, a, [state[n] for n in obs_names], bel[0], nobs,
-                                     list(range(m)))]
+                bel2 = [tracker.step(p, a, gobs, bel[0], nobs, list(range(m)))]
             else:
                 bel2 = []
             gcells = lay.goals[state["next_goal"]][1]
             nstate = {"robot": c, "action": rnd.choice(sorted(lay.moves[c])),
                       "heading": a if a != STOP else state["heading"],
                       "next_goal": (state["next_goal"] + (p in gcells)) % 2}
-            nstate.update({obs_names[i]: nobs[i] for i in range(m)})
-            for bn, b in zip(bnames, bel2):
-                nstate.update({n: int(b[k]) for k, n in enumerate(bn)})
+            nstate.update({obs_names[i]: enc(i, nobs[i]) for i in range(m)})
+            put(nstate, bel2)
             env = dict(cur)
             env.update({(k, True): v for k, v in nstate.items()})
             assert holds(game.env_safety, env)
@@ -268,19 +280,13 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                     if nobs[i] != nv:
                         assert not any(bel2[i])
             for bn in bnames:
-                for n in bn:
+                for n in (x for x in bn if x in present):
                     env2 = dict(env)
                     env2[(n, True)] = 1 - env[(n, True)]
                     assert not holds(game.sys_safety, env2)
             n_checked += 1
-            state, robot, os_, bel = nstate, target, new, bel2
+            state, robot, os_, bel, gobs = nstate, target, new, bel2, nobs
     assert n_checked > 100
-
-
-def _individual_step(tracker, p, a, state, obs_names, bel, nobs, i):
-    """The tracker for obstacle i alone (its own observation history and belief)."""
-    obs = [state[n] for n in obs_names]
-    return tracker.step(p, a, obs, bel[i], nobs, [i])
 
 
 def test_collision_and_swap_are_forbidden():
@@ -351,6 +357,13 @@ def test_scenarios_build_well_formed_games(name):
     game = navigation_game(SCENARIOS[name](), name)
     assert game.validate() == []
     meta = game.meta
-    assert meta["not_visible"] == len(meta["cells"])
+    lay = layout(SCENARIOS[name]())
+    for i, ob in enumerate(meta["obstacles"]):
+        # own numbering: exactly the obstacle's allowed cells, then "not visible"
+        assert [tuple(c) for c in ob["cells"]] == [lay.cells[x]
+                                                   for x in sorted(lay.obstacles[i].allowed)]
+        v = next(v for v in game.variables if v.name == ob["variable"])
+        assert list(v.domain) == list(range(ob["not_visible"] + 1))
+        assert meta["value_labels"][v.name][-1] == "not visible"
     import json
     json.dumps(meta, sort_keys=True)  # serialisable provenance

@@ -139,3 +139,36 @@ def test_pick_place_plays_are_safe_and_visit_goals():
 def test_thousand_plays(name):
     visits = _run_plays(name, 1000, 100, seed=1)
     assert visits >= 0.9 * 333
+
+
+# ---- the compact encoding (own numbering per obstacle, no constant belief bits) ---------------
+
+def test_compact_encoding_is_the_same_game():
+    """Each obstacle numbered over its own cells, without belief bits for regions it cannot
+    enter, wins exactly where the older encoding (all free cells, a bit per region) wins."""
+    from specc.domain.navigation import build_game
+    name = "nav_pick_place"  # its obstacle may not go upstairs: 22 values instead of 27, 5 bits
+    dom = SCENARIOS[name]()
+    lay = layout(dom)
+    new = build_game(lay, name, dom)
+    old = build_game(lay, name, dom, compact=False)
+    assert len(new.variables) < len(old.variables)
+    rn = solve(new, SynthOptions(strategy="none", progress=False))
+    ro = solve(old, SynthOptions(strategy="none", progress=False))
+    assert rn.realizable and ro.realizable
+    ob = new.meta["obstacles"][0]
+    cells = [tuple(c) for c in ob["cells"]]
+    rnd = random.Random(5)
+    names_old = {v.name for v in old.variables}
+    wins = 0
+    for _ in range(400):
+        st = {v.name: rnd.choice(list(v.domain)) for v in new.variables}
+        o = st["obs_porter"]
+        so = {k: v for k, v in st.items()}
+        so["obs_porter"] = lay.nv if o == ob["not_visible"] else lay.index[cells[o]]
+        for nm in names_old - set(so):  # the dropped bits: always false in the old game
+            so[nm] = 0
+        w = rn.is_winning(st)
+        assert w == ro.is_winning(so), st
+        wins += w
+    assert 0 < wins < 400
