@@ -13,8 +13,9 @@ def add_arguments(p) -> None:
     p.add_argument("old", metavar="OLD", help="old version (or the file, with --rev)")
     p.add_argument("new", metavar="NEW", nargs="?", help="new version")
     p.add_argument("--rev", help="compare FILE in the working tree with FILE at this git revision")
-    p.add_argument("--format", choices=("human", "json", "github"), default="human",
-                   dest="fmt", help="output format (default: human)")
+    # --output-format like check and compile; --format kept as the first name it had
+    p.add_argument("--output-format", "--format", choices=("human", "json", "github"),
+                   default="human", dest="fmt", help="output format (default: human)")
     p.add_argument("--fail-on", default=None, metavar="LIST",
                    help="what counts as worse (exit 1): comma-separated subset of "
                         "realizability, initial, winning, removed, strategy, clauses; or 'none' "

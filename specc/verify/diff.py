@@ -19,9 +19,12 @@ new version, e.g. the robot on a cell that became an obstacle) is counted as *re
 
 The winning regions are computed by the engine (``specc.synth``) in two managers and the old one
 is copied into the new one's manager. When both versions have the same variables with the same
-types and labels, it lands directly on the new bits; otherwise the old variables are renamed
-(``@old.x``) so both encodings coexist, and a bridge relation maps one onto the other (slower:
-the renamed bits sit below the new ones in the order).
+types and labels, it lands directly on the new bits. Otherwise the old region is re-encoded in
+its own manager first: old-only variables are projected out, and each shared variable's bits are
+replaced (one simultaneous vector compose) by functions of the new encoding's bits of the same
+variable, so the result copies onto the new bits by name. (Renaming the old bits and joining
+through a bridge relation, the first design, put the renamed bits below the new ones and took
+43 CPU s against 3 s for this on an occlusion-map edit.)
 """
 from __future__ import annotations
 
@@ -32,10 +35,8 @@ from typing import Optional
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Clause, Game, InitMode, Variable
 from specc.ir.printer import to_text
-from specc.ir.transform import rename_vars
 from specc.ir.types import BoolType, EnumType
 
-OLD = "@old."
 EXAMPLES = 3
 
 # What "got worse" means; --fail-on picks a subset (DEFAULT_FAIL_ON by default).
@@ -127,18 +128,6 @@ def _labels(game: Game, v: Variable) -> Optional[list[str]]:
     return None
 
 
-def _renamed_old(old: Game) -> Game:
-    mapping = {v.name: OLD + v.name for v in old.variables}
-    meta = dict(old.meta)
-    if "value_labels" in meta:
-        meta["value_labels"] = {OLD + k: v for k, v in meta["value_labels"].items()}
-    ren = lambda cs: tuple(Clause(rename_vars(c.expr, mapping), c.span, c.label) for c in cs)
-    return Game(old.name, tuple(Variable(OLD + v.name, v.type, v.owner, v.span)
-                                for v in old.variables),
-                ren(old.env_init), ren(old.sys_init), ren(old.env_safety), ren(old.sys_safety),
-                ren(old.env_liveness), ren(old.sys_liveness), meta)
-
-
 def value_map(old: Game, new: Game, name: str) -> dict[int, int]:
     """Old value -> new value of variable ``name``: by label where both versions label it,
     by integer value otherwise; values with no counterpart are left out."""
@@ -159,21 +148,6 @@ def render_value(game: Game, v: Variable, x: int):
     labels = _labels(game, v)
     i = x - v.domain.start
     return labels[i] if labels is not None and 0 <= i < len(labels) else x
-
-
-def _bridge(res_new, old: Game, new: Game, old_bb):
-    """BDD relating old (renamed) bits to new bits: 'the old state maps to the new state'."""
-    mgr = res_new._rel.mgr
-    bb = res_new._rel.bb
-    olds = {v.name for v in old.variables}
-    parts = []
-    for v in new.variables:
-        if v.name not in olds:
-            continue
-        ov = old.variable(v.name)
-        pairs = value_map(old, new, v.name).items()
-        parts.append(mgr.disj(old_bb(ov, a) & bb.value_cube(v, b) for a, b in pairs))
-    return mgr.conj(parts)
 
 
 def _examples(mgr, bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
@@ -201,9 +175,8 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     # Same variables with the same meaning: the old region copies straight onto the new bits
     # (same names, the new manager's order), no renaming and no bridge relation.
     identity = _same_encoding(old, new)
-    old_r = old if identity else _renamed_old(old)
     want = "explicit" if check_strategy else "none"
-    res_old = solve(old_r, SynthOptions(init=init, strategy=want, backend=backend,
+    res_old = solve(old, SynthOptions(init=init, strategy=want, backend=backend,
                                         progress=False, max_explicit_nodes=max_strategy_nodes))
     t1 = time.process_time()
     res_new = solve(new, SynthOptions(init=init, strategy="none", backend=backend,
@@ -238,15 +211,12 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     rel_o = res_old._rel
     W_new = res_new._winning()
     W_old_src = res_old._winning()
-    W_old = rel_o.mgr.copy_to(W_old_src, mgr)
     if identity:
+        W_old = rel_o.mgr.copy_to(W_old_src, mgr)
         W_old_mapped = W_old & rel_n.dom_x & rel_n.dom_y
-        removed = mgr.false
-        old_bits = rel_n.XY
     else:
-        W_old_mapped, removed, old_bits = _map_old_region(res_new, res_old, old, new, old_r,
-                                                           W_old)
-    _compare(d, mgr, rel_n, W_new, W_old_mapped, removed, old_bits, new, res_old, old_r)
+        W_old_mapped = _map_old_region(d, res_new, res_old, old, new, W_old_src)
+    _compare(d, mgr, rel_n, W_new, W_old_mapped, new)
     t3 = time.process_time()
     _strategy_part(d, check_strategy, res_old, old, res_new, init)
     t4 = time.process_time()
@@ -263,31 +233,50 @@ def _same_encoding(old: Game, new: Game) -> bool:
                and _labels(old, ov[v.name]) == _labels(new, v) for v in new.variables)
 
 
-def _map_old_region(res_new, res_old, old, new, old_r, W_old):
-    """Map the (renamed) old winning region onto the new variables through the labels."""
-    rel_n, rel_o = res_new._rel, res_old._rel
-    mgr = rel_n.mgr
-    mgr.declare(*rel_o.bb.all_bits(False))  # bits the old region does not mention, too
+def _map_old_region(d, res_new, res_old, old: Game, new: Game, W_old):
+    """The old winning region over the new encoding, in the new manager; the old winning states
+    with no counterpart (``removed``) are counted, with examples, in the old manager."""
+    rel_o, rel_n = res_old._rel, res_new._rel
+    om, ob, nb = rel_o.mgr, rel_o.bb, rel_n.bb
+    om.set_reordering(False)  # a handful of operations: sifting would cost more than it saves
+    new_names = {v.name for v in new.variables}
+    old_names = {v.name for v in old.variables}
+    shared = [v for v in new.variables if v.name in old_names]
+    old_only = [v for v in old.variables if v.name not in new_names]
+    maps = {v.name: value_map(old, new, v.name) for v in shared}
+    # old states whose every shared value has a counterpart
+    has_image = om.conj(om.disj(ob.value_cube(old.variable(n), a) for a in m)
+                        for n, m in maps.items())
+    removed = W_old & ~has_image & rel_o.dom_x & rel_o.dom_y
+    d.removed_states = om.count(removed, ob.all_bits(False))
+    if d.removed_states:
+        d.examples["removed"] = _examples(om, ob, removed, old.variables, old)
+    W = om.exist(ob.bit_names(old_only, False), W_old & has_image)
+    # re-encode: old bit i of x := bit i of (g(x_new) - lo_old), g = the inverse value map
+    om.declare(*[b for v in shared for b in nb.bits[v.name]])
+    subst, in_image = {}, []
+    for v in shared:
+        inverse = {b: a for a, b in maps[v.name].items()}
+        if len(inverse) != len(maps[v.name]):
+            raise AssertionError(f"value map of {v.name} is not injective")
+        cubes = {b: _cube(om, nb.bits[v.name], b - nb.lo[v.name]) for b in inverse}
+        in_image.append(om.disj(cubes.values()))
+        lo = ob.lo[v.name]
+        for i, name in enumerate(ob.bits[v.name]):
+            subst[name] = om.disj(c for b, c in cubes.items() if ((inverse[b] - lo) >> i) & 1)
+    mapped = om.let(subst, W) & om.conj(in_image)
+    return om.copy_to(mapped, rel_n.mgr) & rel_n.dom_x & rel_n.dom_y
 
-    def old_cube(v_old: Variable, value: int):
-        # the cube of the renamed old variable in the *new* manager
-        bits = rel_o.bb.bits[OLD + v_old.name]
-        u = value - rel_o.bb.lo[OLD + v_old.name]
-        r = mgr.true
-        for i, name in enumerate(bits):
-            x = mgr.var(name)
-            r = r & (x if (u >> i) & 1 else ~x)
-        return r
 
-    bridge = _bridge(res_new, old, new, old_cube)
-    old_bits = rel_o.bb.all_bits(False)
-    W_old_mapped = mgr.and_exists(W_old, bridge, old_bits) & rel_n.dom_x & rel_n.dom_y
-    has_image = mgr.exist(rel_n.XY, bridge)
-    removed = W_old & ~has_image & rel_o.mgr.copy_to(rel_o.dom_x & rel_o.dom_y, mgr)
-    return W_old_mapped, removed, old_bits
+def _cube(mgr, bits, u: int):
+    r = mgr.true
+    for i, name in enumerate(bits):
+        x = mgr.var(name)
+        r = r & (x if (u >> i) & 1 else ~x)
+    return r
 
 
-def _compare(d, mgr, rel_n, W_new, W_old_mapped, removed, old_bits, new, res_old, old_r):
+def _compare(d, mgr, rel_n, W_new, W_old_mapped, new):
     init_new = rel_n.env_init & rel_n.sys_init
     gained = W_new & ~W_old_mapped
     lost = W_old_mapped & ~W_new
@@ -296,16 +285,12 @@ def _compare(d, mgr, rel_n, W_new, W_old_mapped, removed, old_bits, new, res_old
     d.winning = (mgr.count(W_old_mapped, XY), mgr.count(W_new, XY))
     d.gained, d.lost = mgr.count(gained, XY), mgr.count(lost, XY)
     d.lost_initial = mgr.count(lost_init, XY)
-    d.removed_states = mgr.count(removed, old_bits)
     nvars = new.variables
-    d.examples = {
+    d.examples.update({
         "gained": _examples(mgr, rel_n.bb, gained, nvars, new),
         "lost": _examples(mgr, rel_n.bb, lost, nvars, new),
         "initial_lost": _examples(mgr, rel_n.bb, lost_init, nvars, new),
-    }
-    if d.removed_states:
-        ex = _examples(mgr, res_old._rel.bb, removed, old_r.variables, old_r)
-        d.examples["removed"] = [{k[len(OLD):]: val for k, val in row.items()} for row in ex]
+    })
 
 
 def _strategy_part(d, check_strategy, res_old, old, res_new, init):

@@ -18,7 +18,7 @@ from __future__ import annotations
 from typing import Optional
 
 from specc.ir import ExplicitStrategy, Game, InitMode
-from specc.verify.diff import OLD, render_value, value_map
+from specc.verify.diff import render_value, value_map
 
 
 def _sccs(n: int, succ: list[list[int]]) -> list[list[int]]:
@@ -65,12 +65,11 @@ def _sccs(n: int, succ: list[list[int]]) -> list[list[int]]:
 
 def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
                            init: InitMode) -> tuple[bool, str]:
-    """Return (ok, reason). ``strategy`` is over the old game's variables (possibly renamed with
-    the ``@old.`` prefix); ``res_new`` is the engine's result for the new game."""
+    """Return (ok, reason). ``strategy`` is over the old game's variables; ``res_new`` is the
+    engine's result for the new game."""
     new = res_new.game
-    strip = lambda n: n[len(OLD):] if n.startswith(OLD) else n
-    in_names = [strip(v.name) for v in strategy.inputs]
-    out_names = [strip(v.name) for v in strategy.outputs]
+    in_names = [v.name for v in strategy.inputs]
+    out_names = [v.name for v in strategy.outputs]
     if sorted(in_names) != sorted(v.name for v in new.inputs) or \
             sorted(out_names) != sorted(v.name for v in new.outputs):
         return False, "not comparable: the variables changed (names or owners)"
