@@ -401,6 +401,13 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
                                             "free in the map", csp, file=f,
                                    help="'#' in the overlay marks the map's static obstacles")
                         continue
+                    if (r, c) in gmap.static:
+                        reported.add((r, c))
+                        ck.err("E1513", f"cell {(r, c)} is a static obstacle in the map but in "
+                                        f"region `{nm}` in the regions overlay", csp, file=f,
+                               help="regions cover free cells only: write '#' there in the "
+                                    "overlay, or free the cell in the map")
+                        continue
                     add(nm, (r, c), csp)
         for ch, sp in unknown.items():
             ck.err("E1502", f"the symbol '{ch}' is not in the regions legend", sp, file=f,

@@ -159,3 +159,16 @@ def test_a_crashing_navigation_stage_is_a_warning_in_check(tmp_path, monkeypatch
     from specc.lang import load_games
     with pytest.raises(ZeroDivisionError):
         load_games(str(p))
+
+
+def test_region_letter_on_a_static_cell_points_at_the_cell(tmp_path):
+    """The overlay puts region `a` where the map has '#': the checker names that character
+    (not just the regions block), and says what to do."""
+    p = tmp_path / "d.spec"
+    p.write_text(SPEC.replace('    "aaaa#bbb"\n    "aaaa#bbb"', '    "aaaaabbb"\n    "aaaa#bbb"'))
+    ds = [d for d in check_files([str(p)]) if d.code == "E1513"]
+    assert len(ds) == 1
+    d = ds[0]
+    assert "(0, 4)" in d.message and "`left`" in d.message and "'#'" in d.help
+    line = p.read_text().splitlines()[d.span.line - 1]
+    assert line[d.span.col - 1] == "a" and line.index('"') + 1 + 4 == d.span.col - 1
