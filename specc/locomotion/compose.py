@@ -25,10 +25,19 @@ Protocol (what the runtime does, and what the games are built to guarantee):
    other than the entry and exit cells (the obstacle may be anywhere else), so coarse-level
    collision freedom carries over to the fine level.
 
-Not covered: a U-turn request (exit = entry side). With the paper's parameters the smallest
-180-degree turn (8 steps of 22.5 deg, 0.21 m) is about 10 fine cells wide while the corridor
-between the b_safety bands is 16, so it cannot be won from most entry states; the navigation game
-must not request it (it can stop instead, or reach the cell behind through other cells).
+U-turns (exit = entry side). The navigation game can request them: it has no guarantee against
+reversing (``action'`` may be the opposite of ``heading``), and its strategies do (the shipped
+``nav_two_rooms`` table asks for 32, ``nav_occlusion`` for 190 after entering a cell). So the
+U-turn game (``back``, exit S in the canonical frame, obstacles possible in every other
+neighbour) is one of the games, and the entry contract includes it: every game, the U-turn too,
+wins from every entry state. It needs a 180-degree turn inside the cell (8 steps of 22.5 deg, a
+turn about 1.1 m wide with 0.21 m steps, plus the perturbations); the solver finds the sequence
+under the same ROM rules. With the paper's parameters (26 x 26) the four-game contract keeps 172
+of the 468 entry states of the three-game one, and all four games are realizable there. When
+no entry state survives with the U-turn (coarser fine grids: 13 x 13 cells of 0.21 m leave one
+fine-cell perturbation too large), a spec with a map is rejected (L0107: its navigation game
+may ask for a U-turn no strategy can execute); a spec without a map gets the three other games
+and no U-turn game (``u_turn`` is False in their ``meta``).
 
 Game naming: ``<name>_action_<k>`` with ``k`` the index of the key in :func:`game_keys` order;
 each game's ``meta`` has ``turn``, ``exit``, ``dz_exit``.
@@ -88,6 +97,7 @@ def hand_over(model: FineModel, turn: str, fx: int, fy: int, h: int):
 
 
 CONTRACT_TURNS = ("straight", "left", "right")
+ALL_TURNS = CONTRACT_TURNS + ("back",)
 
 
 def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_rounds: int = 50):
@@ -137,11 +147,11 @@ def _contract_key(model, dzs, turns):
             tuple(sorted(round(z, 6) for z in dzs)), tuple(turns))
 
 
-def game_keys(domain: DomainSpec, model: FineModel) -> list:
-    """The (turn, dz_exit) pairs an action game is needed for, sorted. Without a map: the three
-    relative moves (straight, left, right) on flat ground; reversing into the cell the robot came
-    from (U-turn) has no action game (see the module docstring). With a map: every relative move and height change between
-    adjacent free cells whose height change is a step height of the model."""
+def game_keys(domain: DomainSpec, model: FineModel, u_turn: bool = True) -> list:
+    """The (turn, dz_exit) pairs an action game is needed for, sorted: every relative move
+    (straight, left, right and, if ``u_turn``, back: leaving through the entry side) for every
+    height change between adjacent free cells of the map that is a step height of the model
+    (without a map: flat ground only)."""
     heights = {round(z, 6) for z in model.heights}
     dzs = {0.0}
     mp = domain.map
@@ -153,14 +163,15 @@ def game_keys(domain: DomainSpec, model: FineModel) -> list:
                     dz = round(mp.height(nb) - mp.height((r, c)), 6)
                     if dz in heights:
                         dzs.add(dz)
-    order = CONTRACT_TURNS
+    order = ALL_TURNS if u_turn else CONTRACT_TURNS
     return [(t, dz) for dz in sorted(dzs, key=lambda z: (abs(z), z)) for t in order]
 
 
 def select_game(keys: list, entry: str, exit: str, dz_exit: float = 0.0) -> int:
     """Index ``k`` of the game ``<name>_action_<k>`` that serves the navigation request to leave
     through ``exit`` after entering through ``entry`` (absolute sides), climbing ``dz_exit``.
-    Raises ``KeyError`` for a request no game serves (a U-turn, or an unsupported height)."""
+    Raises ``KeyError`` for a request no game serves (an unsupported height, or a U-turn when
+    the model cannot make one and the spec has no map)."""
     key = (relative_turn(entry, exit), round(float(dz_exit), 6))
     for k, (t, dz) in enumerate(keys):
         if (t, round(dz, 6)) == key:
@@ -170,6 +181,7 @@ def select_game(keys: list, entry: str, exit: str, dz_exit: float = 0.0) -> int:
 
 def action_games(domain: DomainSpec, name: str) -> list:
     """The action-planner games of a spec (contract with ``specc.lang``)."""
+    from specc.diagnostics import Diagnostic, SpeccError
     from specc.locomotion.game import action_game
 
     loco = domain.locomotion
@@ -178,15 +190,29 @@ def action_games(domain: DomainSpec, name: str) -> list:
     cell = domain.map.cell_size if domain.map is not None else None
     model = build_model(loco, cell)
     keys = game_keys(domain, model)
-    E, _ = entry_contract(model, sorted({dz for _, dz in keys}))
+    dzs = sorted({dz for _, dz in keys})
+    E, _ = entry_contract(model, dzs, turns=ALL_TURNS)
     if not E:
-        from specc.diagnostics import Diagnostic, SpeccError
+        E3, _ = entry_contract(model, dzs, turns=CONTRACT_TURNS)
+        if E3 and domain.map is not None:
+            raise SpeccError(Diagnostic(
+                "L0107", "no entry state of a coarse cell lets the robot turn back (leave "
+                "through the side it entered) safely with this locomotion model, and the "
+                "navigation game may ask for that", loco.span,
+                help="use larger cells or more fine cells, a smaller b_safety, or shorter step "
+                     "lengths"), exit_code=1)
+        E = E3
+        keys = game_keys(domain, model, u_turn=False)
+    if not E:
         raise SpeccError(Diagnostic(
             "L0106", "no entry state of a coarse cell lets the robot complete every move "
             "(straight, left, right) safely with this locomotion model", loco.span,
             help="use larger cells, a smaller b_safety, or shorter step lengths"), exit_code=1)
+    u_turn = any(t == "back" for t, _ in keys)
     games = []
     for k, (turn, dz) in enumerate(keys):
         g = action_game(model, turn, dz, name=f"{name}_action_{k}")
+        g.meta["u_turn"] = u_turn
+        g.meta["entry_states"] = len(E)
         games.append(g)
     return games

@@ -70,8 +70,9 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
                f"of a straight move ({len(band)} of {m.N})")
     out.append("  perturbations (environment): forward/backward one fine cell on every step; a "
                "lateral shift of one fine cell on the first straight step after a turn")
-    out.append("  action games: one per relative move (straight, left, right) and exit height "
-               "change; a U-turn (leaving through the entry side) has no game")
+    out.append("  action games: one per relative move (straight, left, right, back: a U-turn "
+               "leaving through the entry side) and exit height change; without a map, no "
+               "U-turn game when no entry state allows one (with a map: L0107)")
     out.append("  step table (fine cells per step along headings 0 and 1):")
     for i, d in enumerate(m.step_lengths):
         out.append(f"    {m.step_names[i]} = {d:g} m: {m.nominal[(0, i)]}, {m.nominal[(1, i)]}")

@@ -14,9 +14,12 @@ def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
     games = load_games(str(p))
     names = [g.name for g in games]
     assert names[0] == "walker"
+    # 13 x 13 cells of 0.21 m: no entry state survives a U-turn, and without a map no
+    # navigation game asks for one, so the spec gets the three other games
     assert names[1:] == ["walker_action_0", "walker_action_1", "walker_action_2"]
     turns = [g.meta["turn"] for g in games[1:]]
     assert turns == ["straight", "left", "right"]
+    assert not any(g.meta["u_turn"] for g in games[1:])
     for g in games[1:]:
         assert g.validate() == []
         assert g.meta["exit"] == {"straight": "N", "left": "W", "right": "E"}[g.meta["turn"]]
@@ -32,3 +35,15 @@ def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
         action_games(d, "x")
     assert e.value.diagnostics[0].code == "L0105"
     assert "b_safety 0.52 m leaves no room in a 1 m cell" in e.value.diagnostics[0].message
+
+
+def test_a_map_whose_cells_cannot_hold_a_u_turn_is_a_diagnostic():
+    """With a map, the navigation game may ask to leave through the entry side."""
+    from specc.locomotion import action_games
+    from specc.domain.model import DomainSpec, GridMap, Locomotion
+
+    d = DomainSpec(map=GridMap("m", 2, 2, cell_size=2.7), locomotion=Locomotion(fine_cells=13))
+    with pytest.raises(SpeccError) as e:
+        action_games(d, "x")
+    assert e.value.diagnostics[0].code == "L0107"
+    assert "turn back" in e.value.diagnostics[0].message

@@ -75,18 +75,63 @@ def test_game_keys_follow_the_map_heights():
 
     m = build_model(loco, 2.7)
     flat = DomainSpec(locomotion=loco)
-    assert game_keys(flat, m) == [("straight", 0.0), ("left", 0.0), ("right", 0.0)]
+    assert game_keys(flat, m) == [("straight", 0.0), ("left", 0.0), ("right", 0.0),
+                                  ("back", 0.0)]
+    assert game_keys(flat, m, u_turn=False) == [("straight", 0.0), ("left", 0.0),
+                                                ("right", 0.0)]
     mp = GridMap("m", 1, 3, cell_size=2.7, heights=(((0, 1), 0.1), ((0, 2), 0.5)))
     keys = game_keys(DomainSpec(map=mp, locomotion=loco), m)
     dzs = sorted({dz for _, dz in keys})
     assert dzs == [-0.1, 0.0, 0.1]  # 0.4 m (cells 1 -> 2) is not a step height: no game
 
 
-def test_select_game_serves_every_request_but_u_turns():
-    keys = [("straight", 0.0), ("left", 0.0), ("right", 0.0), ("straight", 0.1)]
+def test_select_game_serves_every_request():
+    keys = [("straight", 0.0), ("left", 0.0), ("right", 0.0), ("back", 0.0), ("straight", 0.1)]
     assert select_game(keys, "W", "E") == 0
     assert select_game(keys, "N", "E") == 1  # entered from the north = heading south; E is left
     assert select_game(keys, "E", "N") == 2
-    assert select_game(keys, "S", "N", 0.1) == 3
+    assert select_game(keys, "S", "S") == 3  # U-turn: leave through the entry side
+    assert select_game(keys, "E", "E") == 3
+    assert select_game(keys, "S", "N", 0.1) == 4
     with pytest.raises(KeyError):
-        select_game(keys, "S", "S")
+        select_game(keys[:3], "S", "S")  # a spec whose model cannot turn back
+    with pytest.raises(KeyError):
+        select_game(keys, "S", "E", 0.1)
+
+
+def _reversals(path):
+    """Nodes of a navigation strategy table, entered by a move, whose committed action leaves
+    through the side the robot came in (action opposite to heading): U-turn requests."""
+    import json
+
+    d = json.loads(path.read_text())
+    outs = [v["name"] for v in d["outputs"]]
+    ai, hi = outs.index("action"), outs.index("heading")
+    nodes = d["nodes"]
+    opposite = {0: 2, 1: 3, 2: 0, 3: 1}  # N E S W
+    stop = 4
+    entered = set()
+    for nd in nodes:
+        if nd[2][ai] != stop:
+            entered.update(nd[3])
+    grow = True
+    while grow:  # standing still keeps the entry side
+        grow = False
+        for k in list(entered):
+            if nodes[k][2][ai] == stop:
+                new = set(nodes[k][3]) - entered
+                entered |= new
+                grow = grow or bool(new)
+    return [k for k in entered
+            if nodes[k][2][ai] != stop and nodes[k][2][ai] == opposite[nodes[k][2][hi]]]
+
+
+def test_navigation_strategies_do_request_u_turns():
+    """Why there is a U-turn game: the shipped navigation strategy asks for them."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[3] / "generated"
+    table = root / "nav_two_rooms" / "nav_two_rooms.strategy.json"
+    if not table.exists():
+        pytest.skip("generated/nav_two_rooms is not there")
+    assert len(_reversals(table)) > 0

@@ -1,10 +1,13 @@
-"""Must-show (3): random plays of the synthesized action strategies against random
+"""Must-show (4): random plays of the synthesized action strategies against random
 nondeterministic outcomes (nominal / forward / backward, lateral shift after a turn).
 
-Checked with independent geometry: the waypoint never comes closer than b_safety to a
-neighbouring coarse cell that may hold an obstacle (every neighbour but the entry and the exit
-cell), never enters another neighbour, and reaches the requested (exit) cell within K steps,
-K = the attractor depth of the game's initial states computed on the explicit model (the
+The environment's moves come from ``loco_oracles.step_cells`` (the step in metres rounded to fine
+cells, written from the stated semantics, not from the game's tables); a strategy that has no
+answer to such a move fails the play, so the game's motion table is checked too. Checked with
+independent geometry: the centre of the waypoint's fine cell, in metres, never comes closer than
+b_safety to a neighbouring coarse cell that may hold an obstacle (every neighbour but the entry
+and the exit cell), never enters another neighbour, and reaches the requested (exit) cell within
+K steps, K = the attractor depth of the game's initial states computed on the explicit model (the
 engine's strategy follows the attractor layers, so it needs at most that many steps). Plays are
 chained across cells with the hand-over of ``specc.locomotion.compose``: every final state maps
 to an initial state of the next game.
@@ -18,7 +21,7 @@ import pytest
 from specc.locomotion.discrete import LAT, TND
 from specc.locomotion.explicit import ExplicitGame
 from specc.locomotion.game import action_game
-from loco_oracles import EXIT, SIDE, clearance, coarse_of
+from loco_oracles import EXIT, SIDE, clearance, coarse_of, step_cells
 
 synth = pytest.importorskip("specc.synth")
 
@@ -60,7 +63,7 @@ class Runner:
             t = rng.choice(TND)
             l = rng.choice(LAT) if after_turn else "none"
             stats[(t, l)] = stats.get((t, l), 0) + 1
-            dx, dy = m.displacement(h2, d, t, l)
+            dx, dy = step_cells(m.step_lengths[d], h2 * m.g_deg, m.c, t, l)
             x2 = dict(tnd=TND.index(t), lat=LAT.index(l), st=1 - x["st"], last_d=d,
                       last_turn=u, h=h2, fx=x["fx"] + dx, fy=x["fy"] + dy)
             nxt = sym.step(mem, tuple(x[n] for n in names_in), y, tuple(x2[n] for n in names_in))
@@ -69,10 +72,14 @@ class Runner:
             ys = dict(zip(names_out, y))
             x = x2
             cell = coarse_of(x["fx"], x["fy"], m.N)
-            assert clearance(x["fx"], x["fy"], m.N, m.cell_size, ex) >= m.b_safety - 1e-9, x
+            gap = clearance(x["fx"], x["fy"], m.N, m.cell_size, ex)
+            stats["min_clearance"] = min(stats.get("min_clearance", gap), gap)
+            assert gap >= m.b_safety - 1e-9, x
             assert cell in ((0, 0), SIDE[ex]), ("entered a neighbour that was not requested", x)
             if cell == SIDE[ex]:
                 stats["steps"] = stats.get("steps", []) + [step]
+                stats.setdefault("moves", {}).setdefault(turn, 0)
+                stats["moves"][turn] += 1
                 return x
         raise AssertionError(f"{turn}: exit cell not reached within {self.bound[turn]} steps")
 
@@ -139,21 +146,64 @@ def test_random_plays_all_moves_small(small_model):
 
 
 @pytest.fixture(scope="module")
+def uturn_model():
+    """Table III with 16 x 16 fine cells (0.219 m) per 3.5 m cell: the smallest cheap model
+    whose entry contract survives the U-turn (13 x 13 of 2.7 m does not)."""
+    from specc.domain.model import Locomotion
+    from specc.locomotion.compose import ALL_TURNS, entry_contract
+    from specc.locomotion.model import build_model
+
+    m = build_model(Locomotion(fine_cells=16), 3.5)
+    E, _ = entry_contract(m, turns=ALL_TURNS)
+    assert E
+    return m
+
+
+def test_random_plays_u_turn(uturn_model):
+    """U-turns chained with the other moves: the robot leaves through the side it entered,
+    keeping b_safety from the three other sides and the four diagonal neighbours."""
+    m = uturn_model
+    r = Runner(m, ["back", "left"])
+    eg = ExplicitGame(m, "back")
+    eg.solve()
+    assert eg.realizable() and r.res["back"].realizable
+    rng = random.Random(4)
+    stats = {}
+    for _ in range(8):
+        r.chain(["back", rng.choice(["back", "left"]), "back"], rng, stats)
+    assert stats["moves"]["back"] >= 16
+    assert stats["min_clearance"] >= m.b_safety - 1e-9
+
+
+@pytest.fixture(scope="module")
 def paper_model():
     from specc.domain.model import Locomotion
-    from specc.locomotion.compose import entry_contract
+    from specc.locomotion.compose import ALL_TURNS, entry_contract
     from specc.locomotion.model import build_model
 
     m = build_model(Locomotion())
-    entry_contract(m)
+    entry_contract(m, turns=ALL_TURNS)  # the compiler's contract: U-turns included
     return m
 
 
 @pytest.mark.slow
 def test_random_plays_paper_26x26(paper_model):
-    r = Runner(paper_model, ["straight", "left", "right"])
+    """The paper's parameters (Table III, 26 x 26), all four relative moves, 300 coarse moves
+    (``pytest -m slow -k paper tests/specc/locomotion/test_plays.py``)."""
+    turns = ["straight", "left", "right", "back"]
+    r = Runner(paper_model, turns)
     rng = random.Random(3)
     stats = {}
-    for _ in range(20):
-        r.chain([rng.choice(["straight", "left", "right"]) for _ in range(5)], rng, stats)
+    for _ in range(50):
+        r.chain([rng.choice(turns) for _ in range(6)], rng, stats)
+    assert len(stats["steps"]) == 300
+    assert set(stats["moves"]) == set(turns)
     assert max(stats["steps"]) <= max(r.bound.values())
+    assert stats["min_clearance"] >= paper_model.b_safety - 1e-9
+    for outcome in [("forward", "none"), ("backward", "none"), ("nominal", "left"),
+                    ("nominal", "right")]:
+        assert stats.get(outcome), outcome
+    print("plays:", len(stats["steps"]), "moves", stats["moves"], "steps max",
+          max(stats["steps"]), "min clearance", round(stats["min_clearance"], 3),
+          {f"{t}/{l}": v for (t, l), v in sorted(k for k in stats.items()
+                                                  if isinstance(k[0], tuple))})
