@@ -100,43 +100,45 @@ class ExplicitGame:
         return out
 
     def solve(self, max_iter: int = 10_000):
-        """Least fixpoint of the attractor to the exit cell within the safe set."""
+        """Least fixpoint of the attractor to the exit cell within the safe set.
+
+        Computed in the layout ``[h, st, lt, d, u, fy, fx]`` (the waypoint axes last, so every
+        shifted successor slice is a contiguous block) and exposed as views in the documented
+        ``[fy, fx, h, st, lt, d, u]`` order.
+        """
         m = self.m
         W, H, U, nd = self.W, m.H, self.U, self.nd
-        shape = (W, W, H, 2, U, nd, U)
-        entering = self.entering()  # [fy, fx, h']
+        shape = (H, 2, U, nd, U, W, W)
+        ent = np.ascontiguousarray(self.entering().transpose(2, 0, 1))  # [h', fy, fx]
         # a state in the exit cell is absorbing; it is winning iff the guarantee admits it
         # (the crossing was admissible), as in the GR(1) game
-        goal_state = np.broadcast_to(entering[:, :, :, None, None, None, None], shape)
-        win = goal_state.copy()
+        win = np.broadcast_to(ent[:, None, None, None, None], shape).copy()
         rank = np.where(win, 0, UNREACHED).astype(np.int32)
-        allowed = self.inside[:, :, None] | entering
+        allowed = self.inside[None] | ent  # [h, fy, fx]
         lt_turning = np.array([u != 0 for u in self.units])
-        # M[fy,fx,h,st,1,d,u]: the action (d, u) is allowed by the turning library and the
-        # height rule; vmask[d]: the viable successors of step d as a bit mask (nd <= 8 packs
-        # into one byte, so "exists a viable d'" is one AND per d: 5x faster than any(axis))
-        M = np.ascontiguousarray((self.rule.transpose(0, 2, 1)[None, None, None]
-                                  & self.amb.transpose(0, 1, 2, 4, 3)[:, :, :, None])[:, :, :, :, None])
-        packed = nd <= 8
-        vmask = np.packbits(self.V, axis=-1, bitorder="little")[:, 0] if packed else None
+        # M[h, st, 1, d, u, fy, fx]: the action (d, u) is allowed by the turning library and
+        # the height rule there
+        M = np.ascontiguousarray(
+            (self.rule.transpose(0, 2, 1)[None, :, :, :, None, None]
+             & self.amb.transpose(2, 4, 3, 0, 1)[:, None])[:, :, None])
+        succ = [np.nonzero(self.V[d])[0].tolist() for d in range(nd)]
+        pad = m.margin + 2
+        Qp = np.zeros((H, 2, U, nd, W + 2 * pad, W + 2 * pad), bool)
         it = 0
         while True:
             it += 1
-            # R[fy,fx,h,st,lt,d'] = exists u': win & rule(st,u',d') & height ok
-            R = win[..., 0] & M[..., 0]
+            # R[h, st, lt, d', fy, fx] = exists u': win & rule(st, u', d') & height ok
+            R = win[:, :, :, :, 0] & M[:, :, :, :, 0]
             for ui in range(1, U):
-                R |= win[..., ui] & M[..., ui]
-            # E[..., d] = exists d' viable from d with R[..., d']
-            if packed:
-                Rp = np.packbits(R, axis=-1, bitorder="little")[..., 0]
-                E = np.stack([(Rp & vmask[d]) != 0 for d in range(nd)], axis=-1)
-            else:
-                E = (R[..., None, :] & self.V[None, None, None, None, None, :, :]).any(axis=-1)
-            Q = entering[:, :, :, None, None, None] | (allowed[:, :, :, None, None, None] & E)
+                R |= win[:, :, :, :, ui] & M[:, :, :, :, ui]
+            # Q[h, st, lt, d] = entering, or allowed and some viable next step d' wins
+            inner = Qp[:, :, :, :, pad:pad + W, pad:pad + W]
+            for d in range(nd):
+                acc = np.zeros((H, 2, U, W, W), bool)
+                for d2 in succ[d]:
+                    acc |= R[:, :, :, d2]
+                inner[:, :, :, d] = ent[:, None, None] | (allowed[:, None, None] & acc)
             new = win.copy()
-            pad = m.margin + 2
-            Qp = np.zeros((W + 2 * pad, W + 2 * pad) + Q.shape[2:], bool)
-            Qp[pad:pad + W, pad:pad + W] = Q
             for h in range(H):
                 for ui, u in enumerate(self.units):
                     h2 = (h + u) % H
@@ -148,12 +150,12 @@ class ExplicitGame:
                                 acc = None
                                 for t, l in m.outcomes(after_turn):
                                     dx, dy = m.displacement(h2, di, t, l)
-                                    # Q at [fy+dy, fx+dx, h2, st' = 1-st, lt' = ui, d = di]
-                                    sl = Qp[pad + dy:pad + dy + W, pad + dx:pad + dx + W, h2,
-                                            ::-1, ui, di]
-                                    acc = sl if acc is None else (acc & sl)
+                                    # Q at [h2, st' = 1 - st, lt' = ui, d = di, fy+dy, fx+dx]
+                                    sl = Qp[h2, ::-1, ui, di, pad + dy:pad + dy + W,
+                                            pad + dx:pad + dx + W]
+                                    acc = sl.copy() if acc is None else (acc & sl)
                                 cache[after_turn] = acc
-                            new[:, :, h, :, lti, di, ui] |= cache[after_turn]
+                            new[h, :, lti, di, ui] |= cache[after_turn]
             grown = new & ~win
             if not grown.any():
                 break
@@ -161,8 +163,9 @@ class ExplicitGame:
             win = new
             if it >= max_iter:
                 break
-        self.win, self.rank, self.iterations = win, rank, it
-        return win
+        order = (5, 6, 0, 1, 2, 3, 4)  # -> [fy, fx, h, st, lt, d, u]
+        self.win, self.rank, self.iterations = win.transpose(order), rank.transpose(order), it
+        return self.win
 
     # -- initial states --------------------------------------------------------------------
     def initial_states(self):
