@@ -418,15 +418,18 @@ def navigation_game(domain: DomainSpec, name: str) -> Game:
     return build_game(lay, name, domain)
 
 
-VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved")
+def navigation_variables(domain: DomainSpec, name: str) -> tuple:
+    """The variables of ``navigation_game(domain, name)``, in its order, without building its
+    clauses (``specc check`` only needs the names and types in scope; on big maps the clauses
+    are most of the lowering time). Raises the same diagnostics as ``layout``."""
+    return tuple(_declare(layout(domain), "robot_first", True)[0])
 
 
-def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
-               var_order: str = "robot_first", compact: bool = True) -> Game:
-    """``compact`` (default): each obstacle numbered over its own allowed cells
-    (``obstacle_codes``) and belief bits only for regions it may enter (``belief_regions``);
-    ``compact=False`` is the older encoding (every obstacle over all free cells, a bit per
-    region), kept for benchmarks. Both describe the same game."""
+def _declare(lay: Layout, var_order: str, compact: bool):
+    """(variables in the game's order, obstacle variable names, per obstacle its cell codes and
+    its NV value, per obstacle its belief bits {region index: name})."""
+    if var_order not in VAR_ORDERS:
+        raise ValueError(f"unknown var_order {var_order!r}")
     n = len(lay.cells)
     nv = lay.nv
     R = "robot"
@@ -474,6 +477,37 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
             bnames_per.append({})
     if lay.belief == "joint" and lay.obstacles:
         variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[0].values())
+
+
+    def group(v):
+        if var_order == "interleaved":  # robot, then each obstacle with its own belief
+            return 0
+        if v.name.startswith("obs_"):
+            return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
+        if v.name.startswith("belief_"):
+            return {"robot_first": 2, "obstacles_first": 2, "beliefs_first": 0}[var_order]
+        return {"robot_first": 0, "obstacles_first": 1, "beliefs_first": 2}[var_order]
+    variables = sorted(variables, key=group)  # stable: declaration order inside a group
+    return variables, obs_names, codes, nvs, bnames_per
+
+
+VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved")
+
+
+def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
+               var_order: str = "robot_first", compact: bool = True) -> Game:
+    """``compact`` (default): each obstacle numbered over its own allowed cells
+    (``obstacle_codes``) and belief bits only for regions it may enter (``belief_regions``);
+    ``compact=False`` is the older encoding (every obstacle over all free cells, a bit per
+    region), kept for benchmarks. Both describe the same game."""
+    n = len(lay.cells)
+    nv = lay.nv
+    R = "robot"
+    A = "action"
+    H = "heading"
+    G = "next_goal"
+    variables, obs_names, codes, nvs, bnames_per = _declare(lay, var_order, compact)
+    ngoals = len(lay.goals)
 
     def oin(i, cells, primed=False):
         """obs_i in cells (cell indices, ``nv`` for not visible; cells it cannot occupy are
@@ -632,19 +666,6 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     elif lay.belief == "joint" and lay.obstacles:
         _belief_update(lay, list(range(len(lay.obstacles))), bnames_per[0], oin, oeq,
                        sys_safety, cl, hidden_of)
-
-    if var_order not in VAR_ORDERS:
-        raise ValueError(f"unknown var_order {var_order!r}")
-
-    def group(v):
-        if var_order == "interleaved":  # robot, then each obstacle with its own belief
-            return 0
-        if v.name.startswith("obs_"):
-            return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
-        if v.name.startswith("belief_"):
-            return {"robot_first": 2, "obstacles_first": 2, "beliefs_first": 0}[var_order]
-        return {"robot_first": 0, "obstacles_first": 1, "beliefs_first": 2}[var_order]
-    variables = sorted(variables, key=group)  # stable: declaration order inside a group
 
     meta = {
         "generator": "specc.domain.navigation",

@@ -367,3 +367,21 @@ def test_scenarios_build_well_formed_games(name):
         assert meta["value_labels"][v.name][-1] == "not visible"
     import json
     json.dumps(meta, sort_keys=True)  # serialisable provenance
+
+
+@pytest.mark.parametrize("name", sorted(SCENARIOS))
+def test_navigation_variables_are_the_games(name):
+    """``specc check`` scopes the variables from ``navigation_variables`` without building the
+    clauses: they must be the game's, in its order."""
+    from specc.domain.navigation import navigation_variables
+    dom = SCENARIOS[name]()
+    assert navigation_variables(dom, name) == navigation_game(dom, name).variables
+
+
+def test_navigation_variables_diagnose_like_the_game():
+    from specc.domain.navigation import navigation_variables
+    g = grid_map("m", ["S..", ".#.", "..A"])
+    dom = DomainSpec(g, None, (Obstacle("o"),), Sensor(1), Task(("Z",), "none"))
+    with pytest.raises(SpeccError) as e:
+        navigation_variables(dom, "m")
+    assert e.value.diagnostics[0].code == "E0875"
