@@ -1,4 +1,6 @@
 // action_paper.spec -- the action planner of the paper (Sec. VI-B, VI-C, Table III).
+// Four games (straight, left, right, U-turn), 26 x 26 fine cells per 2.7 m cell; the entry
+// contract that lets them follow each other keeps 172 entry states (waypoint cell, heading).
 spec action_paper;
 
 robot {
