@@ -97,18 +97,22 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
     if flat is None or zex is None:
         raise ValueError("step heights must contain 0 and the exit height change")
 
+    # Declared (= BDD) order: heading and waypoint on top, then the action, then the flags.
+    # Measured on the paper's 26x26 games (fixpoint + strategy CPU s): 1.5-2.7 s against
+    # 4.3-7.5 s for flags-first; the relative order of the outputs (d, dth, dz), which decides
+    # the lexicographic choice, is unchanged.
     V = [
+        Variable("h", IntType(0, H - 1), Owner.ENV),
+        Variable("fx", IntType(model.lo, model.hi), Owner.ENV),
+        Variable("fy", IntType(model.lo, model.hi), Owner.ENV),
+        Variable("d", EnumType(model.step_names), Owner.SYS),
+        Variable("dth", IntType(umin, umax), Owner.SYS),
+        Variable("dz", EnumType(hnames), Owner.SYS),
         Variable("tnd", EnumType(TND), Owner.ENV),
         Variable("lat", EnumType(LAT), Owner.ENV),
         Variable("st", EnumType(STANCE), Owner.ENV),
         Variable("last_d", EnumType(model.step_names), Owner.ENV),
         Variable("last_turn", IntType(umin, umax), Owner.ENV),
-        Variable("d", EnumType(model.step_names), Owner.SYS),
-        Variable("dth", IntType(umin, umax), Owner.SYS),
-        Variable("h", IntType(0, H - 1), Owner.ENV),
-        Variable("dz", EnumType(hnames), Owner.SYS),
-        Variable("fx", IntType(model.lo, model.hi), Owner.ENV),
-        Variable("fy", IntType(model.lo, model.hi), Owner.ENV),
     ]
 
     goal_rows = model.rows_allowed(ex, lambda x, y: model.in_goal_region(x, y, ex))
