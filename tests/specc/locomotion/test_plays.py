@@ -100,20 +100,16 @@ def straight_runner(small_model):
     return Runner(small_model, ["straight"])
 
 
-def test_engine_and_explicit_model_agree_on_the_winning_region(small_model, straight_runner):
+def _agree(m, turn, g, res, seed, samples=300):
     """Same verdict and the same winning states (sampled) from two independent solvers."""
-    m = small_model
-    res = straight_runner.res["straight"]
-    eg = ExplicitGame(m, "straight")
+    eg = ExplicitGame(m, turn)
     eg.solve()
     assert eg.realizable() and res.realizable
-    g = straight_runner.games["straight"]
-    rng = random.Random(5)
+    rng = random.Random(seed)
     off = m.margin
     n_win = n = 0
-    while n < 300:
+    while n < samples:
         s = {v.name: rng.choice(list(v.domain)) for v in g.variables}
-        s["fx"], s["fy"] = rng.randrange(-1, m.N + 1), rng.randrange(-2, m.N)
         if not (eg.inside[s["fy"] + off, s["fx"] + off] or eg.goalr[s["fy"] + off, s["fx"] + off]):
             continue  # outside the allowed set the engine may win by an environment dead end
         n += 1
@@ -122,6 +118,11 @@ def test_engine_and_explicit_model_agree_on_the_winning_region(small_model, stra
         assert res.is_winning(s) == want, s
         n_win += want
     assert 0 < n_win < n  # both kinds were sampled
+
+
+def test_engine_and_explicit_model_agree_on_the_winning_region(small_model, straight_runner):
+    r = straight_runner
+    _agree(small_model, "straight", r.games["straight"], r.res["straight"], 5)
 
 
 def test_random_plays_straight_small(straight_runner):
@@ -159,14 +160,20 @@ def uturn_model():
     return m
 
 
-def test_random_plays_u_turn(uturn_model):
+@pytest.fixture(scope="module")
+def uturn_runner(uturn_model):
+    return Runner(uturn_model, ["back", "left"])
+
+
+def test_engine_and_explicit_model_agree_on_the_u_turn(uturn_model, uturn_runner):
+    r = uturn_runner
+    _agree(uturn_model, "back", r.games["back"], r.res["back"], 6)
+
+
+def test_random_plays_u_turn(uturn_model, uturn_runner):
     """U-turns chained with the other moves: the robot leaves through the side it entered,
     keeping b_safety from the three other sides and the four diagonal neighbours."""
-    m = uturn_model
-    r = Runner(m, ["back", "left"])
-    eg = ExplicitGame(m, "back")
-    eg.solve()
-    assert eg.realizable() and r.res["back"].realizable
+    m, r = uturn_model, uturn_runner
     rng = random.Random(4)
     stats = {}
     for _ in range(8):
