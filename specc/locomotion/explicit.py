@@ -15,6 +15,7 @@ the previous state.
 from __future__ import annotations
 
 import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
 
 from specc.locomotion.discrete import LAT, TND, TURNS, SIDES, FineModel
 
@@ -124,6 +125,23 @@ class ExplicitGame:
         succ = [np.nonzero(self.V[d])[0].tolist() for d in range(nd)]
         pad = m.margin + 2
         Qp = np.zeros((H, 2, U, nd, W + 2 * pad, W + 2 * pad), bool)
+        u0 = self.units.index(0) if 0 in self.units else None
+        gathers = {}
+        for after_turn in (False, True):
+            if after_turn and (u0 is None or not lt_turning.any()):
+                continue
+            keys = ([(h, ui, di) for h in range(H) for ui in range(U) for di in range(nd)]
+                    if not after_turn else [(h, u0, di) for h in range(H) for di in range(nd)])
+            outs = m.outcomes(after_turn)
+            idx = [[], [], [], [], []]  # h', lt' = ui, d, window row, window column
+            for h, ui, di in keys:
+                h2 = (h + self.units[ui]) % H
+                for t, l in outs:
+                    dx, dy = m.displacement(h2, di, t, l)
+                    for a, v in zip(idx, (h2, ui, di, pad + dy, pad + dx)):
+                        a.append(v)
+            gathers[after_turn] = (len(keys), len(outs), [np.array(a) for a in idx])
+        view = sliding_window_view(Qp, (W, W), axis=(4, 5))  # a view: sees every update of Qp
         it = 0
         while True:
             it += 1
@@ -138,24 +156,20 @@ class ExplicitGame:
                 for d2 in succ[d]:
                     acc |= R[:, :, :, d2]
                 inner[:, :, :, d] = ent[:, None, None] | (allowed[:, None, None] & acc)
-            new = win.copy()
-            for h in range(H):
-                for ui, u in enumerate(self.units):
-                    h2 = (h + u) % H
-                    for di in range(nd):
-                        cache = {}
-                        for lti in range(U):
-                            after_turn = bool(u == 0 and lt_turning[lti])
-                            if after_turn not in cache:
-                                acc = None
-                                for t, l in m.outcomes(after_turn):
-                                    dx, dy = m.displacement(h2, di, t, l)
-                                    # Q at [h2, st' = 1 - st, lt' = ui, d = di, fy+dy, fx+dx]
-                                    sl = Qp[h2, ::-1, ui, di, pad + dy:pad + dy + W,
-                                            pad + dx:pad + dx + W]
-                                    acc = sl.copy() if acc is None else (acc & sl)
-                                cache[after_turn] = acc
-                            new[h, :, lti, di, ui] |= cache[after_turn]
+            # successors of every (h, u, d): one gather of the shifted windows, AND over the
+            # outcomes; lt' = u, st' = 1 - st (reversed axis)
+            nxt = np.empty(shape, bool)
+            for after_turn in sorted(gathers):  # plain steps first, then the lateral-shift ones
+                n_keys, n_out, idx = gathers[after_turn]
+                G = view[idx[0], :, idx[1], idx[2], idx[3], idx[4]][:, ::-1]
+                acc = np.logical_and.reduce(G.reshape((n_keys, n_out) + G.shape[1:]), axis=1)
+                if not after_turn:  # keys (h, ui, di), for every last turn
+                    nxt[:] = acc.reshape(H, U, nd, 2, W, W).transpose(0, 3, 2, 1, 4, 5)[:, :, None]
+                else:  # keys (h, di): a straight step after a turning one
+                    acc = acc.reshape(H, nd, 2, W, W).transpose(0, 2, 1, 3, 4)
+                    for lti in np.nonzero(lt_turning)[0]:
+                        nxt[:, :, lti, :, u0] = acc
+            new = win | nxt
             grown = new & ~win
             if not grown.any():
                 break
