@@ -47,3 +47,17 @@ def test_a_map_whose_cells_cannot_hold_a_u_turn_is_a_diagnostic():
         action_games(d, "x")
     assert e.value.diagnostics[0].code == "L0107"
     assert "turn back" in e.value.diagnostics[0].message
+
+
+def test_a_map_gets_a_u_turn_game_when_its_cells_hold_one():
+    from specc.locomotion import action_games
+    from specc.locomotion.compose import select_game
+    from specc.domain.model import DomainSpec, GridMap, Locomotion
+
+    d = DomainSpec(map=GridMap("m", 1, 2, cell_size=3.5), locomotion=Locomotion(fine_cells=16))
+    games = action_games(d, "x")
+    assert [g.meta["turn"] for g in games] == ["straight", "left", "right", "back"]
+    keys = [(g.meta["turn"], g.meta["dz_exit"]) for g in games]
+    back = games[select_game(keys, "W", "W")]
+    assert back.meta["exit"] == "S" and back.meta["u_turn"]
+    assert back.meta["entry_states"] > 0
