@@ -51,8 +51,23 @@ def _header(d: Diagnostic) -> str:
     return f"{where}{d.code} {d.message}"
 
 
+def _help_of(d: Diagnostic) -> str:
+    """The diagnostic's own help, else the first sentence of its code's long help (so a stage
+    that raised a code without advice still tells the user something to act on)."""
+    if d.help:
+        return d.help
+    from specc.diagnostics.codes import lookup
+    info = lookup(d.code) if d.code else None
+    if not info:
+        return ""
+    text = " ".join(info[1].split())
+    first = text.split(". ")[0].rstrip(".")
+    return f"{first} (`specc explain {d.code}`)"
+
+
 def _full_one(d: Diagnostic) -> str:
     out = [_header(d)]
+    help_ = _help_of(d)
     sp = d.span
     lines = _lines(sp.path) if sp else None
     if sp and lines is not None and 1 <= sp.line <= len(lines):
@@ -71,10 +86,10 @@ def _full_one(d: Diagnostic) -> str:
         out.append(f"{sp.line} | {src}".rstrip())
         out.append(f"{pad} | {' ' * (start - 1)}{carets} {d.code}")
         out.append(f"{pad} |")
-        if d.help:
-            out.append(f"{pad} = help: {d.help}")
-    elif d.help:
-        out.append(f"  = help: {d.help}")
+        if help_:
+            out.append(f"{pad} = help: {help_}")
+    elif help_:
+        out.append(f"  = help: {help_}")
     return "\n".join(out)
 
 
