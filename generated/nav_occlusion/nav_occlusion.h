@@ -22,10 +22,10 @@
  * inputs:
  *   in[0] obs_bob: int 0..38
  * outputs:
- *   out[0] robot: int 0..37
- *   out[1] action: enum 0 = N, 1 = E, 2 = S, 3 = W, 4 = stop
- *   out[2] heading: enum 0 = N, 1 = E, 2 = S, 3 = W
- *   out[3] next_goal: int 0..1
+ *   out[0] next_goal: int 0..1
+ *   out[1] robot: int 0..37
+ *   out[2] action: enum 0 = N, 1 = E, 2 = S, 3 = W, 4 = stop
+ *   out[3] heading: enum 0 = N, 1 = E, 2 = S, 3 = W
  *   out[4] belief_bob_north: bool (0, 1)
  *   out[5] belief_bob_west: bool (0, 1)
  *   out[6] belief_bob_west_near: bool (0, 1)
@@ -52,10 +52,10 @@ extern "C" {
 #define SPECC_NAV_OCCLUSION_FORM "table"
 #define SPECC_NAV_OCCLUSION_STATE_SIZE 8
 #define SPECC_NAV_OCCLUSION_IN_OBS_BOB 0
-#define SPECC_NAV_OCCLUSION_OUT_ROBOT 0
-#define SPECC_NAV_OCCLUSION_OUT_ACTION 1
-#define SPECC_NAV_OCCLUSION_OUT_HEADING 2
-#define SPECC_NAV_OCCLUSION_OUT_NEXT_GOAL 3
+#define SPECC_NAV_OCCLUSION_OUT_NEXT_GOAL 0
+#define SPECC_NAV_OCCLUSION_OUT_ROBOT 1
+#define SPECC_NAV_OCCLUSION_OUT_ACTION 2
+#define SPECC_NAV_OCCLUSION_OUT_HEADING 3
 #define SPECC_NAV_OCCLUSION_OUT_BELIEF_BOB_NORTH 4
 #define SPECC_NAV_OCCLUSION_OUT_BELIEF_BOB_WEST 5
 #define SPECC_NAV_OCCLUSION_OUT_BELIEF_BOB_WEST_NEAR 6

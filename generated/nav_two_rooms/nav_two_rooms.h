@@ -22,10 +22,10 @@
  * inputs:
  *   in[0] obs_cart: int 0..22
  * outputs:
- *   out[0] robot: int 0..40
- *   out[1] action: enum 0 = N, 1 = E, 2 = S, 3 = W, 4 = stop
- *   out[2] heading: enum 0 = N, 1 = E, 2 = S, 3 = W
- *   out[3] next_goal: int 0..1
+ *   out[0] next_goal: int 0..1
+ *   out[1] robot: int 0..40
+ *   out[2] action: enum 0 = N, 1 = E, 2 = S, 3 = W, 4 = stop
+ *   out[3] heading: enum 0 = N, 1 = E, 2 = S, 3 = W
  *   out[4] belief_cart_right_north: bool (0, 1)
  *   out[5] belief_cart_right_mid: bool (0, 1)
  *   out[6] belief_cart_right_south: bool (0, 1)
@@ -49,10 +49,10 @@ extern "C" {
 #define SPECC_NAV_TWO_ROOMS_FORM "table"
 #define SPECC_NAV_TWO_ROOMS_STATE_SIZE 8
 #define SPECC_NAV_TWO_ROOMS_IN_OBS_CART 0
-#define SPECC_NAV_TWO_ROOMS_OUT_ROBOT 0
-#define SPECC_NAV_TWO_ROOMS_OUT_ACTION 1
-#define SPECC_NAV_TWO_ROOMS_OUT_HEADING 2
-#define SPECC_NAV_TWO_ROOMS_OUT_NEXT_GOAL 3
+#define SPECC_NAV_TWO_ROOMS_OUT_NEXT_GOAL 0
+#define SPECC_NAV_TWO_ROOMS_OUT_ROBOT 1
+#define SPECC_NAV_TWO_ROOMS_OUT_ACTION 2
+#define SPECC_NAV_TWO_ROOMS_OUT_HEADING 3
 #define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_NORTH 4
 #define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_MID 5
 #define SPECC_NAV_TWO_ROOMS_OUT_BELIEF_CART_RIGHT_SOUTH 6

@@ -436,14 +436,19 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     A = "action"
     H = "heading"
     G = "next_goal"
-    variables = [
+    # The goal memory first (measured: fixpoint 2.2 -> 1.2 s on nav_two_rooms, 15.1 -> 7.6 s on
+    # nav_occlusion, 30.0 -> 16.6 s on the two-obstacle map, 70.8 -> 51.1 s on the hardware map):
+    # every fixpoint iterate is split by the goal being pursued, and below it each half is a
+    # function of the cells alone.
+    variables = []
+    ngoals = len(lay.goals)
+    if ngoals >= 2:
+        variables.append(Variable(G, IntType(0, ngoals - 1), Owner.SYS))
+    variables += [
         Variable(R, IntType(0, n - 1), Owner.SYS),
         Variable(A, EnumType(ACTIONS), Owner.SYS),
         Variable(H, EnumType(DIRECTIONS), Owner.SYS),
     ]
-    ngoals = len(lay.goals)
-    if ngoals >= 2:
-        variables.append(Variable(G, IntType(0, ngoals - 1), Owner.SYS))
     obs_names = [obs_var(o.name) for o in lay.obstacles]
     if compact:
         codes = [obstacle_codes(lay, i) for i in range(len(lay.obstacles))]
@@ -464,17 +469,13 @@ def _declare(lay: Layout, var_order: str, compact: bool):
             return {k: f"belief_{lay.region_names[k]}" for k in breg(i)}
         return {k: f"belief_{ob.name}_{lay.region_names[k]}" for k in breg(i)}
 
-    bnames_per = []
-    for i, o in enumerate(lay.obstacles):
+    bnames_per = [bnames(i) if lay.belief != "none" else {} for i in range(len(lay.obstacles))]
+    # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
+    # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
+    for i in sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed)):
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
-            bn = bnames(i)
-            bnames_per.append(bn)
-            variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bn.values())
-        elif lay.belief == "joint":
-            bnames_per.append(bnames(i))
-        else:
-            bnames_per.append({})
+            variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[i].values())
     if lay.belief == "joint" and lay.obstacles:
         variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[0].values())
 
