@@ -60,6 +60,7 @@ class Simulator:
         self.codes = [{tuple(c): k for k, c in enumerate(ob["cells"])}
                       for ob in meta["obstacles"]]
         self.nvs = [ob["not_visible"] for ob in meta["obstacles"]]
+        self.obs_vars = [ob["variable"] for ob in meta["obstacles"]]
         self.belief = meta["belief"]
         g = domain.map
         self.free = set(g.free_cells())
@@ -78,9 +79,15 @@ class Simulator:
     def vis(self, p, q) -> bool:
         return visible(p, q, self.domain.map, self.domain.sensor)
 
-    def observe(self, robot, obst):
-        return tuple(self.codes[i][o] if self.vis(robot, o) else self.nvs[i]
-                     for i, o in enumerate(obst))
+    def observe(self, robot, obst) -> list:
+        """Per obstacle (domain order), the value its variable takes seen from ``robot``."""
+        return [self.codes[i][o] if self.vis(robot, o) else self.nvs[i]
+                for i, o in enumerate(obst)]
+
+    def inputs_of(self, seen: list) -> tuple:
+        """The strategy's input tuple (``game.inputs`` order, which need not be the domain's)."""
+        by_name = dict(zip(self.obs_vars, seen))
+        return tuple(by_name[n] for n in self.in_names)
 
     def _step(self, mem, inputs, outputs, nxt):
         key = (mem, inputs, outputs, nxt)
@@ -114,7 +121,7 @@ class Simulator:
             else:
                 obst.append(rng.choice(sorted(self.allowed[i])))
         robot = d.map.start
-        inputs = self.observe(robot, obst)
+        inputs = self.inputs_of(self.observe(robot, obst))
         init = self.strategy.initial(inputs)
         if init is None:
             res.violations.append(("initial state refused", robot, tuple(obst)))
@@ -146,7 +153,8 @@ class Simulator:
                     cand = [c for c in cand if abs(c[0] - target[0]) + abs(c[1] - target[1])
                             == best]
                 new.append(rng.choice(cand))
-            nxt = self.observe(target, new)
+            seen = self.observe(target, new)
+            nxt = self.inputs_of(seen)
             r = self._step(mem, inputs, outputs, nxt)
             if r is None:
                 res.violations.append(("strategy refused a legal obstacle move", t, robot,
@@ -162,7 +170,7 @@ class Simulator:
                     res.violations.append(("collision", t, target, i))
                 if new[i] == robot and obst[i] == target and target != robot:
                     res.violations.append(("swap", t, robot, target, i))
-                if nxt[i] == self.nvs[i]:
+                if seen[i] == self.nvs[i]:
                     bits = self._belief_bits(out2, i)
                     if bits is not None and self.region_of.get(new[i]) not in bits:
                         res.violations.append(("obstacle outside belief", t, i, new[i], bits))

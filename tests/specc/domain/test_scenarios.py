@@ -112,24 +112,34 @@ def test_unreachable_goal_is_unrealizable(name):
 # ---- closed-loop soundness ----------------------------------------------------------------------
 
 def _run_plays(name, n_plays, steps, seed=0):
+    """Plays against true obstacles, a third each random, greedy toward the robot and mixed;
+    asserts no violation (collision, swap, obstacle outside the belief, refused legal move).
+    Returns the goal visits of every random play (random obstacles meet the fairness
+    assumption, greedy ones need not: they may block the robot for good)."""
     dom, game, res = solved(name, "symbolic")
     assert res.realizable
     sim = Simulator(dom, game, res.symbolic)
     rnd = random.Random(seed)
-    visits = 0
+    visits = []
     for k in range(n_plays):
         policy = ("random", "greedy", "mixed")[k % 3]
         r = sim.play(rnd, steps, policy)
         assert not r.violations, (name, k, policy, r.violations[:3])
+        assert r.steps == steps
         if policy == "random":
-            visits += r.goal_visits > 0
+            visits.append(r.goal_visits)
     return visits
 
 
-def test_pick_place_plays_are_safe_and_visit_goals():
-    n = 60
-    visits = _run_plays("nav_pick_place", n, 50)
-    assert visits >= 0.9 * (n // 3)
+def _keeps_visiting(visits):
+    # every random play reaches a goal; nine in ten complete a round trip (both goals)
+    assert min(visits) >= 1, visits
+    assert sum(v >= 2 for v in visits) >= 0.9 * len(visits), sorted(visits)[:20]
+
+
+@pytest.mark.parametrize("name", ["nav_pick_place", "nav_two_rooms"])
+def test_plays_are_safe_and_visit_goals(name):
+    _keeps_visiting(_run_plays(name, 60, 50))
 
 
 @pytest.mark.slow
@@ -137,8 +147,7 @@ def test_pick_place_plays_are_safe_and_visit_goals():
                                   "nav_pick_place", "nav_hardware", "nav_two_rooms_2obs_joint",
                                   "nav_two_rooms_2obs"])
 def test_thousand_plays(name):
-    visits = _run_plays(name, 1000, 100, seed=1)
-    assert visits >= 0.9 * 333
+    _keeps_visiting(_run_plays(name, 1000, 100, seed=1))
 
 
 # ---- the compact encoding (own numbering per obstacle, no constant belief bits) ---------------
