@@ -26,7 +26,8 @@ Variable order
 ``ORDERS`` names the static orders the engine can start from; ``"blocked"`` (the default,
 measured best, see ``specc.synth``) keeps each variable's bits contiguous in declaration order,
 each bit followed directly by its primed copy (``v#0 v#0' v#1 v#1' ...``). ``"env_first"`` is the
-same with all environment variables before the system's, ``"split"`` puts all current-state bits
+same with all environment variables before the system's, ``"interleave"`` interleaves the
+bits of related words (``specc.bitblast.order``), ``"split"`` puts all current-state bits
 above all next-state bits (the naive order, kept for measurements).
 
 Lowering is iterative (``specc.ir.postorder``), linear in the size of the formula DAG and
@@ -46,7 +47,7 @@ from specc.ir.types import BoolType, EnumType, IntType, Variable
 
 __all__ = ["BitBlaster", "ORDERS", "IntVec", "nbits"]
 
-ORDERS = ("blocked", "blocked_msb", "env_first", "split")
+ORDERS = ("blocked", "blocked_msb", "interleave", "env_first", "split")
 
 
 def nbits(size: int) -> int:
@@ -85,7 +86,8 @@ class IntVec:
 class BitBlaster:
     """Declares the bits of a game's variables and lowers expressions over them."""
 
-    def __init__(self, mgr: Manager, variables: Sequence[Variable], order: str = "blocked"):
+    def __init__(self, mgr: Manager, variables: Sequence[Variable], order: str = "blocked",
+                 formulas: Sequence[Expr] = ()):
         if order not in ORDERS:
             raise ValueError(f"unknown variable order {order!r} (use one of {', '.join(ORDERS)})")
         self.mgr = mgr
@@ -102,7 +104,8 @@ class BitBlaster:
             k = nbits(hi - lo + 1)
             self.bits[v.name] = [f"{v.name}#{i}" for i in range(k)]
             self.pbits[v.name] = [f"{v.name}#{i}'" for i in range(k)]
-        self._declare(order)
+        self.paired_bits = 0  # bits of words interleaved with a partner (order "interleave")
+        self._declare(order, formulas)
         self._memo_vars: dict[tuple[str, bool], object] = {}
         self.prime_map = {}
         self.unprime_map = {}
@@ -111,8 +114,26 @@ class BitBlaster:
                 self.prime_map[a] = b
                 self.unprime_map[b] = a
 
-    def _declare(self, order: str) -> None:
+    def _declare(self, order: str, formulas: Sequence[Expr]) -> None:
         vs = list(self.variables)
+        if order == "interleave":
+            from specc.bitblast.order import interleaved_words, word_groups
+
+            groups = word_groups(vs)
+
+            def word_bits(w):
+                return [(a, b) for v in groups[w]
+                        for a, b in zip(self.bits[v.name], self.pbits[v.name])]
+
+            units, paired = interleaved_words(vs, formulas, lambda w: len(word_bits(w)))
+            self.paired_bits = sum(len(word_bits(w)) for w in paired)
+            for unit in units:
+                cols = [list(reversed(word_bits(w))) for w in unit]  # MSB first
+                for k in range(max(len(c) for c in cols)):
+                    for c in cols:
+                        if k < len(c):
+                            self.mgr.declare(*c[k])
+            return
         if order == "env_first":
             vs = [v for v in vs if v.owner.value == "env"] + [v for v in vs if v.owner.value == "sys"]
         if order in ("blocked", "blocked_msb", "env_first"):

@@ -131,9 +131,22 @@ def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
         return opts
     import dataclasses
 
+    from specc.bitblast.order import paired_share, word_groups
+
+    formulas = [c.expr for c in game.env_safety + game.sys_safety]
     if word_level_share(game) >= 0.5:
+        # word-level games keep the blocked MSB-first order: gridgame N=24 took 1.65 s so, 1.8 s
+        # with ox~oy/rx~ry interleaved and 6.8 s with ox~rx/oy~ry (CPU s, reordering off)
         order = "blocked_msb" if opts.order == "blocked" else opts.order
         return dataclasses.replace(opts, reorder="off", order=order)
+    if opts.order == "blocked" and any(w.endswith("@") for w in word_groups(game.variables)) \
+            and paired_share(game.variables, formulas) >= 0.5:
+        # SLUGS' bit-level grid games (bit groups x@0.0.23, x@1, ...): interleaving the compared
+        # coordinates with reordering off beats sifting (moving_obstacle_24x24_7: 0.32 vs
+        # 0.77 s; 32x32_11: 1.68 vs 2.74 s); factory_assembly (a third of its bits paired) does
+        # not finish in a minute that way, so it keeps dynamic sifting. Measured on SLUGS' bit
+        # groups only, so native games (.spec) keep their order.
+        return dataclasses.replace(opts, reorder="off", order="interleave")
     return dataclasses.replace(opts, reorder="dynamic")
 
 

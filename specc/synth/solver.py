@@ -42,7 +42,10 @@ Implementation (``algorithm="recycle"``, the default):
   belong to word-level integer/enum variables of 3+ bits (grid games: their blocked order,
   most significant bit first, was 2-4x faster than any sifted order), and otherwise uses CUDD's
   dynamic sifting (AMBA, robot_grid, SLUGS' bit-level benchmarks: 5-15x faster than the
-  declared order, and 1.5-6x faster than sifting once and freezing). ``"dynamic"``,
+  declared order, and 1.5-6x faster than sifting once and freezing), except SLUGS' bit-level
+  games where at least half of the bits belong to bit groups (``x@0.0.23``, ``x@1``, ...) that
+  ``specc.bitblast.order`` interleaves with a compared partner: those keep that interleaved
+  order with reordering off (moving_obstacle: 1.6-2.4x faster than sifting). ``"dynamic"``,
   ``"sift-once-then-freeze"`` (sift after building the relations, then freeze) and ``"off"``
   force one policy.
 
@@ -149,7 +152,9 @@ class Relations:
     def __init__(self, game: Game, mgr: Manager, opts: SynthOptions):
         self.game = game
         self.mgr = mgr
-        bb = self.bb = BitBlaster(mgr, game.variables, opts.order)
+        formulas = [c.expr for c in game.env_safety + game.sys_safety] \
+            if opts.order == "interleave" else ()
+        bb = self.bb = BitBlaster(mgr, game.variables, opts.order, formulas)
         if opts.group_primes and opts.order != "split":
             for v in game.variables:
                 for a, b in zip(bb.bits[v.name], bb.pbits[v.name]):

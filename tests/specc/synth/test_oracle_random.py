@@ -75,14 +75,17 @@ def teardown_module(module):
           suppress_health_check=list(HealthCheck))
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_options_keep_strategies_correct(seed):
-    """--bias-for-action, the autoref backend and the symbolic strategy (unrolled by the
-    oracle and checked) on random games; verdicts equal the brute force's."""
+    """--bias-for-action, the autoref backend, the interleaved static order and the symbolic
+    strategy (unrolled by the oracle and checked) on random games; verdicts equal the brute
+    force's."""
     from oracles.checker import unroll_symbolic
     game = random_game(seed ^ 0x5EED)
     bf = BruteForce(game, InitMode.SLUGS)
     want = bf.realizable()
     for opts in (SynthOptions(strategy="explicit", bias_for_action=True, progress=False),
-                 SynthOptions(strategy="explicit", backend="autoref", progress=False)):
+                 SynthOptions(strategy="explicit", backend="autoref", progress=False),
+                 SynthOptions(strategy="explicit", order="interleave", reorder="off",
+                              progress=False)):
         res = solve(game, opts)
         assert res.realizable == want, (game.name, opts)
         assert check(game, res.strategy, InitMode.SLUGS) == [], (game.name, opts)
