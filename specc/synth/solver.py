@@ -16,8 +16,8 @@ answer makes it false (it loses).
 
 Implementation (``algorithm="recycle"``, the default):
 
-- Partitioned transition relations: the clauses of each side are conjoined into clusters of at
-  most ``cluster_nodes`` BDD nodes; ``exists y'`` (and ``exists x'`` for the universal step,
+- Partitioned transition relations: the clauses of each side are conjoined in a balanced tree
+  into clusters of at most ``cluster_nodes`` BDD nodes (monolithic when everything fits); ``exists y'`` (and ``exists x'`` for the universal step,
   ``forall x'. R -> S == ~exists x'. R & ~S``) is applied by a chain of fused relational products
   (``and_exists``), each quantifying the primed variables whose last cluster it is (early
   quantification).
@@ -77,7 +77,9 @@ class SynthOptions:
     reorder: str = "auto"  # | "dynamic" | "sift-once-then-freeze" | "off"  (see module doc)
     algorithm: str = "recycle"  # | "plain" (benchmark baseline)
     order: str = "blocked"  # static variable order, see specc.bitblast.ORDERS
-    cluster_nodes: int = 0  # 0: monolithic relations; >0: cluster size bound
+    # 0: monolithic relations; >0: cluster size bound; None: CLUSTER_NODES under dynamic
+    # reordering, else monolithic (see CLUSTER_NODES)
+    cluster_nodes: int | None = None
     reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
     reorder_min_nodes: int = 20_000  # ... and this many nodes
     group_primes: bool = True
@@ -184,7 +186,7 @@ class Relations:
         self.sys_parts = [p for p in lower("sys_safety") + [dom_yp] if p != mgr.true]
         self.env_live = lower("env_liveness") or [mgr.true]
         self.sys_live = lower("sys_liveness") or [mgr.true]
-        self.cluster(opts.cluster_nodes)
+        self.cluster(cluster_limit(opts))
 
     def cluster(self, limit: int) -> None:
         mgr = self.mgr
@@ -232,22 +234,54 @@ class Relations:
         return self.mgr.rename(u, self.prime)
 
 
+# Cluster bound under dynamic reordering, measured (CPU s, same run): factory_assembly_5x5_2_0
+# 1.26 monolithic (16k-node relation, most of it sifting while conjoining) -> 0.54, its 7x5
+# sibling 14.9 -> 1.8; AMBA 4/5 and robot_grid unchanged or within noise (their relations are
+# smaller). 2,000 was faster still on factory (0.41, 1.0) but slowed AMBA 5 from 5.4 to 11.1 s;
+# 10,000: 0.94 and 3.0. Static orders (grid games) keep monolithic relations: gridgame was
+# measured that way and clustering did not help it.
+CLUSTER_NODES = 5_000
+
+
+def cluster_limit(opts: SynthOptions) -> int:
+    if opts.cluster_nodes is not None:
+        return opts.cluster_nodes
+    if opts.algorithm == "plain" or opts.reorder != "dynamic":
+        return 0
+    return CLUSTER_NODES
+
+
 def _clusters(mgr: Manager, parts: list, limit: int) -> list:
+    """Conjoin ``parts`` in a balanced tree (as ``Manager.conj``), except that a product above
+    ``limit`` nodes is not formed: its two operands stay separate clusters. When every product
+    fits, this is exactly the monolithic balanced conjunction."""
     if not parts:
         return []
     if limit <= 0:
         return [mgr.conj(parts)]
-    out = []
-    cur = mgr.true
-    for p in parts:
-        nxt = cur & p
-        if cur != mgr.true and nxt.dag_size > limit:
-            out.append(cur)
-            cur = p
-        else:
-            cur = nxt
-    out.append(cur)
-    return out
+    xs, full = list(parts), [False] * len(parts)
+    merged = True
+    while merged and len(xs) > 1:
+        merged = False
+        nxt, nfull = [], []
+        k = 0
+        while k < len(xs):
+            if k + 1 < len(xs) and not full[k] and not full[k + 1]:
+                u = xs[k] & xs[k + 1]
+                if u.dag_size <= limit:
+                    nxt.append(u)
+                    nfull.append(False)
+                    merged = True
+                else:
+                    nxt += [xs[k], xs[k + 1]]
+                    nfull += [True, True]
+                k += 2
+            else:
+                nxt.append(xs[k])
+                nfull.append(full[k])
+                k += 1
+        xs, full = nxt, nfull
+    return xs
 
 
 def _schedule(mgr: Manager, clusters: list, qvars: set):
