@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import Iterable, Iterator, Sequence
 
-__all__ = ["Manager", "BACKENDS", "Exported"]
+__all__ = ["Manager", "BACKENDS", "Exported", "REORDER_METHODS"]
 
 BACKENDS = ("cudd", "autoref")
 
@@ -251,12 +251,15 @@ class Manager:
         lv = self._bdd.var_levels
         return sorted(lv, key=lv.__getitem__)
 
-    def set_reordering(self, on: bool) -> None:
-        """Turn automatic (dynamic) reordering on or off (CUDD: sifting)."""
-        if self.backend == "cudd":
-            self._bdd.configure(reordering=bool(on))
-        else:
-            self._bdd.configure(reordering=bool(on))
+    def set_reordering(self, on: bool, method: str = "group-sift") -> bool:
+        """Turn automatic (dynamic) reordering on or off. ``method`` (CUDD only) names CUDD's
+        heuristic (``REORDER_METHODS``); ``dd.cudd`` itself always enables group sifting, so
+        another method goes through CUDD's C API (``_cudd_autodyn``). Returns False when the
+        method could not be set (group sifting stays on then)."""
+        self._bdd.configure(reordering=bool(on))
+        if on and self.backend == "cudd" and method != "group-sift":
+            return _cudd_autodyn(self._bdd, REORDER_METHODS[method])
+        return True
 
     def reordering(self) -> bool:
         return bool(self._bdd.configure()["reordering"])
@@ -295,6 +298,45 @@ class Manager:
     def raw(self):
         """The underlying ``dd`` manager (for tests and diagnostics only)."""
         return self._bdd
+
+
+# CUDD's Cudd_ReorderingType values (cudd.h)
+REORDER_METHODS = {"group-sift": 14, "sift": 4, "sift-converge": 5, "symmetric-sift": 6,
+                   "lazy-sift": 20}
+_CUDD_C = {}
+
+
+def _cudd_autodyn(bdd, method: int) -> bool:
+    """``Cudd_AutodynEnable(manager, method)`` on a ``dd.cudd.BDD``, through ctypes.
+
+    ``dd.cudd`` exports CUDD's C functions but not the manager pointer: it is the first field of
+    the ``BDD`` object after the vtable pointer, followed by the ``vars`` attribute. That
+    layout is checked (the next field must be ``bdd.vars`` itself, and CUDD must report as many
+    variables as ``bdd.vars`` holds) before anything is called; otherwise nothing happens."""
+    import ctypes
+
+    try:
+        if "lib" not in _CUDD_C:
+            import dd.cudd
+
+            lib = ctypes.CDLL(dd.cudd.__file__)
+            lib.Cudd_ReadSize.restype = ctypes.c_int
+            lib.Cudd_ReadSize.argtypes = [ctypes.c_void_p]
+            lib.Cudd_AutodynEnable.restype = None
+            lib.Cudd_AutodynEnable.argtypes = [ctypes.c_void_p, ctypes.c_int]
+            _CUDD_C["lib"] = lib
+        lib = _CUDD_C["lib"]
+        word = ctypes.sizeof(ctypes.c_void_p)
+        base = id(bdd) + 2 * word + word  # PyObject_HEAD, vtable pointer
+        ptr = ctypes.c_void_p.from_address(base).value
+        if not ptr or ctypes.c_void_p.from_address(base + word).value != id(bdd.vars):
+            return False
+        if lib.Cudd_ReadSize(ptr) != len(bdd.vars):
+            return False
+        lib.Cudd_AutodynEnable(ptr, method)
+        return True
+    except (OSError, AttributeError, ValueError, ImportError):
+        return False
 
 
 class VarSet(tuple):

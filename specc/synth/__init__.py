@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from specc.bdd import Manager
+from specc.bdd import REORDER_METHODS, Manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.synth.solver import (
@@ -108,6 +108,8 @@ def _check_options(o: SynthOptions) -> None:
         bad("algorithm", o.algorithm, ("recycle", "plain"))
     if o.backend not in ("cudd", "autoref"):
         bad("BDD backend", o.backend, ("cudd", "autoref"))
+    if o.reorder_method not in REORDER_METHODS:
+        bad("reordering method", o.reorder_method, tuple(REORDER_METHODS))
     if not isinstance(o.init, InitMode):
         bad("init mode", o.init, [m.value for m in InitMode])
 
@@ -168,12 +170,17 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     secs = {"parse": game.meta.get("parse_seconds", 0.0)}
     opts = _resolve_auto(game, opts)
     dynamic = opts.reorder == "dynamic" or opts.algorithm == "plain"
-    mgr.set_reordering(dynamic and opts.backend == "cudd")
+    # CUDD's heuristic for dynamic reordering (CPU s, same run, lazy sifting vs dd.cudd's group
+    # sifting): robot_grid_gr_1 1.2-1.3 vs 1.6-2.1, gr_2 2.1-2.4 vs 2.8-3.2, gr_3 3.7-4.5 vs
+    # 6.4-7.2, amba_gr1_4 1.3-1.5 vs 1.8-1.9; sift-converge was as good on robot_grid gr_2/3
+    # but not on gr_1 or AMBA. The plain baseline keeps dd's default.
+    method = "group-sift" if opts.algorithm == "plain" else opts.reorder_method
+    mgr.set_reordering(dynamic and opts.backend == "cudd", method)
     try:
         sift_once = opts.reorder in ("sift-once-then-freeze", "managed") \
             and opts.algorithm != "plain" and opts.backend == "cudd"
         if sift_once:
-            mgr.set_reordering(True)  # sifting while building keeps big conjunctions small
+            mgr.set_reordering(True, method)  # sifting while building keeps conjunctions small
         rel = Relations(game, mgr, opts)
         if sift_once:
             mgr.reorder()

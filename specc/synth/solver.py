@@ -80,6 +80,7 @@ class SynthOptions:
     # 0: monolithic relations; >0: cluster size bound; None: CLUSTER_NODES under dynamic
     # reordering, else monolithic (see CLUSTER_NODES)
     cluster_nodes: int | None = None
+    reorder_method: str = "lazy-sift"  # CUDD's heuristic for dynamic reordering, see solve()
     reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
     reorder_min_nodes: int = 20_000  # ... and this many nodes
     group_primes: bool = True

@@ -143,3 +143,34 @@ def test_copy_to_another_manager_keeps_the_function(backend):
     for xs in itertools.product([False, True], repeat=3):
         env = dict(zip("xyz", xs))
         assert (a.let(env, u) == a.true) == (b.let(env, v) == b.true)
+
+
+@pytest.mark.parametrize("method", ["lazy-sift", "sift-converge", "group-sift"])
+def test_reordering_methods_keep_functions(method):
+    """CUDD's heuristic is set through its C API (dd.cudd only offers group sifting); the
+    status CUDD reports is the one asked for, and sifting under it keeps every function."""
+    import ctypes
+
+    from specc.bdd import _CUDD_C, REORDER_METHODS
+
+    mgr = Manager("cudd")
+    names = [f"v{i}" for i in range(8)]
+    mgr.declare(*names)
+    xs = [mgr.var(n) for n in names]
+    f = (xs[0] & xs[7]) | (xs[1] & xs[6]) | (xs[2] & xs[5]) | (xs[3] & xs[4])
+    before = mgr.count(f, names)
+    assert mgr.set_reordering(True, method)
+    if method != "group-sift":
+        lib = _CUDD_C["lib"]
+        lib.Cudd_ReorderingStatus.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int)]
+        word = ctypes.sizeof(ctypes.c_void_p)
+        ptr = ctypes.c_void_p.from_address(id(mgr.raw) + 3 * word).value
+        status = ctypes.c_int()
+        assert lib.Cudd_ReorderingStatus(ptr, ctypes.byref(status)) == 1
+        assert status.value == REORDER_METHODS[method]
+    g = mgr.true
+    for k in range(200):  # enough work to trigger automatic reordering
+        g = g & (xs[k % 8] | ~xs[(3 * k + 1) % 8] | xs[(5 * k + 2) % 8])
+    mgr.reorder()
+    assert mgr.count(f, names) == before
+    assert mgr.reordering()
