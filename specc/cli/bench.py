@@ -23,6 +23,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
                         default=None)
     parser.add_argument("--json", action="store_true", help="one JSON object per spec")
+    parser.add_argument("--order", choices=("blocked", "blocked_msb", "interleave", "env_first",
+                                            "split"), default=None,
+                        help="initial BDD variable order (expert; interleave: bits of related "
+                             "integers interleaved, see specc.bitblast.order)")
 
 
 def run(args) -> int:
@@ -36,6 +40,8 @@ def run(args) -> int:
     kw = {}
     if args.reorder:
         kw["reorder"] = args.reorder
+    if args.order:
+        kw["order"] = args.order
     with tempdir() as tmp:
         cases = file_cases(args.specs)
         if args.suite == "shared":

@@ -42,6 +42,10 @@ def add_arguments(parser) -> None:
                         help="with -o: write specc's own strategy JSON instead of SLUGS'")
     parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
                         default=None, help="BDD variable reordering policy (expert)")
+    parser.add_argument("--order", choices=("blocked", "blocked_msb", "interleave", "env_first",
+                                            "split"), default=None,
+                        help="initial BDD variable order (expert; interleave: bits of related "
+                             "integers interleaved, see specc.bitblast.order)")
     parser.add_argument("--stats-json", action="store_true",
                         help="print the statistics as one JSON object per game after the summary")
 
@@ -93,6 +97,8 @@ def run(args) -> int:
     kw = {}
     if args.reorder:
         kw["reorder"] = args.reorder
+    if args.order:
+        kw["order"] = args.order
     opts = SynthOptions(init=mode, strategy=strategy, bias_for_action=args.bias_for_action,
                         backend=args.backend, timeout=args.timeout, node_limit=args.node_limit,
                         **kw)

@@ -94,3 +94,12 @@ def test_bench_on_files(tmp_path, capsys):
     row = json.loads(capsys.readouterr().out.splitlines()[0])
     assert row["verdict"] == "realizable" and row["baseline_cpu"] is not None
     assert {"parse", "build", "fixpoint", "strategy", "peak_nodes"} <= set(row)
+
+
+@pytest.mark.parametrize("order", ["interleave", "blocked_msb", "split"])
+def test_order_option_keeps_the_verdict(tmp_path, capsys, order):
+    for text, code in ((REAL, 0), (UNREAL, 1)):
+        f = write(tmp_path, text)
+        assert main(["synth", f, "--order", order, "--strategy", "explicit"]) == code
+        assert capsys.readouterr().out.splitlines()[0] == ("REALIZABLE" if code == 0
+                                                           else "UNREALIZABLE")
