@@ -49,6 +49,15 @@ Implementation (``algorithm="recycle"``, the default):
   ``"sift-once-then-freeze"`` (sift after building the relations, then freeze) and ``"off"``
   force one policy.
 
+Measured and not kept (CPU s, same run, on robot_grid, AMBA, moving_obstacle, factory): renaming
+by ``Cudd_bddSwapVariables`` or ``Cudd_bddVarMap`` instead of dd's vector compose (within noise:
+profiles charged renames with the sifting they triggered); CUDD computed-table sizes 2^16-2^22
+(none better, 2^22 up to 40% slower); ``max_growth`` 1.05-1.5, ``max_swaps``, ``max_vars``
+(noise); sifting only between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but
+robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
+3-15 steps (mixed, 0.6-1.3x); building the relations with sifting off (factory_assembly did not
+finish in 10 minutes); cluster bounds below 1,000 nodes (robot_grid_gr_1 3x slower at 100).
+
 ``algorithm="plain"`` is the benchmark baseline: monolithic relations, one fused product per
 CPre, no iterate reuse, Jacobi outer loop, dynamic sifting on.
 """
