@@ -8,6 +8,16 @@
 // its room (they cannot use the stairs). Six belief regions (64 belief states), three per room.
 // Assumptions (Sec. VI-A): speed 1, 4-neighbourhood, never onto the standing robot, eventually
 // out of the way (see specc/domain/navigation.py for the exact fairness formula).
+//
+// Joint against individual belief (Sec. VI-F, IX-C: 34 min joint, 85 min individual). The paper
+// does not say whether its two mobile robots may change rooms; the rooms meet only at the stairs,
+// which wheeled robots cannot climb, so here each stays in its own room. Then the individual
+// beliefs range over disjoint regions (three each), the joint belief determines both, and the
+// two games are the same up to renaming: 28 state bits each (each obstacle numbered over its own
+// cells, belief bits only for the regions it may enter), 29,154,560 winning states, the same
+// 1,519-node strategy, the same time. The paper's gap needs obstacles that share regions (one
+// six-region belief per obstacle against one that forgets which obstacle is where):
+// `python bench/nav_bench.py --roaming` measures that variant.
 spec nav_two_rooms_2obs_joint;
 
 map two_rooms {
