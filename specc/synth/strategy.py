@@ -201,29 +201,62 @@ def _intern(ids: dict, packed: np.ndarray):
     E = packed.shape[0]
     if E == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    v = packed.view(np.dtype((np.void, packed.shape[1]))).ravel()
-    uniq, first, inv = np.unique(v, return_index=True, return_inverse=True)
+    w = packed.shape[1]
+    if w <= 8:
+        # rows as uint64: np.unique on integers is far faster than on void rows
+        wide = np.zeros((E, 8), dtype=np.uint8)
+        wide[:, :w] = packed
+        v = wide.view(np.uint64).ravel()
+    else:
+        v = packed.view(np.dtype((np.void, w))).ravel()
+    _, first, inv = np.unique(v, return_index=True, return_inverse=True)
     order = np.argsort(first, kind="stable")
-    uid = np.empty(len(uniq), dtype=np.int64)
+    uid = np.empty(len(first), dtype=np.int64)
     new_rows = []
     for u in order.tolist():
-        key = uniq[u].tobytes()
+        f = first[u]
+        key = packed[f].tobytes()
         c = ids.get(key)
         if c is None:
             c = len(ids)
             ids[key] = c
-            new_rows.append(first[u])
+            new_rows.append(f)
         uid[u] = c
     return uid[inv.ravel()], np.array(new_rows, dtype=np.int64)
 
 
+# average environment moves per node from which the joint (x', y') walk beats walking each
+# (x, y, x') row (measured: AMBA ~74 moves/node 15x faster joint; moving-obstacle ~14 and
+# gridgame ~4 slightly slower); both give the same rows
+JOINT_BRANCHING = 32
+
+
+def _not_total() -> SpeccError:
+    return SpeccError(Diagnostic(
+        "E0903", "internal: the symbolic strategy is not total on a reachable node",
+        help="this is a bug in specc; please report it with the input"))
+
+
 def _sort_rows(values: np.ndarray, first: np.ndarray | None = None) -> np.ndarray:
+    """Row order sorted by ``first``, then the columns of ``values`` (lexicographic, stable)."""
     keys = [values[:, c] for c in reversed(range(values.shape[1]))]
     if first is not None:
         keys.append(first)
     if not keys:
         return np.arange(values.shape[0])
-    return np.lexsort(keys)
+    if values.shape[0] == 0:
+        return np.zeros(0, dtype=np.int64)
+    # one mixed-radix integer key when it fits: the same (stable) order as lexsort, faster
+    key = np.zeros(values.shape[0], dtype=np.int64)
+    span = 1
+    for k in keys:
+        lo, hi = int(k.min()), int(k.max())
+        r = hi - lo + 1
+        if span * r >= 1 << 62:
+            return np.lexsort(keys)
+        key += (k.astype(np.int64) - lo) * span
+        span *= r
+    return np.argsort(key, kind="stable")
 
 
 def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
@@ -234,6 +267,8 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
         roots += [rel.env_init, sym.init_bdd]
     else:
         roots += [rel.env_init & rel.sys_init]
+    R_J = len(roots)
+    roots += [rel.env_trans & st for st in sym.strategies]
     graph = Graph(mgr.export(roots))
     L = _Layout(rel, graph)
     R_ENV, R_S, R_G = 0, 1, 1 + n
@@ -268,30 +303,50 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
 
     F = U
     Fg = np.zeros(len(U), dtype=np.int64)
+    klev = np.concatenate([L.XY, L.Xp])
+    flev = np.concatenate([L.Xp, L.Yp])
+    nxp = len(L.Xp)
     while len(F):
         lim.check(f"explicit strategy: {len(ids)} nodes")
-        par, xpb = graph.enumerate(R_ENV, F, L.XY, L.Xp)
-        E = len(par)
-        ypb = np.zeros((E, len(L.Yp)), dtype=np.uint8)
-        g2 = np.zeros(E, dtype=np.int64)
+        penv, xpe = graph.enumerate(R_ENV, F, L.XY, L.Xp)
+        joint = len(penv) >= JOINT_BRANCHING * len(F)
+        if joint:
+            n_env = np.bincount(penv, minlength=len(F))
+        parts = [(penv[:0], np.zeros((0, len(flev)), dtype=np.uint8), penv[:0])]
         for j in range(n):
-            m = np.nonzero(Fg[par] == j)[0]
-            if len(m) == 0:
-                continue
-            known = np.concatenate([F[par[m]], xpb[m]], axis=1)
-            klev = np.concatenate([L.XY, L.Xp])
-            p2, yb = graph.enumerate(R_S + j, known, klev, L.Yp)
-            if len(p2) != len(m):
-                raise SpeccError(Diagnostic(
-                    "E0903", "internal: the symbolic strategy is not total on a reachable node",
-                    help="this is a bug in specc; please report it with the input"))
-            ypb[m[p2]] = yb
-            full = np.concatenate([known[p2], yb], axis=1)
+            if joint:
+                # many moves per node: x' and y' together from ENV_TRANS & strategy_j, so a
+                # node's moves share their walk down to where they differ
+                m = np.nonzero(Fg == j)[0]
+                if len(m) == 0:
+                    continue
+                p2, b2 = graph.enumerate(R_J + j, F[m], L.XY, flev)
+                pj = m[p2]
+                if not np.array_equal(np.bincount(p2, minlength=len(m)), n_env[m]):
+                    raise _not_total()
+            else:
+                # few moves per node: walk each (x, y, x') through strategy_j
+                me = np.nonzero(Fg[penv] == j)[0]
+                if len(me) == 0:
+                    continue
+                known = np.concatenate([F[penv[me]], xpe[me]], axis=1)
+                p2, yb = graph.enumerate(R_S + j, known, klev, L.Yp)
+                if len(p2) != len(me):
+                    raise _not_total()
+                pj = penv[me]
+                b2 = np.concatenate([xpe[me], yb], axis=1)
+            full = np.concatenate([F[pj], b2], axis=1)
             adv = graph.evaluate(R_G + j, full, np.concatenate([klev, L.Yp]))
-            g2[m[p2]] = np.where(adv, (j + 1) % n, j)
+            parts.append((pj, b2, np.where(adv, (j + 1) % n, j)))
+        par = np.concatenate([q[0] for q in parts])
+        b2 = np.concatenate([q[1] for q in parts])
+        g2 = np.concatenate([q[2] for q in parts])
+        xpb, ypb = b2[:, :nxp], b2[:, nxp:]
         vin2 = L.decode(xpb, L.win)
         order = _sort_rows(vin2, par)
         par, xpb, ypb, g2, vin2 = par[order], xpb[order], ypb[order], g2[order], vin2[order]
+        if ((par[1:] == par[:-1]) & (xpb[1:] == xpb[:-1]).all(axis=1)).any():
+            raise _not_total()  # two answers to one move: the strategy is not deterministic
         gb = ((g2[:, None] >> np.arange(goal_bits)) & 1).astype(np.uint8)
         child, nr = _intern(ids, _packed(xpb, ypb, gb))
         if len(nr):

@@ -23,6 +23,22 @@ class Graph:
         self.hi = exp.hi
         self.lo_neg = exp.lo_neg
         self.hi_neg = exp.hi_neg
+        self._cone: dict = {}
+
+    def cone_levels(self, root: int) -> np.ndarray:
+        """Levels tested below root ``root`` (its support), sorted."""
+        got = self._cone.get(root)
+        if got is None:
+            seen = np.zeros(len(self.pos), dtype=bool)
+            front = np.array([self.exp.roots[root][0]], dtype=np.int64)
+            while len(front):
+                seen[front] = True
+                front = np.unique(np.concatenate([self.lo[front], self.hi[front]]))
+                front = front[~seen[front]]
+            seen[0] = False
+            got = np.unique(self.pos[np.nonzero(seen)[0]])
+            self._cone[root] = got
+        return got
 
     def enumerate(self, root: int, known: np.ndarray, known_levels: np.ndarray,
                   free_levels: np.ndarray):
@@ -33,6 +49,34 @@ class Graph:
         (K x len(free_levels), column order of ``free_levels``). The BDD must not depend on any
         level outside ``known_levels`` and ``free_levels``.
         """
+        known_levels = np.asarray(known_levels, dtype=np.int64)
+        M = known.shape[0]
+        used = np.nonzero(np.isin(known_levels, self.cone_levels(root)))[0]
+        if M < 2 or len(free_levels) > 62:
+            return self._walk(root, known, known_levels, free_levels)
+        # walk each distinct projection onto the root's support once (a frontier repeats them:
+        # ENV_TRANS often reads a few of the state bits)
+        proj = np.ascontiguousarray(known[:, used])
+        if len(used) <= 62:
+            key = proj.astype(np.int64) @ (np.int64(1) << np.arange(len(used), dtype=np.int64))
+        else:
+            pk = np.ascontiguousarray(np.packbits(proj, axis=1))
+            key = pk.view(np.dtype((np.void, pk.shape[1]))).ravel()
+        _, first, inv = np.unique(key, return_index=True, return_inverse=True)
+        if len(first) == M:
+            return self._walk(root, known, known_levels, free_levels)
+        inv = inv.ravel()
+        upar, ufb = self._walk(root, proj[first], known_levels[used], free_levels)
+        counts = np.bincount(upar, minlength=len(first))
+        starts = np.cumsum(counts) - counts
+        c = counts[inv]
+        total = int(c.sum())
+        parent = np.repeat(np.arange(M, dtype=np.int64), c)
+        src = np.repeat(starts[inv] - (np.cumsum(c) - c), c) + np.arange(total, dtype=np.int64)
+        return parent, ufb[src]
+
+    def _walk(self, root: int, known: np.ndarray, known_levels: np.ndarray,
+              free_levels: np.ndarray):
         node0, neg0 = self.exp.roots[root]
         M = known.shape[0]
         nf = len(free_levels)
@@ -46,9 +90,10 @@ class Graph:
         node = np.full(M, node0, dtype=np.int64)
         neg = np.full(M, bool(neg0), dtype=bool)
         code = np.zeros(M, dtype=np.int64)
+        dc = np.zeros(M, dtype=np.int64)
         if node0 == 0 and neg0:
             return row[:0], np.zeros((0, nf), dtype=np.uint8)
-        levels = sorted(set(np.unique(self.pos[1:]).tolist()) | set(free_levels.tolist()))
+        levels = sorted(set(self.cone_levels(root).tolist()) | set(free_levels.tolist()))
         for lev in levels:
             if len(row) == 0:
                 break
@@ -56,23 +101,25 @@ class Graph:
             at = p == lev
             if fcol[lev] >= 0:
                 bitv = np.int64(1) << np.int64(fcol[lev])
-                # rows testing lev: split by child; other rows: don't care, both values
+                if not at.any():
+                    dc |= bitv
+                    continue
+                # rows testing lev: split by child; other rows: don't care, expanded at the end
+                dc[~at] |= bitv
                 sel = node[at]
                 lo_n, hi_n = self.lo[sel], self.hi[sel]
                 lo_g = neg[at] ^ self.lo_neg[sel]
                 hi_g = neg[at] ^ self.hi_neg[sel]
-                dc = ~at
-                parts_row = [row[at], row[at], row[dc], row[dc]]
-                parts_node = [lo_n, hi_n, node[dc], node[dc]]
-                parts_neg = [lo_g, hi_g, neg[dc], neg[dc]]
-                parts_code = [code[at], code[at] | bitv, code[dc], code[dc] | bitv]
-                row = np.concatenate(parts_row)
-                node = np.concatenate(parts_node)
-                neg = np.concatenate(parts_neg)
-                code = np.concatenate(parts_code)
+                dcn = ~at
+                ra, ca, da = row[at], code[at], dc[at]
+                row = np.concatenate([ra, ra, row[dcn]])
+                node = np.concatenate([lo_n, hi_n, node[dcn]])
+                neg = np.concatenate([lo_g, hi_g, neg[dcn]])
+                code = np.concatenate([ca, ca | bitv, code[dcn]])
+                dc = np.concatenate([da, da, dc[dcn]])
                 keep = ~((node == 0) & neg)
                 if not keep.all():
-                    row, node, neg, code = row[keep], node[keep], neg[keep], code[keep]
+                    row, node, neg, code, dc = row[keep], node[keep], neg[keep], code[keep], dc[keep]
             elif at.any():
                 kc = kcol[lev]
                 if kc < 0:
@@ -83,7 +130,15 @@ class Graph:
                 neg[at] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
                 keep = ~((node == 0) & neg)
                 if not keep.all():
-                    row, node, neg, code = row[keep], node[keep], neg[keep], code[keep]
+                    row, node, neg, code, dc = row[keep], node[keep], neg[keep], code[keep], dc[keep]
+        # expand the don't-care bits (levels a row's path skipped)
+        for c in range(nf):
+            bitv = np.int64(1) << np.int64(c)
+            m = (dc & bitv) != 0
+            if m.any():
+                row = np.concatenate([row, row[m]])
+                code = np.concatenate([code, code[m] | bitv])
+                dc = np.concatenate([dc, dc[m]])
         # keep the rows in input order (stable), as callers group by parent
         order = np.argsort(row, kind="stable")
         row, code = row[order], code[order]
