@@ -22,7 +22,11 @@ Explicit tables are built over reachable nodes only, by a breadth-first search f
 nodes whose frontier is pushed through the exported BDDs with numpy (``specc.synth.walk``); node
 ids are BFS order, successors sorted by the next inputs.
 
-Counterstrategy (unrealizable games): from the dual fixpoint (``env_fixpoint``). Memory: the
+Counterstrategy (unrealizable games): from the dual fixpoint (``env_fixpoint``). Initial nodes:
+under the SLUGS reading the environment moves first, so it picks one initial x (the smallest
+losing one) and the table covers every initial y the system may answer; under the robotics
+reading no player picks the initial state (realizability asks that every state allowed by both
+inits wins), so the table starts from every losing one. Memory: the
 system goal j the environment blocks (``Node.goal``) and the environment liveness i it currently
 works towards (``Node.rank``). In stage k (the outer least fixpoint) and memory (j, i) the
 environment picks the lexicographically smallest x' that, whatever legal y' the system answers,
@@ -415,14 +419,12 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
             v = mgr.var(b)
             init_rel = init_rel & (v if val else ~v)
     else:
-        s0 = mgr.pick_min(rel.env_init & rel.sys_init & W,
-                          _msb_order(rel, rel.inputs, False) + _msb_order(rel, rel.outputs, False))
-        if s0 is None:
+        # robotics reading: every state allowed by both inits must be winning; the system picks
+        # none of them, so the counterstrategy answers each losing one (as the strategy table
+        # starts from each initial state), not one the environment would pick
+        init_rel = rel.env_init & rel.sys_init & W
+        if init_rel == mgr.false:
             raise SpeccError(Diagnostic("E0903", "internal: no losing initial state found"))
-        init_rel = mgr.true
-        for b, val in s0.items():
-            v = mgr.var(b)
-            init_rel = init_rel & (v if val else ~v)
     roots = [T, init_rel] + valid + [c for row in chosen for c in row] + list(rel.env_live)
     graph = Graph(mgr.export(roots))
     L = _Layout(rel, graph)
