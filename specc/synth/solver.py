@@ -27,6 +27,15 @@ Implementation (``algorithm="recycle"``, the default):
 - Fixpoint iterate recycling (as SLUGS): every nu X iterate is monotone in Z, so the X of
   (goal j, assumption i, Y-iteration r) from the previous Z iteration is a sound starting point
   (an over-approximation of the new greatest fixpoint) instead of TRUE.
+- Safety start: Z starts from the system's safety region S = nu S. CPre(S') instead of TRUE,
+  and every fresh nu X iterate (first round, or a Y layer the previous round never reached)
+  starts from S. Sound because W <= S, and every X fixpoint computed against Z <= S lies in S
+  (S | X is a post-fixpoint of CPre), so the X iteration from S is decreasing and reaches the
+  same greatest fixpoint: Z, every X, Y and the recorded layers are unchanged, only cheaper to
+  reach (robot_grid_gr_1 1,636 -> 777 CPre steps, gr_2 4,412 -> 2,563, gr_3 7,876 -> 5,138).
+- Skip unchanged goals: a goal whose Z is the one it was last solved against would reproduce
+  the same Y (already >= Z) and layers, so it is not recomputed (robot_grid_gr_3 5,138 -> 4,700
+  steps, amba_gr1_4 257 -> 245, amba_gr1_5 334 -> 310).
 - Gauss-Seidel outer loop: Z is narrowed after every goal, not once per round (same greatest
   fixpoint, fewer rounds).
 - Early exit: Z only shrinks, so once an initial condition fails against Z the game is
@@ -95,6 +104,8 @@ class SynthOptions:
     group_primes: bool = True
     distribute: bool = True  # exists y' over the disjunction: reuse E(G&Z' | Y') per Y step  # sift each bit together with its primed copy (CUDD groups)
     counterstrategy: bool = True  # compute the counterstrategy when unrealizable
+    skip_unchanged: bool = True  # skip a goal whose Z did not change since it was last solved
+    safety_start: bool = True  # start Z and fresh X iterates from nu S. CPre(S') (module doc)
     max_explicit_nodes: int | None = 5_000_000
 
 
@@ -344,11 +355,24 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
     plain = opts.algorithm == "plain"
     n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
     Z = mgr.true
+    top = mgr.true  # where a fresh nu X iterate starts
+    steps = 0
+    if not plain and opts.safety_start:
+        while True:
+            lim.check("fixpoint: safety region")
+            Zn = Z & rel.cpre(rel.primed(Z))
+            steps += 1
+            if Zn == Z:
+                break
+            Z = Zn
+        top = Z
     recycled: dict = {}
     converged: dict = {}
     layers = [None] * n_goals
+    # per goal, the Z it was last computed against: a goal whose Z has not changed since
+    # would reproduce the same Y (already >= Z) and the same layers, so it is skipped
+    last_Z: list = [None] * n_goals
     it = 0
-    steps = 0
     round_steps = []
     while True:
         it += 1
@@ -358,6 +382,9 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
         new_Z = mgr.true
         for j in range(n_goals):
             Zc = Z_round if plain else Z
+            if not plain and opts.skip_unchanged and last_Z[j] is not None and last_Z[j] == Zc:
+                continue
+            last_Z[j] = Zc
             Zp = rel.primed(Zc)
             if not plain and rel.sys_live[j] == mgr.true:
                 # a goal that always holds: the system only has to stay in Z (safety);
@@ -385,7 +412,7 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                     else:
                         prev = recycled.get(key)
                         if prev is None or (r >= len(prev) and not converged.get(j)):
-                            X = mgr.true
+                            X = top
                         else:
                             # the previous Y loop converged: its last X is the fixpoint value
                             X = prev[min(r, len(prev) - 1)]
