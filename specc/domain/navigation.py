@@ -472,12 +472,19 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     bnames_per = [bnames(i) if lay.belief != "none" else {} for i in range(len(lay.obstacles))]
     # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
     # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
-    for i in sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed)):
+    obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed))
+    for i in obs_order:
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
             variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[i].values())
     if lay.belief == "joint" and lay.obstacles:
-        variables.extend(Variable(b, BoolType(), Owner.SYS) for b in bnames_per[0].values())
+        # joint bits in the order of the first obstacle that may enter the region, as the
+        # individual bits are (so the two modes differ in meaning, not in variable order)
+        def first(k):
+            return min(r for r, i in enumerate(obs_order)
+                       if lay.region_cells[k] & lay.obstacles[i].allowed)
+        for k in sorted(bnames_per[0], key=lambda k: (first(k), k)):
+            variables.append(Variable(bnames_per[0][k], BoolType(), Owner.SYS))
 
 
     def group(v):
