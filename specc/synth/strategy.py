@@ -235,6 +235,17 @@ def _intern(ids: dict, packed: np.ndarray):
 JOINT_BRANCHING = 32
 
 
+def _lex_weights(w) -> np.ndarray:
+    """Per bit column (variables in order, each LSB first) the weight that makes the integer
+    order of the weighted sum the lexicographic order of the variables' values."""
+    cols = []
+    shift = sum(k for k, _ in w)
+    for k, _ in w:
+        shift -= k
+        cols.extend(1 << (shift + b) for b in range(k))
+    return np.array(cols, dtype=np.int64)
+
+
 def _not_total() -> SpeccError:
     return SpeccError(Diagnostic(
         "E0903", "internal: the symbolic strategy is not total on a reachable node",
@@ -271,9 +282,8 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
         roots += [rel.env_init, sym.init_bdd]
     else:
         roots += [rel.env_init & rel.sys_init]
-    R_J = len(roots)
-    roots += [rel.env_trans & st for st in sym.strategies]
     graph = Graph(mgr.export(roots))
+    jgraph = None  # ENV_TRANS & strategy_j, built when a frontier first needs the joint walk
     L = _Layout(rel, graph)
     R_ENV, R_S, R_G = 0, 1, 1 + n
     empty = np.zeros((1, 0), dtype=np.uint8)
@@ -310,6 +320,7 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
     klev = np.concatenate([L.XY, L.Xp])
     flev = np.concatenate([L.Xp, L.Yp])
     nxp = len(L.Xp)
+    lexw = _lex_weights(L.win) if nxp <= 40 else None
     while len(F):
         lim.check(f"explicit strategy: {len(ids)} nodes")
         penv, xpe = graph.enumerate(R_ENV, F, L.XY, L.Xp)
@@ -324,7 +335,10 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
                 m = np.nonzero(Fg == j)[0]
                 if len(m) == 0:
                     continue
-                p2, b2 = graph.enumerate(R_J + j, F[m], L.XY, flev)
+                if jgraph is None:
+                    jgraph = Graph(mgr.export([rel.env_trans & st for st in sym.strategies]))
+                    assert jgraph.level_of == graph.level_of  # no reordering in between
+                p2, b2 = jgraph.enumerate(j, F[m], L.XY, flev)
                 pj = m[p2]
                 if not np.array_equal(np.bincount(p2, minlength=len(m)), n_env[m]):
                     raise _not_total()
@@ -346,15 +360,25 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
         b2 = np.concatenate([q[1] for q in parts])
         g2 = np.concatenate([q[2] for q in parts])
         xpb, ypb = b2[:, :nxp], b2[:, nxp:]
-        vin2 = L.decode(xpb, L.win)
-        order = _sort_rows(vin2, par)
-        par, xpb, ypb, g2, vin2 = par[order], xpb[order], ypb[order], g2[order], vin2[order]
-        if ((par[1:] == par[:-1]) & (xpb[1:] == xpb[:-1]).all(axis=1)).any():
+        if lexw is not None and len(F) < 1 << (62 - nxp):
+            # (parent, x' value tuple) order as one integer: x' bits weighted so that the first
+            # input is most significant (values are bits + lower bound, order-preserving)
+            key = (par << nxp) | (xpb.astype(np.int64) @ lexw)
+            order = np.argsort(key, kind="stable")
+            key = key[order]
+            dup = key[1:] == key[:-1]
+        else:
+            order = _sort_rows(L.decode(xpb, L.win), par)
+            dup = None
+        par, xpb, ypb, g2 = par[order], xpb[order], ypb[order], g2[order]
+        if dup is None:
+            dup = (par[1:] == par[:-1]) & (xpb[1:] == xpb[:-1]).all(axis=1)
+        if dup.any():
             raise _not_total()  # two answers to one move: the strategy is not deterministic
         gb = ((g2[:, None] >> np.arange(goal_bits)) & 1).astype(np.uint8)
         child, nr = _intern(ids, _packed(xpb, ypb, gb))
         if len(nr):
-            node_in.extend(map(tuple, vin2[nr].tolist()))
+            node_in.extend(map(tuple, L.decode(xpb[nr], L.win).tolist()))
             node_out.extend(map(tuple, L.decode(ypb[nr], L.wout).tolist()))
             node_goal.extend(g2[nr].tolist())
         # successors of the frontier nodes, in frontier order
