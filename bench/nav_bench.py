@@ -14,6 +14,8 @@ included) instead of one per room, individual and joint belief. In the shipped r
 each obstacle's regions are disjoint from the other's, so the joint belief determines both
 individual ones and the two games are the same up to renaming; only when the obstacles share
 regions does the joint belief forget something (which obstacle is where) and can be cheaper.
+Measured (2 cores, load 4): individual 36 bits, 149.9 CPU s (fixpoint 89.8, symbolic strategy
+58.6), 167,421 strategy nodes; joint 30 bits, 149.3 s (87.3, 61.0), 136,448 nodes: ratio 1.0.
 """
 from __future__ import annotations
 

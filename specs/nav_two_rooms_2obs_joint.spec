@@ -17,7 +17,8 @@
 // cells, belief bits only for the regions it may enter), 29,154,560 winning states, the same
 // 1,519-node strategy, the same time. The paper's gap needs obstacles that share regions (one
 // six-region belief per obstacle against one that forgets which obstacle is where):
-// `python bench/nav_bench.py --roaming` measures that variant.
+// `python bench/nav_bench.py --roaming` measures that variant (both obstacles anywhere, 36
+// against 30 state bits): 150 against 149 CPU s, so even then not the paper's 0.4 here.
 spec nav_two_rooms_2obs_joint;
 
 map two_rooms {
