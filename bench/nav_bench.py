@@ -43,14 +43,15 @@ def roaming(belief: str):
 def run(name: str, dom, args) -> dict:
     c0 = time.process_time()
     lay = nav.layout(dom)
-    game = nav.build_game(lay, name, dom, var_order=args.order, compact=not args.old)
+    order = "legacy" if args.old else args.order
+    game = nav.build_game(lay, name, dom, var_order=order, compact=not args.old)
     c1 = time.process_time()
     opts = SynthOptions(strategy=args.strategy, progress=False, reorder=args.reorder)
     res = solve(game, opts)
     c2 = time.process_time()
     st = res.stats
     bits = sum(max(1, (len(v.domain) - 1).bit_length()) for v in game.variables)
-    return {"game": name, "encoding": "old" if args.old else "compact", "order": args.order,
+    return {"game": name, "encoding": "old" if args.old else "compact", "order": order,
             "reorder": args.reorder, "bits": bits, "realizable": res.realizable,
             "lower_cpu": round(c1 - c0, 2), "solve_cpu": round(c2 - c1, 2),
             "seconds": st["seconds"], "peak_nodes": st["peak_nodes"],
@@ -62,7 +63,8 @@ def run(name: str, dom, args) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("names", nargs="*", help="scenario names (specs/nav_*.spec stems)")
-    ap.add_argument("--old", action="store_true", help="the pre-compact encoding")
+    ap.add_argument("--old", action="store_true",
+                    help="the encoding and variable order before issue 4's second session")
     ap.add_argument("--order", default="robot_first", choices=nav.VAR_ORDERS)
     ap.add_argument("--reorder", default="auto")
     ap.add_argument("--strategy", default="explicit", choices=("none", "symbolic", "explicit"))

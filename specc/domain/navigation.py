@@ -440,15 +440,16 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     # nav_occlusion, 30.0 -> 16.6 s on the two-obstacle map, 70.8 -> 51.1 s on the hardware map):
     # every fixpoint iterate is split by the goal being pursued, and below it each half is a
     # function of the cells alone.
-    variables = []
-    ngoals = len(lay.goals)
-    if ngoals >= 2:
-        variables.append(Variable(G, IntType(0, ngoals - 1), Owner.SYS))
-    variables += [
+    # ("legacy": the order before these measurements, for bench/nav_bench.py --old)
+    variables = [
         Variable(R, IntType(0, n - 1), Owner.SYS),
         Variable(A, EnumType(ACTIONS), Owner.SYS),
         Variable(H, EnumType(DIRECTIONS), Owner.SYS),
     ]
+    ngoals = len(lay.goals)
+    if ngoals >= 2:
+        goal = Variable(G, IntType(0, ngoals - 1), Owner.SYS)
+        variables = variables + [goal] if var_order == "legacy" else [goal] + variables
     obs_names = [obs_var(o.name) for o in lay.obstacles]
     if compact:
         codes = [obstacle_codes(lay, i) for i in range(len(lay.obstacles))]
@@ -472,7 +473,8 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     bnames_per = [bnames(i) if lay.belief != "none" else {} for i in range(len(lay.obstacles))]
     # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
     # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
-    obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed))
+    obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed)
+                       if var_order != "legacy" else 0)
     for i in obs_order:
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
@@ -490,6 +492,8 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     def group(v):
         if var_order == "interleaved":  # robot, then each obstacle with its own belief
             return 0
+        if var_order == "legacy":
+            return 0 if v.name in (R, A, H, G) else 1 if v.name.startswith("obs_") else 2
         if v.name.startswith("obs_"):
             return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
         if v.name.startswith("belief_"):
@@ -499,7 +503,7 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     return variables, obs_names, codes, nvs, bnames_per
 
 
-VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved")
+VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved", "legacy")
 
 
 def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
