@@ -52,15 +52,18 @@ class Graph:
         known_levels = np.asarray(known_levels, dtype=np.int64)
         M = known.shape[0]
         used = np.nonzero(np.isin(known_levels, self.cone_levels(root)))[0]
-        if M < 2 or len(free_levels) > 62:
+        if M < 2 or len(free_levels) > 62 or len(used) == len(known_levels):
             return self._walk(root, known, known_levels, free_levels)
         # walk each distinct projection onto the root's support once (a frontier repeats them:
         # ENV_TRANS often reads a few of the state bits)
         proj = np.ascontiguousarray(known[:, used])
-        if len(used) <= 62:
-            key = proj.astype(np.int64) @ (np.int64(1) << np.arange(len(used), dtype=np.int64))
+        pk = np.packbits(proj, axis=1)
+        if pk.shape[1] <= 8:
+            wide = np.zeros((M, 8), dtype=np.uint8)
+            wide[:, :pk.shape[1]] = pk
+            key = wide.view(np.uint64).ravel()
         else:
-            pk = np.ascontiguousarray(np.packbits(proj, axis=1))
+            pk = np.ascontiguousarray(pk)
             key = pk.view(np.dtype((np.void, pk.shape[1]))).ravel()
         _, first, inv = np.unique(key, return_index=True, return_inverse=True)
         if len(first) == M:
