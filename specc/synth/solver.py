@@ -36,6 +36,10 @@ Implementation (``algorithm="recycle"``, the default):
 - Skip unchanged goals: a goal whose Z is the one it was last solved against would reproduce
   the same Y (already >= Z) and layers, so it is not recomputed (robot_grid_gr_3 5,138 -> 4,700
   steps, amba_gr1_4 257 -> 245, amba_gr1_5 334 -> 310).
+- E reuse: ``E = exists y'. SYS & ~A_i & X'`` depends on X alone, so the E that confirmed a
+  recycled X (and the E of the safety region, per assumption) is kept with it and reused by
+  the first step that starts from it (robot_grid_gr_2 2,585 -> 2,171 ``esys`` calls, 1.18 ->
+  1.10 CPU s; AMBA 3 259 -> 183 calls but the same esys time: the repeats were cache hits).
 - Gauss-Seidel outer loop: Z is narrowed after every goal, not once per round (same greatest
   fixpoint, fewer rounds).
 - Early exit: Z only shrinks, so once an initial condition fails against Z the game is
@@ -104,6 +108,7 @@ class SynthOptions:
     group_primes: bool = True
     distribute: bool = True  # exists y' over the disjunction: reuse E(G&Z' | Y') per Y step  # sift each bit together with its primed copy (CUDD groups)
     counterstrategy: bool = True  # compute the counterstrategy when unrealizable
+    reuse_e: bool = True  # reuse exists y'. SYS & ~A_i & X' of a recycled X (module doc)
     skip_unchanged: bool = True  # skip a goal whose Z did not change since it was last solved
     safety_start: bool = True  # start Z and fresh X iterates from nu S. CPre(S') (module doc)
     max_explicit_nodes: int | None = 5_000_000
@@ -367,6 +372,8 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
             Z = Zn
         top = Z
     recycled: dict = {}
+    recycled_E: dict = {}  # per recycled X: exists y'. SYS & ~A_i & X' (None if not computed)
+    E_top: dict = {}  # per assumption: exists y'. SYS & ~A_i & top'
     converged: dict = {}
     layers = [None] * n_goals
     # per goal, the Z it was last computed against: a goal whose Z has not changed since
@@ -408,36 +415,47 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                 for i in range(n_asm):
                     key = (j, i)
                     if plain:
-                        X = mgr.true
+                        X, E = mgr.true, None
                     else:
                         prev = recycled.get(key)
                         if prev is None or (r >= len(prev) and not converged.get(j)):
                             X = top
+                            E = E_top.get(i) if opts.reuse_e else None
                         else:
                             # the previous Y loop converged: its last X is the fixpoint value
-                            X = prev[min(r, len(prev) - 1)]
+                            k = min(r, len(prev) - 1)
+                            X = prev[k]
+                            E = recycled_E[key][k] if opts.reuse_e else None
                     nA = ~rel.env_live[i]
                     if not plain and nA == mgr.false:
                         # an assumption that always holds: waiting never helps, one step
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
                                   f"Y step {r + 1}")
                         X = rel.forall_env(A)
+                        E = None
                         steps += 1
                     while not (not plain and nA == mgr.false):
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
                                   f"Y step {r + 1}, assumption {i + 1}/{n_asm}")
-                        Xp = rel.primed(X)
                         if plain or not opts.distribute:
-                            Xn = rel.cpre(GZ | Yp | (nA & Xp))
+                            Xn = rel.cpre(GZ | Yp | (nA & rel.primed(X)))
                         else:
-                            Xn = rel.forall_env(A | rel.esys(nA & Xp))
+                            # E = exists y'. SYS & ~A_i & X' depends on X alone: the first
+                            # step from a recycled X (or from top) reuses the E computed with it
+                            if E is None:
+                                E = rel.esys(nA & rel.primed(X))
+                                if X is top and opts.reuse_e:
+                                    E_top[i] = E
+                            Xn = rel.forall_env(A | E)
                         steps += 1
                         if Xn == X:
                             break
                         X = Xn
+                        E = None
                     if not plain:
                         cur = recycled.setdefault(("new",) + key, [])
                         cur.append(X)
+                        recycled_E.setdefault(("new",) + key, []).append(E)
                     if record:
                         rec.append((r, i, X, Y))
                     Ynew = Ynew | X
@@ -454,6 +472,7 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                 converged[j] = conv
                 for i in range(n_asm):
                     recycled[(j, i)] = recycled.pop(("new", j, i))
+                    recycled_E[(j, i)] = recycled_E.pop(("new", j, i))
             layers[j] = rec
             if plain:
                 new_Z = new_Z & Y
