@@ -101,6 +101,19 @@ def file_cases(paths) -> list[Case]:
     return cases
 
 
+def _preload() -> None:
+    """Import what parsing and solving import lazily (``dd.cudd`` pulls in networkx: about
+    0.1 CPU s), so that no case pays it and a case's numbers do not depend on its position
+    in the run (the first case used to be charged it as build time)."""
+    import importlib
+
+    for name in ("dd.cudd", "specc.slugs", "specc.lang"):
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+
+
 def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
              baseline: bool = True, **opts) -> dict:
     from specc.diagnostics import SpeccError
@@ -108,6 +121,7 @@ def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
     from specc.synth import SynthOptions, solve
 
     row: dict = {"spec": case.name, "expected": case.expected, "slugs_cpu": case.slugs_cpu}
+    _preload()
     c = time.process_time()
     games = load_games(case.path)
     parse = time.process_time() - c
