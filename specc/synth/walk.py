@@ -97,9 +97,24 @@ class Graph:
         if node0 == 0 and neg0:
             return row[:0], np.zeros((0, nf), dtype=np.uint8)
         levels = sorted(set(self.cone_levels(root).tolist()) | set(free_levels.tolist()))
+        # rows that reached TRUE leave the walk; the free levels below are don't-cares
+        done = []
+        from_lev = {}  # free bits of the levels >= lev
+        acc = np.int64(0)
+        for lev in reversed(levels):
+            if fcol[lev] >= 0:
+                acc |= np.int64(1) << np.int64(fcol[lev])
+            from_lev[lev] = acc
         for lev in levels:
             if len(row) == 0:
                 break
+            fin = node == 0
+            if fin.any():
+                done.append((row[fin], code[fin], dc[fin] | from_lev[lev]))
+                k = ~fin
+                row, node, neg, code, dc = row[k], node[k], neg[k], code[k], dc[k]
+                if len(row) == 0:
+                    break
             p = self.pos[node]
             at = p == lev
             if fcol[lev] >= 0:
@@ -134,6 +149,10 @@ class Graph:
                 keep = ~((node == 0) & neg)
                 if not keep.all():
                     row, node, neg, code, dc = row[keep], node[keep], neg[keep], code[keep], dc[keep]
+        if done:
+            row = np.concatenate([row] + [d[0] for d in done])
+            code = np.concatenate([code] + [d[1] for d in done])
+            dc = np.concatenate([dc] + [d[2] for d in done])
         # expand the don't-care bits (levels a row's path skipped)
         for c in range(nf):
             bitv = np.int64(1) << np.int64(c)
