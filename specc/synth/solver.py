@@ -33,6 +33,8 @@ Implementation (``algorithm="recycle"``, the default):
   (S | X is a post-fixpoint of CPre), so the X iteration from S is decreasing and reaches the
   same greatest fixpoint: Z, every X, Y and the recorded layers are unchanged, only cheaper to
   reach (robot_grid_gr_1 1,636 -> 777 CPre steps, gr_2 4,412 -> 2,563, gr_3 7,876 -> 5,138).
+  The initial condition is checked after every step of it (early exit), and goals that
+  always hold count as solved against S (no confirming step: safety games keep their count).
 - Skip unchanged goals: a goal whose Z is the one it was last solved against would reproduce
   the same Y (already >= Z) and layers, so it is not recomputed (robot_grid_gr_3 5,138 -> 4,700
   steps, amba_gr1_4 257 -> 245, amba_gr1_5 334 -> 310).
@@ -370,8 +372,9 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
             if Zn == Z:
                 break
             Z = Zn
+            if early_exit and not init_ok(rel, Z, opts.init):
+                return Fixpoint(Z, [None] * n_goals, 0, steps, False, complete=False)
         top = Z
-    recycled: dict = {}
     recycled_E: dict = {}  # per recycled X: exists y'. SYS & ~A_i & X' (None if not computed)
     E_top: dict = {}  # per assumption: exists y'. SYS & ~A_i & top'
     converged: dict = {}
@@ -379,6 +382,13 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
     # per goal, the Z it was last computed against: a goal whose Z has not changed since
     # would reproduce the same Y (already >= Z) and the same layers, so it is skipped
     last_Z: list = [None] * n_goals
+    if not plain and opts.safety_start:
+        # Z = S is a fixpoint of Z & CPre(Z'): a goal that always holds is solved already
+        for j, g in enumerate(rel.sys_live):
+            if g == mgr.true:
+                last_Z[j] = Z
+                layers[j] = [] if record else None
+    recycled: dict = {}
     it = 0
     round_steps = []
     while True:
