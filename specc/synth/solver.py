@@ -72,6 +72,15 @@ profiles charged renames with the sifting they triggered); CUDD computed-table s
 robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
 3-15 steps (mixed, 0.6-1.3x); building the relations with sifting off (factory_assembly did not
 finish in 10 minutes); cluster bounds below 1,000 nodes (robot_grid_gr_1 3x slower at 100).
+Also not kept (fixpoint levers, AMBA 3 unless named): keeping a layer's X when its
+``A = E(G&Z' | Y')`` equals the previous round's (never equal on robot_grid 1/2 or AMBA 3:
+no step saved); quantifying the primed variables no cluster mentions inside the first
+product instead of a separate ``exist`` (fixpoint 1.37-1.44 vs 0.94-1.30 s); ``~A_i &
+E(X')`` instead of ``E(~A_i & X')`` when ``A_i`` is unprimed (min 1.25 vs 1.03); restricting
+the argument of ``E`` to the safety region (7.6-8.6 vs 1.1-1.2); clusters of 700 or 300
+nodes (AMBA 3 0.88 -> 1.32 / 1.15, AMBA 4 1.86 -> 2.53 / 2.80); raising CUDD's
+next-reordering threshold after the build (50k nodes: 1.2-1.5 vs 0.78-1.04; 200k: 6.3-7.0;
+lowering it to 4,000: 1.4).
 
 ``algorithm="plain"`` is the benchmark baseline: monolithic relations, one fused product per
 CPre, no iterate reuse, Jacobi outer loop, dynamic sifting on.
