@@ -108,8 +108,8 @@ def _check_options(o: SynthOptions) -> None:
         bad("algorithm", o.algorithm, ("recycle", "plain"))
     if o.backend not in ("cudd", "autoref"):
         bad("BDD backend", o.backend, ("cudd", "autoref"))
-    if o.reorder_method not in REORDER_METHODS:
-        bad("reordering method", o.reorder_method, tuple(REORDER_METHODS))
+    if o.reorder_method != "auto" and o.reorder_method not in REORDER_METHODS:
+        bad("reordering method", o.reorder_method, ("auto",) + tuple(REORDER_METHODS))
     if not isinstance(o.init, InitMode):
         bad("init mode", o.init, [m.value for m in InitMode])
 
@@ -152,6 +152,18 @@ def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
     return dataclasses.replace(opts, reorder="dynamic")
 
 
+def _reorder_method(game: Game, opts: SynthOptions) -> str:
+    if opts.reorder_method != "auto":
+        return opts.reorder_method
+    from specc.bitblast import nbits
+    from specc.ir import BoolType
+
+    def bits(vs):
+        return sum(1 if isinstance(v.type, BoolType) else nbits(len(v.domain)) for v in vs)
+
+    return "sift" if bits(game.outputs) > bits(game.inputs) else "lazy-sift"
+
+
 def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     opts = options or SynthOptions()
     _check_options(opts)
@@ -174,7 +186,17 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     # sifting): robot_grid_gr_1 1.2-1.3 vs 1.6-2.1, gr_2 2.1-2.4 vs 2.8-3.2, gr_3 3.7-4.5 vs
     # 6.4-7.2, amba_gr1_4 1.3-1.5 vs 1.8-1.9; sift-converge was as good on robot_grid gr_2/3
     # but not on gr_1 or AMBA. The plain baseline keeps dd's default.
-    method = "group-sift" if opts.algorithm == "plain" else opts.reorder_method
+    # "auto" (the default): CUDD's plain sifting when the game has more output bits than input
+    # bits (AMBA), lazy sifting otherwise. CPU s, parse + build + fixpoint, `specc bench`
+    # min of 3-4 runs alternating with the previous lazy-only engine, load 0.8-1.9 on 2 CPUs:
+    # amba_gr1_3 0.60-0.61 vs 0.76-1.02 (every run pair), amba_gr1_4 1.59-2.08 vs 1.40-1.89
+    # (mixed: within noise), amba_gr1_5 4.74-5.42 vs 4.68-4.91 (within noise). Input-heavy
+    # games keep lazy sifting: robot_grid_gr_2 1.28-1.48 with sift vs 0.99-1.05 lazy. Sifting
+    # only while building, lazy in the fixpoint: amba_gr1_3 0.66, amba_gr1_4 1.56-2.17,
+    # amba_gr1_5 6.05 (not better). CUDD's linear sifting (AMBA 3 in 0.09 s, CUDD then
+    # reporting nodes still referenced at shutdown) is not used: it replaces variables by XOR
+    # combinations, which named quantification does not track (not investigated further).
+    method = "group-sift" if opts.algorithm == "plain" else _reorder_method(game, opts)
     mgr.set_reordering(dynamic and opts.backend == "cudd", method)
     try:
         sift_once = opts.reorder in ("sift-once-then-freeze", "managed") \

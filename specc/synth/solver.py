@@ -62,7 +62,10 @@ Implementation (``algorithm="recycle"``, the default):
   ``specc.bitblast.order`` interleaves with a compared partner: those keep that interleaved
   order with reordering off (moving_obstacle: 1.6-2.4x faster than sifting). ``"dynamic"``,
   ``"sift-once-then-freeze"`` (sift after building the relations, then freeze) and ``"off"``
-  force one policy.
+  force one policy. Under dynamic reordering, ``reorder_method="auto"`` picks CUDD's plain
+  sifting for games with more output than input bits (AMBA: amba_gr1_3 0.76-1.02 -> 0.60-0.61
+  CPU s, amba_gr1_4/5 within noise) and lazy sifting otherwise (robot_grid_gr_2 0.99-1.05 with
+  lazy, 1.28-1.48 with plain sifting); numbers in ``solve()``.
 
 Measured and not kept (CPU s, same run, on robot_grid, AMBA, moving_obstacle, factory): renaming
 by ``Cudd_bddSwapVariables`` or ``Cudd_bddVarMap`` instead of dd's vector compose (within noise:
@@ -113,7 +116,7 @@ class SynthOptions:
     # 0: monolithic relations; >0: cluster size bound; None: CLUSTER_NODES under dynamic
     # reordering, else monolithic (see CLUSTER_NODES)
     cluster_nodes: int | None = None
-    reorder_method: str = "lazy-sift"  # CUDD's heuristic for dynamic reordering, see solve()
+    reorder_method: str = "auto"  # CUDD's heuristic for dynamic reordering, see solve()
     reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
     reorder_min_nodes: int = 20_000  # ... and this many nodes
     group_primes: bool = True
