@@ -119,8 +119,8 @@ class SynthOptions:
     reorder_method: str = "auto"  # CUDD's heuristic for dynamic reordering, see solve()
     reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
     reorder_min_nodes: int = 20_000  # ... and this many nodes
-    group_primes: bool = True
-    distribute: bool = True  # exists y' over the disjunction: reuse E(G&Z' | Y') per Y step  # sift each bit together with its primed copy (CUDD groups)
+    group_primes: bool = True  # sift each bit together with its primed copy (CUDD groups)
+    distribute: bool = True  # exists y' over the disjunction: reuse E(G&Z' | Y') per Y step
     counterstrategy: bool = True  # compute the counterstrategy when unrealizable
     reuse_e: bool = True  # reuse exists y'. SYS & ~A_i & X' of a recycled X (module doc)
     skip_unchanged: bool = True  # skip a goal whose Z did not change since it was last solved
