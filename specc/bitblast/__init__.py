@@ -54,6 +54,21 @@ def nbits(size: int) -> int:
     return max(1, (size - 1).bit_length())
 
 
+def var_bits(v: Variable) -> int:
+    """How many state bits encode ``v`` (offset binary over its range, as BitBlaster declares)."""
+    lo, hi = _var_range(v.type)
+    return nbits(hi - lo + 1)
+
+
+def bits_cube(mgr: Manager, names: Sequence[str], u: int):
+    """The BDD of the bits ``names`` (least significant first) spelling the unsigned ``u``."""
+    r = mgr.true
+    for i in reversed(range(len(names))):
+        x = mgr.var(names[i])
+        r = r & (x if (u >> i) & 1 else ~x)
+    return r
+
+
 def _var_range(t) -> tuple[int, int]:
     if isinstance(t, BoolType):
         return 0, 1
@@ -172,12 +187,7 @@ class BitBlaster:
         u = value - self.lo[v.name]
         if not 0 <= u < self.size[v.name]:
             return self.mgr.false
-        names = (self.pbits if primed else self.bits)[v.name]
-        r = self.mgr.true
-        for i in reversed(range(len(names))):
-            x = self.mgr.var(names[i])
-            r = r & (x if (u >> i) & 1 else ~x)
-        return r
+        return bits_cube(self.mgr, (self.pbits if primed else self.bits)[v.name], u)
 
     def assignment(self, values: dict[str, int], primed: bool = False) -> dict[str, bool]:
         """Bit assignment (BDD variable name -> bool) for source-level values."""

@@ -108,13 +108,12 @@ def interleaved_words(variables: Sequence[Variable], formulas: Iterable[Expr],
 
 def paired_share(variables: Sequence[Variable], formulas: Sequence[Expr]) -> float:
     """Share of the state bits that ``interleaved_words`` pairs with a partner."""
-    from specc.bitblast import nbits
+    from specc.bitblast import var_bits
 
     groups = word_groups(variables)
 
     def width(w):
-        return sum(1 if isinstance(v.type, BoolType) else nbits(len(v.domain))
-                   for v in groups[w])
+        return sum(var_bits(v) for v in groups[w])
 
     total = sum(width(w) for w in groups)
     _, paired = interleaved_words(variables, formulas, width)

@@ -1136,11 +1136,12 @@ def _dedupe(diags):
 def load_games(path: str, warnings: list | None = None) -> list:
     """The games of ``path``; its warnings are appended to ``warnings`` when given."""
     ck, domain, game = _analyse(str(path), with_games=True)
-    errors = [d for d in _dedupe(ck.diags) if d.severity is Severity.ERROR]
+    diags = _dedupe(ck.diags)
+    errors = [d for d in diags if d.severity is Severity.ERROR]
     if warnings is not None:
-        warnings.extend(d for d in _dedupe(ck.diags) if d.severity is not Severity.ERROR)
+        warnings.extend(d for d in diags if d.severity is not Severity.ERROR)
     if errors or game is None:
-        raise SpeccError(errors or _dedupe(ck.diags), exit_code=1)
+        raise SpeccError(errors or diags, exit_code=1)
     games = [game]
     if domain is not None and domain.locomotion is not None:
         try:

@@ -116,12 +116,11 @@ def _check_options(o: SynthOptions) -> None:
 
 def word_level_share(game: Game) -> float:
     """Share of the state bits that belong to integer/enum variables of 3 or more bits."""
-    from specc.bitblast import nbits
-    from specc.ir import BoolType
+    from specc.bitblast import var_bits
 
     total = wide = 0
     for v in game.variables:
-        k = 1 if isinstance(v.type, BoolType) else nbits(len(v.domain))
+        k = var_bits(v)
         total += k
         if k >= 3:
             wide += k
@@ -155,11 +154,10 @@ def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
 def _reorder_method(game: Game, opts: SynthOptions) -> str:
     if opts.reorder_method != "auto":
         return opts.reorder_method
-    from specc.bitblast import nbits
-    from specc.ir import BoolType
+    from specc.bitblast import var_bits
 
     def bits(vs):
-        return sum(1 if isinstance(v.type, BoolType) else nbits(len(v.domain)) for v in vs)
+        return sum(var_bits(v) for v in vs)
 
     return "sift" if bits(game.outputs) > bits(game.inputs) else "lazy-sift"
 

@@ -32,6 +32,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Optional
 
+from specc.bitblast import bits_cube
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Clause, Game, InitMode, Variable
 from specc.ir.printer import to_text
@@ -259,21 +260,13 @@ def _map_old_region(d, res_new, res_old, old: Game, new: Game, W_old):
         inverse = {b: a for a, b in maps[v.name].items()}
         if len(inverse) != len(maps[v.name]):
             raise AssertionError(f"value map of {v.name} is not injective")
-        cubes = {b: _cube(om, nb.bits[v.name], b - nb.lo[v.name]) for b in inverse}
+        cubes = {b: bits_cube(om, nb.bits[v.name], b - nb.lo[v.name]) for b in inverse}
         in_image.append(om.disj(cubes.values()))
         lo = ob.lo[v.name]
         for i, name in enumerate(ob.bits[v.name]):
             subst[name] = om.disj(c for b, c in cubes.items() if ((inverse[b] - lo) >> i) & 1)
     mapped = om.let(subst, W) & om.conj(in_image)
     return om.copy_to(mapped, rel_n.mgr) & rel_n.dom_x & rel_n.dom_y
-
-
-def _cube(mgr, bits, u: int):
-    r = mgr.true
-    for i, name in enumerate(bits):
-        x = mgr.var(name)
-        r = r & (x if (u >> i) & 1 else ~x)
-    return r
 
 
 def _compare(d, mgr, rel_n, W_new, W_old_mapped, new):
