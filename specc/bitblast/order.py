@@ -20,12 +20,13 @@ import re
 from collections import defaultdict
 from typing import Iterable, Sequence
 
-from specc.ir.expr import Expr, Var
+from specc.ir.expr import Cmp, Expr, Var
 from specc.ir.types import BoolType, Variable
 
 __all__ = ["word_groups", "relations", "interleaved_words"]
 
 _MANY = frozenset((" 1", " 2", " 3"))  # stands for any support of 3+ words
+_ORDER_OPS = frozenset(("<", "<=", ">", ">="))
 _SLUGS_BIT = re.compile(r"^(.*)@(\d+)(?:\.-?\d+\.-?\d+)?$")
 
 
@@ -62,11 +63,24 @@ def relations(formulas: Iterable[Expr], word_of: dict[str, str]) -> dict[tuple[s
                 s = frozenset().union(*(support[id(c)] for c in node.children()))
                 if len(s) > 2:  # only 1- and 2-word supports matter: keep the sets small
                     s = _MANY
-                elif len(s) == 2:
+                elif len(s) == 2 and _relates(node, s):
                     a, b = sorted(s)
                     weight[(a, b)] += 1
             support[id(node)] = s
     return dict(weight)
+
+
+def _relates(node: Expr, words: frozenset) -> bool:
+    """Whether a node over exactly two words relates them. Between SLUGS bit groups any node
+    does (their comparisons arrive compiled to Boolean formulas); between word-level variables
+    only an order comparison does (``robx < obsx + 2``): the regions such constraints carve
+    (distances) are linear in an interleaved order and exponential in a blocked one, while a
+    Boolean combination of separate constraints (``ox' = ox | oy' = oy``) or an equality
+    between words (a collision, ``ox' = rx``) is not (gridgame, word-level, runs 4x slower
+    with ox~rx interleaved than blocked)."""
+    if any(w.endswith("@") for w in words):
+        return True
+    return isinstance(node, Cmp) and node.op in _ORDER_OPS
 
 
 def interleaved_words(variables: Sequence[Variable], formulas: Iterable[Expr],

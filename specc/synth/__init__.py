@@ -137,8 +137,12 @@ def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
     formulas = [c.expr for c in game.env_safety + game.sys_safety]
     if word_level_share(game) >= 0.5:
         # word-level games keep the blocked MSB-first order: gridgame N=24 took 1.65 s so, 1.8 s
-        # with ox~oy/rx~ry interleaved and 6.8 s with ox~rx/oy~ry (CPU s, reordering off)
+        # with ox~oy/rx~ry interleaved and 6.8 s with ox~rx/oy~ry (CPU s, reordering off) ...
         order = "blocked_msb" if opts.order == "blocked" else opts.order
+        if opts.order == "blocked" and paired_share(game.variables, formulas) >= 0.5:
+            # ... unless most bits are words related by order comparisons (robx < obsx + 2):
+            # moving_obstacle_24x24_7.structuredslugs > 120 s blocked, 0.52 s interleaved
+            order = "interleave"
         return dataclasses.replace(opts, reorder="off", order=order)
     if opts.order == "blocked" and any(w.endswith("@") for w in word_groups(game.variables)) \
             and paired_share(game.variables, formulas) >= 0.5:

@@ -59,3 +59,23 @@ def test_words_without_bits_to_pair_keep_declaration_order():
           Variable("n", IntType(0, 1), Owner.SYS)]
     units, paired = interleaved_words(vs, [Cmp("==", Var("a"), Var("b"))], lambda w: 1)
     assert units == [["a"], ["b"], ["n"]] and paired == []
+
+
+def test_word_level_words_pair_only_through_order_comparisons():
+    # robx < obsx + 2 (a distance) pairs the words; an equality between words (a collision)
+    # or a Boolean combination of separate constraints over both does not
+    ox, rx = Variable("obsx", IntType(0, 31), Owner.ENV), Variable("robx", IntType(0, 31), Owner.SYS)
+    oy, ry = Variable("obsy", IntType(0, 31), Owner.ENV), Variable("roby", IntType(0, 31), Owner.SYS)
+    vs = [ox, oy, rx, ry]
+
+    def width(w):
+        return 5
+
+    dist = Cmp("<", Var("robx"), Arith("+", Var("obsx"), Const(2)))
+    units, paired = interleaved_words(vs, [dist], width)
+    assert sorted(paired) == ["obsx", "robx"]
+    assert ["obsx", "robx"] in units
+    collide = Cmp("==", Var("obsx", primed=True), Var("robx"))
+    both = Or((Cmp("==", Var("obsx"), Const(1)), Cmp("==", Var("obsy"), Const(1))))
+    assert interleaved_words(vs, [collide, both, collide], width)[1] == []
+    assert paired_share(vs, [dist, Cmp(">=", Var("roby"), Var("obsy"))]) == 1.0

@@ -96,3 +96,28 @@ def test_gridgame_strategy_and_counterstrategy(tmp_path, home):
         assert r.realizable == home
         assert r.strategy.kind == ("strategy" if home else "counterstrategy")
         assert check(g, r.strategy) == []
+
+
+def _twins():
+    """The .structuredslugs sources of the moving_obstacle .slugsin files up to 24x24 (word-level
+    integers where the .slugsin has SLUGS' bit groups): same game, so SLUGS' verdict."""
+    out = []
+    for e in SPECS:
+        f = e["file"]
+        if "moving_obstacle_" in f and f.endswith(".slugsin") \
+                and any(f"_{n}x{n}_" in f for n in (8, 16, 24)):
+            out.append(pytest.param(e, id=f.replace(".slugsin", ".structuredslugs")))
+    return out
+
+
+@pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
+@pytest.mark.parametrize("entry", _twins())
+def test_word_level_twins_agree(entry):
+    """Word-level moving_obstacle games get the interleaved order automatically (they took
+    > 120 s blocked at 24x24, 0.4 s interleaved)."""
+    path = BENCH / "specs" / entry["file"].replace(".slugsin", ".structuredslugs")
+    if not path.is_file():
+        pytest.skip(f"{path.name} is not in ../shared/bench")
+    (g,) = load_games(str(path))
+    r = solve(g, SynthOptions(strategy="none", progress=False))
+    assert ("realizable" if r.realizable else "unrealizable") == entry["verdict"]
