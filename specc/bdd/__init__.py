@@ -44,6 +44,7 @@ class Manager:
             self._or_forall = None
             self._count_nodes = None
         self._mod = mod
+        self._ptr = None  # CUDD's DdManager pointer, read on first use (reorderings())
         self._names: list[str] = []
         self.true = self._bdd.true
         self.false = self._bdd.false
@@ -221,8 +222,24 @@ class Manager:
             u.dag_size for u in nodes)
 
     def node_count(self) -> int:
-        """Nodes currently held by the manager (live plus not yet collected, for CUDD)."""
+        """Nodes currently held by the manager (live plus not yet collected, for CUDD).
+
+        CUDD's count first empties its death row (recently freed nodes it could revive): called
+        after every fixpoint step this made AMBA 3 twice as slow. Polling uses ``live_nodes``."""
         return len(self._bdd)
+
+    def live_nodes(self) -> int:
+        """Nodes in the unique table that are not dead (CUDD: keys - dead, no side effects;
+        the death row's nodes count as live). Cheap enough to poll after every step."""
+        if self.backend == "cudd" and self._cudd_ptr():
+            lib = _cudd_lib()
+            return int(lib.Cudd_ReadKeys(self._ptr)) - int(lib.Cudd_ReadDead(self._ptr))
+        return len(self._bdd)
+
+    def _cudd_ptr(self):
+        if self._ptr is None:
+            self._ptr = _cudd_manager(self._bdd) or 0
+        return self._ptr
 
     def peak_nodes(self) -> int:
         if self.backend == "cudd":
@@ -260,6 +277,15 @@ class Manager:
         if on and self.backend == "cudd" and method != "group-sift":
             return _cudd_autodyn(self._bdd, REORDER_METHODS[method])
         return True
+
+    def reorderings(self) -> int:
+        """How many times the variables were reordered so far (0 for ``autoref``). Cheap: the
+        solver polls it after every fixpoint step."""
+        if self.backend != "cudd":
+            return 0
+        if self._cudd_ptr():
+            return int(_cudd_lib().Cudd_ReadReorderings(self._ptr))
+        return int(self.statistics().get("n_reorderings", 0))
 
     def reordering(self) -> bool:
         return bool(self._bdd.configure()["reordering"])
@@ -306,37 +332,58 @@ REORDER_METHODS = {"group-sift": 14, "sift": 4, "sift-converge": 5, "symmetric-s
 _CUDD_C = {}
 
 
-def _cudd_autodyn(bdd, method: int) -> bool:
-    """``Cudd_AutodynEnable(manager, method)`` on a ``dd.cudd.BDD``, through ctypes.
+def _cudd_lib():
+    """CUDD's C functions from the ``dd.cudd`` extension module (ctypes), loaded once."""
+    import ctypes
+
+    if "lib" not in _CUDD_C:
+        import dd.cudd
+
+        lib = ctypes.CDLL(dd.cudd.__file__)
+        lib.Cudd_ReadSize.restype = ctypes.c_int
+        lib.Cudd_ReadSize.argtypes = [ctypes.c_void_p]
+        lib.Cudd_AutodynEnable.restype = None
+        lib.Cudd_AutodynEnable.argtypes = [ctypes.c_void_p, ctypes.c_int]
+        lib.Cudd_ReadReorderings.restype = ctypes.c_uint
+        lib.Cudd_ReadReorderings.argtypes = [ctypes.c_void_p]
+        for f in ("Cudd_ReadKeys", "Cudd_ReadDead"):
+            getattr(lib, f).restype = ctypes.c_uint
+            getattr(lib, f).argtypes = [ctypes.c_void_p]
+        _CUDD_C["lib"] = lib
+    return _CUDD_C["lib"]
+
+
+def _cudd_manager(bdd):
+    """The ``DdManager *`` of a ``dd.cudd.BDD``, or None when its layout is not the expected one.
 
     ``dd.cudd`` exports CUDD's C functions but not the manager pointer: it is the first field of
     the ``BDD`` object after the vtable pointer, followed by the ``vars`` attribute. That
     layout is checked (the next field must be ``bdd.vars`` itself, and CUDD must report as many
-    variables as ``bdd.vars`` holds) before anything is called; otherwise nothing happens."""
+    variables as ``bdd.vars`` holds) before the pointer is returned."""
     import ctypes
 
     try:
-        if "lib" not in _CUDD_C:
-            import dd.cudd
-
-            lib = ctypes.CDLL(dd.cudd.__file__)
-            lib.Cudd_ReadSize.restype = ctypes.c_int
-            lib.Cudd_ReadSize.argtypes = [ctypes.c_void_p]
-            lib.Cudd_AutodynEnable.restype = None
-            lib.Cudd_AutodynEnable.argtypes = [ctypes.c_void_p, ctypes.c_int]
-            _CUDD_C["lib"] = lib
-        lib = _CUDD_C["lib"]
+        lib = _cudd_lib()
         word = ctypes.sizeof(ctypes.c_void_p)
         base = id(bdd) + 2 * word + word  # PyObject_HEAD, vtable pointer
         ptr = ctypes.c_void_p.from_address(base).value
         if not ptr or ctypes.c_void_p.from_address(base + word).value != id(bdd.vars):
-            return False
+            return None
         if lib.Cudd_ReadSize(ptr) != len(bdd.vars):
-            return False
-        lib.Cudd_AutodynEnable(ptr, method)
-        return True
+            return None
+        return ptr
     except (OSError, AttributeError, ValueError, ImportError):
+        return None
+
+
+def _cudd_autodyn(bdd, method: int) -> bool:
+    """``Cudd_AutodynEnable(manager, method)`` on a ``dd.cudd.BDD`` (see ``_cudd_manager``);
+    False (nothing called) when the manager pointer cannot be read safely."""
+    ptr = _cudd_manager(bdd)
+    if ptr is None:
         return False
+    _cudd_lib().Cudd_AutodynEnable(ptr, method)
+    return True
 
 
 class VarSet(tuple):

@@ -13,7 +13,7 @@ from specc.bdd import REORDER_METHODS, Manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.synth.solver import (
-    Relations, SynthOptions, _Limits, env_fixpoint, gr1_fixpoint,
+    Relations, SynthOptions, _Limits, _Settle, env_fixpoint, gr1_fixpoint,
 )
 from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit, build_symbolic
 
@@ -211,6 +211,9 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
             mgr.set_reordering(False)
             if opts.reorder == "managed":
                 lim.start_managed()
+        if opts.reorder == "dynamic" and opts.algorithm != "plain" and opts.backend == "cudd" \
+                and opts.reorder_settle > 0:
+            lim.settle = _Settle(mgr, rel.XY, method, opts.reorder_settle, opts.reorder_regrow)
         c1 = time.process_time()
         secs["build"] = c1 - c0
         want_strategy = opts.strategy != "none"
@@ -223,6 +226,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         complete = fp.complete
         Z = fp.Z
         lim.managed = False
+        settle, lim.settle = lim.settle, None
         if fp.realizable and want_strategy:
             if opts.backend == "cudd":
                 mgr.set_reordering(False)
@@ -251,6 +255,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         "relation_nodes": list(rel.relation_nodes()),
         "wall_seconds": round(time.perf_counter() - t0, 3),
         "managed_reorders": lim.reorders,
+        "reorder_freezes": [settle.freezes, settle.thaws] if settle is not None else None,
     }
     res = SynthResult(game, fp.realizable, strategy, symbolic, stats, _rel=rel, _Z=Z,
                       _complete=complete, _mode=opts.init, _opts=opts)

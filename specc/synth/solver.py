@@ -66,12 +66,28 @@ Implementation (``algorithm="recycle"``, the default):
   sifting for games with more output than input bits (AMBA: amba_gr1_3 0.76-1.02 -> 0.60-0.61
   CPU s, amba_gr1_4/5 within noise) and lazy sifting otherwise (robot_grid_gr_2 0.99-1.05 with
   lazy, 1.28-1.48 with plain sifting); numbers in ``solve()``.
+- Settling (``reorder_settle``, under dynamic reordering): once a reordering during the fixpoint
+  moves the order by less than 5% (normalised Spearman footrule against the order after the
+  previous reordering), reordering is turned off; it is turned back on if the live nodes grow
+  8x past their number at that moment (``_Settle``). On AMBA the order is settled after a few
+  steps and later sifts only cost time: amba_gr1_3 fixpoint with the order frozen after 6
+  steps 0.43-0.46 vs 0.59-0.91 CPU s sifting throughout (same run; freezing after 3 steps
+  instead: 2.4-3.5 s, which is why the trigger is the order, not a step count); amba_gr1_4
+  1.31-1.55 vs 1.86-2.01, amba_gr1_5 4.2-5.1 vs 4.5-6.6. robot_grid (lazy sifting keeps moving
+  the order) and factory never settle or settle late: unchanged.
+
+Timing on the development VM: CPU seconds of identical work (same steps, same peak nodes,
+fixed hash seed) vary by up to 2x between runs (amba_gr1_3: 0.50-1.08 s in six runs) with the
+machine otherwise idle and no steal time; compare alternating runs in the same period, min and
+median of several.
 
 Measured and not kept (CPU s, same run, on robot_grid, AMBA, moving_obstacle, factory): renaming
 by ``Cudd_bddSwapVariables`` or ``Cudd_bddVarMap`` instead of dd's vector compose (within noise:
 profiles charged renames with the sifting they triggered); CUDD computed-table sizes 2^16-2^22
 (none better, 2^22 up to 40% slower); ``max_growth`` 1.05-1.5, ``max_swaps``, ``max_vars``
-(noise); sifting only between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but
+(noise); CUDD's window permutation (window2/3/4) instead of sifting (AMBA 3: the same
+0.6 s); polling ``len(bdd)`` after every step (CUDD's count empties its death row of freed
+nodes: AMBA 3 0.52 -> 0.93 s, hence ``Manager.live_nodes``); sifting only between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but
 robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
 3-15 steps (mixed, 0.6-1.3x); building the relations with sifting off (factory_assembly did not
 finish in 10 minutes); cluster bounds below 1,000 nodes (robot_grid_gr_1 3x slower at 100).
@@ -117,6 +133,11 @@ class SynthOptions:
     # reordering, else monolithic (see CLUSTER_NODES)
     cluster_nodes: int | None = None
     reorder_method: str = "auto"  # CUDD's heuristic for dynamic reordering, see solve()
+    # under dynamic reordering, freeze the order once a reordering moves it by less than this
+    # (normalised footrule distance to the previous one; 0: never freeze), and thaw it when the
+    # live nodes grow beyond reorder_regrow x their number at freezing (module doc)
+    reorder_settle: float = 0.05
+    reorder_regrow: float = 8.0
     reorder_growth: float = 2.0  # "managed": sift when live nodes exceed growth x last size
     reorder_min_nodes: int = 20_000  # ... and this many nodes
     group_primes: bool = True  # sift each bit together with its primed copy (CUDD groups)
@@ -146,14 +167,18 @@ class _Limits:
     reorder_base = 0
     reorders = 0
 
+    settle = None  # a _Settle while dynamic reordering may freeze (SynthOptions.reorder_settle)
+
     def start_managed(self) -> None:
         self.managed = True
         self.reorder_base = self.mgr.node_count()
 
     def check(self, what: str) -> None:
         self._counter += 1
+        if self.settle is not None:
+            self.settle.poll()
         if self.managed:
-            n = self.mgr.node_count()
+            n = self.mgr.live_nodes()
             if n > self.opts.reorder_growth * max(self.reorder_base, self.opts.reorder_min_nodes):
                 self.mgr.reorder()
                 self.reorders += 1
@@ -165,7 +190,7 @@ class _Limits:
                 "E0901", f"synthesis timed out after {self.opts.timeout:g} s ({what})",
                 help="raise --timeout, or simplify the specification"))
         if self.opts.node_limit is not None or self.progress or self._counter % 64 == 0:
-            n = self.mgr.node_count()
+            n = self.mgr.live_nodes()
             if n > self.peak:
                 self.peak = n
             if self.opts.node_limit is not None and n > self.opts.node_limit:
@@ -186,6 +211,52 @@ class _Limits:
 
     def done(self):
         self._clear()
+
+
+class _Settle:
+    """Dynamic reordering that freezes once the order has settled, and thaws on growth.
+
+    Polled after every fixpoint step: when CUDD has reordered since the last poll, the new
+    order of ``names`` is compared with the order after the previous reordering (Spearman's
+    footrule, normalised by its maximum n^2/2); below ``threshold`` the order is frozen. While
+    frozen, live nodes above ``regrow`` x their number at freezing turn reordering back on."""
+
+    def __init__(self, mgr: Manager, names: list, method: str, threshold: float,
+                 regrow: float):
+        self.mgr, self.names, self.method = mgr, names, method
+        self.threshold, self.regrow = threshold, regrow
+        self.count = mgr.reorderings()
+        self.prev = self._levels()
+        self.frozen_nodes = None
+        self.freezes = 0
+        self.thaws = 0
+
+    def _levels(self) -> list:
+        order = sorted(self.names, key=self.mgr.level_of)
+        pos = {n: k for k, n in enumerate(order)}
+        return [pos[n] for n in self.names]
+
+    def poll(self) -> None:
+        mgr = self.mgr
+        if self.frozen_nodes is not None:
+            if mgr.live_nodes() > self.regrow * self.frozen_nodes:
+                mgr.set_reordering(True, self.method)
+                self.frozen_nodes = None
+                self.thaws += 1
+                self.count = mgr.reorderings()
+            return
+        n = mgr.reorderings()
+        if n == self.count:
+            return
+        self.count = n
+        cur = self._levels()
+        k = len(cur)
+        moved = sum(abs(a - b) for a, b in zip(cur, self.prev)) / max(1.0, k * k / 2)
+        self.prev = cur
+        if moved < self.threshold:
+            mgr.set_reordering(False)
+            self.frozen_nodes = max(1, mgr.live_nodes())
+            self.freezes += 1
 
 
 class Relations:

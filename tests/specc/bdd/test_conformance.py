@@ -174,3 +174,15 @@ def test_reordering_methods_keep_functions(method):
     mgr.reorder()
     assert mgr.count(f, names) == before
     assert mgr.reordering()
+
+
+def test_live_nodes_and_reorderings(mgr):
+    """``live_nodes`` counts what is referenced (and never shrinks a live function's nodes
+    below its DAG); ``reorderings`` counts CUDD's reorderings (0 on autoref)."""
+    xs = [mgr.var(n) for n in ("a", "b", "c", "d")]
+    u = (xs[0] & xs[3]) | (xs[1] & xs[2])
+    assert mgr.live_nodes() >= mgr.dag_size(u) - 1
+    n0 = mgr.reorderings()
+    mgr.reorder()
+    assert mgr.reorderings() == (n0 + 1 if mgr.backend == "cudd" else 0)
+    assert truth(mgr, u) == table(lambda a, b, c, d: (a and d) or (b and c))
