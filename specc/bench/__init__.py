@@ -115,7 +115,11 @@ def _preload() -> None:
 
 
 def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
-             baseline: bool = True, **opts) -> dict:
+             baseline: bool = True, repeat: int = 1, **opts) -> dict:
+    """One benchmark row. With ``repeat`` > 1 the engine (and the baseline, alternating with
+    it, so both see the same machine) runs that many times: realizability CPU is the median,
+    ``realizability_min`` the fastest run; the development VM's CPU time varies by up to 2x
+    between runs of identical work (specc.synth.solver's note)."""
     from specc.diagnostics import SpeccError
     from specc.frontend import load_games
     from specc.synth import SynthOptions, solve
@@ -144,44 +148,68 @@ def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
             verdict = verdict and r.realizable
         return tot, peak, size, verdict, r.stats.get("cpre_steps")
 
+    runs, bruns = [], []
     try:
-        tot, peak, size, verdict, steps = one(strategy=strategy, **opts)
-        row.update({k: round(v, 3) for k, v in tot.items()})
-        row["cpu"] = round(parse + sum(tot.values()), 3)
-        row["peak_nodes"] = peak
-        row["strategy_size"] = size
-        row["verdict"] = "realizable" if verdict else "unrealizable"
-        row["cpre_steps"] = steps
+        for _ in range(max(1, repeat)):
+            runs.append(one(strategy=strategy, **opts))
+            if baseline and not row.get("baseline_error"):
+                try:
+                    bruns.append(one(strategy="none", algorithm="plain", reorder="dynamic"))
+                except SpeccError as e:
+                    row["baseline_error"] = e.diagnostics[0].message
     except SpeccError as e:
         row["error"] = e.diagnostics[0].message
         return row
-    if baseline:
-        try:
-            btot, _, _, bverdict, bsteps = one(strategy="none", algorithm="plain",
-                                               reorder="dynamic")
-            row["baseline_cpu"] = round(parse + btot["build"] + btot["fixpoint"], 3)
-            row["baseline_cpre_steps"] = bsteps
-            if bverdict != verdict:
-                row["error"] = "baseline disagrees on the verdict"
-        except SpeccError as e:
-            row["baseline_cpu"] = None
-            row["baseline_error"] = e.diagnostics[0].message
-    # ratios compare realizability (parse + build + fixpoint) like for like
-    real = parse + tot["build"] + tot["fixpoint"]
-    row["realizability_cpu"] = round(real, 3)
-    if row.get("baseline_cpu"):
-        row["ratio_baseline"] = round(real / row["baseline_cpu"], 3)
+
+    def real(run):  # realizability: parse + build + fixpoint, compared like for like
+        return parse + run[0]["build"] + run[0]["fixpoint"]
+
+    # the phase columns come from the median run (by realizability time); min beside it
+    order = sorted(range(len(runs)), key=lambda k: real(runs[k]))
+    tot, peak, size, verdict, steps = runs[order[(len(runs) - 1) // 2]]
+    row.update({k: round(v, 3) for k, v in tot.items()})
+    row["cpu"] = round(parse + sum(tot.values()), 3)
+    row["peak_nodes"] = peak
+    row["strategy_size"] = size
+    row["verdict"] = "realizable" if verdict else "unrealizable"
+    row["cpre_steps"] = steps
+    row["runs"] = len(runs)
+    times = sorted(real(r) for r in runs)
+    med = _median(times)
+    row["realizability_cpu"] = round(med, 3)
+    row["realizability_min"] = round(times[0], 3)
+    if any(r[3] != verdict for r in runs):
+        row["error"] = "runs disagree on the verdict"
+    if bruns:
+        bmed = _median(sorted(real(r) for r in bruns))
+        row["baseline_cpu"] = round(bmed, 3)
+        row["baseline_cpre_steps"] = bruns[0][4]
+        row["ratio_baseline"] = round(med / bmed, 3) if bmed else None
+        if any(r[3] != verdict for r in bruns):
+            row["error"] = "baseline disagrees on the verdict"
+    elif baseline:
+        row["baseline_cpu"] = None
     if case.slugs_cpu:
-        row["ratio_slugs"] = round(real / case.slugs_cpu, 3)
+        row["ratio_slugs"] = round(med / case.slugs_cpu, 3)
+        row["ratio_slugs_min"] = round(times[0] / case.slugs_cpu, 3)
     return row
+
+
+def _median(xs: list) -> float:
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
 
 
 COLUMNS = [("spec", "spec", "{}"), ("verdict", "verdict", "{}"), ("ok", "ok", "{}"),
            ("parse", "parse", "{:.2f}"), ("build", "build", "{:.2f}"),
            ("fixpoint", "fixpt", "{:.2f}"), ("strategy", "strat", "{:.2f}"),
            ("peak_nodes", "peak nodes", "{}"), ("strategy_size", "strat size", "{}"),
+           ("runs", "runs", "{}"), ("realizability_cpu", "real s", "{:.2f}"),
+           ("realizability_min", "min s", "{:.2f}"),
            ("baseline_cpu", "plain s", "{:.2f}"), ("ratio_baseline", "/plain", "{:.3f}"),
-           ("slugs_cpu", "slugs s", "{:.2f}"), ("ratio_slugs", "/slugs", "{:.3f}")]
+           ("slugs_cpu", "slugs s", "{:.2f}"), ("ratio_slugs", "/slugs", "{:.3f}"),
+           ("ratio_slugs_min", "min/slugs", "{:.3f}")]
 
 
 def format_table(rows: list[dict]) -> str:

@@ -22,6 +22,9 @@ def add_arguments(parser) -> None:
                         help="per solver run (default 600)")
     parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
                         default=None)
+    parser.add_argument("--repeat", type=int, default=1, metavar="N",
+                        help="run each spec N times (the baseline too, alternating): report "
+                             "the median realizability time and the minimum")
     parser.add_argument("--json", action="store_true", help="one JSON object per spec")
     parser.add_argument("--order", choices=("blocked", "blocked_msb", "interleave", "env_first",
                                             "split"), default=None,
@@ -37,6 +40,9 @@ def run(args) -> int:
     if not args.specs and not args.suite:
         raise SpeccError(Diagnostic("E0911", "nothing to measure",
                                     help="pass spec files or --suite shared"))
+    if args.repeat < 1:
+        raise SpeccError(Diagnostic("E0912", f"--repeat {args.repeat}: need at least one run",
+                                    help="use --repeat 1 or more"))
     kw = {}
     if args.reorder:
         kw["reorder"] = args.reorder
@@ -50,10 +56,11 @@ def run(args) -> int:
             cases += shared_suite(tmp, sizes)
         rows = run_cases(cases, stream=sys.stdout if args.json else None,
                          strategy=args.strategy, timeout=args.timeout,
-                         baseline=not args.no_baseline, **kw)
+                         baseline=not args.no_baseline, repeat=args.repeat, **kw)
     if not args.json:
         print(format_table(rows))
-        print("CPU seconds; ratios compare realizability (parse+build+fixpoint); slugs s from "
+        print("CPU seconds; real s = realizability (parse+build+fixpoint), the median of the "
+              "runs, min s the fastest; ratios compare realizability; slugs s from "
               "expected.json (loaded machine) or side-by-side gridgame numbers.")
     bad = [r for r in rows if r.get("error") or (r.get("expected") and r.get("verdict")
                                                   and r["expected"] != r["verdict"])]

@@ -129,4 +129,5 @@ CODES = {
               "`specc bench --suite shared` reads ../shared/bench next to the project. Give spec "
               "files instead: `specc bench FILE...`."),
     "E0911": ("nothing to measure", "Give spec files or `--suite shared`."),
+    "E0912": ("bad repetition count", "`specc bench --repeat N` needs N >= 1."),
 }

@@ -96,6 +96,18 @@ def test_bench_on_files(tmp_path, capsys):
     assert {"parse", "build", "fixpoint", "strategy", "peak_nodes"} <= set(row)
 
 
+def test_bench_repeat_reports_median_and_minimum(tmp_path, capsys):
+    f = write(tmp_path, REAL)
+    assert main(["bench", f, "--json", "--repeat", "3"]) == 0
+    row = json.loads(capsys.readouterr().out.splitlines()[0])
+    assert row["runs"] == 3 and row["verdict"] == "realizable"
+    assert 0 <= row["realizability_min"] <= row["realizability_cpu"]
+    # the phase columns are one actual run's: they add up to its realizability time
+    assert abs(row["parse"] + row["build"] + row["fixpoint"] - row["realizability_cpu"]) < 2e-3
+    assert main(["bench", f, "--repeat", "0"]) == 2
+    assert "E0912" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("order", ["interleave", "blocked_msb", "split"])
 def test_order_option_keeps_the_verdict(tmp_path, capsys, order):
     for text, code in ((REAL, 0), (UNREAL, 1)):
