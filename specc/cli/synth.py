@@ -72,11 +72,15 @@ def _load(path):
     from specc.frontend import load_games
 
     t = time.process_time()
+    warnings: list = []
     try:
-        games = load_games(path)
+        games = load_games(path, warnings)
     except SpeccError as e:
         raise SpeccError(e.diagnostics, exit_code=2) from None
     dt = time.process_time() - t
+    if warnings:  # on stderr: stdout's first line stays the verdict
+        from specc.cli.output import print_diagnostics
+        print_diagnostics(warnings)
     for g in games:
         g.meta.setdefault("parse_seconds", dt / max(1, len(games)))
     return games

@@ -115,3 +115,12 @@ def test_order_option_keeps_the_verdict(tmp_path, capsys, order):
         assert main(["synth", f, "--order", order, "--strategy", "explicit"]) == code
         assert capsys.readouterr().out.splitlines()[0] == ("REALIZABLE" if code == 0
                                                            else "UNREALIZABLE")
+
+
+def test_synth_prints_a_specs_warnings_on_stderr(tmp_path, capsys):
+    spec = tmp_path / "w.spec"
+    spec.write_text("env door: bool;\nsys pos: 0..3;\nguarantee always pos' != pos;\n")
+    assert main(["synth", str(spec)]) == 0
+    out = capsys.readouterr()
+    assert out.out.splitlines()[0] == "REALIZABLE"
+    assert f"{spec}:1:5: W1201 the variable `door` is never used" in out.err
