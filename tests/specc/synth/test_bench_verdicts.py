@@ -98,26 +98,22 @@ def test_gridgame_strategy_and_counterstrategy(tmp_path, home):
         assert check(g, r.strategy) == []
 
 
-def _twins():
-    """The .structuredslugs sources of the moving_obstacle .slugsin files up to 24x24 (word-level
-    integers where the .slugsin has SLUGS' bit groups): same game, so SLUGS' verdict."""
-    out = []
-    for e in SPECS:
-        f = e["file"]
-        if "moving_obstacle_" in f and f.endswith(".slugsin") \
-                and any(f"_{n}x{n}_" in f for n in (8, 16, 24)):
-            out.append(pytest.param(e, id=f.replace(".slugsin", ".structuredslugs")))
-    return out
-
 
 @pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
-@pytest.mark.parametrize("entry", _twins())
-def test_word_level_twins_agree(entry):
-    """Word-level moving_obstacle games get the interleaved order automatically (they took
-    > 120 s blocked at 24x24, 0.4 s interleaved)."""
-    path = BENCH / "specs" / entry["file"].replace(".slugsin", ".structuredslugs")
-    if not path.is_file():
-        pytest.skip(f"{path.name} is not in ../shared/bench")
-    (g,) = load_games(str(path))
-    r = solve(g, SynthOptions(strategy="none", progress=False))
-    assert ("realizable" if r.realizable else "unrealizable") == entry["verdict"]
+def test_auto_policy_orders_word_level_games_by_their_comparisons(tmp_path):
+    """The automatic static order (specc.synth._resolve_auto): moving_obstacle's word-level
+    source compares robot and obstacle coordinates by order (robx < obsx + 2) and gets them
+    interleaved (> 120 s blocked at 24x24, 0.4 s interleaved; its verdict is checked against
+    SLUGS' in tests/specc/slugs); gridgame only compares positions for equality and keeps the
+    blocked order; both with reordering off."""
+    from specc.synth import _resolve_auto
+
+    (mo,) = load_games(str(BENCH / "specs" / "slugs_generated"
+                           / "moving_obstacle_24x24_7glitches.structuredslugs"))
+    f = tmp_path / "grid.structuredslugs"
+    f.write_text(subprocess.run([sys.executable, str(BENCH / "gridgame.py"), "--size", "8"],
+                                check=True, capture_output=True, text=True).stdout)
+    (gg,) = load_games(str(f))
+    a, b = _resolve_auto(mo, SynthOptions()), _resolve_auto(gg, SynthOptions())
+    assert (a.order, a.reorder) == ("interleave", "off")
+    assert (b.order, b.reorder) == ("blocked_msb", "off")
