@@ -73,8 +73,9 @@ Implementation (``algorithm="recycle"``, the default):
   steps and later sifts only cost time: amba_gr1_3 fixpoint with the order frozen after 6
   steps 0.43-0.46 vs 0.59-0.91 CPU s sifting throughout (same run; freezing after 3 steps
   instead: 2.4-3.5 s, which is why the trigger is the order, not a step count); amba_gr1_4
-  1.31-1.55 vs 1.86-2.01, amba_gr1_5 4.2-5.1 vs 4.5-6.6. robot_grid (lazy sifting keeps moving
-  the order) and factory never settle or settle late: unchanged.
+  1.31-1.55 vs 1.86-2.01, amba_gr1_5 4.2-5.1 vs 4.5-6.6, amba_gr1_6 6.4 vs 7.7. robot_grid
+  (lazy sifting keeps moving the order) and factory never settle or settle late: the same
+  reorderings, times within noise (robot_grid_gr_2 1.08-1.15 vs 1.07-1.35).
 
 Timing on the development VM: CPU seconds of identical work (same steps, same peak nodes,
 fixed hash seed) vary by up to 2x between runs (amba_gr1_3: 0.50-1.08 s in six runs) with the
@@ -87,8 +88,10 @@ profiles charged renames with the sifting they triggered); CUDD computed-table s
 (none better, 2^22 up to 40% slower); ``max_growth`` 1.05-1.5, ``max_swaps``, ``max_vars``
 (noise); CUDD's window permutation (window2/3/4) instead of sifting (AMBA 3: the same
 0.6 s); polling ``len(bdd)`` after every step (CUDD's count empties its death row of freed
-nodes: AMBA 3 0.52 -> 0.93 s, hence ``Manager.live_nodes``); sifting only between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but
-robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
+nodes: AMBA 3 0.52 -> 0.93 s, hence ``Manager.live_nodes``); the FORCE hypergraph order
+(Aloul et al. 2003) over the clauses' supports as a static order (AMBA 3: 18.6 s with
+reordering off, 0.60 with sifting from it: no better than the declared order); sifting only
+between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
 3-15 steps (mixed, 0.6-1.3x); building the relations with sifting off (factory_assembly did not
 finish in 10 minutes); cluster bounds below 1,000 nodes (robot_grid_gr_1 3x slower at 100).
 Also not kept (fixpoint levers, AMBA 3 unless named): keeping a layer's X when its
