@@ -17,10 +17,10 @@ answer makes it false (it loses).
 Implementation (``algorithm="recycle"``, the default):
 
 - Partitioned transition relations: the clauses of each side are conjoined in a balanced tree
-  into clusters of at most ``cluster_nodes`` BDD nodes (monolithic when everything fits); ``exists y'`` (and ``exists x'`` for the universal step,
-  ``forall x'. R -> S == ~exists x'. R & ~S``) is applied by a chain of fused relational products
-  (``and_exists``), each quantifying the primed variables whose last cluster it is (early
-  quantification).
+  into clusters of at most ``cluster_nodes`` BDD nodes (monolithic when everything fits);
+  ``exists y'`` (and ``exists x'`` for the universal step, ``forall x'. R -> S == ~exists x'. R
+  & ~S``) is applied by a chain of fused relational products (``and_exists``), each quantifying
+  the primed variables whose last cluster it is (early quantification).
 - ``exists y'`` distributes over the disjunction in T: ``E(G_j & Z' | Y')`` is computed once per
   Y iteration and reused by every X iteration; each X step costs one ``E(~A_i & X')`` and one
   universal step.
@@ -86,21 +86,21 @@ Measured and not kept (CPU s, same run, on robot_grid, AMBA, moving_obstacle, fa
 by ``Cudd_bddSwapVariables`` or ``Cudd_bddVarMap`` instead of dd's vector compose (within noise:
 profiles charged renames with the sifting they triggered); CUDD computed-table sizes 2^16-2^22
 (none better, 2^22 up to 40% slower); ``max_growth`` 1.05-1.5, ``max_swaps``, ``max_vars``
-(noise); CUDD's window permutation (window2/3/4) instead of sifting (AMBA 3: the same
-0.6 s); polling ``len(bdd)`` after every step (CUDD's count empties its death row of freed
-nodes: AMBA 3 0.52 -> 0.93 s, hence ``Manager.live_nodes``); the FORCE hypergraph order
-(Aloul et al. 2003) over the clauses' supports as a static order (AMBA 3: 18.6 s with
-reordering off, 0.60 with sifting from it: no better than the declared order); sifting only
-between fixpoint steps (moving_obstacle_32x32_11 4.0 -> 2.8, but robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 -> 1.2-1.9); turning sifting off after the first
-3-15 steps (mixed, 0.6-1.3x); building the relations with sifting off (factory_assembly did not
-finish in 10 minutes); cluster bounds below 1,000 nodes (robot_grid_gr_1 3x slower at 100).
-Also not kept (fixpoint levers, AMBA 3 unless named): keeping a layer's X when its
-``A = E(G&Z' | Y')`` equals the previous round's (never equal on robot_grid 1/2 or AMBA 3:
-no step saved); quantifying the primed variables no cluster mentions inside the first
-product instead of a separate ``exist`` (fixpoint 1.37-1.44 vs 0.94-1.30 s); ``~A_i &
-E(X')`` instead of ``E(~A_i & X')`` when ``A_i`` is unprimed (min 1.25 vs 1.03); restricting
-the argument of ``E`` to the safety region (7.6-8.6 vs 1.1-1.2); clusters of 700 or 300
-nodes (AMBA 3 0.88 -> 1.32 / 1.15, AMBA 4 1.86 -> 2.53 / 2.80); raising CUDD's
+(noise); CUDD's window permutation (window2/3/4) instead of sifting (AMBA 3: the same 0.6 s);
+polling ``len(bdd)`` after every step (CUDD's count empties its death row of freed nodes: AMBA 3
+0.52 -> 0.93 s, hence ``Manager.live_nodes``); the FORCE hypergraph order (Aloul et al. 2003)
+over the clauses' supports as a static order (AMBA 3: 18.6 s with reordering off, 0.60 with
+sifting from it: no better than the declared order); sifting only between fixpoint steps
+(moving_obstacle_32x32_11 4.0 -> 2.8, but robot_grid_gr_1 1.4 -> 2.4-3.0 and AMBA 3 1.1 ->
+1.2-1.9); turning sifting off after the first 3-15 steps (mixed, 0.6-1.3x); building the
+relations with sifting off (factory_assembly did not finish in 10 minutes); cluster bounds below
+1,000 nodes (robot_grid_gr_1 3x slower at 100). Also not kept (fixpoint levers, AMBA 3 unless
+named): keeping a layer's X when its ``A = E(G&Z' | Y')`` equals the previous round's (never
+equal on robot_grid 1/2 or AMBA 3: no step saved); quantifying the primed variables no cluster
+mentions inside the first product instead of a separate ``exist`` (fixpoint 1.37-1.44 vs
+0.94-1.30 s); ``~A_i & E(X')`` instead of ``E(~A_i & X')`` when ``A_i`` is unprimed (min 1.25 vs
+1.03); restricting the argument of ``E`` to the safety region (7.6-8.6 vs 1.1-1.2); clusters of
+700 or 300 nodes (AMBA 3 0.88 -> 1.32 / 1.15, AMBA 4 1.86 -> 2.53 / 2.80); raising CUDD's
 next-reordering threshold after the build (50k nodes: 1.2-1.5 vs 0.78-1.04; 200k: 6.3-7.0;
 lowering it to 4,000: 1.4).
 
