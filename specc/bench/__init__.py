@@ -164,9 +164,11 @@ def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
     def real(run):  # realizability: parse + build + fixpoint, compared like for like
         return parse + run[0]["build"] + run[0]["fixpoint"]
 
-    # the phase columns come from the median run (by realizability time); min beside it
+    # the phase columns come from the median run (by realizability time; the lower middle one
+    # for an even count, so that they add up to the median); the minimum beside it
     order = sorted(range(len(runs)), key=lambda k: real(runs[k]))
-    tot, peak, size, verdict, steps = runs[order[(len(runs) - 1) // 2]]
+    mid = runs[order[(len(runs) - 1) // 2]]
+    tot, peak, size, verdict, steps = mid
     row.update({k: round(v, 3) for k, v in tot.items()})
     row["cpu"] = round(parse + sum(tot.values()), 3)
     row["peak_nodes"] = peak
@@ -175,13 +177,13 @@ def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
     row["cpre_steps"] = steps
     row["runs"] = len(runs)
     times = sorted(real(r) for r in runs)
-    med = _median(times)
+    med = real(mid)
     row["realizability_cpu"] = round(med, 3)
     row["realizability_min"] = round(times[0], 3)
     if any(r[3] != verdict for r in runs):
         row["error"] = "runs disagree on the verdict"
     if bruns:
-        bmed = _median(sorted(real(r) for r in bruns))
+        bmed = _median([real(r) for r in bruns])
         row["baseline_cpu"] = round(bmed, 3)
         row["baseline_cpre_steps"] = bruns[0][4]
         row["ratio_baseline"] = round(med / bmed, 3) if bmed else None
@@ -196,9 +198,8 @@ def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
 
 
 def _median(xs: list) -> float:
-    xs = sorted(xs)
-    n = len(xs)
-    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
+    """The median, the lower middle value for an even count (as the engine's row)."""
+    return sorted(xs)[(len(xs) - 1) // 2]
 
 
 COLUMNS = [("spec", "spec", "{}"), ("verdict", "verdict", "{}"), ("ok", "ok", "{}"),
