@@ -21,6 +21,16 @@ Implementation (``algorithm="recycle"``, the default):
   ``exists y'`` (and ``exists x'`` for the universal step, ``forall x'. R -> S == ~exists x'. R
   & ~S``) is applied by a chain of fused relational products (``and_exists``), each quantifying
   the primed variables whose last cluster it is (early quantification).
+- State invariants: safety clauses that mention no primed variable (``robx < obsx | ...``)
+  constrain the current state only. They stay out of the relational products: with
+  SYS = SYS_INV(x, y) & SYS', ``exists y'. SYS & T == SYS_INV & exists y'. SYS' & T``, and the
+  universal step of such a value is ``(SYS_INV | no env move) & forall x'. ENV' -> ...``
+  (``cpre0``); an environment invariant turns into ``~ENV_INV | ...``. Same sets, smaller
+  intermediate BDDs (CPU s, fresh processes, alternating before/after): moving_obstacle_32x32_11
+  1.47-1.77 -> 0.77-1.09 (peak nodes 104,693 -> 53,292), 32x32_12 2.1-2.5 -> 1.2-1.5, 24x24_8
+  0.74-1.21 -> 0.42-0.47, amba_gr1_5 3.8-4.3 -> 1.78-1.85, amba_gr1_4 1.10-1.13 -> 0.58-1.08;
+  amba_gr1_3 0.48-0.52 -> 0.51-0.61 (its order no longer settles under the 5% rule); games
+  without invariants (robot_grid, gridgame) are unchanged.
 - ``exists y'`` distributes over the disjunction in T: ``E(G_j & Z' | Y')`` is computed once per
   Y iteration and reused by every X iteration; each X step costs one ``E(~A_i & X')`` and one
   universal step.
@@ -296,8 +306,21 @@ class Relations:
         self.dom_x, self.dom_y = dom_x, dom_y
         self.env_init = mgr.conj(lower("env_init") + [dom_x])
         self.sys_init = mgr.conj(lower("sys_init") + [dom_y])
-        self.env_parts = [p for p in lower("env_safety") + [dom_xp] if p != mgr.true]
-        self.sys_parts = [p for p in lower("sys_safety") + [dom_yp] if p != mgr.true]
+        env_parts = [p for p in lower("env_safety") + [dom_xp] if p != mgr.true]
+        sys_parts = [p for p in lower("sys_safety") + [dom_yp] if p != mgr.true]
+        # state invariants: safety clauses with no primed variable (``robx < obsx | ...``)
+        # constrain the current state only and are applied outside the relational products
+        # (module doc); the plain baseline keeps them inside
+        primed = set(self.Xp) | set(self.Yp)
+
+        def split(parts):
+            if opts.algorithm == "plain":
+                return mgr.true, parts
+            inv = [p for p in parts if not (mgr.support(p) & primed)]
+            return mgr.conj(inv), [p for p in parts if mgr.support(p) & primed]
+
+        self.env_inv, self.env_parts = split(env_parts)
+        self.sys_inv, self.sys_parts = split(sys_parts)
         self.env_live = lower("env_liveness") or [mgr.true]
         self.sys_live = lower("sys_liveness") or [mgr.true]
         self.cluster(cluster_limit(opts))
@@ -308,41 +331,51 @@ class Relations:
         self.sys_clusters = _clusters(mgr, self.sys_parts, limit)
         self.env_sched = _schedule(mgr, self.env_clusters, set(self.Xp))
         self.sys_sched = _schedule(mgr, self.sys_clusters, set(self.Yp))
+        # forall x'. ENV -> SYS_INV & s == (SYS_INV | no env move) & forall x'. ENV -> s
+        self.guard = self.sys_inv | ~_chain(mgr, mgr.true, self.env_sched)
         self._env_trans = None
         self._sys_trans = None
 
     @property
     def env_trans(self):
         if self._env_trans is None:
-            self._env_trans = self.mgr.conj(self.env_clusters)
+            self._env_trans = self.mgr.conj(self.env_clusters + [self.env_inv])
         return self._env_trans
 
     @property
     def sys_trans(self):
         if self._sys_trans is None:
-            self._sys_trans = self.mgr.conj(self.sys_clusters)
+            self._sys_trans = self.mgr.conj(self.sys_clusters + [self.sys_inv])
         return self._sys_trans
 
     def relation_nodes(self) -> tuple[int, int]:
-        return (self.mgr.shared_size(self.env_clusters or [self.mgr.true]),
-                self.mgr.shared_size(self.sys_clusters or [self.mgr.true]))
+        return (self.mgr.shared_size(self.env_clusters + [self.env_inv]),
+                self.mgr.shared_size(self.sys_clusters + [self.sys_inv]))
 
     # ---- the predecessor operators ------------------------------------------------------
+    def esys0(self, t):
+        """exists y'. SYS_TRANS & t, without the system's state invariant (``cpre0``)."""
+        return _chain(self.mgr, t, self.sys_sched)
+
     def esys(self, t):
         """exists y'. SYS_TRANS & t."""
-        return _chain(self.mgr, t, self.sys_sched)
+        return self.sys_inv & self.esys0(t)
 
     def forall_env(self, s):
         """forall x'. ENV_TRANS -> s   ( = ~exists x'. ENV_TRANS & ~s )."""
-        return ~_chain(self.mgr, ~s, self.env_sched)
+        return ~self.env_inv | ~_chain(self.mgr, ~s, self.env_sched)
+
+    def cpre0(self, s0):
+        """``forall_env(SYS_INV & s0)``: the universal step on an ``esys0`` value."""
+        return ~self.env_inv | (self.guard & ~_chain(self.mgr, ~s0, self.env_sched))
 
     def cpre(self, t):
-        return self.forall_env(self.esys(t))
+        return self.cpre0(self.esys0(t))
 
     def epre(self, w):
         """exists x'. ENV_TRANS & forall y'. SYS_TRANS -> w (the environment's predecessor)."""
         inner = ~self.esys(~w)
-        return _chain(self.mgr, inner, self.env_sched)
+        return self.env_inv & _chain(self.mgr, inner, self.env_sched)
 
     def primed(self, u):
         return self.mgr.rename(u, self.prime)
@@ -506,7 +539,7 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
             conv = True
             while True:
                 Yp = rel.primed(Y)
-                A = rel.esys(GZ | Yp) if not plain else None
+                A = rel.esys0(GZ | Yp) if not plain else None
                 Ynew = mgr.false
                 for i in range(n_asm):
                     key = (j, i)
@@ -527,7 +560,7 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                         # an assumption that always holds: waiting never helps, one step
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
                                   f"Y step {r + 1}")
-                        X = rel.forall_env(A)
+                        X = rel.cpre0(A)
                         E = None
                         steps += 1
                     while not (not plain and nA == mgr.false):
@@ -539,10 +572,10 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                             # E = exists y'. SYS & ~A_i & X' depends on X alone: the first
                             # step from a recycled X (or from top) reuses the E computed with it
                             if E is None:
-                                E = rel.esys(nA & rel.primed(X))
+                                E = rel.esys0(nA & rel.primed(X))
                                 if X is top and opts.reuse_e:
                                     E_top[i] = E
-                            Xn = rel.forall_env(A | E)
+                            Xn = rel.cpre0(A | E)
                         steps += 1
                         if Xn == X:
                             break

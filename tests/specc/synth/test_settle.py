@@ -72,12 +72,12 @@ def test_thaws_on_growth_and_can_settle_again():
 
 
 def test_settled_and_sifting_runs_agree_on_amba():
-    """On AMBA 3 (where the order settles after a few steps) freezing changes only the time:
+    """On AMBA 4 (where the order settles after a few steps) freezing changes only the time:
     the same winning region, the same number of fixpoint steps."""
     bench = bench_dir(__file__)
     if bench is None:
         pytest.skip("../shared/bench is not present")
-    (g,) = load_games(str(bench / "specs" / "amba_gr1" / "amba_gr1_3.slugsin"))
+    (g,) = load_games(str(bench / "specs" / "amba_gr1" / "amba_gr1_4.slugsin"))
     on = solve(g, SynthOptions(strategy="none", progress=False))
     off = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=0))
     assert on.stats["reorder_freezes"][0] >= 1 and off.stats["reorder_freezes"] is None
