@@ -72,15 +72,17 @@ def test_thaws_on_growth_and_can_settle_again():
 
 
 def test_settled_and_sifting_runs_agree_on_amba():
-    """On AMBA 4 (where the order settles after a few steps) freezing changes only the time:
-    the same winning region, the same number of fixpoint steps."""
+    """Freezing the order changes only the time: the same winning region and the same number of
+    fixpoint steps as sifting throughout. ``reorder_settle=1`` freezes at the first reordering
+    of the fixpoint (when CUDD reorders depends on when Python frees nodes, so whether the 5%
+    rule fires on a given run is not asserted; the scripted tests above pin the rule)."""
     bench = bench_dir(__file__)
     if bench is None:
         pytest.skip("../shared/bench is not present")
-    (g,) = load_games(str(bench / "specs" / "amba_gr1" / "amba_gr1_4.slugsin"))
-    on = solve(g, SynthOptions(strategy="none", progress=False))
-    off = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=0))
-    assert on.stats["reorder_freezes"][0] >= 1 and off.stats["reorder_freezes"] is None
-    assert on.realizable and off.realizable
-    assert on.stats["cpre_steps"] == off.stats["cpre_steps"]
-    assert on.stats["winning_states"] == off.stats["winning_states"] > 0
+    (g,) = load_games(str(bench / "specs" / "amba_gr1" / "amba_gr1_3.slugsin"))
+    frozen = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=1.0))
+    sifting = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=0))
+    assert frozen.stats["reorder_freezes"][0] >= 1 and sifting.stats["reorder_freezes"] is None
+    assert frozen.realizable and sifting.realizable
+    assert frozen.stats["cpre_steps"] == sifting.stats["cpre_steps"]
+    assert frozen.stats["winning_states"] == sifting.stats["winning_states"] > 0
