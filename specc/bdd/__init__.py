@@ -236,6 +236,12 @@ class Manager:
             return int(lib.Cudd_ReadKeys(self._ptr)) - int(lib.Cudd_ReadDead(self._ptr))
         return len(self._bdd)
 
+    def cheap_polls(self) -> bool:
+        """Whether ``reorderings`` and ``live_nodes`` read CUDD's counters directly (cheap and
+        free of side effects); otherwise they fall back to ``statistics()`` (about 0.5 ms) and
+        ``len()`` (which empties CUDD's death row), too costly to call after every step."""
+        return self.backend == "cudd" and bool(self._cudd_ptr())
+
     def _cudd_ptr(self):
         if self._ptr is None:
             self._ptr = _cudd_manager(self._bdd) or 0

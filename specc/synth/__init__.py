@@ -211,8 +211,8 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
             mgr.set_reordering(False)
             if opts.reorder == "managed":
                 lim.start_managed()
-        if opts.reorder == "dynamic" and opts.algorithm != "plain" and opts.backend == "cudd" \
-                and opts.reorder_settle > 0:
+        if opts.reorder == "dynamic" and opts.algorithm != "plain" and opts.reorder_settle > 0 \
+                and mgr.cheap_polls():
             lim.settle = _Settle(mgr, rel.XY, method, opts.reorder_settle, opts.reorder_regrow)
         c1 = time.process_time()
         secs["build"] = c1 - c0

@@ -186,3 +186,8 @@ def test_live_nodes_and_reorderings(mgr):
     mgr.reorder()
     assert mgr.reorderings() == (n0 + 1 if mgr.backend == "cudd" else 0)
     assert truth(mgr, u) == table(lambda a, b, c, d: (a and d) or (b and c))
+
+
+def test_cheap_polls_only_through_cudds_counters(mgr):
+    # on dd.cudd the manager pointer is read (its layout checked) and the counters are direct
+    assert mgr.cheap_polls() == (mgr.backend == "cudd")
