@@ -39,7 +39,7 @@ import numpy as np
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, InitMode, Node
-from specc.synth.walk import Graph
+from specc.synth.walk import Graph, row_keys
 
 
 def lexmin(rel, S, var_list, primed: bool):
@@ -205,15 +205,7 @@ def _intern(ids: dict, packed: np.ndarray):
     E = packed.shape[0]
     if E == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    w = packed.shape[1]
-    if w <= 8:
-        # rows as uint64: np.unique on integers is far faster than on void rows
-        wide = np.zeros((E, 8), dtype=np.uint8)
-        wide[:, :w] = packed
-        v = wide.view(np.uint64).ravel()
-    else:
-        v = packed.view(np.dtype((np.void, w))).ravel()
-    _, first, inv = np.unique(v, return_index=True, return_inverse=True)
+    _, first, inv = np.unique(row_keys(packed), return_index=True, return_inverse=True)
     order = np.argsort(first, kind="stable")
     uid = np.empty(len(first), dtype=np.int64)
     new_rows = []

@@ -11,6 +11,18 @@ import numpy as np
 from specc.bdd import Exported
 
 
+def row_keys(packed: np.ndarray) -> np.ndarray:
+    """One hashable, sortable key per row of a packed-bits array (``np.packbits`` rows), for
+    ``np.unique``: a uint64 when a row fits in 8 bytes (far faster than void rows), else the
+    row's bytes as a void scalar. Equal rows, and only those, get equal keys."""
+    n, w = packed.shape
+    if w <= 8:
+        wide = np.zeros((n, 8), dtype=np.uint8)
+        wide[:, :w] = packed
+        return wide.view(np.uint64).ravel()
+    return np.ascontiguousarray(packed).view(np.dtype((np.void, w))).ravel()
+
+
 class Graph:
     """An exported BDD graph with level-indexed helpers."""
 
@@ -57,14 +69,7 @@ class Graph:
         # walk each distinct projection onto the root's support once (a frontier repeats them:
         # ENV_TRANS often reads a few of the state bits)
         proj = np.ascontiguousarray(known[:, used])
-        pk = np.packbits(proj, axis=1)
-        if pk.shape[1] <= 8:
-            wide = np.zeros((M, 8), dtype=np.uint8)
-            wide[:, :pk.shape[1]] = pk
-            key = wide.view(np.uint64).ravel()
-        else:
-            pk = np.ascontiguousarray(pk)
-            key = pk.view(np.dtype((np.void, pk.shape[1]))).ravel()
+        key = row_keys(np.packbits(proj, axis=1))
         _, first, inv = np.unique(key, return_index=True, return_inverse=True)
         if len(first) == M:
             return self._walk(root, known, known_levels, free_levels)
