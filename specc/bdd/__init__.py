@@ -44,7 +44,7 @@ class Manager:
             self._or_forall = None
             self._count_nodes = None
         self._mod = mod
-        self._ptr = None  # CUDD's DdManager pointer, read on first use (reorderings())
+        self._ptr = None  # CUDD's DdManager pointer, read on first use (_cudd_ptr)
         self._names: list[str] = []
         self.true = self._bdd.true
         self.false = self._bdd.false
@@ -277,11 +277,14 @@ class Manager:
     def set_reordering(self, on: bool, method: str = "group-sift") -> bool:
         """Turn automatic (dynamic) reordering on or off. ``method`` (CUDD only) names CUDD's
         heuristic (``REORDER_METHODS``); ``dd.cudd`` itself always enables group sifting, so
-        another method goes through CUDD's C API (``_cudd_autodyn``). Returns False when the
-        method could not be set (group sifting stays on then)."""
+        another method goes through CUDD's C API (``Cudd_AutodynEnable`` on the manager pointer,
+        see ``_cudd_manager``). Returns False when the method could not be set (group sifting
+        stays on then)."""
         self._bdd.configure(reordering=bool(on))
         if on and self.backend == "cudd" and method != "group-sift":
-            return _cudd_autodyn(self._bdd, REORDER_METHODS[method])
+            if not self._cudd_ptr():
+                return False
+            _cudd_lib().Cudd_AutodynEnable(self._ptr, REORDER_METHODS[method])
         return True
 
     def reorderings(self) -> int:
@@ -380,16 +383,6 @@ def _cudd_manager(bdd):
         return ptr
     except (OSError, AttributeError, ValueError, ImportError):
         return None
-
-
-def _cudd_autodyn(bdd, method: int) -> bool:
-    """``Cudd_AutodynEnable(manager, method)`` on a ``dd.cudd.BDD`` (see ``_cudd_manager``);
-    False (nothing called) when the manager pointer cannot be read safely."""
-    ptr = _cudd_manager(bdd)
-    if ptr is None:
-        return False
-    _cudd_lib().Cudd_AutodynEnable(ptr, method)
-    return True
 
 
 class VarSet(tuple):
