@@ -316,8 +316,9 @@ class Relations:
         def split(parts):
             if opts.algorithm == "plain":
                 return mgr.true, parts
-            inv = [p for p in parts if not (mgr.support(p) & primed)]
-            return mgr.conj(inv), [p for p in parts if mgr.support(p) & primed]
+            moves = [bool(mgr.support(p) & primed) for p in parts]
+            inv = [p for p, m in zip(parts, moves) if not m]
+            return mgr.conj(inv), [p for p, m in zip(parts, moves) if m]
 
         self.env_inv, self.env_parts = split(env_parts)
         self.sys_inv, self.sys_parts = split(sys_parts)
