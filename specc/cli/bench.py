@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import sys
 
+from specc.cli.engine import add_engine_arguments, engine_options
+
 HELP = "benchmark the synthesis engine on spec files or the shared suite (CPU s per phase)"
 
 
@@ -20,16 +22,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-baseline", action="store_true", help="skip the plain baseline")
     parser.add_argument("--timeout", type=float, default=600.0, metavar="S",
                         help="per solver run (default 600)")
-    parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
-                        default=None)
+    add_engine_arguments(parser)
     parser.add_argument("--repeat", type=int, default=1, metavar="N",
                         help="run each spec N times (the baseline too, alternating): report "
                              "the median realizability time and the minimum")
     parser.add_argument("--json", action="store_true", help="one JSON object per spec")
-    parser.add_argument("--order", choices=("blocked", "blocked_msb", "interleave", "env_first",
-                                            "split"), default=None,
-                        help="initial BDD variable order (expert; interleave: bits of related "
-                             "integers interleaved, see specc.bitblast.order)")
 
 
 def run(args) -> int:
@@ -43,11 +40,7 @@ def run(args) -> int:
     if args.repeat < 1:
         raise SpeccError(Diagnostic("E0912", f"--repeat {args.repeat}: need at least one run",
                                     help="use --repeat 1 or more"))
-    kw = {}
-    if args.reorder:
-        kw["reorder"] = args.reorder
-    if args.order:
-        kw["order"] = args.order
+    kw = engine_options(args)
     with tempdir() as tmp:
         cases = file_cases(args.specs)
         if args.suite == "shared":

@@ -17,6 +17,8 @@ import json
 import sys
 import time
 
+from specc.cli.engine import add_engine_arguments, engine_options
+
 HELP = "solve a GR(1) game; first line REALIZABLE/UNREALIZABLE; exit 0 / 1 / 2 (error)"
 
 
@@ -40,12 +42,7 @@ def add_arguments(parser) -> None:
                         help="stop with exit 2 when the BDD manager holds more than N nodes")
     parser.add_argument("--json-strategy", action="store_true",
                         help="with -o: write specc's own strategy JSON instead of SLUGS'")
-    parser.add_argument("--reorder", choices=("auto", "managed", "sift-once-then-freeze", "dynamic", "off"),
-                        default=None, help="BDD variable reordering policy (expert)")
-    parser.add_argument("--order", choices=("blocked", "blocked_msb", "interleave", "env_first",
-                                            "split"), default=None,
-                        help="initial BDD variable order (expert; interleave: bits of related "
-                             "integers interleaved, see specc.bitblast.order)")
+    add_engine_arguments(parser)
     parser.add_argument("--stats-json", action="store_true",
                         help="print the statistics as one JSON object per game after the summary")
 
@@ -98,11 +95,7 @@ def run(args) -> int:
         raise SpeccError(Diagnostic("E0908", "-o needs an explicit strategy",
                                     help="drop --strategy, or use --strategy explicit"))
     mode = InitMode.ROBOTICS if args.robotics_init else InitMode.SLUGS
-    kw = {}
-    if args.reorder:
-        kw["reorder"] = args.reorder
-    if args.order:
-        kw["order"] = args.order
+    kw = engine_options(args)
     opts = SynthOptions(init=mode, strategy=strategy, bias_for_action=args.bias_for_action,
                         backend=args.backend, timeout=args.timeout, node_limit=args.node_limit,
                         **kw)

@@ -124,3 +124,10 @@ def test_synth_prints_a_specs_warnings_on_stderr(tmp_path, capsys):
     out = capsys.readouterr()
     assert out.out.splitlines()[0] == "REALIZABLE"
     assert f"{spec}:1:5: W1201 the variable `door` is never used" in out.err
+
+
+def test_cli_reorder_choices_are_the_engines():
+    from specc.cli.engine import REORDER as CLI_REORDER
+    from specc.synth import REORDER
+
+    assert CLI_REORDER == REORDER
