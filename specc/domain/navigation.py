@@ -102,6 +102,8 @@ from specc.ir import (
 
 ACTIONS = ("N", "E", "S", "W", "stop")
 STOP = 4
+# the navigation game's own variables (obstacles and beliefs are named per obstacle/region)
+ROBOT, ACTION, HEADING, NEXT_GOAL = "robot", "action", "heading", "next_goal"
 OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
 BELIEF_MODES = ("individual", "joint", "none")
 
@@ -432,10 +434,7 @@ def _declare(lay: Layout, var_order: str, compact: bool):
         raise ValueError(f"unknown var_order {var_order!r}")
     n = len(lay.cells)
     nv = lay.nv
-    R = "robot"
-    A = "action"
-    H = "heading"
-    G = "next_goal"
+    R, A, H, G = ROBOT, ACTION, HEADING, NEXT_GOAL
     # The goal memory first (measured: fixpoint 2.2 -> 1.2 s on nav_two_rooms, 15.1 -> 7.6 s on
     # nav_occlusion, 30.0 -> 16.6 s on the two-obstacle map, 70.8 -> 51.1 s on the hardware map):
     # every fixpoint iterate is split by the goal being pursued, and below it each half is a
@@ -514,10 +513,7 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     region), kept for benchmarks. Both describe the same game."""
     n = len(lay.cells)
     nv = lay.nv
-    R = "robot"
-    A = "action"
-    H = "heading"
-    G = "next_goal"
+    R, A, H, G = ROBOT, ACTION, HEADING, NEXT_GOAL
     variables, obs_names, codes, nvs, bnames_per = _declare(lay, var_order, compact)
     ngoals = len(lay.goals)
 
@@ -722,7 +718,7 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
 
 def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
     nv = lay.nv
-    R = "robot"
+    R = ROBOT
     starts = {ob.start} if ob.start is not None else set(ob.allowed)
     if lay.robot_start is not None:
         p0 = lay.robot_start
@@ -760,7 +756,7 @@ def _joint_init(lay, nves, bn, sys_init, cl):
                 if lay.region_cells[k] & {s for s in st if s not in lay.vis[p]}:
                     alts.append(nves[j]())
             parts.append(Iff(_b(b), disj(alts)))
-        cl(sys_init, Implies(_eq("robot", p), conj(parts)),
+        cl(sys_init, Implies(_eq(ROBOT, p), conj(parts)),
            f"joint initial belief at {lay.cells[p]}")
 
 
@@ -770,7 +766,7 @@ def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
     ``bn``: region index -> belief bit name (regions no obstacle of ``obs_idx`` can enter have
     no bit; they would be always false)."""
     nv = lay.nv
-    R, A = "robot", "action"
+    R, A = ROBOT, ACTION
     for p in sorted(lay.robot_allowed):
         for a, c in sorted(lay.moves[p].items()):
             hid_c = hidden_of[c]
