@@ -209,6 +209,23 @@ class BitBlaster:
             out.append(u + self.lo[v.name])
         return tuple(out)
 
+    def smallest(self, u, vars_: Sequence[Variable], k: int) -> list[tuple[int, ...]]:
+        """The ``k`` lexicographically smallest value tuples of ``vars_`` (the first variable
+        most significant, unprimed) satisfying ``u``; fewer when ``u`` has fewer. ``u`` should
+        mention only the bits of ``vars_``. Deterministic (examples in reports and diffs)."""
+        mgr = self.mgr
+        order = [b for v in vars_ for b in reversed(self.bits[v.name])]
+        out = []
+        while len(out) < k:
+            pick = mgr.pick_min(u, order)
+            if pick is None:
+                break
+            vals = self.decode(pick, vars_, False)
+            out.append(vals)
+            u = u & ~mgr.conj(bits_cube(mgr, self.bits[v.name], x - self.lo[v.name])
+                              for v, x in zip(vars_, vals))
+        return out
+
     # ---- lowering ------------------------------------------------------------------------
     def lower(self, root: Expr, what: str = "formula"):
         """The BDD of a Boolean-valued expression."""

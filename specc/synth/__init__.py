@@ -62,22 +62,8 @@ class SynthResult:
         return rel.mgr.count(self._winning(), rel.XY)
 
     def _examples(self, u, vars_, k):
-        rel = self._rel
-        mgr = rel.mgr
-        order = [b for v in vars_ for b in reversed(rel.bb.bits[v.name])]
-        out = []
-        while len(out) < k:
-            pick = mgr.pick_min(u, order)
-            if pick is None:
-                break
-            vals = rel.bb.decode(pick, vars_, False)
-            out.append({v.name: x for v, x in zip(vars_, vals)})
-            cube = mgr.true
-            for b, val in pick.items():
-                x = mgr.var(b)
-                cube = cube & (x if val else ~x)
-            u = u & ~cube
-        return out
+        return [{v.name: x for v, x in zip(vars_, vals)}
+                for vals in self._rel.bb.smallest(u, vars_, k)]
 
     def winning_examples(self, k: int) -> list[dict]:
         """The k lexicographically smallest winning states (variables in declaration order)."""

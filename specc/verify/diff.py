@@ -151,20 +151,9 @@ def render_value(game: Game, v: Variable, x: int):
     return labels[i] if labels is not None and 0 <= i < len(labels) else x
 
 
-def _examples(mgr, bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
-    order = [b for v in variables for b in reversed(bb.bits[v.name])]
-    out = []
-    while len(out) < k:
-        pick = mgr.pick_min(u, order)
-        if pick is None:
-            break
-        vals = bb.decode(pick, variables, False)
-        out.append({v.name: render_value(game, v, x) for v, x in zip(variables, vals)})
-        cube = mgr.true
-        for b in bb.bit_names(variables, False):
-            cube = cube & (mgr.var(b) if pick.get(b, False) else ~mgr.var(b))
-        u = u & ~cube
-    return out
+def _examples(bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
+    return [{v.name: render_value(game, v, x) for v, x in zip(variables, vals)}
+            for vals in bb.smallest(u, variables, k)]
 
 
 # ---- the diff --------------------------------------------------------------------------------
@@ -251,7 +240,7 @@ def _map_old_region(d, res_new, res_old, old: Game, new: Game, W_old):
     removed = W_old & ~has_image & rel_o.dom_x & rel_o.dom_y
     d.removed_states = om.count(removed, ob.all_bits(False))
     if d.removed_states:
-        d.examples["removed"] = _examples(om, ob, removed, old.variables, old)
+        d.examples["removed"] = _examples(ob, removed, old.variables, old)
     W = om.exist(ob.bit_names(old_only, False), W_old & has_image)
     # re-encode: old bit i of x := bit i of (g(x_new) - lo_old), g = the inverse value map
     om.declare(*[b for v in shared for b in nb.bits[v.name]])
@@ -280,9 +269,9 @@ def _compare(d, mgr, rel_n, W_new, W_old_mapped, new):
     d.lost_initial = mgr.count(lost_init, XY)
     nvars = new.variables
     d.examples.update({
-        "gained": _examples(mgr, rel_n.bb, gained, nvars, new),
-        "lost": _examples(mgr, rel_n.bb, lost, nvars, new),
-        "initial_lost": _examples(mgr, rel_n.bb, lost_init, nvars, new),
+        "gained": _examples(rel_n.bb, gained, nvars, new),
+        "lost": _examples(rel_n.bb, lost, nvars, new),
+        "initial_lost": _examples(rel_n.bb, lost_init, nvars, new),
     })
 
 
