@@ -31,7 +31,8 @@ sys.path.insert(0, str(ROOT))
 
 from specc.domain import navigation as nav  # noqa: E402
 from specc.domain.scenarios import SCENARIOS, two_rooms  # noqa: E402
-from specc.synth import SynthOptions, solve  # noqa: E402
+from specc.bitblast import var_bits  # noqa: E402
+from specc.synth import REORDER, SynthOptions, solve  # noqa: E402
 
 
 def roaming(belief: str):
@@ -50,7 +51,7 @@ def run(name: str, dom, args) -> dict:
     res = solve(game, opts)
     c2 = time.process_time()
     st = res.stats
-    bits = sum(max(1, (len(v.domain) - 1).bit_length()) for v in game.variables)
+    bits = sum(var_bits(v) for v in game.variables)
     return {"game": name, "encoding": "old" if args.old else "compact", "order": order,
             "reorder": args.reorder, "bits": bits, "realizable": res.realizable,
             "lower_cpu": round(c1 - c0, 2), "solve_cpu": round(c2 - c1, 2),
@@ -66,7 +67,7 @@ def main() -> int:
     ap.add_argument("--old", action="store_true",
                     help="the encoding and variable order before issue 4's second session")
     ap.add_argument("--order", default="robot_first", choices=nav.VAR_ORDERS)
-    ap.add_argument("--reorder", default="auto")
+    ap.add_argument("--reorder", default="auto", choices=REORDER)
     ap.add_argument("--strategy", default="explicit", choices=("none", "symbolic", "explicit"))
     ap.add_argument("--roaming", action="store_true",
                     help="two_rooms 2 obstacles free to roam, individual and joint belief")
