@@ -5,6 +5,7 @@ initial nodes, the symbolic strategy's BDD nodes and the peak live nodes.
 
     python bench/action_bench.py [specs/action_paper.spec] [--strategy explicit|symbolic|none]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -27,8 +28,10 @@ def main() -> None:
     c = time.process_time()
     games = [g for g in load_games(a.spec) if g.meta.get("kind") == "action"]
     load = time.process_time() - c
-    print(f"lower + entry contract: {load:.2f} CPU s, {len(games)} games, "
-          f"{games[0].meta.get('entry_states') if games else 0} entry states")
+    print(
+        f"lower + entry contract: {load:.2f} CPU s, {len(games)} games, "
+        f"{games[0].meta.get('entry_states') if games else 0} entry states"
+    )
     total = load
     print("game     turn      build  fixpoint  strategy  explicit  initial  symbolic     peak")
     for g in games:
@@ -38,10 +41,12 @@ def main() -> None:
         s = r.stats
         sec = s["seconds"]
         init = len(r.strategy.initial) if r.strategy is not None else "-"
-        print(f"{g.name.rsplit('_', 1)[-1]:>4} {g.meta['turn']:>8} {sec['build']:9.2f} "
-              f"{sec['fixpoint']:9.2f} {sec['strategy']:9.2f} {s.get('explicit_nodes') or '-':>9} "
-              f"{init:>8} {s.get('strategy_nodes') or '-':>9} {s['peak_nodes']:>8}"
-              + ("" if r.realizable else "  UNREALIZABLE"))
+        print(
+            f"{g.name.rsplit('_', 1)[-1]:>4} {g.meta['turn']:>8} {sec['build']:9.2f} "
+            f"{sec['fixpoint']:9.2f} {sec['strategy']:9.2f} {s.get('explicit_nodes') or '-':>9} "
+            f"{init:>8} {s.get('strategy_nodes') or '-':>9} {s['peak_nodes']:>8}"
+            + ("" if r.realizable else "  UNREALIZABLE")
+        )
     print(f"total {total:.2f} CPU s (without artifact writing)")
 
 

@@ -12,6 +12,7 @@ nodes, edges, calls per second (wall clock, and per CPU second of the process, w
 sensitive to a loaded machine), artifact bytes, and seconds per phase. Single-threaded; on a
 shared machine take the best of ``--repeat`` runs.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,6 +36,7 @@ from specc.emit.table import build_table, sha256_hex  # noqa: E402
 def _load(path: str):
     try:
         from specc.frontend import load_games
+
         return load_games(path)
     except ImportError:
         if path.endswith(".structuredslugs"):
@@ -46,22 +48,34 @@ def _load(path: str):
 
 def _strategy_from_json(path: Path):
     from specc.ir import BoolType, EnumType, ExplicitStrategy, IntType, Node, Owner, Variable
+
     doc = json.loads(path.read_text())
 
     def var(d):
-        t = {"bool": lambda: BoolType(), "int": lambda: IntType(d.get("lo", 0), d.get("hi", 0)),
-             "enum": lambda: EnumType(tuple(d.get("values", ())))}[d["type"]]()
+        t = {
+            "bool": lambda: BoolType(),
+            "int": lambda: IntType(d.get("lo", 0), d.get("hi", 0)),
+            "enum": lambda: EnumType(tuple(d.get("values", ()))),
+        }[d["type"]]()
         return Variable(d["name"], t, Owner(d["owner"]))
 
-    nodes = [Node(i, g, tuple(x), tuple(y), tuple(sc), r)
-             for i, (g, x, y, sc, r) in enumerate(doc["nodes"])]
-    s = ExplicitStrategy(doc["kind"], tuple(map(var, doc["inputs"])),
-                         tuple(map(var, doc["outputs"])), nodes, tuple(doc["initial"]))
+    nodes = [
+        Node(i, g, tuple(x), tuple(y), tuple(sc), r)
+        for i, (g, x, y, sc, r) in enumerate(doc["nodes"])
+    ]
+    s = ExplicitStrategy(
+        doc["kind"],
+        tuple(map(var, doc["inputs"])),
+        tuple(map(var, doc["outputs"])),
+        nodes,
+        tuple(doc["initial"]),
+    )
     return s, doc["game"]
 
 
 def _python_table_rate(directory: Path, cname: str, steps: int = 200_000) -> float:
     from runtime.strategy import load
+
     ctl = load(directory / f"{cname}.strategy.json")
     t = ctl.table
     rng = random.Random(0)
@@ -112,14 +126,18 @@ def main(argv=None) -> int:
         res["source"] = f"synthetic random strategy, {args.synthetic} nodes"
     else:
         from specc.synth import solve
+
         if args.grid:
             gen = ROOT.parent / "shared" / "bench" / "gridgame.py"
             if not gen.exists():
                 print("../shared/bench/gridgame.py not found; use --synthetic", file=sys.stderr)
                 return 2
-            text = subprocess.run([sys.executable, str(gen), "--format", "slugs", "--size",
-                                   str(args.grid)], capture_output=True, text=True,
-                                  check=True).stdout
+            text = subprocess.run(
+                [sys.executable, str(gen), "--format", "slugs", "--size", str(args.grid)],
+                capture_output=True,
+                text=True,
+                check=True,
+            ).stdout
             spec = Path(tempfile.mkdtemp()) / f"grid{args.grid}.structuredslugs"
             spec.write_text(text)
             res["source"] = f"gridgame.py --size {args.grid}"
@@ -133,15 +151,21 @@ def main(argv=None) -> int:
         res["seconds"]["synthesis"] = round(time.perf_counter() - tp, 3)
         res["engine_seconds"] = result.stats.get("seconds")
     te = time.perf_counter()
-    files = emit_file([result], source_name="bench", source_sha256=sha256_hex(source),
-                      strategy_form="table")
+    files = emit_file(
+        [result], source_name="bench", source_sha256=sha256_hex(source), strategy_form="table"
+    )
     res["seconds"]["emit"] = round(time.perf_counter() - te, 3)
     cname = [f for f in files if f.endswith(".c")][0][:-2]
     out = Path(args.keep) if args.keep else Path(tempfile.mkdtemp())
     write_artifacts(out, files)
     table = build_table(result.strategy, result.game.name, max(len(result.game.sys_liveness), 1))
-    res.update(nodes=table.n_nodes, edges=table.n_edges, initial=len(table.initial),
-               inputs=len(table.inputs), outputs=len(table.outputs))
+    res.update(
+        nodes=table.n_nodes,
+        edges=table.n_edges,
+        initial=len(table.initial),
+        inputs=len(table.inputs),
+        outputs=len(table.outputs),
+    )
     res["artifact_bytes"] = {k: len(v) for k, v in sorted(files.items())}
     c = out / f"{cname}.c"
     tc = time.perf_counter()
@@ -152,6 +176,7 @@ def main(argv=None) -> int:
         return 1
     res["object_bytes"] = (out / "strict.o").stat().st_size
     import re
+
     m = re.search(r"Direct index: (on|off) \((\d+)% of the edges\)", c.read_text())
     res["direct_index"] = {"generated": m.group(1), "hit_percent": int(m.group(2))} if m else None
     (out / "bench.c").write_text(bench_driver(table, cname))
@@ -162,9 +187,11 @@ def main(argv=None) -> int:
         return 1
     res["calls_per_second"] = {}
     res["calls_per_cpu_second"] = {}
-    for variant, flags in (("generated_default", ()),
-                           ("direct_then_binary", ("-DSPECC_DIRECT_INDEX",)),
-                           ("binary_only", ("-DSPECC_BINARY_SEARCH_ONLY",))):
+    for variant, flags in (
+        ("generated_default", ()),
+        ("direct_then_binary", ("-DSPECC_DIRECT_INDEX",)),
+        ("binary_only", ("-DSPECC_BINARY_SEARCH_ONLY",)),
+    ):
         exe = out / f"bench_{variant}"
         r = build([out / "driver.o", c], exe, ("-std=c99", "-O2") + flags)
         if r.returncode:
@@ -172,8 +199,12 @@ def main(argv=None) -> int:
             return 1
         best = best_cpu = 0.0
         for _ in range(args.repeat):
-            p = subprocess.run([str(exe), str(args.trace), str(args.seconds)], capture_output=True,
-                               text=True, timeout=120)
+            p = subprocess.run(
+                [str(exe), str(args.trace), str(args.seconds)],
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
             if p.returncode:
                 print(p.stdout + p.stderr, file=sys.stderr)
                 return 1
@@ -184,10 +215,13 @@ def main(argv=None) -> int:
         res["calls_per_cpu_second"][variant] = round(best_cpu)
     if getattr(result, "symbolic", None) is not None:
         bdir = out / "bdd"
-        bfiles = emit_file([result], source_name="bench", source_sha256=sha256_hex(source),
-                           strategy_form="bdd")
+        bfiles = emit_file(
+            [result], source_name="bench", source_sha256=sha256_hex(source), strategy_form="bdd"
+        )
         write_artifacts(bdir, bfiles)
-        res["bdd_form_bytes"] = {k: len(v) for k, v in sorted(bfiles.items()) if k.endswith((".c", ".h"))}
+        res["bdd_form_bytes"] = {
+            k: len(v) for k, v in sorted(bfiles.items()) if k.endswith((".c", ".h"))
+        }
         exe = bdir / "bench_bdd"
         tc = time.perf_counter()
         r = build([bdir / f"{cname}.c"], bdir / "strategy.o", ("-std=c99", "-O2", "-c"))
@@ -200,13 +234,20 @@ def main(argv=None) -> int:
             return 1
         best = best_cpu = 0.0
         for _ in range(args.repeat):
-            p = subprocess.run([str(exe), str(args.trace), str(args.seconds)], capture_output=True,
-                               text=True, timeout=300)
+            p = subprocess.run(
+                [str(exe), str(args.trace), str(args.seconds)],
+                capture_output=True,
+                text=True,
+                timeout=300,
+            )
             if p.returncode:
                 print(p.stdout + p.stderr, file=sys.stderr)
                 return 1
             d = json.loads(p.stdout)
-            best, best_cpu = max(best, d["calls_per_second"]), max(best_cpu, d["calls_per_cpu_second"])
+            best, best_cpu = (
+                max(best, d["calls_per_second"]),
+                max(best_cpu, d["calls_per_cpu_second"]),
+            )
         res["calls_per_second"]["bdd_form"] = round(best)
         res["calls_per_cpu_second"]["bdd_form"] = round(best_cpu)
     res["python_table_steps_per_second"] = round(_python_table_rate(out, cname))

@@ -6,6 +6,7 @@ interpreter and importing specc's CLI alone, so the ratio shows what checking it
 
     python bench/check_bench.py [--lines 5000] [--runs 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -47,8 +48,10 @@ def main() -> int:
     bw, bc = min(x[0] for x in base), min(x[1] for x in base)
     cw, cc = min(x[0] for x in check), min(x[1] for x in check)
     print(f"specc check, {a.lines} lines: wall {cw:.2f} s, CPU {cc:.2f} s (goal < 2 s)")
-    print(f"baseline (start-up + imports): wall {bw:.2f} s, CPU {bc:.2f} s; "
-          f"check/baseline CPU ratio {cc / bc:.1f}x")
+    print(
+        f"baseline (start-up + imports): wall {bw:.2f} s, CPU {bc:.2f} s; "
+        f"check/baseline CPU ratio {cc / bc:.1f}x"
+    )
     print(f"load average {os.getloadavg()[0]:.1f}")
     return 0
 

@@ -13,6 +13,7 @@ Prints medians of:
 The machine may be shared: medians over repeats, and the ratio to a baseline measured in the
 same run is the robust number.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -42,15 +43,28 @@ def _median_us(fn, args_list, repeat):
 
 def bench_decision(repeat):
     rng = np.random.default_rng(0)
-    cases = [(float(rng.choice([0.21, 0.31, 0.42, 0.52])), float(rng.uniform(0.25, 0.65)),
-              float(rng.uniform(0.0, 0.15)), float(rng.uniform(0.1, 0.18)),
-              int(rng.choice([-1, 1])), 0.0) for _ in range(50)]
+    cases = [
+        (
+            float(rng.choice([0.21, 0.31, 0.42, 0.52])),
+            float(rng.uniform(0.25, 0.65)),
+            float(rng.uniform(0.0, 0.15)),
+            float(rng.uniform(0.1, 0.18)),
+            int(rng.choice([-1, 1])),
+            0.0,
+        )
+        for _ in range(50)
+    ]
     for c in cases[:5]:
         decide(*c), decide_loop(*c)  # warm up
     vec = _median_us(decide, cases, repeat)
     loop = _median_us(decide_loop, cases, max(1, repeat // 4))
-    return {"decide_median_us": round(vec, 2), "decide_loop_median_us": round(loop, 2),
-            "speedup": round(loop / vec, 2), "goal_us": 50.0, "paper_us": 500.0}
+    return {
+        "decide_median_us": round(vec, 2),
+        "decide_loop_median_us": round(loop, 2),
+        "speedup": round(loop / vec, 2),
+        "goal_us": 50.0,
+        "paper_us": 500.0,
+    }
 
 
 def bench_planner(repeat):
@@ -65,8 +79,11 @@ def bench_planner(repeat):
 
 
 def bench_regions(repeat, quick):
-    cases = [(0.416, (0.45, 0.7))] if quick else [(0.312, (0.2, 0.45)), (0.416, (0.45, 0.7)),
-                                                   (0.52, (0.2, 0.45))]
+    cases = (
+        [(0.416, (0.45, 0.7))]
+        if quick
+        else [(0.312, (0.2, 0.45)), (0.416, (0.45, 0.7)), (0.52, (0.2, 0.45))]
+    )
     fast, base, cpu = [], [], []
     for d, m in cases:
         for _ in range(repeat):
@@ -75,10 +92,15 @@ def bench_regions(repeat, quick):
             cpu.append(time.process_time() - c0)
         base.append(synthesize_step(d, m, RegionParams(sweep=False)).seconds)
     f, b = statistics.median(fast), statistics.median(base)
-    return {"synthesis_median_s": round(f, 3), "synthesis_median_cpu_s":
-            round(statistics.median(cpu), 3), "fixpoint_baseline_median_s": round(b, 3),
-            "speedup": round(b / f, 2), "goal_s": 0.5, "paper_s": 3.6,
-            "transitions": [[d, list(m)] for d, m in cases]}
+    return {
+        "synthesis_median_s": round(f, 3),
+        "synthesis_median_cpu_s": round(statistics.median(cpu), 3),
+        "fixpoint_baseline_median_s": round(b, 3),
+        "speedup": round(b / f, 2),
+        "goal_s": 0.5,
+        "paper_s": 3.6,
+        "transitions": [[d, list(m)] for d, m in cases],
+    }
 
 
 def main(argv=None) -> int:
@@ -88,21 +110,29 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
     rep = 3 if a.quick else a.repeat
-    out = {"decision": bench_decision(rep), "planner": bench_planner(max(1, rep // 4)),
-           "regions": bench_regions(max(1, min(rep, 5)), a.quick),
-           "load_average_1min": round(os.getloadavg()[0], 2), "cpus": os.cpu_count()}
+    out = {
+        "decision": bench_decision(rep),
+        "planner": bench_planner(max(1, rep // 4)),
+        "regions": bench_regions(max(1, min(rep, 5)), a.quick),
+        "load_average_1min": round(os.getloadavg()[0], 2),
+        "cpus": os.cpu_count(),
+    }
     if a.json:
         print(json.dumps(out, sort_keys=True, indent=2))
         return 0
     d, r = out["decision"], out["regions"]
-    print(f"OWS decision (Algorithm 1, 51 samples, lateral plan): median {d['decide_median_us']:.1f}"
-          f" us vectorised vs {d['decide_loop_median_us']:.1f} us scalar loop "
-          f"(x{d['speedup']:.1f}); goal 50 us, paper 500 us")
+    print(
+        f"OWS decision (Algorithm 1, 51 samples, lateral plan): median {d['decide_median_us']:.1f}"
+        f" us vectorised vs {d['decide_loop_median_us']:.1f} us scalar loop "
+        f"(x{d['speedup']:.1f}); goal 50 us, paper 500 us"
+    )
     print(f"online planner step: median {out['planner']['planner_step_median_us']:.1f} us")
-    print(f"controllable-region synthesis (FHWS + SHWS): median {r['synthesis_median_s']:.3f} s "
-          f"wall ({r['synthesis_median_cpu_s']:.3f} s CPU) "
-          f"vs {r['fixpoint_baseline_median_s']:.3f} s plain fixpoint (x{r['speedup']:.2f}); "
-          f"goal 0.5 s, paper 3.6 s")
+    print(
+        f"controllable-region synthesis (FHWS + SHWS): median {r['synthesis_median_s']:.3f} s "
+        f"wall ({r['synthesis_median_cpu_s']:.3f} s CPU) "
+        f"vs {r['fixpoint_baseline_median_s']:.3f} s plain fixpoint (x{r['speedup']:.2f}); "
+        f"goal 0.5 s, paper 3.6 s"
+    )
     print(f"load average {out['load_average_1min']} on {out['cpus']} cpus")
     return 0
 

@@ -4,6 +4,7 @@ Scenarios: stand, walk, turn, stairs, stop, push. Writes metrics.json (determini
 timing.json (wall clock), com_footholds.png, velocity_tracking.png, torso.png and frame_*.png
 into DIR (default: out/walk/SCENARIO).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -17,6 +18,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 def main(argv=None) -> int:
     from runtime.biped.scenarios import SCENARIOS, run_scenario
     from specc.diagnostics import SpeccError
+
     ap = argparse.ArgumentParser(prog="python -m runtime.walk", description=__doc__.split("\n")[0])
     ap.add_argument("scenario", choices=SCENARIOS)
     ap.add_argument("--short", action="store_true", help="brief version for CI")
@@ -25,21 +27,31 @@ def main(argv=None) -> int:
     ap.add_argument("--dv", type=float, default=0.3, help="push: CoM velocity jump (m/s)")
     ap.add_argument("--dir", default="y", choices=["x", "-x", "y", "-y"], help="push direction")
     ap.add_argument("--no-psp", action="store_true", help="walk: hand-written keyframes")
-    ap.add_argument("--sweep", action="store_true",
-                    help="push: sweep dv per direction, write push_sweep.json")
+    ap.add_argument(
+        "--sweep", action="store_true", help="push: sweep dv per direction, write push_sweep.json"
+    )
     a = ap.parse_args(argv)
     out = a.out or os.path.join("out", "walk", a.scenario)
     if a.sweep and a.scenario == "push":
         from pathlib import Path
+
         from runtime.biped.scenarios import push_sweep
+
         res = push_sweep(short=a.short)
         Path(out).mkdir(parents=True, exist_ok=True)
         (Path(out) / "push_sweep.json").write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
         print(json.dumps({d: v["largest_survived"] for d, v in res.items()}, sort_keys=True))
         return 0
     try:
-        met, timing = run_scenario(a.scenario, short=a.short, out=out, frames=not a.no_frames,
-                                   dv=a.dv, dir=a.dir, no_psp=a.no_psp)
+        met, timing = run_scenario(
+            a.scenario,
+            short=a.short,
+            out=out,
+            frames=not a.no_frames,
+            dv=a.dv,
+            dir=a.dir,
+            no_psp=a.no_psp,
+        )
     except SpeccError as e:
         print(str(e), file=sys.stderr)
         return e.exit_code

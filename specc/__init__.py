@@ -7,4 +7,5 @@ navigation games), ``rom`` (reduced-order-model safety theorems, shared with the
 ``locomotion`` (the action-planner game), ``emit`` (artifacts), ``verify`` (stale checks and
 semantic diff), ``cli``.
 """
+
 __version__ = "0.1.0"

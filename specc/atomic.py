@@ -3,17 +3,18 @@
 Write to a temporary file in the same directory, fsync, then ``os.replace`` (atomic on POSIX).
 ``write_tree`` replaces a whole set of files, each atomically; files are written in sorted order.
 """
+
 from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping, Union
 
-Data = Union[bytes, str]
+Data = bytes | str
 
 
-def write_atomic(path: Union[str, os.PathLike], data: Data) -> None:
+def write_atomic(path: str | os.PathLike, data: Data) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     if isinstance(data, str):
@@ -37,7 +38,7 @@ def write_atomic(path: Union[str, os.PathLike], data: Data) -> None:
         raise
 
 
-def write_tree(directory: Union[str, os.PathLike], files: Mapping[str, Data]) -> None:
+def write_tree(directory: str | os.PathLike, files: Mapping[str, Data]) -> None:
     """Write every ``relative name -> content`` under ``directory``, each file atomically."""
     directory = Path(directory)
     for name in sorted(files):

@@ -1,13 +1,28 @@
-"""The tree passes ruff's pyflakes rules (configured in pyproject.toml): no unused or undefined
-names. A lint failure is a real failure, so it runs in the default suite."""
+"""The tree passes ruff's lint rules and its formatter (both configured in pyproject.toml).
+A lint or format failure is a real failure, so both run in the default suite."""
+
 import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+TREES = ["specc", "runtime", "bench", "tests"]
 
 
-def test_ruff_pyflakes_clean():
-    r = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "specc", "runtime",
-                        "bench", "tests"], cwd=ROOT, capture_output=True, text=True)
+def _ruff(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "ruff", *args, "--no-cache", *TREES],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+
+
+def test_ruff_lint_clean():
+    r = _ruff("check")
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_ruff_format_clean():
+    r = _ruff("format", "--check")
     assert r.returncode == 0, r.stdout + r.stderr

@@ -12,6 +12,7 @@ Per control tick (500 Hz by default, the simulation runs at 1 kHz):
      regulation), joint posture;
   5. whole-body QP (``wbc.WBC``) -> joint torques.
 """
+
 from __future__ import annotations
 
 import math
@@ -62,8 +63,24 @@ def alip_predict(r, L, mh, lam, tau):
     return r * c + L * s / (mh * lam), mh * lam * r * s + L * c
 
 
-def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
-                  foot_plan, heading, side, reach, absolute=True, kpos=0.0):
+def alip_foothold(
+    c_now,
+    p_st,
+    L_now,
+    c_ref,
+    p_st_ref,
+    L_ref,
+    tau,
+    Tn,
+    mh,
+    lam,
+    foot_plan,
+    heading,
+    side,
+    reach,
+    absolute=True,
+    kpos=0.0,
+):
     """Nonperiodic ALIP foot placement on deviations from the plan.
 
     The full law picks the next foothold so that the angular momentum about the next contact
@@ -79,7 +96,7 @@ def alip_foothold(c_now, p_st, L_now, c_ref, p_st_ref, L_ref, tau, Tn, mh, lam,
     Rh = np.array([[math.cos(heading), math.sin(heading)], [-math.sin(heading), math.cos(heading)]])
     r_e, L_e = alip_predict(Rh @ (c_now - p_st), Rh @ L_now, mh, lam, tau)
     r_er, L_er = alip_predict(Rh @ (c_ref - p_st_ref), Rh @ L_ref, mh, lam, tau)
-    beta = float(absolute)   # weight of the stance-foot offset (1: the full ALIP law)
+    beta = float(absolute)  # weight of the stance-foot offset (1: the full ALIP law)
     ce = beta * (Rh @ p_st) + r_e
     cer = beta * (Rh @ p_st_ref) + r_er
     delta = (1.0 + kpos) * (ce - cer) + (L_e - L_er) / (math.tanh(lam * Tn) * mh * lam)
@@ -143,27 +160,37 @@ class Log:
     step: list = field(default_factory=list)
     p_st: list = field(default_factory=list)
     heading: list = field(default_factory=list)
-    touchdowns: list = field(default_factory=list)   # dicts
+    touchdowns: list = field(default_factory=list)  # dicts
     stance_events: list = field(default_factory=list)
 
 
 class Controller:
-    def __init__(self, robot: Robot, plan: P.Plan, gains: Gains | None = None,
-                 ctrl_dt: float = 0.002, reach=None, use_alip: bool = True):
+    def __init__(
+        self,
+        robot: Robot,
+        plan: P.Plan,
+        gains: Gains | None = None,
+        ctrl_dt: float = 0.002,
+        reach=None,
+        use_alip: bool = True,
+    ):
         self.r = robot
         self.plan = plan
         self.g = gains or Gains()
         self.dt = ctrl_dt
         self.wbc = WBC(robot, ctrl_dt=ctrl_dt)
-        self.reach = reach or {"sagittal": g_reach(self.g), "lateral": (0.12, 0.45),
-                               "max_correction": self.g.max_correction}
+        self.reach = reach or {
+            "sagittal": g_reach(self.g),
+            "lateral": (0.12, 0.45),
+            "max_correction": self.g.max_correction,
+        }
         self.use_alip = use_alip
         self.lam = plan.omega
         self.mh = robot.mass * plan.h
-        self.k = -1                   # current step index (-1: initial double support)
+        self.k = -1  # current step index (-1: initial double support)
         self.mode = "double"
         self.t = 0.0
-        self.t_step0 = 0.0            # sim time when the current single support began
+        self.t_step0 = 0.0  # sim time when the current single support began
         self.log = Log()
         self.q_nom = robot.d.qpos.copy()
         self.leg_dofs = []
@@ -171,10 +198,13 @@ class Controller:
         for name, dof in sorted(robot.dadr.items()):
             if "tarsus" in name:
                 continue
-            (self.arm_dofs if ("shoulder" in name or "elbow" in name) else self.leg_dofs).append(dof)
+            (self.arm_dofs if ("shoulder" in name or "elbow" in name) else self.leg_dofs).append(
+                dof
+            )
         self.post_dofs = np.array(self.leg_dofs + self.arm_dofs)
-        self.post_w = np.array([self.g.w_leg_post] * len(self.leg_dofs)
-                               + [self.g.w_arm_post] * len(self.arm_dofs))
+        self.post_w = np.array(
+            [self.g.w_leg_post] * len(self.leg_dofs) + [self.g.w_arm_post] * len(self.arm_dofs)
+        )
         self.dof_to_q = {robot.dadr[k]: robot.qadr[k] for k in robot.dadr}
         self.post_q = np.array([self.dof_to_q[d_] for d_ in self.post_dofs])
         self.heading = plan.heading0
@@ -185,7 +215,7 @@ class Controller:
         self.swing_cmd = None
         self.feet_actual = {s: self.wbc.sole_point(s).copy() for s in SIDES}
         self.done = False
-        self.push = None   # (t0, duration, force xyz)
+        self.push = None  # (t0, duration, force xyz)
         self.tick_times = []
         # re-anchoring: after a landing more than g.replan_dist off the (shifted) plan, the
         # rest of the plan (footholds and CoM reference) is translated to the landed foot
@@ -202,11 +232,12 @@ class Controller:
 
     def L_about(self, c, v, Lc, p):
         a = c - p
-        L = self.r.mass * np.array([a[1] * v[2] - a[2] * v[1], a[2] * v[0] - a[0] * v[2],
-                                    a[0] * v[1] - a[1] * v[0]])
+        L = self.r.mass * np.array(
+            [a[1] * v[2] - a[2] * v[1], a[2] * v[0] - a[0] * v[2], a[0] * v[1] - a[1] * v[0]]
+        )
         if self.g.centroidal_L:
             L = L + Lc
-        return np.array([L[1], -L[0]])   # (L_y, -L_x) = m h (vx, vy) for the LIP
+        return np.array([L[1], -L[0]])  # (L_y, -L_x) = m h (vx, vy) for the LIP
 
     def t_ref(self):
         if self.k < 0:
@@ -248,18 +279,24 @@ class Controller:
         st = self.plan.steps[self.k]
         p = self.wbc.sole_point(st.side).copy()
         self.feet_actual[st.side] = p
-        self.log.touchdowns.append({
-            "step": self.k, "side": st.side, "t": round(self.t, 4),
-            "t_plan": round(self.plan.t_switch[self.k] + st.T, 4),
-            "planned": [float(x) for x in st.pos], "commanded": [float(x) for x in self.swing_cmd],
-            "landed": [float(x) for x in p],
-            "alip_delta": [float(x) for x in getattr(self, "alip_delta", (0.0, 0.0))],
-            })
+        self.log.touchdowns.append(
+            {
+                "step": self.k,
+                "side": st.side,
+                "t": round(self.t, 4),
+                "t_plan": round(self.plan.t_switch[self.k] + st.T, 4),
+                "planned": [float(x) for x in st.pos],
+                "commanded": [float(x) for x in self.swing_cmd],
+                "landed": [float(x) for x in p],
+                "alip_delta": [float(x) for x in getattr(self, "alip_delta", (0.0, 0.0))],
+            }
+        )
         dev = p[:2] - self._foot_plan(self.k)[:2]
         if np.linalg.norm(dev) > g_replan(self.g):
             self.shift = self.shift + dev
-            self.log.stance_events.append({"t": round(self.t, 4), "replan_shift":
-                                           [round(float(x), 4) for x in self.shift]})
+            self.log.stance_events.append(
+                {"t": round(self.t, 4), "replan_shift": [round(float(x), 4) for x in self.shift]}
+            )
         if self.k + 1 < len(self.plan.steps):
             self._start_step(self.k + 1)
         else:
@@ -302,12 +339,16 @@ class Controller:
             p_st = self.wbc.sole_point(stance)
             p_ref = self._stance_plan(self.k)
             e_c = (c_ref[:2] - p_ref[:2]) - (c[:2] - p_st[:2]) if g.rel_com else c_ref[:2] - c[:2]
-            a_xy = (9.81 / self.plan.h) * (c[:2] - p_st[:2]) \
-                + g.ss_com_kp * e_c + g.ss_com_kd * (v_ref[:2] - v[:2])
+            a_xy = (
+                (9.81 / self.plan.h) * (c[:2] - p_st[:2])
+                + g.ss_com_kp * e_c
+                + g.ss_com_kd * (v_ref[:2] - v[:2])
+            )
             w_xy = g.w_com_xy_ss
         a_z = a_ref[2] + g.z_kp * (c_ref[2] - c[2]) + g.z_kd * (v_ref[2] - v[2])
-        tasks.append((Jcom, zero3, np.array([a_xy[0], a_xy[1], a_z]),
-                      np.array([w_xy, w_xy, g.w_com_z])))
+        tasks.append(
+            (Jcom, zero3, np.array([a_xy[0], a_xy[1], a_z]), np.array([w_xy, w_xy, g.w_com_z]))
+        )
         # torso orientation
         yaw_d = self.heading
         if self.swing_side is not None:
@@ -335,20 +376,33 @@ class Controller:
                 L_ref = self.mh * v_ref[:2]
                 Tn = self.plan.steps[self.k + 1].T if self.k + 1 < len(self.plan.steps) else T
                 tau = max(T - ts, 0.0)
-                f, _ = alip_foothold(c[:2], piv, L_now, c_ref[:2],
-                                     p_plan_st, L_ref, tau, Tn, self.mh,
-                                     self.lam, self._foot_plan(self.k)[:2], st.heading,
-                                     self.swing_side, self.reach, absolute=g.alip_abs,
-                                     kpos=g.alip_kpos)
+                f, _ = alip_foothold(
+                    c[:2],
+                    piv,
+                    L_now,
+                    c_ref[:2],
+                    p_plan_st,
+                    L_ref,
+                    tau,
+                    Tn,
+                    self.mh,
+                    self.lam,
+                    self._foot_plan(self.k)[:2],
+                    st.heading,
+                    self.swing_side,
+                    self.reach,
+                    absolute=g.alip_abs,
+                    kpos=g.alip_kpos,
+                )
                 self.alip_delta = f - self._foot_plan(self.k)[:2]
                 if self.use_alip:
                     self.swing_cmd = np.array([f[0], f[1], st.pos[2]])
             tgt = self.swing_cmd.copy()
             tgt[2] -= g.land_depth
             dz = tgt[2] - self.swing_p0[2]
-            if dz > 0.02:      # step up: lift first, then move over the edge
+            if dz > 0.02:  # step up: lift first, then move over the edge
                 t_a, t_b = 0.3 * T, T
-            elif dz < -0.02:   # step down: clear the edge first, then descend
+            elif dz < -0.02:  # step down: clear the edge first, then descend
                 t_a, t_b = 0.0, 0.7 * T
             else:
                 t_a, t_b = 0.0, T
@@ -367,7 +421,7 @@ class Controller:
                 pd[2] = zt + s2 * (tgt[2] - zt)
                 vd[2] = sd2 * (tgt[2] - zt)
                 ad[2] = sdd2 * (tgt[2] - zt)
-                if ts > T:   # late: keep descending slowly until contact
+                if ts > T:  # late: keep descending slowly until contact
                     pd[2] = tgt[2] - 0.2 * (ts - T)
                     vd[2] = -0.2
             b = r.foot[self.swing_side]
@@ -399,11 +453,13 @@ class Controller:
         self.log.mode.append(self.mode)
         self.log.step.append(self.k)
         if self.swing_side is not None:
-            self.log.p_st.append(self.wbc.sole_point(
-                "left" if self.swing_side == "right" else "right").tolist())
+            self.log.p_st.append(
+                self.wbc.sole_point("left" if self.swing_side == "right" else "right").tolist()
+            )
         else:
-            self.log.p_st.append((0.5 * (self.wbc.sole_point("left")
-                                         + self.wbc.sole_point("right"))).tolist())
+            self.log.p_st.append(
+                (0.5 * (self.wbc.sole_point("left") + self.wbc.sole_point("right"))).tolist()
+            )
         self.log.heading.append(float(self.heading))
 
     @staticmethod

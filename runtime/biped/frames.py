@@ -1,4 +1,5 @@
 """Headless PNG frames (MuJoCo renderer; MUJOCO_GL=egl, else osmesa; skipped with a message)."""
+
 from __future__ import annotations
 
 import os
@@ -9,8 +10,9 @@ def render_frames(robot, snaps, out, name, width=480, height=360):
         return "no frames requested"
     os.environ.setdefault("MUJOCO_GL", "egl")
     try:
-        import mujoco
         import matplotlib.pyplot as plt
+        import mujoco
+
         m, d = robot.m, robot.d
         ren = mujoco.Renderer(m, height, width)
     except Exception as e:  # no GL backend
@@ -21,7 +23,7 @@ def render_frames(robot, snaps, out, name, width=480, height=360):
     cam.elevation = -15.0
     cam.azimuth = 135.0
     files = []
-    for i, (t, q) in enumerate(snaps):
+    for i, (_t, q) in enumerate(snaps):
         d.qpos[:] = q
         mujoco.mj_forward(m, d)
         cam.lookat[:] = d.xpos[robot.torso]

@@ -8,6 +8,7 @@ resulting ZMP sequence (ZMP on the stance foot in single support, ramps in the i
 shift and the final stop), computed backward through the divergent component of motion
 xi = c + cdot / omega. Everything is deterministic.
 """
+
 from __future__ import annotations
 
 import math
@@ -20,20 +21,20 @@ G = 9.81
 
 @dataclass
 class Footstep:
-    side: str            # swing side that lands at the end of this step
-    pos: np.ndarray      # planned foothold (sole centre) in world frame
-    heading: float       # heading of this step's frame (rad)
-    T: float             # single-support duration (s)
+    side: str  # swing side that lands at the end of this step
+    pos: np.ndarray  # planned foothold (sole centre) in world frame
+    heading: float  # heading of this step's frame (rad)
+    T: float  # single-support duration (s)
 
 
 @dataclass
 class Plan:
-    feet0: dict                       # side -> initial sole centre
+    feet0: dict  # side -> initial sole centre
     heading0: float
     steps: list
-    h: float                          # LIP height (CoM above stance sole)
-    t_pre: float = 1.2                # double support before the first liftoff
-    shift: float = 0.5                # ZMP weight-shift ramp at the end of t_pre
+    h: float  # LIP height (CoM above stance sole)
+    t_pre: float = 1.2  # double support before the first liftoff
+    shift: float = 0.5  # ZMP weight-shift ramp at the end of t_pre
     t_post: float = 1.5
     dt: float = 0.001
     apex_v: list = field(default_factory=list)  # keyframe apex velocities if given (PSP)
@@ -45,8 +46,8 @@ class Plan:
     vel: np.ndarray = None
     acc: np.ndarray = None
     zmp: np.ndarray = None
-    t_switch: list = None             # start time of each step's single support
-    stance_pos: list = None           # planned stance foot during step k
+    t_switch: list = None  # start time of each step's single support
+    stance_pos: list = None  # planned stance foot during step k
     stance_side: list = None
 
     @property
@@ -153,17 +154,28 @@ def ref_at(plan: Plan, t: float):
 # ---------------------------------------------------------------------------------------------
 # hand-written keyframe generators
 
+
 def _rot(th):
     c, s = math.cos(th), math.sin(th)
     return np.array([[c, -s], [s, c]])
 
 
-def straight(n_steps: int, length: float, width: float, T: float, h: float,
-             feet0=None, start_side: str = "left", step_heights=None) -> Plan:
+def straight(
+    n_steps: int,
+    length: float,
+    width: float,
+    T: float,
+    h: float,
+    feet0=None,
+    start_side: str = "left",
+    step_heights=None,
+) -> Plan:
     """Walk straight along +x: n_steps footsteps of ``length`` (distance between consecutive
     footholds along x), lateral foot spacing ``width``; the last two steps close the feet."""
-    feet0 = feet0 or {"left": np.array([0.0, width / 2, 0.0]),
-                      "right": np.array([0.0, -width / 2, 0.0])}
+    feet0 = feet0 or {
+        "left": np.array([0.0, width / 2, 0.0]),
+        "right": np.array([0.0, -width / 2, 0.0]),
+    }
     steps = []
     side = start_side
     x0 = max(float(v[0]) for v in feet0.values())
@@ -176,8 +188,16 @@ def straight(n_steps: int, length: float, width: float, T: float, h: float,
     return Plan(feet0=feet0, heading0=0.0, steps=steps, h=h)
 
 
-def turn(n_straight: int, length: float, width: float, T: float, h: float,
-         dtheta: float = math.radians(22.5), n_turn: int = 4, n_after: int = 2) -> Plan:
+def turn(
+    n_straight: int,
+    length: float,
+    width: float,
+    T: float,
+    h: float,
+    dtheta: float = math.radians(22.5),
+    n_turn: int = 4,
+    n_after: int = 2,
+) -> Plan:
     """Straight steps, then ``n_turn`` steps each changing the heading by ``dtheta`` (left turn),
     then ``n_after`` straight steps in the new heading and a closing step. Footholds are placed
     at +-width/2 laterally from a CoM path made of straight segments and arcs."""
@@ -200,7 +220,7 @@ def turn(n_straight: int, length: float, width: float, T: float, h: float,
         thm = 0.5 * (th + th_new)
         pos = pos + adv * np.array([math.cos(thm), math.sin(thm)])
         th = th_new
-        off = (width / 2 if side == "left" else -width / 2)
+        off = width / 2 if side == "left" else -width / 2
         p = pos + _rot(th) @ np.array([0.0, off])
         steps.append(Footstep(side, np.array([p[0], p[1], 0.0]), th, T))
         side = "right" if side == "left" else "left"

@@ -1,6 +1,6 @@
 """Matplotlib plots: CoM path and foot placements; sagittal velocity tracking (as Fig. 17)."""
-from __future__ import annotations
 
+from __future__ import annotations
 
 import matplotlib
 
@@ -27,7 +27,7 @@ def plot_all(out, name, pl, ctl):
     if tds:
         ll = np.array([td["landed"] for td in tds])
         ax.plot(ll[:, 0], ll[:, 1], "o", mfc="none", mec="r", ms=8, label="landed")
-    for s, p in pl.feet0.items():
+    for _s, p in pl.feet0.items():
         ax.plot(p[0], p[1], "s", color="gray", ms=6)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")

@@ -16,6 +16,7 @@ without an actuator (e.g. the tarsus) are treated as passive; joint equality con
 model (``<equality><joint .../>``) are carried into the whole-body QP as constraint rows.
 Torque limits come from each actuator's ctrlrange times its gear.
 """
+
 from __future__ import annotations
 
 import json
@@ -41,16 +42,16 @@ class Robot:
     m: mujoco.MjModel
     d: mujoco.MjData
     joint_map: dict
-    qadr: dict = field(default_factory=dict)     # logical joint -> qpos index
-    dadr: dict = field(default_factory=dict)     # logical joint -> dof index
+    qadr: dict = field(default_factory=dict)  # logical joint -> qpos index
+    dadr: dict = field(default_factory=dict)  # logical joint -> dof index
     torso: int = 0
-    foot: dict = field(default_factory=dict)     # side -> body id
+    foot: dict = field(default_factory=dict)  # side -> body id
     sole_center: dict = field(default_factory=dict)
     sole_corners: dict = field(default_factory=dict)  # side -> (4,3) in foot frame
     touch_adr: dict = field(default_factory=dict)
-    B: np.ndarray = None          # nv x nu actuation map
-    tau_max: np.ndarray = None    # nu
-    eq_rows: np.ndarray = None    # neq x nv (linear joint couplings: J qdot = 0)
+    B: np.ndarray = None  # nv x nu actuation map
+    tau_max: np.ndarray = None  # nu
+    eq_rows: np.ndarray = None  # neq x nv (linear joint couplings: J qdot = 0)
     eq_pairs: list = field(default_factory=list)  # (dof1, dof2, c0, c1): q1 = c0 + c1 q2
     nominal: dict = field(default_factory=dict)
     mass: float = 0.0
@@ -91,8 +92,11 @@ def load(mjcf, joint_map, *, xml_string: bool = False) -> Robot:
     need = [f"{s}_{j}" for s in SIDES for j in LEG if j != "tarsus"]
     for logical in need:
         if logical not in joints:
-            raise _err("E0902", f"joint map lacks leg joint '{logical}'",
-                       "map every actuated leg joint: hip_roll..toe_roll for left and right")
+            raise _err(
+                "E0902",
+                f"joint map lacks leg joint '{logical}'",
+                "map every actuated leg joint: hip_roll..toe_roll for left and right",
+            )
     for logical, name in joints.items():
         jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
         if jid < 0:
@@ -119,8 +123,9 @@ def load(mjcf, joint_map, *, xml_string: bool = False) -> Robot:
         c = np.asarray(sole["center"], float)
         hx, hy = sole["half"]
         r.sole_center[s] = c
-        r.sole_corners[s] = np.array([c + [sx * hx, sy * hy, 0.0]
-                                      for sx in (1, -1) for sy in (1, -1)])
+        r.sole_corners[s] = np.array(
+            [c + [sx * hx, sy * hy, 0.0] for sx in (1, -1) for sy in (1, -1)]
+        )
         tname = jm.get("touch", {}).get(s)
         if tname:
             sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, tname)
@@ -151,8 +156,14 @@ def load(mjcf, joint_map, *, xml_string: bool = False) -> Robot:
         if j2 >= 0:
             row[m.jnt_dofadr[j2]] -= coef[1]
         rows.append(row)
-        r.eq_pairs.append((int(m.jnt_qposadr[j1]), int(m.jnt_qposadr[j2]) if j2 >= 0 else -1,
-                           float(coef[0]), float(coef[1])))
+        r.eq_pairs.append(
+            (
+                int(m.jnt_qposadr[j1]),
+                int(m.jnt_qposadr[j2]) if j2 >= 0 else -1,
+                float(coef[0]),
+                float(coef[1]),
+            )
+        )
     r.eq_rows = np.array(rows).reshape(len(rows), m.nv)
     r.mass = float(m.body_subtreemass[r.root])
     r.nominal = {k: float(v) for k, v in jm.get("nominal", {}).items()}
@@ -177,11 +188,13 @@ def touch(r: Robot, side: str) -> float:
 
 def default_map() -> dict:
     from .model import JOINT_MAP_PATH
+
     return json.loads(JOINT_MAP_PATH.read_text())
 
 
 def load_default(terrain=()) -> Robot:
     from .model import build_xml
+
     return load(build_xml(terrain), default_map(), xml_string=True)
 
 
@@ -194,8 +207,9 @@ def apply_couplings(r: Robot, qpos: np.ndarray) -> None:
         qpos[q1] = c0 + (c1 * qpos[q2] if q2 >= 0 else 0.0)
 
 
-def standing_pose(r: Robot, pelvis_z: float, foot_y: float | None = None,
-                  iters: int = 200) -> np.ndarray:
+def standing_pose(
+    r: Robot, pelvis_z: float, foot_y: float | None = None, iters: int = 200
+) -> np.ndarray:
     """Numerical IK: torso upright at ``pelvis_z``, soles flat on z=0 under the hips, then the
     base is shifted so the CoM is above the middle of the feet. Returns qpos (deterministic)."""
     m, d = r.m, r.d
@@ -215,14 +229,15 @@ def standing_pose(r: Robot, pelvis_z: float, foot_y: float | None = None,
     mujoco.mj_kinematics(m, d)
     hip_y = {}
     for s in SIDES:
-        hb = m.jnt_bodyid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT,
-                                            r.joint_map["joints"][f"{s}_hip_roll"])]
+        hb = m.jnt_bodyid[
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, r.joint_map["joints"][f"{s}_hip_roll"])
+        ]
         hip_y[s] = float(d.xpos[hb][1]) if foot_y is None else (foot_y if s == "left" else -foot_y)
     jacp = np.zeros((3, m.nv))
     jacr = np.zeros((3, m.nv))
     # coupling: effective column for the independent joint
     cmap = {}
-    for q1, q2, c0, c1 in r.eq_pairs:
+    for q1, q2, _c0, c1 in r.eq_pairs:
         cmap[q1] = (q2, c1)
     qadr_to_dof = {r.qadr[k]: r.dadr[k] for k in r.qadr}
     for _ in range(iters):
@@ -238,15 +253,21 @@ def standing_pose(r: Robot, pelvis_z: float, foot_y: float | None = None,
             target[0] = d.xpos[r.torso][0]
             ep = target - p
             # orientation error: want R = I
-            er = 0.5 * (np.cross(R[:, 0], [1, 0, 0]) + np.cross(R[:, 1], [0, 1, 0])
-                        + np.cross(R[:, 2], [0, 0, 1]))
+            er = 0.5 * (
+                np.cross(R[:, 0], [1, 0, 0])
+                + np.cross(R[:, 1], [0, 1, 0])
+                + np.cross(R[:, 2], [0, 0, 1])
+            )
             e = np.concatenate([ep, er])
             if np.linalg.norm(e) > 1e-7:
                 done = False
             mujoco.mj_jac(m, d, jacp, jacr, p, b)
             J = np.vstack([jacp, jacr])
-            dofs = [r.dadr[f"{s}_{j}"] for j in LEG
-                    if f"{s}_{j}" in r.dadr and r.qadr[f"{s}_{j}"] not in cmap]
+            dofs = [
+                r.dadr[f"{s}_{j}"]
+                for j in LEG
+                if f"{s}_{j}" in r.dadr and r.qadr[f"{s}_{j}"] not in cmap
+            ]
             Jd = J[:, dofs].copy()
             for i, dof in enumerate(dofs):
                 for q1, (q2, c1) in cmap.items():
@@ -263,8 +284,9 @@ def standing_pose(r: Robot, pelvis_z: float, foot_y: float | None = None,
     mujoco.mj_kinematics(m, d)
     mujoco.mj_comPos(m, d)
     com = d.subtree_com[r.root].copy()
-    mid = 0.5 * sum(d.xpos[r.foot[s]] + d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s]
-                    for s in SIDES)
+    mid = 0.5 * sum(
+        d.xpos[r.foot[s]] + d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s] for s in SIDES
+    )
     q[0] -= com[0] - mid[0]
     q[1] -= com[1] - mid[1]
     d.qpos[:] = q

@@ -5,6 +5,7 @@
 ``out`` is given) writes ``metrics.json`` (deterministic), ``timing.json`` (wall-clock numbers,
 not deterministic), plots and frames.
 """
+
 from __future__ import annotations
 
 import json
@@ -43,8 +44,10 @@ def _setup(name):
     r = load_default(_terrain(name))
     standing_pose(r, PELVIS_Z, foot_y=WIDTH / 2)
     c = r.d.subtree_com[r.root].copy()
-    feet = {s: (r.d.xpos[r.foot[s]] + r.d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s])
-            for s in SIDES}
+    feet = {
+        s: (r.d.xpos[r.foot[s]] + r.d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s])
+        for s in SIDES
+    }
     return r, c, feet
 
 
@@ -57,8 +60,9 @@ def psp_straight(distance, feet0, h, d_step=0.38, v0=0.3, max_steps=60):
     except Exception:
         return None
     # the PSP starts at an apex over the right foot; the first step lands the left foot
-    st = ApexState(foot=(float(feet0["right"][0]), float(feet0["right"][1]), 0.0), stance=-1,
-                   v_apex=v0)
+    st = ApexState(
+        foot=(float(feet0["right"][0]), float(feet0["right"][1]), 0.0), stance=-1, v_apex=v0
+    )
     psp = PhaseSpacePlanner(st)
     steps, vap = [], []
     x = float(feet0["right"][0])
@@ -81,15 +85,27 @@ def make_plan(name, feet, h, short=False, opts=None):
     opts = opts or {}
     T = float(opts.get("T", 0.4))
     if name == "stand":
-        pl = P.Plan(feet0=feet, heading0=0.0, steps=[], h=h, t_pre=0.6 if short else 5.0,
-                    t_post=0.4 if short else 1.5)
+        pl = P.Plan(
+            feet0=feet,
+            heading0=0.0,
+            steps=[],
+            h=h,
+            t_pre=0.6 if short else 5.0,
+            t_post=0.4 if short else 1.5,
+        )
     elif name == "walk":
         dist = 0.8 if short else float(opts.get("distance", 10.0))
         got = None if opts.get("no_psp") else psp_straight(dist, feet, h)
         if got is not None:
             steps, vap = got
-            pl = P.Plan(feet0=feet, heading0=0.0, steps=steps, h=h, apex_v=vap,
-                        source="runtime.psp keyframes (sagittal), lateral width %.2f m" % WIDTH)
+            pl = P.Plan(
+                feet0=feet,
+                heading0=0.0,
+                steps=steps,
+                h=h,
+                apex_v=vap,
+                source=f"runtime.psp keyframes (sagittal), lateral width {WIDTH:.2f} m",
+            )
         else:
             L = float(opts.get("length", 0.35))
             n = int(math.ceil(dist / L)) + 1
@@ -102,14 +118,18 @@ def make_plan(name, feet, h, short=False, opts=None):
         xs = [0.3 * (i + 1) for i in range(n - 1)]
         x0, x1, hh = PLATFORM
         zs = [hh if x0 <= x <= x1 else 0.0 for x in xs] + [0.0]
-        pl = P.straight(n, 0.3, WIDTH, float(opts.get("T", 0.45)), h, feet0=feet,
-                        step_heights=zs)
+        pl = P.straight(n, 0.3, WIDTH, float(opts.get("T", 0.45)), h, feet0=feet, step_heights=zs)
         if short:  # up only: stop on the platform
             pl.steps = pl.steps[:5]
             last = pl.steps[-1]
-            pl.steps.append(P.Footstep("right" if last.side == "left" else "left",
-                                       np.array([last.pos[0], -last.pos[1], last.pos[2]]),
-                                       0.0, last.T))
+            pl.steps.append(
+                P.Footstep(
+                    "right" if last.side == "left" else "left",
+                    np.array([last.pos[0], -last.pos[1], last.pos[2]]),
+                    0.0,
+                    last.T,
+                )
+            )
     elif name == "stop":
         n = 4 if short else 8
         pl = P.straight(n, 0.3, WIDTH, T, h, feet0=feet)
@@ -127,8 +147,12 @@ def make_plan(name, feet, h, short=False, opts=None):
 def run_scenario(name, short=False, out=None, frames=True, **opts):
     if name not in SCENARIOS:
         from specc.diagnostics import Diagnostic, SpeccError
-        raise SpeccError(Diagnostic("E0903", f"unknown scenario '{name}'",
-                                    help="one of: " + ", ".join(SCENARIOS)))
+
+        raise SpeccError(
+            Diagnostic(
+                "E0903", f"unknown scenario '{name}'", help="one of: " + ", ".join(SCENARIOS)
+            )
+        )
     r, c, feet = _setup(name)
     pl = make_plan(name, feet, float(c[2]), short, opts)
     ctl = Controller(r, pl, gains=Gains(**opts.get("gains", {})))
@@ -139,11 +163,21 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
         direction = opts.get("dir", "y")
         dur = 0.1
         t_mid = pl.t_switch[k] + 0.5 * pl.steps[k].T
-        vec = {"x": np.array([1.0, 0, 0]), "y": np.array([0, 1.0, 0]),
-               "-x": np.array([-1.0, 0, 0]), "-y": np.array([0, -1.0, 0])}[direction]
+        vec = {
+            "x": np.array([1.0, 0, 0]),
+            "y": np.array([0, 1.0, 0]),
+            "-x": np.array([-1.0, 0, 0]),
+            "-y": np.array([0, -1.0, 0]),
+        }[direction]
         ctl.push = (t_mid - 0.5 * dur, dur, vec * r.mass * dv / dur)
-        push = {"step": k, "dv": dv, "dir": direction, "duration": dur,
-                "force_N": round(r.mass * dv / dur, 3), "t_plan": round(t_mid - 0.5 * dur, 4)}
+        push = {
+            "step": k,
+            "dv": dv,
+            "dir": direction,
+            "duration": dur,
+            "force_N": round(r.mass * dv / dur, 3),
+            "t_plan": round(t_mid - 0.5 * dur, 4),
+        }
     snaps = []
     snap_times = list(np.linspace(0.0, 0.98 * pl.duration, 5)[1:]) if (out and frames) else []
 
@@ -153,9 +187,9 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
             snaps.append((round(t, 3), r.d.qpos.copy()))
 
     duration = min(pl.duration, float(opts.get("duration", pl.duration)))
-    res = run(r, ctl, duration, on_tick=on_tick,
-              ground_fn=lambda xy: ground_height(name, xy))
+    res = run(r, ctl, duration, on_tick=on_tick, ground_fn=lambda xy: ground_height(name, xy))
     from .metrics import compute
+
     met = compute(name, r, pl, ctl, res, short)
     if push:
         met["push"] = push
@@ -169,23 +203,28 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
             # velocity change over the push window beyond the plan's own change
             jump = (v[i1, :2] - v[i0, :2]) - (vr[i1, :2] - vr[i0, :2])
             met["push"]["measured_dv"] = round(float(np.linalg.norm(jump)), 4)
-    timing = {"wall_s": round(res["wall"], 3), "sim_s": round(res["sim_time"], 3),
-              "real_time_factor": round(res["sim_time"] / res["wall"], 3),
-              "cpu_s": round(res["cpu"], 3),
-              "real_time_factor_cpu": round(res["sim_time"] / max(res["cpu"], 1e-9), 3),
-              "qp_solve_ms": _stats(np.array(ctl.wbc.solve_times) * 1e3),
-              "tick_ms": _stats(np.array(ctl.tick_times) * 1e3),
-              "note": "wall-clock numbers; not deterministic. real_time_factor_cpu uses the "
-                      "process CPU time (what an unloaded core would give)"}
+    timing = {
+        "wall_s": round(res["wall"], 3),
+        "sim_s": round(res["sim_time"], 3),
+        "real_time_factor": round(res["sim_time"] / res["wall"], 3),
+        "cpu_s": round(res["cpu"], 3),
+        "real_time_factor_cpu": round(res["sim_time"] / max(res["cpu"], 1e-9), 3),
+        "qp_solve_ms": _stats(np.array(ctl.wbc.solve_times) * 1e3),
+        "tick_ms": _stats(np.array(ctl.tick_times) * 1e3),
+        "note": "wall-clock numbers; not deterministic. real_time_factor_cpu uses the "
+        "process CPU time (what an unloaded core would give)",
+    }
     if out:
         outp = Path(out)
         outp.mkdir(parents=True, exist_ok=True)
         (outp / "metrics.json").write_text(json.dumps(met, indent=1, sort_keys=True) + "\n")
         (outp / "timing.json").write_text(json.dumps(timing, indent=1, sort_keys=True) + "\n")
         from .plots import plot_all
+
         plot_all(outp, name, pl, ctl)
         if frames:
             from .frames import render_frames
+
             msg = render_frames(r, snaps, outp, name)
             met["frames"] = msg
             (outp / "metrics.json").write_text(json.dumps(met, indent=1, sort_keys=True) + "\n")
@@ -195,12 +234,17 @@ def run_scenario(name, short=False, out=None, frames=True, **opts):
 def _stats(a):
     if len(a) == 0:
         return {}
-    return {"median": round(float(np.median(a)), 3), "p95": round(float(np.percentile(a, 95)), 3),
-            "max": round(float(np.max(a)), 3), "n": int(len(a))}
+    return {
+        "median": round(float(np.median(a)), 3),
+        "p95": round(float(np.percentile(a, 95)), 3),
+        "max": round(float(np.max(a)), 3),
+        "n": int(len(a)),
+    }
 
 
-def push_sweep(directions=("x", "-x", "y", "-y"), dvs=(0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0),
-               short=True):
+def push_sweep(
+    directions=("x", "-x", "y", "-y"), dvs=(0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0), short=True
+):
     """For each direction, run the push scenario with increasing dv until the robot falls;
     report the largest commanded dv (and the measured CoM velocity jump) it survived."""
     out = {}
@@ -210,8 +254,14 @@ def push_sweep(directions=("x", "-x", "y", "-y"), dvs=(0.3, 0.4, 0.5, 0.6, 0.7, 
         for dv in dvs:
             met, _ = run_scenario("push", short=short, dv=dv, dir=d)
             ok = bool(met["completed"])
-            rows.append({"dv": dv, "survived": ok, "measured_dv": met["push"].get("measured_dv"),
-                         "max_placement_dev_m": met.get("placement_error_vs_plan_m", {}).get("max")})
+            rows.append(
+                {
+                    "dv": dv,
+                    "survived": ok,
+                    "measured_dv": met["push"].get("measured_dv"),
+                    "max_placement_dev_m": met.get("placement_error_vs_plan_m", {}).get("max"),
+                }
+            )
             if not ok:
                 break
             best = rows[-1]

@@ -1,4 +1,5 @@
 """Simulation loop: MuJoCo at 1 kHz, the controller every ``ctrl_every`` physics steps."""
+
 from __future__ import annotations
 
 import math
@@ -41,6 +42,11 @@ def run(robot, ctrl, duration: float, ctrl_every: int = 2, on_tick=None, ground_
                 break
     wall = time.perf_counter() - t0
     cpu = time.process_time() - c0
-    return {"wall": wall, "cpu": cpu, "sim_time": float(d.time), "duration": float(duration),
-            "fell": fell_t is not None,
-            "fell_t": fell_t}
+    return {
+        "wall": wall,
+        "cpu": cpu,
+        "sim_time": float(d.time),
+        "duration": float(duration),
+        "fell": fell_t is not None,
+        "fell_t": fell_t,
+    }

@@ -15,6 +15,7 @@ joint posture).
 One solver per contact mode ('double', 'left', 'right'); each keeps a FIXED sparsity pattern built
 once (dense blocks with explicit zeros), and only the value arrays are updated each tick.
 """
+
 from __future__ import annotations
 
 import time
@@ -59,18 +60,18 @@ class _ModeQP:
         A[0:nv, self.it] = r.B != 0
         A[0:nv, self.ib] = True
         if neq:
-            A[0:nv, self.il] = (r.eq_rows.T != 0)
+            A[0:nv, self.il] = r.eq_rows.T != 0
         row = nv
         for _ in feet:
-            A[row:row + 6, self.iq] = True
+            A[row : row + 6, self.iq] = True
             row += 6
         if neq:
-            A[row:row + neq, self.iq] = r.eq_rows != 0
+            A[row : row + neq, self.iq] = r.eq_rows != 0
             row += neq
-        A[row:row + self.nb, self.ib] = np.eye(self.nb, dtype=bool)
+        A[row : row + self.nb, self.ib] = np.eye(self.nb, dtype=bool)
         row += self.nb
-        A[row:row + nu, self.it] = np.eye(nu, dtype=bool)
-        A[row + nu:row + 2 * nu, self.it] = np.eye(nu, dtype=bool)
+        A[row : row + nu, self.it] = np.eye(nu, dtype=bool)
+        A[row + nu : row + 2 * nu, self.it] = np.eye(nu, dtype=bool)
         self.A_mask_T = A.T.copy()
         Pm = np.zeros((self.n, self.n), bool)
         Pm[self.iq, self.iq] = np.triu(np.ones((nv, nv), bool))
@@ -82,16 +83,16 @@ class _ModeQP:
         self.q = np.zeros(self.n)
         # constant parts
         row = self.neq_rows
-        self.A[row:row + self.nb, self.ib] = -np.eye(self.nb)
+        self.A[row : row + self.nb, self.ib] = -np.eye(self.nb)
         row += self.nb
-        self.A[row:row + nu, self.it] = np.eye(nu)
-        self.A[row + nu:row + 2 * nu, self.it] = -np.eye(nu)
-        self.b[row:row + nu] = r.tau_max
-        self.b[row + nu:row + 2 * nu] = r.tau_max
+        self.A[row : row + nu, self.it] = np.eye(nu)
+        self.A[row + nu : row + 2 * nu, self.it] = -np.eye(nu)
+        self.b[row : row + nu] = r.tau_max
+        self.b[row + nu : row + 2 * nu] = r.tau_max
         self.A[0:nv, self.it] = -r.B
         if neq:
             self.A[0:nv, self.il] = -r.eq_rows.T
-            self.A[nv + 6 * len(feet):nv + 6 * len(feet) + neq, self.iq] = r.eq_rows
+            self.A[nv + 6 * len(feet) : nv + 6 * len(feet) + neq, self.iq] = r.eq_rows
         # constant regularisation of tau, beta, lam (the qdd block is rewritten each tick)
         self.diag_q = np.arange(nv)
         for sl, w in ((self.it, 1e-5), (self.ib, 1e-7), (self.il, 1e-8)):
@@ -184,21 +185,21 @@ class WBC:
             bid = r.foot[side]
             p = self.sole_point(side)
             J, Jdqd = self.body_jac(bid, p)
-            A[row:row + 6, qp.iq] = J
+            A[row : row + 6, qp.iq] = J
             v = J @ d.qvel
-            b[row:row + 6] = -Jdqd - 20.0 * v
+            b[row : row + 6] = -Jdqd - 20.0 * v
             row += 6
             R = d.xmat[bid].reshape(3, 3)
             for c in r.sole_corners[side]:
                 pc = d.xpos[bid] + R @ c
                 Jp = J[:3] + _skew(p - pc) @ J[3:]
-                A[0:nv, col:col + 4] = -(Jp.T @ qp.G)
+                A[0:nv, col : col + 4] = -(Jp.T @ qp.G)
                 col += 4
         neq = r.eq_rows.shape[0]
         if neq:
             e = np.array([d.qpos[q1] - (c0 + c1 * d.qpos[q2]) for q1, q2, c0, c1 in r.eq_pairs])
             ed = r.eq_rows @ d.qvel
-            b[row:row + neq] = -400.0 * e - 40.0 * ed
+            b[row : row + neq] = -400.0 * e - 40.0 * ed
         # cost
         P, q = qp.P, qp.q
         q[:] = 0.0

@@ -10,13 +10,38 @@
 
 The ROM formulas live in :mod:`specc.rom` (shared with the compiler).
 """
-from runtime.psp.decision import (HARDWARE, TABLE_III, TABLE_III_STEERING, Decision,
-                                  DecisionParams, decide, decide_loop, params_for)
+
+from runtime.psp.decision import (
+    HARDWARE,
+    TABLE_III,
+    TABLE_III_STEERING,
+    Decision,
+    DecisionParams,
+    decide,
+    decide_loop,
+    params_for,
+)
 from runtime.psp.planner import ApexState, InfeasibleStep, OWSResult, PhaseSpacePlanner
 from runtime.psp.recovery import Recovery, capture_foot, guard_velocity, recover
 from runtime.psp.tracking import TrackingResult, check_tracking
 
-__all__ = ["HARDWARE", "TABLE_III", "TABLE_III_STEERING", "Decision", "DecisionParams", "decide",
-           "decide_loop", "params_for", "ApexState", "InfeasibleStep", "OWSResult",
-           "PhaseSpacePlanner", "Recovery", "capture_foot", "guard_velocity", "recover",
-           "TrackingResult", "check_tracking"]
+__all__ = [
+    "HARDWARE",
+    "TABLE_III",
+    "TABLE_III_STEERING",
+    "Decision",
+    "DecisionParams",
+    "decide",
+    "decide_loop",
+    "params_for",
+    "ApexState",
+    "InfeasibleStep",
+    "OWSResult",
+    "PhaseSpacePlanner",
+    "Recovery",
+    "capture_foot",
+    "guard_velocity",
+    "recover",
+    "TrackingResult",
+    "check_tracking",
+]

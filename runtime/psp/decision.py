@@ -19,6 +19,7 @@ one); at the next apex ``dy1_n = -s (y_apex,n - y_w)``, ``dy2_n = -s (y_foot,n -
 ``decide`` is the vectorised implementation, ``decide_loop`` the scalar reference (one Python
 iteration per sample, as Algorithm 1 is written); both return identical decisions.
 """
+
 from __future__ import annotations
 
 import math
@@ -108,7 +109,9 @@ def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
     return v_c <= dy2_c * w / t
 
 
-def _consts(p: DecisionParams, _cache={}):
+def _consts(p: DecisionParams, _cache=None):
+    if _cache is None:
+        _cache = {}
     c = _cache.get(p)
     if c is None:
         vn = p.samples()
@@ -167,9 +170,20 @@ def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = T
     if not ok[i]:
         return None
     w_inv = 1.0 / w
-    return Decision(float(vn[i]), float(cost[i]), i, float(xs[i]), float(vs[i]),
-                    math.log(e1[i]) * w_inv, math.log(e2[i]) * w_inv, float(yfn[i]),
-                    float(dy1n[i]), float(dy2n[i]), abs(float(yfn[i])), int(ok.sum()))
+    return Decision(
+        float(vn[i]),
+        float(cost[i]),
+        i,
+        float(xs[i]),
+        float(vs[i]),
+        math.log(e1[i]) * w_inv,
+        math.log(e2[i]) * w_inv,
+        float(yfn[i]),
+        float(dy1n[i]),
+        float(dy2n[i]),
+        abs(float(yfn[i])),
+        int(ok.sum()),
+    )
 
 
 def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
@@ -209,8 +223,12 @@ def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParam
         dy2n = -stance * (yfn - yan)
         width = abs(yfn)
         n_ok += 1
-        lam_new = (p.c1 * abs(p.dy1_d - dy1n) + p.c2 * abs(p.dy2_d - dy2n)
-                   + p.c3 * abs(p.T_d - (t1 + t2)) + p.c4 * abs(p.W_d - width))
+        lam_new = (
+            p.c1 * abs(p.dy1_d - dy1n)
+            + p.c2 * abs(p.dy2_d - dy2n)
+            + p.c3 * abs(p.T_d - (t1 + t2))
+            + p.c4 * abs(p.W_d - width)
+        )
         if lam_new < lam:
             lam = lam_new
             best = (vn, lam_new, k, xs, vs, t1, t2, yfn, dy1n, dy2n, width)

@@ -8,15 +8,15 @@ lateral plan, checks waypoint tracking (Proposition V.1, :mod:`runtime.psp.track
 the foot placement and hyper-parameters for the low level (switching state, half-step times,
 ``T_ALIP = t_SHWS,p + t_FHWS,c``).
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
 
-
-from specc.rom import plan_step
 from runtime.psp.decision import TABLE_III, DecisionParams, decide, params_for
 from runtime.psp.tracking import TrackingResult, check_tracking
+from specc.rom import plan_step
 
 
 @dataclass(frozen=True)
@@ -75,8 +75,13 @@ class InfeasibleStep(Exception):
 class PhaseSpacePlanner:
     """Stateful OWS planner for the online loop."""
 
-    def __init__(self, state: ApexState | None = None, params: DecisionParams = TABLE_III,
-                 b_safety: float = 0.52, fine_cell: float = 2.7 / 26):
+    def __init__(
+        self,
+        state: ApexState | None = None,
+        params: DecisionParams = TABLE_III,
+        b_safety: float = 0.52,
+        fine_cell: float = 2.7 / 26,
+    ):
         self.state = state or ApexState()
         self.params = params
         self.b_safety = b_safety
@@ -91,28 +96,75 @@ class PhaseSpacePlanner:
         p = params_for(dtheta_deg, self.params)
         dec = decide(d, st.v_apex, st.dy1, st.dy2, st.stance, dtheta_deg, p)
         if dec is None:
-            raise InfeasibleStep(f"no safe v_apex,n for d={d} dtheta={dtheta_deg} from "
-                                 f"v_apex={st.v_apex:.3f} ({st.stance:+d} stance)")
-        pl = plan_step(d, st.v_apex, dec.v_apex_n, dtheta_deg=dtheta_deg, dz_foot=dz_foot,
-                       h_apex=p.h_apex, g=p.g, dy2=st.dy2, stance=st.stance)
+            raise InfeasibleStep(
+                f"no safe v_apex,n for d={d} dtheta={dtheta_deg} from "
+                f"v_apex={st.v_apex:.3f} ({st.stance:+d} stance)"
+            )
+        pl = plan_step(
+            d,
+            st.v_apex,
+            dec.v_apex_n,
+            dtheta_deg=dtheta_deg,
+            dz_foot=dz_foot,
+            h_apex=p.h_apex,
+            g=p.g,
+            dy2=st.dy2,
+            stance=st.stance,
+        )
         heading_n = st.heading + math.radians(dtheta_deg)
         c, s = math.cos(heading_n), math.sin(heading_n)
         fx, fy = pl.x_foot_n, pl.y_foot_n
         foot_n = (st.foot[0] + c * fx - s * fy, st.foot[1] + s * fx + c * fy, st.foot[2] + dz_foot)
-        trk = check_tracking(dec.dy1_n, dec.dy2_n, st.dy1, st.dy2, self.b_safety,
-                             p.dy1_d, stance_n=-st.stance, fine_cell=self.fine_cell,
-                             omega=p.omega, dtheta_next=math.radians(dtheta_next_deg),
-                             v_min=p.v_min, v_max=p.v_max)
-        nxt = ApexState(foot=foot_n, heading=heading_n, stance=-st.stance, v_apex=dec.v_apex_n,
-                        dy1=dec.dy1_n, dy2=dec.dy2_n, t=st.t + pl.t_fhws + pl.t_shws,
-                        t_shws_prev=pl.t_shws)
+        trk = check_tracking(
+            dec.dy1_n,
+            dec.dy2_n,
+            st.dy1,
+            st.dy2,
+            self.b_safety,
+            p.dy1_d,
+            stance_n=-st.stance,
+            fine_cell=self.fine_cell,
+            omega=p.omega,
+            dtheta_next=math.radians(dtheta_next_deg),
+            v_min=p.v_min,
+            v_max=p.v_max,
+        )
+        nxt = ApexState(
+            foot=foot_n,
+            heading=heading_n,
+            stance=-st.stance,
+            v_apex=dec.v_apex_n,
+            dy1=dec.dy1_n,
+            dy2=dec.dy2_n,
+            t=st.t + pl.t_fhws + pl.t_shws,
+            t_shws_prev=pl.t_shws,
+        )
         sx, sy = pl.x_switch, pl.y_switch
-        com_sw = (st.foot[0] + c * sx - s * sy, st.foot[1] + s * sx + c * sy,
-                  st.foot[2] + pl.z_switch)
+        com_sw = (
+            st.foot[0] + c * sx - s * sy,
+            st.foot[1] + s * sx + c * sy,
+            st.foot[2] + pl.z_switch,
+        )
         vel_sw = (c * pl.v_switch - s * pl.ydot_switch, s * pl.v_switch + c * pl.ydot_switch)
-        res = OWSResult(dec.v_apex_n, pl.x_switch, pl.v_switch, pl.t_fhws, pl.t_shws,
-                        st.t_shws_prev + pl.t_fhws, foot_n, (fx, fy), dec.dy1_n, dec.dy2_n,
-                        dec.step_width, trk, nxt, dec.cost, dec.n_viable, com_sw, vel_sw)
+        res = OWSResult(
+            dec.v_apex_n,
+            pl.x_switch,
+            pl.v_switch,
+            pl.t_fhws,
+            pl.t_shws,
+            st.t_shws_prev + pl.t_fhws,
+            foot_n,
+            (fx, fy),
+            dec.dy1_n,
+            dec.dy2_n,
+            dec.step_width,
+            trk,
+            nxt,
+            dec.cost,
+            dec.n_viable,
+            com_sw,
+            vel_sw,
+        )
         self.history.append(res)
         self.state = nxt
         return res

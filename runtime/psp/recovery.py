@@ -11,6 +11,7 @@ never reaches the next apex; the minus sign is the one that reaches it with ``v_
 reduces to the capture point ``x + xdot / omega`` for ``v_apex,n = 0``). The tests check this
 against integration.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,7 +43,7 @@ def guard_velocity(x, v, x_guard, omega, x_foot=0.0):
 
 def capture_foot(x_switch, v_switch_dist, v_apex_n, omega):
     """Eq. (7) with the physically consistent sign (see module doc)."""
-    return x_switch + math.sqrt(max(v_switch_dist ** 2 - v_apex_n ** 2, 0.0)) / omega
+    return x_switch + math.sqrt(max(v_switch_dist**2 - v_apex_n**2, 0.0)) / omega
 
 
 def recover(x, v, x_switch, x_foot_nominal, v_apex_n, omega) -> Recovery:

@@ -29,6 +29,7 @@ from ``T_switch`` with the foot at 0. Theorem IV.5: the step is composable iff
 The synthesis domain of each half step is a band of cells around the relevant orbits (necessary
 conditions on the orbital energy, with a margin), which keeps one synthesis well under 0.5 s.
 """
+
 from __future__ import annotations
 
 import math
@@ -136,13 +137,16 @@ class HalfStepRegion:
 def disturbance_radius(omega, tau, dist_x, dist_v):
     """Bound on the state deviation after ``tau`` caused by the bounded disturbance."""
     c, s = math.cosh(omega * tau), math.sinh(omega * tau)
-    return (s / omega * dist_v + (c - 1.0) * dist_x,
-            (c - 1.0) * dist_v + s * omega * dist_x)
+    return (s / omega * dist_v + (c - 1.0) * dist_x, (c - 1.0) * dist_v + s * omega * dist_x)
 
 
 def _window_count(sat, W, i0, i1, j0, j1):
-    return (sat[(i1 + 1) * W + (j1 + 1)] - sat[i0 * W + (j1 + 1)] - sat[(i1 + 1) * W + j0]
-            + sat[i0 * W + j0])
+    return (
+        sat[(i1 + 1) * W + (j1 + 1)]
+        - sat[i0 * W + (j1 + 1)]
+        - sat[(i1 + 1) * W + j0]
+        + sat[i0 * W + j0]
+    )
 
 
 def _sat(mask):
@@ -227,10 +231,10 @@ def synthesize_half(grid: Grid, x_foot, target, candidates, p: RegionParams) -> 
         nidx = np.flatnonzero(_window_count(tsat, W, lo_i, hi_i, lo_j, hi_j) > 0)
         hit = np.zeros((K, nidx.size), bool)
         for m in range(1, p.substeps + 1):
-            ok, i0, i1, j0, j1 = _hulls(grid, x_foot, uc[nidx], vc[nidx], oms,
-                                        p.tau * m / p.substeps, p)
-            hit |= ok & (_window_count(tsat, W, i0, i1, j0, j1)
-                         == (i1 - i0 + 1) * (j1 - j0 + 1))
+            ok, i0, i1, j0, j1 = _hulls(
+                grid, x_foot, uc[nidx], vc[nidx], oms, p.tau * m / p.substeps, p
+            )
+            hit |= ok & (_window_count(tsat, W, i0, i1, j0, j1) == (i1 - i0 + 1) * (j1 - j0 + 1))
         anyh = hit.any(0)
         cells = cand[nidx[anyh]]
         fr[cells] = True
@@ -249,7 +253,14 @@ def synthesize_half(grid: Grid, x_foot, target, candidates, p: RegionParams) -> 
         ok &= _window_count(static, W, I0, I1, J0, J1) == AREA
     live = ok.any(0)
     rest = rest[live]
-    ok, I0, I1, J0, J1, AREA = ok[:, live], I0[:, live], I1[:, live], J0[:, live], J1[:, live], AREA[:, live]
+    ok, I0, I1, J0, J1, AREA = (
+        ok[:, live],
+        I0[:, live],
+        I1[:, live],
+        J0[:, live],
+        J1[:, live],
+        AREA[:, live],
+    )
     AREA = np.where(ok, AREA, -1)
     col = ci[rest]
     rank = 2
@@ -348,8 +359,9 @@ def _band_energy(grid, x_foot, omega):
     return emin, emax
 
 
-def synthesize_step(d, v_target, p: RegionParams = RegionParams(), x_window=None,
-                    x_start=None) -> StepRegions:
+def synthesize_step(
+    d, v_target, p: RegionParams = RegionParams(), x_window=None, x_start=None
+) -> StepRegions:
     """Controllable regions of one keyframe transition ``T_OWS = (d, v_target)`` (Table I).
 
     ``x_window``: half-width of the target position window around ``d`` (default
@@ -360,8 +372,11 @@ def synthesize_step(d, v_target, p: RegionParams = RegionParams(), x_window=None
 
     t0 = time.perf_counter()
     v_lo, v_hi = v_target
-    ex = x_window if x_window is not None else max(
-        0.01, 0.5 * (v_hi * p.tau / p.substeps + 4 * p.hx))
+    ex = (
+        x_window
+        if x_window is not None
+        else max(0.01, 0.5 * (v_hi * p.tau / p.substeps + 4 * p.hx))
+    )
     x_lo = -p.x_margin if x_start is None else x_start
     x_hi = d + max(ex, p.x_margin)
     nx = int(math.ceil((x_hi - x_lo) / p.hx))
@@ -376,19 +391,33 @@ def synthesize_step(d, v_target, p: RegionParams = RegionParams(), x_window=None
     emin_hi, _ = _band_energy(grid, d, p.omega_max)
     _, emax_lo = _band_energy(grid, d, p.omega_min)
     xl = grid.x_lo + np.arange(nx) * p.hx
-    cand2 = (emin_hi <= v_hi ** 2 + m) & (emax_lo >= v_lo ** 2 - m) & (xl[:, None] <= d + ex)
+    cand2 = (emin_hi <= v_hi**2 + m) & (emax_lo >= v_lo**2 - m) & (xl[:, None] <= d + ex)
     shws = synthesize_half(grid, d, target2, cand2 | target2, p)
     # tangent manifolds of the first half step about the current foot (x = 0)
     emin0, emax0 = _band_energy(grid, 0.0, p.omega0)
-    band = (emin0 >= p.v_apex_min ** 2) & (emax0 <= p.v_apex_max ** 2)
+    band = (emin0 >= p.v_apex_min**2) & (emax0 <= p.v_apex_max**2)
     t_switch = shws.region & band
-    cand1 = (emax0 >= p.v_apex_min ** 2 - m) & (emin0 <= p.v_apex_max ** 2 + m)
+    cand1 = (emax0 >= p.v_apex_min**2 - m) & (emin0 <= p.v_apex_max**2 + m)
     fhws = synthesize_half(grid, 0.0, t_switch, cand1 | t_switch, p)
     sec = time.perf_counter() - t0
-    return StepRegions(d, (v_lo, v_hi), (d - ex, d + ex), shws, fhws, t_switch, p, sec,
-                       {"cells": nx * nv, "shws_cells": int(shws.region.sum()),
-                        "fhws_cells": int(fhws.region.sum()), "t_switch_cells": int(t_switch.sum()),
-                        "shws_rounds": shws.iterations, "fhws_rounds": fhws.iterations})
+    return StepRegions(
+        d,
+        (v_lo, v_hi),
+        (d - ex, d + ex),
+        shws,
+        fhws,
+        t_switch,
+        p,
+        sec,
+        {
+            "cells": nx * nv,
+            "shws_cells": int(shws.region.sum()),
+            "fhws_cells": int(fhws.region.sum()),
+            "t_switch_cells": int(t_switch.sum()),
+            "shws_rounds": shws.iterations,
+            "fhws_rounds": fhws.iterations,
+        },
+    )
 
 
 def composition_gaps(step_c: StepRegions, step_n: StepRegions) -> list:

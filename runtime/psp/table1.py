@@ -21,6 +21,7 @@ Choices (the paper does not state them; printed with the table):
 Outcomes: ``controller`` (reached ``T_OWS`` inside the regions), ``recovered`` (left ``C_FHWS``,
 eq. 7 placed the foot so that the apex velocity stays in the margin), ``failed``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,14 +32,20 @@ import time
 
 import numpy as np
 
-from specc.rom import plan_sagittal
 from runtime.psp.recovery import recover
 from runtime.psp.regions import RegionParams, StepRegions, synthesize_step
+from specc.rom import plan_sagittal
 
 D_VALUES = (0.312, 0.416, 0.52)
 MARGINS = ((0.2, 0.45), (0.45, 0.7))
-PAPER = {((0.2, 0.45), 0.312): 90.2, ((0.2, 0.45), 0.416): 91.6, ((0.2, 0.45), 0.52): 92.5,
-         ((0.45, 0.7), 0.312): 91.8, ((0.45, 0.7), 0.416): 92.2, ((0.45, 0.7), 0.52): 93.6}
+PAPER = {
+    ((0.2, 0.45), 0.312): 90.2,
+    ((0.2, 0.45), 0.416): 91.6,
+    ((0.2, 0.45), 0.52): 92.5,
+    ((0.45, 0.7), 0.312): 91.8,
+    ((0.45, 0.7), 0.416): 92.2,
+    ((0.45, 0.7), 0.52): 93.6,
+}
 
 
 def _propagate(x, v, xf, w, t, xt, vt):
@@ -83,8 +90,11 @@ def simulate(reg: StepRegions, x0, v0, t_jump, jump, rng, noise=True, t_max=3.0)
                 else:
                     return "failed", {"why": "left C_SHWS"}
         tn = t + dt
-        xt, vt = ((rng.uniform(-p.dist_x, p.dist_x), rng.uniform(-p.dist_v, p.dist_v))
-                  if noise else (0.0, 0.0))
+        xt, vt = (
+            (rng.uniform(-p.dist_x, p.dist_x), rng.uniform(-p.dist_v, p.dist_v))
+            if noise
+            else (0.0, 0.0)
+        )
         if not jumped and t <= t_jump < tn:
             x, v = _propagate(x, v, xf, w, t_jump - t, xt, vt)
             x, v = x + jump[0], v + jump[1]
@@ -101,8 +111,18 @@ def simulate(reg: StepRegions, x0, v0, t_jump, jump, rng, noise=True, t_max=3.0)
     return "failed", {"why": "timeout"}
 
 
-def run_table(runs=1000, seed=0, jump_x=0.02, jump_v=0.05, p=RegionParams(), noise=True,
-              d_values=D_VALUES, margins=MARGINS, jump_phase="step"):
+def run_table(
+    runs=1000,
+    seed=0,
+    jump_x=0.02,
+    jump_v=0.05,
+    p: RegionParams | None = None,
+    noise=True,
+    d_values=D_VALUES,
+    margins=MARGINS,
+    jump_phase="step",
+):
+    p = p if p is not None else RegionParams()
     rows = []
     for margin in margins:
         for d in d_values:
@@ -123,57 +143,96 @@ def run_table(runs=1000, seed=0, jump_x=0.02, jump_v=0.05, p=RegionParams(), noi
                 jump = (rng.uniform(-jump_x, jump_x), rng.uniform(-jump_v, jump_v))
                 out, _ = simulate(reg, x0, v0, t_jump, jump, rng, noise)
                 counts[out] += 1
-            rows.append({"d": d, "margin": list(margin), "runs": runs,
-                         "controller_pct": round(100.0 * counts["controller"] / runs, 1),
-                         "with_recovery_pct": round(100.0 * (counts["controller"]
-                                                             + counts["recovered"]) / runs, 1),
-                         "paper_pct": PAPER.get((tuple(margin), d)),
-                         "xi_c_coverage_pct": round(100.0 * coverage, 1),
-                         "synthesis_s": round(reg.seconds, 3),
-                         "composable": reg.composable, **counts})
+            rows.append(
+                {
+                    "d": d,
+                    "margin": list(margin),
+                    "runs": runs,
+                    "controller_pct": round(100.0 * counts["controller"] / runs, 1),
+                    "with_recovery_pct": round(
+                        100.0 * (counts["controller"] + counts["recovered"]) / runs, 1
+                    ),
+                    "paper_pct": PAPER.get((tuple(margin), d)),
+                    "xi_c_coverage_pct": round(100.0 * coverage, 1),
+                    "synthesis_s": round(reg.seconds, 3),
+                    "composable": reg.composable,
+                    **counts,
+                }
+            )
     return rows
 
 
 def format_table(rows) -> str:
-    lines = ["TABLE I (reproduction): success rate of perturbed OWS transitions",
-             f"{'v_apex,n margin':<16} {'d':>6} {'controller':>10} {'+eq.(7)':>8} "
-             f"{'paper':>6} {'Xi_c in C':>9} {'synth s':>8}"]
+    lines = [
+        "TABLE I (reproduction): success rate of perturbed OWS transitions",
+        f"{'v_apex,n margin':<16} {'d':>6} {'controller':>10} {'+eq.(7)':>8} "
+        f"{'paper':>6} {'Xi_c in C':>9} {'synth s':>8}",
+    ]
     for r in rows:
-        lines.append(f"[{r['margin'][0]:.2f}, {r['margin'][1]:.2f}] m/s {r['d']:>6.3f} "
-                     f"{r['controller_pct']:>9.1f}% {r['with_recovery_pct']:>7.1f}% "
-                     f"{r['paper_pct']:>5.1f}% {r['xi_c_coverage_pct']:>8.1f}% "
-                     f"{r['synthesis_s']:>8.3f}")
+        lines.append(
+            f"[{r['margin'][0]:.2f}, {r['margin'][1]:.2f}] m/s {r['d']:>6.3f} "
+            f"{r['controller_pct']:>9.1f}% {r['with_recovery_pct']:>7.1f}% "
+            f"{r['paper_pct']:>5.1f}% {r['xi_c_coverage_pct']:>8.1f}% "
+            f"{r['synthesis_s']:>8.3f}"
+        )
     return "\n".join(lines)
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m runtime.psp.table1", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(
+        prog="python -m runtime.psp.table1", description=__doc__.split("\n")[0]
+    )
     ap.add_argument("--runs", type=int, default=1000)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--jump-x", type=float, default=0.02, help="execution jump bound, m")
     ap.add_argument("--jump-v", type=float, default=0.05, help="execution jump bound, m/s")
     ap.add_argument("--tau", type=float, default=RegionParams.tau)
     ap.add_argument("--no-noise", action="store_true", help="no disturbance besides the jump")
-    ap.add_argument("--jump-phase", choices=("step", "fhws"), default="step",
-                    help="jump instant uniform over the whole nominal step or its first half")
+    ap.add_argument(
+        "--jump-phase",
+        choices=("step", "fhws"),
+        default="step",
+        help="jump instant uniform over the whole nominal step or its first half",
+    )
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
     if a.runs <= 0 or a.tau <= 0:
         print("runs and tau must be positive", file=sys.stderr)
         return 2
     t0 = time.perf_counter()
-    rows = run_table(a.runs, a.seed, a.jump_x, a.jump_v, RegionParams(tau=a.tau),
-                     noise=not a.no_noise, jump_phase=a.jump_phase)
+    rows = run_table(
+        a.runs,
+        a.seed,
+        a.jump_x,
+        a.jump_v,
+        RegionParams(tau=a.tau),
+        noise=not a.no_noise,
+        jump_phase=a.jump_phase,
+    )
     if a.json:  # deterministic: no timings
         rows = [{k: v for k, v in r.items() if k != "synthesis_s"} for r in rows]
-        print(json.dumps({"rows": rows, "jump_bounds": [a.jump_x, a.jump_v], "seed": a.seed,
-                          "tau": a.tau, "jump_phase": a.jump_phase}, sort_keys=True, indent=2))
+        print(
+            json.dumps(
+                {
+                    "rows": rows,
+                    "jump_bounds": [a.jump_x, a.jump_v],
+                    "seed": a.seed,
+                    "tau": a.tau,
+                    "jump_phase": a.jump_phase,
+                },
+                sort_keys=True,
+                indent=2,
+            )
+        )
     else:
         print(format_table(rows))
-        print(f"jump bounds +-{a.jump_x} m, +-{a.jump_v} m/s; synthesis disturbance "
-              f"+-{RegionParams.dist_x} m, +-{RegionParams.dist_v} m/s; tau {a.tau} s; "
-              f"jump instant over the {'whole step' if a.jump_phase == 'step' else 'FHWS'}; "
-              f"seed {a.seed}; total {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+        print(
+            f"jump bounds +-{a.jump_x} m, +-{a.jump_v} m/s; synthesis disturbance "
+            f"+-{RegionParams.dist_x} m, +-{RegionParams.dist_v} m/s; tau {a.tau} s; "
+            f"jump instant over the {'whole step' if a.jump_phase == 'step' else 'FHWS'}; "
+            f"seed {a.seed}; total {time.perf_counter() - t0:.1f} s",
+            file=sys.stderr,
+        )
     return 0
 
 

@@ -12,6 +12,7 @@ When the check fails, the waypoint is re-centred so that ``dy1 = dy1_d`` at the 
 shift is quantised to fine cells (the action planner's nondeterministic lateral transition,
 Sec. VI-B, Fig. 9, Fig. 15) and re-checked.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -29,8 +30,9 @@ class TrackingResult:
     ok_after_shift: bool
 
 
-def conditions(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega=None, dtheta_next=0.0, v_min=0.2,
-               v_max=0.7):
+def conditions(
+    dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega=None, dtheta_next=0.0, v_min=0.2, v_max=0.7
+):
     """The failing conditions of Proposition V.1 (names)."""
     bad = []
     if not dy1_n + dy2_n <= b_safety:
@@ -38,19 +40,35 @@ def conditions(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega=None, dtheta_next=0.0
     if dtheta_next and omega:
         lo, hi = dy2_viable_range(omega, dtheta_next, v_min, v_max)
         if not lo <= dy2_n <= hi:
-            bad.append(f"Definition V.2: dy2 = {dy2_n:.3f} outside [{float(lo):.3f}, "
-                       f"{float(hi):.3f}] m")
+            bad.append(
+                f"Definition V.2: dy2 = {dy2_n:.3f} outside [{float(lo):.3f}, {float(hi):.3f}] m"
+            )
     elif not dy2_n > 0:
-        bad.append(f"Definition V.2: dy2 = {dy2_n:.3f} m is not positive (foot under or inside "
-                   "the CoM)")
+        bad.append(
+            f"Definition V.2: dy2 = {dy2_n:.3f} m is not positive (foot under or inside the CoM)"
+        )
     if not (dy1_c + dy2_c) * (dy1_n + dy2_n) > 0:
-        bad.append("Proposition V.1 (ii): the sign of dy1 + dy2 does not alternate (the foot "
-                   "crossed the waypoint line)")
+        bad.append(
+            "Proposition V.1 (ii): the sign of dy1 + dy2 does not alternate (the foot "
+            "crossed the waypoint line)"
+        )
     return bad
 
 
-def check_tracking(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, dy1_d, stance_n, fine_cell=2.7 / 26,
-                   omega=None, dtheta_next=0.0, v_min=0.2, v_max=0.7) -> TrackingResult:
+def check_tracking(
+    dy1_n,
+    dy2_n,
+    dy1_c,
+    dy2_c,
+    b_safety,
+    dy1_d,
+    stance_n,
+    fine_cell=2.7 / 26,
+    omega=None,
+    dtheta_next=0.0,
+    v_min=0.2,
+    v_max=0.7,
+) -> TrackingResult:
     bad = conditions(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega, dtheta_next, v_min, v_max)
     if not bad:
         return TrackingResult(True, (), 0.0, 0, "none", True)
@@ -60,6 +78,5 @@ def check_tracking(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, dy1_d, stance_n, fine_c
         cells = 1 if shift >= 0 else -1
     q = cells * fine_cell
     dy1_new = dy1_n - stance_n * q
-    after = not conditions(dy1_new, dy2_n, dy1_c, dy2_c, b_safety, omega, dtheta_next, v_min,
-                           v_max)
+    after = not conditions(dy1_new, dy2_n, dy1_c, dy2_c, b_safety, omega, dtheta_next, v_min, v_max)
     return TrackingResult(False, tuple(bad), q, cells, "left" if q > 0 else "right", after)

@@ -10,28 +10,54 @@ Errors carry ``.code`` = the C ABI's return code (SPECC_E_DOMAIN 2, SPECC_E_ASSU
 SPECC_E_UNINIT 4); a rejected call leaves the controller's state unchanged. Imports nothing from
 the compiler.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
 
 from runtime.strategy.controller import Controller, TableController
 from runtime.strategy.errors import (
-    ArtifactError, AssumptionViolation, InputDomainError, NotInitialised, StrategyError,
-    SPECC_E_ASSUMPTION, SPECC_E_DOMAIN, SPECC_E_NULL, SPECC_E_UNINIT, SPECC_OK,
+    SPECC_E_ASSUMPTION,
+    SPECC_E_DOMAIN,
+    SPECC_E_NULL,
+    SPECC_E_UNINIT,
+    SPECC_OK,
+    ArtifactError,
+    AssumptionViolation,
+    InputDomainError,
+    NotInitialised,
+    StrategyError,
 )
 from runtime.strategy.table import StrategyTable, VarInfo, load_bin, load_json, load_table
 
 __all__ = [
-    "load", "open_game", "Controller", "TableController", "CController", "StrategyTable",
-    "VarInfo", "load_table", "load_json", "load_bin", "StrategyError", "InputDomainError",
-    "AssumptionViolation", "NotInitialised", "ArtifactError", "SPECC_OK", "SPECC_E_NULL",
-    "SPECC_E_DOMAIN", "SPECC_E_ASSUMPTION", "SPECC_E_UNINIT",
+    "load",
+    "open_game",
+    "Controller",
+    "TableController",
+    "CController",
+    "StrategyTable",
+    "VarInfo",
+    "load_table",
+    "load_json",
+    "load_bin",
+    "StrategyError",
+    "InputDomainError",
+    "AssumptionViolation",
+    "NotInitialised",
+    "ArtifactError",
+    "SPECC_OK",
+    "SPECC_E_NULL",
+    "SPECC_E_DOMAIN",
+    "SPECC_E_ASSUMPTION",
+    "SPECC_E_UNINIT",
 ]
 
 
 def __getattr__(name):
     if name == "CController":
         from runtime.strategy.cbinding import CController
+
         return CController
     raise AttributeError(name)
 
@@ -42,6 +68,7 @@ def load(path, **kwargs) -> Controller:
     p = str(path)
     if p.endswith(".c") or p.endswith(".so"):
         from runtime.strategy.cbinding import CController
+
         return CController(path, **kwargs)
     if p.endswith(".json") or p.endswith(".bin"):
         return TableController(load_table(path))

@@ -4,6 +4,7 @@
 (``$CC``, default ``cc``; cached by content hash under ``build_dir``, default ``$SPECC_CACHE`` or
 ``~/.cache/specc``) and drives it through the C ABI: same interface and errors as the table.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -14,11 +15,13 @@ import shlex
 import subprocess
 import tempfile
 from pathlib import Path
-from typing import Optional
 
 from runtime.strategy.controller import Controller
 from runtime.strategy.errors import (
-    ArtifactError, BY_CODE, SPECC_OK, StrategyError,
+    BY_CODE,
+    SPECC_OK,
+    ArtifactError,
+    StrategyError,
 )
 from runtime.strategy.table import VarInfo
 
@@ -48,8 +51,11 @@ def build_shared(c_path, build_dir=None, extra_flags=()) -> Path:
     fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=build_dir)
     os.close(fd)
     try:
-        r = subprocess.run(cc + flags + ["-I", str(c_path.parent), str(c_path), "-o", tmp],
-                           capture_output=True, text=True)
+        r = subprocess.run(
+            cc + flags + ["-I", str(c_path.parent), str(c_path), "-o", tmp],
+            capture_output=True,
+            text=True,
+        )
         if r.returncode != 0:
             raise ArtifactError(f"{c_path}: C compiler failed:\n{r.stderr}")
         os.replace(tmp, out)
@@ -74,7 +80,7 @@ class CController(Controller):
 
     backend = "c"
 
-    def __init__(self, path, *, cname: Optional[str] = None, build_dir=None, extra_flags=()):
+    def __init__(self, path, *, cname: str | None = None, build_dir=None, extra_flags=()):
         path = Path(path)
         if path.suffix == ".c":
             so = build_shared(path, build_dir, extra_flags)
@@ -96,8 +102,10 @@ class CController(Controller):
         try:
             lib[p + "state_words"]
         except AttributeError:
-            raise ArtifactError(f"{so}: no specc_{cname}_* symbols (a generated strategy for a "
-                                f"game named {cname!r} expected)") from None
+            raise ArtifactError(
+                f"{so}: no specc_{cname}_* symbols (a generated strategy for a "
+                f"game named {cname!r} expected)"
+            ) from None
         in_names = _names(lib, p + "input_names")
         out_names = _names(lib, p + "output_names")
         ni, no = len(in_names), len(out_names)
@@ -106,8 +114,9 @@ class CController(Controller):
         imax = (ctypes.c_int32 * (ni + 1)).in_dll(lib, p + "input_max")
         omin = (ctypes.c_int32 * (no + 1)).in_dll(lib, p + "output_min")
         omax = (ctypes.c_int32 * (no + 1)).in_dll(lib, p + "output_max")
-        self.source_sha256 = bytes((ctypes.c_char * 65).in_dll(lib, p + "spec_sha256"))[:64] \
-            .decode("ascii")
+        self.source_sha256 = bytes((ctypes.c_char * 65).in_dll(lib, p + "spec_sha256"))[:64].decode(
+            "ascii"
+        )
         inputs = [VarInfo(n, "int", imin[i], imax[i]) for i, n in enumerate(in_names)]
         outputs = [VarInfo(n, "int", omin[i], omax[i]) for i, n in enumerate(out_names)]
         self.game = cname
@@ -143,8 +152,10 @@ class CController(Controller):
         rc = f(self._state, self._in, self._out)
         if rc != SPECC_OK:
             exc = BY_CODE.get(rc, StrategyError)
-            e = exc(f"{self.game!r}: specc_{self.cname}_{f.__name__.rsplit('_', 1)[-1]} "
-                    f"returned {rc} for inputs {inputs!r}")
+            e = exc(
+                f"{self.game!r}: specc_{self.cname}_{f.__name__.rsplit('_', 1)[-1]} "
+                f"returned {rc} for inputs {inputs!r}"
+            )
             e.code = rc
             raise e
         return tuple(self._out[i] for i in range(self._no))
@@ -171,12 +182,12 @@ class CController(Controller):
         return tuple(self._state)
 
     @property
-    def node(self) -> Optional[int]:
+    def node(self) -> int | None:
         n = self._node_f(self._state)
         return None if n < 0 else n
 
     @property
-    def goal(self) -> Optional[int]:
+    def goal(self) -> int | None:
         g = self._goal_f(self._state)
         return None if g < 0 else g
 

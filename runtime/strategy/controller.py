@@ -11,13 +11,16 @@ order (``ctl.named(outputs)`` gives a dict of source-level values). A rejected c
 ``InputDomainError``, ``AssumptionViolation`` or ``NotInitialised`` (``.code`` is the C error
 code) and leaves the state unchanged.
 """
+
 from __future__ import annotations
 
 import bisect
-from typing import Mapping, Optional, Sequence
+from collections.abc import Mapping, Sequence
 
 from runtime.strategy.errors import (
-    AssumptionViolation, InputDomainError, NotInitialised,
+    AssumptionViolation,
+    InputDomainError,
+    NotInitialised,
 )
 from runtime.strategy.table import StrategyTable, VarInfo, input_keys
 
@@ -39,11 +42,11 @@ class Controller:
         raise NotImplementedError
 
     @property
-    def node(self) -> Optional[int]:
+    def node(self) -> int | None:
         raise NotImplementedError
 
     @property
-    def goal(self) -> Optional[int]:
+    def goal(self) -> int | None:
         raise NotImplementedError
 
     def named(self, outputs: Sequence[int]) -> dict:
@@ -90,7 +93,7 @@ class TableController(Controller):
             self._init.setdefault(keys[s], s)
         self._out = [tuple(r) for r in table.node_outputs.tolist()]
         self._goal = table.goal.tolist()
-        self._node: Optional[int] = None
+        self._node: int | None = None
 
     def _key(self, x: tuple[int, ...]) -> int:
         k = 0
@@ -115,7 +118,8 @@ class TableController(Controller):
         if i == hi or self._succ_key[i] != key:
             raise AssumptionViolation(
                 f"{self.game!r}: inputs {inputs!r} violate the environment assumptions from node "
-                f"{self._node}")
+                f"{self._node}"
+            )
         self._node = self._succ[i]
         return self._out[self._node]
 
@@ -123,11 +127,11 @@ class TableController(Controller):
         self._node = None
 
     @property
-    def node(self) -> Optional[int]:
+    def node(self) -> int | None:
         return self._node
 
     @property
-    def goal(self) -> Optional[int]:
+    def goal(self) -> int | None:
         return None if self._node is None else self._goal[self._node]
 
     def allowed_inputs(self) -> list[tuple[int, ...]]:

@@ -1,4 +1,5 @@
 """Errors of strategy controllers; ``code`` equals the C ABI's return code."""
+
 from __future__ import annotations
 
 SPECC_OK = 0

@@ -1,12 +1,12 @@
 """Loading ``<game>.strategy.json`` / ``<game>.strategy.bin`` (format specc-strategy v1) and
 running the table in Python. Standalone: imports nothing from the compiler (numpy only)."""
+
 from __future__ import annotations
 
 import json
 import struct
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 
@@ -18,19 +18,19 @@ MAGIC = b"SPECCSTB"
 HEADER = struct.Struct("<8sIIIIIIIIII32s")
 SECTION = struct.Struct("<QQ")
 N_SECTIONS = 9
-INT32_MIN, INT32_MAX = -(2 ** 31), 2 ** 31 - 1
+INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 
 
 @dataclass(frozen=True)
 class VarInfo:
     name: str
-    type: str                     # "bool" | "int" | "enum"
+    type: str  # "bool" | "int" | "enum"
     lo: int
     hi: int
-    values: Optional[tuple[str, ...]] = None   # enum value names
+    values: tuple[str, ...] | None = None  # enum value names
 
     @classmethod
-    def from_json(cls, d: dict) -> "VarInfo":
+    def from_json(cls, d: dict) -> VarInfo:
         t = d["type"]
         if t == "bool":
             return cls(d["name"], "bool", 0, 1)
@@ -52,6 +52,7 @@ class VarInfo:
                 return self.values.index(value)
             except ValueError:
                 from runtime.strategy.errors import InputDomainError
+
                 raise InputDomainError(f"{self.name}: unknown value {value!r}") from None
         if isinstance(value, (bool, np.bool_)):
             return int(value)
@@ -80,11 +81,11 @@ class StrategyTable:
     n_goals: int
     goal: np.ndarray
     rank: np.ndarray
-    node_inputs: np.ndarray   # int32[n, ni]
+    node_inputs: np.ndarray  # int32[n, ni]
     node_outputs: np.ndarray  # int32[n, no]
-    succ_start: np.ndarray    # uint32[n+1]
-    succ: np.ndarray          # uint32[e]
-    initial: np.ndarray       # uint32[i]
+    succ_start: np.ndarray  # uint32[n+1]
+    succ: np.ndarray  # uint32[e]
+    initial: np.ndarray  # uint32[i]
 
     @property
     def n_nodes(self) -> int:
@@ -94,9 +95,12 @@ class StrategyTable:
         n, ni, no = self.n_nodes, len(self.inputs), len(self.outputs)
         if self.node_inputs.shape != (n, ni) or self.node_outputs.shape != (n, no):
             raise ArtifactError("node value arrays have the wrong shape")
-        if self.succ_start.shape != (n + 1,) or int(self.succ_start[0]) != 0 or \
-                int(self.succ_start[-1]) != self.succ.shape[0] or \
-                np.any(np.diff(self.succ_start.astype(np.int64)) < 0):
+        if (
+            self.succ_start.shape != (n + 1,)
+            or int(self.succ_start[0]) != 0
+            or int(self.succ_start[-1]) != self.succ.shape[0]
+            or np.any(np.diff(self.succ_start.astype(np.int64)) < 0)
+        ):
             raise ArtifactError("successor index is inconsistent")
         if self.succ.size and int(self.succ.max()) >= n:
             raise ArtifactError("successor id out of range")
@@ -120,8 +124,9 @@ def load_json(path) -> StrategyTable:
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise ArtifactError(f"{path}: not a {FORMAT} file")
     if doc.get("version") != VERSION:
-        raise ArtifactError(f"{path}: format version {doc.get('version')} (this runtime reads "
-                            f"version {VERSION})")
+        raise ArtifactError(
+            f"{path}: format version {doc.get('version')} (this runtime reads version {VERSION})"
+        )
     try:
         fields = doc["node_fields"]
         ig, ii, io, isu = (fields.index(f) for f in ("goal", "inputs", "outputs", "successors"))
@@ -131,8 +136,9 @@ def load_json(path) -> StrategyTable:
         nodes = doc["nodes"]
         n = len(nodes)
         goal = np.fromiter((nd[ig] for nd in nodes), dtype=np.int32, count=n)
-        rank = np.fromiter(((nd[ir] if ir is not None else 0) for nd in nodes), dtype=np.int32,
-                           count=n)
+        rank = np.fromiter(
+            ((nd[ir] if ir is not None else 0) for nd in nodes), dtype=np.int32, count=n
+        )
         node_in = np.array([nd[ii] for nd in nodes], dtype=np.int64).reshape(n, len(inputs))
         node_out = np.array([nd[io] for nd in nodes], dtype=np.int64).reshape(n, len(outputs))
         lens = np.fromiter((len(nd[isu]) for nd in nodes), dtype=np.int64, count=n)
@@ -146,13 +152,23 @@ def load_json(path) -> StrategyTable:
         if initial.size and (initial.min() < 0 or initial.max() >= max(n, 1)):
             raise ArtifactError(f"{path}: initial node id out of range")
         t = StrategyTable(
-            game=doc["game"], kind=doc["kind"], compiler=doc["compiler"],
-            source_sha256=doc["source_sha256"], semantics=doc["semantics"],
-            init_mode=doc["init_mode"], inputs=inputs, outputs=outputs,
-            n_goals=int(doc["n_goals"]), goal=goal, rank=rank,
-            node_inputs=node_in.astype(np.int32), node_outputs=node_out.astype(np.int32),
-            succ_start=succ_start, succ=succ.astype(np.uint32),
-            initial=initial.astype(np.uint32))
+            game=doc["game"],
+            kind=doc["kind"],
+            compiler=doc["compiler"],
+            source_sha256=doc["source_sha256"],
+            semantics=doc["semantics"],
+            init_mode=doc["init_mode"],
+            inputs=inputs,
+            outputs=outputs,
+            n_goals=int(doc["n_goals"]),
+            goal=goal,
+            rank=rank,
+            node_inputs=node_in.astype(np.int32),
+            node_outputs=node_out.astype(np.int32),
+            succ_start=succ_start,
+            succ=succ.astype(np.uint32),
+            initial=initial.astype(np.uint32),
+        )
     except ArtifactError:
         raise
     except (KeyError, TypeError, ValueError, IndexError, OverflowError) as e:
@@ -172,23 +188,37 @@ def load_bin(path) -> StrategyTable:
 def parse_bin(data: bytes, where: str = "<bytes>") -> StrategyTable:
     if len(data) < HEADER.size:
         raise ArtifactError(f"{where}: too short for a strategy table")
-    (magic, version, header_bytes, kind, ni, no, n, e, n_init, n_goals, n_sec,
-     sha) = HEADER.unpack_from(data, 0)
+    (magic, version, header_bytes, kind, ni, no, n, e, n_init, n_goals, n_sec, sha) = (
+        HEADER.unpack_from(data, 0)
+    )
     if magic != MAGIC:
         raise ArtifactError(f"{where}: not a specc binary strategy table")
     if version != VERSION:
-        raise ArtifactError(f"{where}: binary format version {version} (this runtime reads "
-                            f"{VERSION})")
-    if n_sec != N_SECTIONS or header_bytes != HEADER.size + SECTION.size * n_sec or \
-            len(data) < header_bytes:
+        raise ArtifactError(
+            f"{where}: binary format version {version} (this runtime reads {VERSION})"
+        )
+    if (
+        n_sec != N_SECTIONS
+        or header_bytes != HEADER.size + SECTION.size * n_sec
+        or len(data) < header_bytes
+    ):
         raise ArtifactError(f"{where}: bad section table")
     secs = [SECTION.unpack_from(data, HEADER.size + SECTION.size * k) for k in range(n_sec)]
     for off, ln in secs:
         if off + ln > len(data):
             raise ArtifactError(f"{where}: section beyond the end of the file")
-    expect = [(ni + no) * 5 * 4, None, n * 4, n * 4, n * ni * 4, n * no * 4, (n + 1) * 4, e * 4,
-              n_init * 4]
-    for k, ((off, ln), want) in enumerate(zip(secs, expect)):
+    expect = [
+        (ni + no) * 5 * 4,
+        None,
+        n * 4,
+        n * 4,
+        n * ni * 4,
+        n * no * 4,
+        (n + 1) * 4,
+        e * 4,
+        n_init * 4,
+    ]
+    for k, ((_off, ln), want) in enumerate(zip(secs, expect)):
         if want is not None and ln != want:
             raise ArtifactError(f"{where}: section {k} has {ln} bytes, expected {want}")
 
@@ -197,7 +227,7 @@ def parse_bin(data: bytes, where: str = "<bytes>") -> StrategyTable:
         return np.frombuffer(data, dtype=dtype, count=ln // np.dtype(dtype).itemsize, offset=off)
 
     off, ln = secs[1]
-    strings = data[off:off + ln].split(b"\0")[:-1]
+    strings = data[off : off + ln].split(b"\0")[:-1]
     try:
         strings = [s.decode("utf-8") for s in strings]
         recs = arr(0, "<i4").reshape(ni + no, 5)
@@ -209,19 +239,30 @@ def parse_bin(data: bytes, where: str = "<bytes>") -> StrategyTable:
             elif typ == 1:
                 vars_.append(VarInfo(name, "int", lo, hi))
             elif typ == 2:
-                vars_.append(VarInfo(name, "enum", 0, hi, tuple(strings[first:first + hi + 1])))
+                vars_.append(VarInfo(name, "enum", 0, hi, tuple(strings[first : first + hi + 1])))
             else:
                 raise ArtifactError(f"{where}: unknown variable type code {typ}")
         game, compiler, semantics, init_mode = strings[:4]
     except (IndexError, UnicodeDecodeError, ValueError) as ex:
         raise ArtifactError(f"{where}: bad string table ({ex})") from None
     t = StrategyTable(
-        game=game, kind="strategy" if kind == 0 else "counterstrategy", compiler=compiler,
-        source_sha256=sha.hex(), semantics=semantics, init_mode=init_mode,
-        inputs=tuple(vars_[:ni]), outputs=tuple(vars_[ni:]), n_goals=n_goals,
-        goal=arr(2, "<i4"), rank=arr(3, "<i4"),
-        node_inputs=arr(4, "<i4").reshape(n, ni), node_outputs=arr(5, "<i4").reshape(n, no),
-        succ_start=arr(6, "<u4"), succ=arr(7, "<u4"), initial=arr(8, "<u4"))
+        game=game,
+        kind="strategy" if kind == 0 else "counterstrategy",
+        compiler=compiler,
+        source_sha256=sha.hex(),
+        semantics=semantics,
+        init_mode=init_mode,
+        inputs=tuple(vars_[:ni]),
+        outputs=tuple(vars_[ni:]),
+        n_goals=n_goals,
+        goal=arr(2, "<i4"),
+        rank=arr(3, "<i4"),
+        node_inputs=arr(4, "<i4").reshape(n, ni),
+        node_outputs=arr(5, "<i4").reshape(n, no),
+        succ_start=arr(6, "<u4"),
+        succ=arr(7, "<u4"),
+        initial=arr(8, "<u4"),
+    )
     t.validate()
     return t
 

@@ -13,9 +13,10 @@ products, renaming, reordering, statistics, graph export) goes through the manag
 Variable names are strings; quantified variable sets are given as iterables of names, or as a
 prepared ``VarSet`` (``mgr.varset(names)``), which the solver builds once and reuses.
 """
+
 from __future__ import annotations
 
-from typing import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 
 __all__ = ["Manager", "BACKENDS", "Exported", "REORDER_METHODS"]
 
@@ -113,7 +114,7 @@ class Manager:
         return xs[0]
 
     # ---- quantifiers and relational products -----------------------------------------------
-    def varset(self, names: Iterable[str]) -> "VarSet":
+    def varset(self, names: Iterable[str]) -> VarSet:
         return VarSet(names)
 
     def exist(self, names, u):
@@ -218,8 +219,11 @@ class Manager:
             return 0
         if self._count_nodes is not None:
             return self._count_nodes(nodes)
-        return len(self._bdd.descendants(nodes)) if hasattr(self._bdd, "descendants") else sum(
-            u.dag_size for u in nodes)
+        return (
+            len(self._bdd.descendants(nodes))
+            if hasattr(self._bdd, "descendants")
+            else sum(u.dag_size for u in nodes)
+        )
 
     def node_count(self) -> int:
         """Nodes currently held by the manager (live plus not yet collected, for CUDD).
@@ -304,7 +308,9 @@ class Manager:
         if order is None:
             self._bdd.reorder()
         else:
-            self._mod.reorder(self._bdd, order) if self.backend == "cudd" else self._bdd.reorder(order)
+            self._mod.reorder(self._bdd, order) if self.backend == "cudd" else self._bdd.reorder(
+                order
+            )
 
     def group(self, names: Sequence[str]) -> None:
         """Keep ``names`` (adjacent levels) together during sifting, where supported (CUDD)."""
@@ -318,14 +324,14 @@ class Manager:
             self._bdd.collect_garbage()
 
     # ---- transfer between managers ---------------------------------------------------------
-    def copy_to(self, u, other: "Manager"):
+    def copy_to(self, u, other: Manager):
         """The same function in ``other`` (its variables are declared there first, at the bottom
         of its order). Used to compare games solved in separate managers (``specc diff``)."""
         other.declare(*sorted(self.support(u)))
         return self._bdd.copy(u, other._bdd)
 
     # ---- graph export (for vectorised evaluation) ------------------------------------------
-    def export(self, roots: Sequence) -> "Exported":
+    def export(self, roots: Sequence) -> Exported:
         """The graph below ``roots`` as flat arrays (see ``Exported``)."""
         return Exported.build(self, roots)
 
@@ -336,8 +342,13 @@ class Manager:
 
 
 # CUDD's Cudd_ReorderingType values (cudd.h)
-REORDER_METHODS = {"group-sift": 14, "sift": 4, "sift-converge": 5, "symmetric-sift": 6,
-                   "lazy-sift": 20}
+REORDER_METHODS = {
+    "group-sift": 14,
+    "sift": 4,
+    "sift-converge": 5,
+    "symmetric-sift": 6,
+    "lazy-sift": 20,
+}
 _CUDD_C = {}
 
 
@@ -418,7 +429,7 @@ class Exported:
         self.roots = roots
 
     @classmethod
-    def build(cls, mgr: Manager, roots: Sequence) -> "Exported":
+    def build(cls, mgr: Manager, roots: Sequence) -> Exported:
         import numpy as np
 
         order = mgr.order()
@@ -464,5 +475,13 @@ class Exported:
                 out_roots.append((0, r == mgr.false))
             else:
                 out_roots.append((ids[key(r)], bool(r.negated)))
-        return cls(names, np.array(var), np.array(pos), np.array(lo), np.array(hi),
-                   np.array(lon, dtype=bool), np.array(hin, dtype=bool), out_roots)
+        return cls(
+            names,
+            np.array(var),
+            np.array(pos),
+            np.array(lo),
+            np.array(hi),
+            np.array(lon, dtype=bool),
+            np.array(hin, dtype=bool),
+            out_roots,
+        )

@@ -9,6 +9,7 @@ The shared suite reads ``../shared/bench`` (beside the project root; ``SPECC_BEN
 overrides) and generates the grid games on the fly with ``gridgame.py`` into a temporary
 directory; nothing is copied into the project.
 """
+
 from __future__ import annotations
 
 import json
@@ -68,21 +69,36 @@ def shared_suite(tmpdir: str, sizes=GRIDGAME_SIZES, files=SHARED_FILES) -> list[
     root = bench_dir()
     if root is None:
         from specc.diagnostics import Diagnostic, SpeccError
-        raise SpeccError(Diagnostic("E0910", "the shared benchmark folder ../shared/bench is "
-                                             "not present",
-                                    help="set SPECC_BENCH_DIR, or pass spec files"))
+
+        raise SpeccError(
+            Diagnostic(
+                "E0910",
+                "the shared benchmark folder ../shared/bench is not present",
+                help="set SPECC_BENCH_DIR, or pass spec files",
+            )
+        )
     exp = json.loads((root / "expected.json").read_text())
     by_file = {e["file"]: e for e in exp["specs"]}
     cases = []
     for f in files:
         e = by_file.get(f, {})
-        cases.append(Case(Path(f).stem, str(root / "specs" / f), e.get("verdict"),
-                          e.get("slugs_cpu_s_loaded_machine")))
+        cases.append(
+            Case(
+                Path(f).stem,
+                str(root / "specs" / f),
+                e.get("verdict"),
+                e.get("slugs_cpu_s_loaded_machine"),
+            )
+        )
     gen = root / "gridgame.py"
     for n in sizes:
         out = Path(tmpdir) / f"gridgame_{n}.structuredslugs"
-        text = subprocess.run([sys.executable, str(gen), "--format", "slugs", "--size", str(n)],
-                              check=True, capture_output=True, text=True).stdout
+        text = subprocess.run(
+            [sys.executable, str(gen), "--format", "slugs", "--size", str(n)],
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
         out.write_text(text)
         cases.append(Case(f"gridgame_{n}", str(out), "realizable", GRIDGAME_SLUGS.get(n)))
     return cases
@@ -114,8 +130,14 @@ def _preload() -> None:
             pass
 
 
-def run_case(case: Case, strategy: str = "none", timeout: float | None = 600.0,
-             baseline: bool = True, repeat: int = 1, **opts) -> dict:
+def run_case(
+    case: Case,
+    strategy: str = "none",
+    timeout: float | None = 600.0,
+    baseline: bool = True,
+    repeat: int = 1,
+    **opts,
+) -> dict:
     """One benchmark row. With ``repeat`` > 1 the engine (and the baseline, alternating with
     it, so both see the same machine) runs that many times: realizability CPU is the median,
     ``realizability_min`` the fastest run; the development VM's CPU time varies by up to 2x
@@ -202,15 +224,25 @@ def _median(xs: list) -> float:
     return sorted(xs)[(len(xs) - 1) // 2]
 
 
-COLUMNS = [("spec", "spec", "{}"), ("verdict", "verdict", "{}"), ("ok", "ok", "{}"),
-           ("parse", "parse", "{:.2f}"), ("build", "build", "{:.2f}"),
-           ("fixpoint", "fixpt", "{:.2f}"), ("strategy", "strat", "{:.2f}"),
-           ("peak_nodes", "peak nodes", "{}"), ("strategy_size", "strat size", "{}"),
-           ("runs", "runs", "{}"), ("realizability_cpu", "real s", "{:.2f}"),
-           ("realizability_min", "min s", "{:.2f}"),
-           ("baseline_cpu", "plain s", "{:.2f}"), ("ratio_baseline", "/plain", "{:.3f}"),
-           ("slugs_cpu", "slugs s", "{:.2f}"), ("ratio_slugs", "/slugs", "{:.3f}"),
-           ("ratio_slugs_min", "min/slugs", "{:.3f}")]
+COLUMNS = [
+    ("spec", "spec", "{}"),
+    ("verdict", "verdict", "{}"),
+    ("ok", "ok", "{}"),
+    ("parse", "parse", "{:.2f}"),
+    ("build", "build", "{:.2f}"),
+    ("fixpoint", "fixpt", "{:.2f}"),
+    ("strategy", "strat", "{:.2f}"),
+    ("peak_nodes", "peak nodes", "{}"),
+    ("strategy_size", "strat size", "{}"),
+    ("runs", "runs", "{}"),
+    ("realizability_cpu", "real s", "{:.2f}"),
+    ("realizability_min", "min s", "{:.2f}"),
+    ("baseline_cpu", "plain s", "{:.2f}"),
+    ("ratio_baseline", "/plain", "{:.3f}"),
+    ("slugs_cpu", "slugs s", "{:.2f}"),
+    ("ratio_slugs", "/slugs", "{:.3f}"),
+    ("ratio_slugs_min", "min/slugs", "{:.3f}"),
+]
 
 
 def format_table(rows: list[dict]) -> str:

@@ -33,15 +33,28 @@ above all next-state bits (the naive order, kept for measurements).
 Lowering is iterative (``specc.ir.postorder``), linear in the size of the formula DAG and
 memoised by node identity, so shared sub-formulas (SLUGS ``$`` buffers) are lowered once.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 from specc.bdd import Manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir.expr import (
-    And, Arith, Cmp, Const, Expr, Iff, Implies, Ite, Not, Or, Var, Xor, postorder,
+    And,
+    Arith,
+    Cmp,
+    Const,
+    Expr,
+    Iff,
+    Implies,
+    Ite,
+    Not,
+    Or,
+    Var,
+    Xor,
+    postorder,
 )
 from specc.ir.types import BoolType, EnumType, IntType, Variable
 
@@ -101,8 +114,13 @@ class IntVec:
 class BitBlaster:
     """Declares the bits of a game's variables and lowers expressions over them."""
 
-    def __init__(self, mgr: Manager, variables: Sequence[Variable], order: str = "blocked",
-                 formulas: Sequence[Expr] = ()):
+    def __init__(
+        self,
+        mgr: Manager,
+        variables: Sequence[Variable],
+        order: str = "blocked",
+        formulas: Sequence[Expr] = (),
+    ):
         if order not in ORDERS:
             raise ValueError(f"unknown variable order {order!r} (use one of {', '.join(ORDERS)})")
         self.mgr = mgr
@@ -137,8 +155,9 @@ class BitBlaster:
             groups = word_groups(vs)
 
             def word_bits(w):
-                return [(a, b) for v in groups[w]
-                        for a, b in zip(self.bits[v.name], self.pbits[v.name])]
+                return [
+                    (a, b) for v in groups[w] for a, b in zip(self.bits[v.name], self.pbits[v.name])
+                ]
 
             units, paired = interleaved_words(vs, formulas, lambda w: len(word_bits(w)))
             self.paired_bits = sum(len(word_bits(w)) for w in paired)
@@ -150,7 +169,9 @@ class BitBlaster:
                             self.mgr.declare(*c[k])
             return
         if order == "env_first":
-            vs = [v for v in vs if v.owner.value == "env"] + [v for v in vs if v.owner.value == "sys"]
+            vs = [v for v in vs if v.owner.value == "env"] + [
+                v for v in vs if v.owner.value == "sys"
+            ]
         if order in ("blocked", "blocked_msb", "env_first"):
             for v in vs:
                 pairs = list(zip(self.bits[v.name], self.pbits[v.name]))
@@ -198,8 +219,9 @@ class BitBlaster:
                 out[b] = bool((u >> i) & 1)
         return out
 
-    def decode(self, bits: dict[str, bool], vars_: Sequence[Variable], primed: bool = False
-               ) -> tuple[int, ...]:
+    def decode(
+        self, bits: dict[str, bool], vars_: Sequence[Variable], primed: bool = False
+    ) -> tuple[int, ...]:
         out = []
         for v in vars_:
             u = 0
@@ -222,8 +244,9 @@ class BitBlaster:
                 break
             vals = self.decode(pick, vars_, False)
             out.append(vals)
-            u = u & ~mgr.conj(bits_cube(mgr, self.bits[v.name], x - self.lo[v.name])
-                              for v, x in zip(vars_, vals))
+            u = u & ~mgr.conj(
+                bits_cube(mgr, self.bits[v.name], x - self.lo[v.name]) for v, x in zip(vars_, vals)
+            )
         return out
 
     # ---- lowering ------------------------------------------------------------------------
@@ -244,9 +267,13 @@ class BitBlaster:
                     memo[id(node)] = self._node(node, memo, what)
             r = memo[id(root)]
             if isinstance(r, IntVec):
-                raise SpeccError(Diagnostic(
-                    "E0401", f"{what} is integer-valued where a condition is expected",
-                    help="compare the integer with == != < <= > >= to get a condition"))
+                raise SpeccError(
+                    Diagnostic(
+                        "E0401",
+                        f"{what} is integer-valued where a condition is expected",
+                        help="compare the integer with == != < <= > >= to get a condition",
+                    )
+                )
             out.append(r)
         return out
 
@@ -257,8 +284,13 @@ class BitBlaster:
             return r
         v = self.by_name.get(name)
         if v is None:
-            raise SpeccError(Diagnostic("E0402", f"unknown variable {name!r}",
-                                        help="declare the variable before using it"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0402",
+                    f"unknown variable {name!r}",
+                    help="declare the variable before using it",
+                )
+            )
         names = (self.pbits if primed else self.bits)[name]
         if isinstance(v.type, BoolType):
             r = self.mgr.var(names[0])
@@ -270,9 +302,13 @@ class BitBlaster:
 
     def _bool(self, r, what):
         if isinstance(r, IntVec):
-            raise SpeccError(Diagnostic(
-                "E0401", f"{what}: integer-valued operand where a condition is expected",
-                help="compare the integer with == != < <= > >= to get a condition"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0401",
+                    f"{what}: integer-valued operand where a condition is expected",
+                    help="compare the integer with == != < <= > >= to get a condition",
+                )
+            )
         return r
 
     def _int(self, r) -> IntVec:
@@ -330,9 +366,13 @@ class BitBlaster:
                 return self._mul_const(a, b.offset)
             if not a.bits:
                 return self._mul_const(b, a.offset)
-            raise SpeccError(Diagnostic(
-                "E0403", f"{what}: multiplication of two variables is not supported",
-                help="multiply by constants only (the engine lowers linear arithmetic)"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0403",
+                    f"{what}: multiplication of two variables is not supported",
+                    help="multiply by constants only (the engine lowers linear arithmetic)",
+                )
+            )
         raise TypeError(f"unknown expression node {type(n).__name__}")
 
     # ---- vector arithmetic ---------------------------------------------------------------
@@ -472,8 +512,14 @@ class BitBlaster:
             bits, lo, hi = a.bits, a.lo, a.hi
         if not bits:
             val = 0
-            res = {"==": val == k, "!=": val != k, "<": val < k, "<=": val <= k,
-                   ">": val > k, ">=": val >= k}[op]
+            res = {
+                "==": val == k,
+                "!=": val != k,
+                "<": val < k,
+                "<=": val <= k,
+                ">": val > k,
+                ">=": val >= k,
+            }[op]
             return m.true if res else m.false
         if op == "==":
             return self._eq_const(bits, k, lo, hi)

@@ -14,11 +14,12 @@ related first; ``robx + movx`` with a 2-bit movx does not pair, ``robx < obsx`` 
 bits are interleaved MSB first, followed by the unpaired words most related to the pair; words
 related to no pair come first. Each bit is directly followed by its primed copy.
 """
+
 from __future__ import annotations
 
 import re
 from collections import defaultdict
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 from specc.ir.expr import Cmp, Expr, Var
 from specc.ir.types import BoolType, Variable
@@ -83,8 +84,9 @@ def _relates(node: Expr, words: frozenset) -> bool:
     return isinstance(node, Cmp) and node.op in _ORDER_OPS
 
 
-def interleaved_words(variables: Sequence[Variable], formulas: Iterable[Expr],
-                      width) -> tuple[list[list[str]], list[str]]:
+def interleaved_words(
+    variables: Sequence[Variable], formulas: Iterable[Expr], width
+) -> tuple[list[list[str]], list[str]]:
     """Units of words in order (a unit is one word, or two words to interleave) and the paired
     words. ``width(word)`` is the word's number of bits."""
     groups = word_groups(variables)
@@ -94,10 +96,15 @@ def interleaved_words(variables: Sequence[Variable], formulas: Iterable[Expr],
     weight = relations(formulas, word_of)
     rank = {w: k for k, w in enumerate(groups)}
     partner: dict[str, str] = {}
-    for (a, b), _ in sorted(weight.items(), key=lambda kv: (-kv[1], rank[kv[0][0]],
-                                                               rank[kv[0][1]])):
-        if a in partner or b in partner or min(width(a), width(b)) < 2 \
-                or abs(width(a) - width(b)) > 1:
+    for (a, b), _ in sorted(
+        weight.items(), key=lambda kv: (-kv[1], rank[kv[0][0]], rank[kv[0][1]])
+    ):
+        if (
+            a in partner
+            or b in partner
+            or min(width(a), width(b)) < 2
+            or abs(width(a) - width(b)) > 1
+        ):
             continue
         partner[a], partner[b] = b, a
     # an unpaired word goes right after the pair it is most related to (movx after the

@@ -5,6 +5,7 @@ Each verb module ``specc.cli.<verb>`` defines ``HELP`` (one line), ``add_argumen
 MuJoCo. Exit codes follow DESIGN.md section 4; bad input never yields a traceback: a
 ``SpeccError`` prints its diagnostics, anything else is reported as an internal error (exit 2).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,8 +52,8 @@ def build_parser(verbs=None) -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    from specc.diagnostics import SpeccError
     from specc.cli.output import print_diagnostics
+    from specc.diagnostics import SpeccError
 
     argv = list(sys.argv[1:] if argv is None else argv)
     # Build only the verb asked for: keeps start-up cheap and isolates broken verbs.
@@ -79,8 +80,10 @@ def main(argv=None) -> int:
         import traceback
 
         print(f"specc: internal error: {type(e).__name__}: {e}", file=sys.stderr)
-        print("This is a bug in specc; please report it with the input that caused it.",
-              file=sys.stderr)
+        print(
+            "This is a bug in specc; please report it with the input that caused it.",
+            file=sys.stderr,
+        )
         if _debug():
             traceback.print_exc()
         return 2

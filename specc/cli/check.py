@@ -2,6 +2,7 @@
 solving. Diagnostics go to stdout (they are this verb's output). Exit status: 0 no errors
 (warnings allowed), 1 errors in the input, 2 tool failure (unreadable file, unknown format,
 internal error)."""
+
 from __future__ import annotations
 
 import sys
@@ -13,15 +14,21 @@ FAILURE_CODES = {"E0001", "E0002"}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("files", nargs="+", metavar="FILE",
-                        help=".spec files (.structuredslugs and .slugsin are checked by reading "
-                             "them)")
-    parser.add_argument("--output-format", default="full",
-                        choices=("full", "concise", "json", "github", "sarif"),
-                        help="diagnostics format (default full: ruff style with source and "
-                             "carets)")
-    parser.add_argument("-q", "--quiet", action="store_true",
-                        help="print nothing when there is nothing to report")
+    parser.add_argument(
+        "files",
+        nargs="+",
+        metavar="FILE",
+        help=".spec files (.structuredslugs and .slugsin are checked by reading them)",
+    )
+    parser.add_argument(
+        "--output-format",
+        default="full",
+        choices=("full", "concise", "json", "github", "sarif"),
+        help="diagnostics format (default full: ruff style with source and carets)",
+    )
+    parser.add_argument(
+        "-q", "--quiet", action="store_true", help="print nothing when there is nothing to report"
+    )
 
 
 def check_paths(paths) -> tuple[list, bool]:
@@ -34,23 +41,33 @@ def check_paths(paths) -> tuple[list, bool]:
     for p in paths:
         suffix = Path(p).suffix.lower()
         if not Path(p).is_file():
-            diags.append(Diagnostic("E0001", f"cannot read {p}: no such file",
-                                    help="check the path; specc reads .spec, .structuredslugs "
-                                         "and .slugsin files"))
+            diags.append(
+                Diagnostic(
+                    "E0001",
+                    f"cannot read {p}: no such file",
+                    help="check the path; specc reads .spec, .structuredslugs and .slugsin files",
+                )
+            )
             failure = True
             continue
         if suffix == ".spec":
             ds = check_files([p])
         elif suffix in (".structuredslugs", ".slugsin", ".txt"):
             from specc.frontend import load_games
+
             try:
                 load_games(p)
                 ds = []
             except SpeccError as e:
                 ds = e.diagnostics
         else:
-            ds = [Diagnostic("E0002", f"{p}: unknown input format {suffix or '(none)'}",
-                             help="use a .spec, .structuredslugs or .slugsin file")]
+            ds = [
+                Diagnostic(
+                    "E0002",
+                    f"{p}: unknown input format {suffix or '(none)'}",
+                    help="use a .spec, .structuredslugs or .slugsin file",
+                )
+            ]
         if any(d.code in FAILURE_CODES for d in ds):
             failure = True
         diags.extend(ds)

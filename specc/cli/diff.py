@@ -1,12 +1,15 @@
 """`specc diff OLD NEW` / `specc diff FILE --rev REV`: what a spec change does to the games."""
+
 from __future__ import annotations
 
 import json
 import sys
 from contextlib import ExitStack
 
-HELP = ("semantic diff of two versions of a spec: realizability, winning states gained and "
-        "lost, clauses added/removed, whether the old strategy still holds")
+HELP = (
+    "semantic diff of two versions of a spec: realizability, winning states gained and "
+    "lost, clauses added/removed, whether the old strategy still holds"
+)
 
 
 def add_arguments(p) -> None:
@@ -14,16 +17,30 @@ def add_arguments(p) -> None:
     p.add_argument("new", metavar="NEW", nargs="?", help="new version")
     p.add_argument("--rev", help="compare FILE in the working tree with FILE at this git revision")
     # --output-format like check and compile; --format kept as the first name it had
-    p.add_argument("--output-format", "--format", choices=("human", "json", "github"),
-                   default="human", dest="fmt", help="output format (default: human)")
-    p.add_argument("--fail-on", default=None, metavar="LIST",
-                   help="what counts as worse (exit 1): comma-separated subset of "
-                        "realizability, initial, winning, removed, strategy, clauses; or 'none' "
-                        "(default: realizability,initial,winning)")
-    p.add_argument("--robotics-init", action="store_true",
-                   help="robotics reading of the initial condition")
-    p.add_argument("--no-strategy-check", action="store_true",
-                   help="skip checking the old strategy against the new spec")
+    p.add_argument(
+        "--output-format",
+        "--format",
+        choices=("human", "json", "github"),
+        default="human",
+        dest="fmt",
+        help="output format (default: human)",
+    )
+    p.add_argument(
+        "--fail-on",
+        default=None,
+        metavar="LIST",
+        help="what counts as worse (exit 1): comma-separated subset of "
+        "realizability, initial, winning, removed, strategy, clauses; or 'none' "
+        "(default: realizability,initial,winning)",
+    )
+    p.add_argument(
+        "--robotics-init", action="store_true", help="robotics reading of the initial condition"
+    )
+    p.add_argument(
+        "--no-strategy-check",
+        action="store_true",
+        help="skip checking the old strategy against the new spec",
+    )
     p.add_argument("--backend", choices=("cudd", "autoref"), default="cudd")
 
 
@@ -35,9 +52,14 @@ def run(args) -> int:
 
     fail_on = parse_fail_on(args.fail_on) if args.fail_on is not None else DEFAULT_FAIL_ON
     if (args.rev is None) == (args.new is None):
-        raise SpeccError(Diagnostic("E0805", "give two files, or one file and --rev REV",
-                                    help="specc diff OLD NEW  |  specc diff FILE --rev origin/main"),
-                         exit_code=2)
+        raise SpeccError(
+            Diagnostic(
+                "E0805",
+                "give two files, or one file and --rev REV",
+                help="specc diff OLD NEW  |  specc diff FILE --rev origin/main",
+            ),
+            exit_code=2,
+        )
     init = InitMode.ROBOTICS if args.robotics_init else InitMode.SLUGS
     with ExitStack() as stack:
         if args.rev is not None:
@@ -47,8 +69,9 @@ def run(args) -> int:
         else:
             old_path, new_path, old_name = args.old, args.new, args.old
         try:
-            d = diff_files(old_path, new_path, init, args.backend,
-                           check_strategy=not args.no_strategy_check)
+            d = diff_files(
+                old_path, new_path, init, args.backend, check_strategy=not args.no_strategy_check
+            )
         except SpeccError as e:
             if e.exit_code == 1:
                 e.exit_code = 2  # diff: a spec with errors is an error, not "worse"
@@ -57,9 +80,15 @@ def run(args) -> int:
     worse = d.worse(fail_on)
     out = sys.stdout
     if args.fmt == "json":
-        doc = {"old": d.old, "new": d.new, "games": [g.to_json(fail_on) for g in d.games],
-               "games_only_old": d.only_old, "games_only_new": d.only_new,
-               "fail_on": list(fail_on), "worse": worse}
+        doc = {
+            "old": d.old,
+            "new": d.new,
+            "games": [g.to_json(fail_on) for g in d.games],
+            "games_only_old": d.only_old,
+            "games_only_new": d.only_new,
+            "fail_on": list(fail_on),
+            "worse": worse,
+        }
         out.write(json.dumps(doc, indent=2, sort_keys=True) + "\n")
     else:
         out.write(_human(d, fail_on))
@@ -102,22 +131,30 @@ def _human(d, fail_on) -> str:
             lines.append(f"  ~ {r['section']} [{r['label']}]: changed")
         if len(g.changed) > SHOW:
             lines.append(f"  ~ ... and {len(g.changed) - SHOW} more changed clauses")
-        lines.append(f"  winning states: {g.winning[0]} -> {g.winning[1]} "
-                     f"(+{g.gained} gained, -{g.lost} lost, {g.removed_states} no longer exist)")
+        lines.append(
+            f"  winning states: {g.winning[0]} -> {g.winning[1]} "
+            f"(+{g.gained} gained, -{g.lost} lost, {g.removed_states} no longer exist)"
+        )
         if g.lost_initial:
             lines.append(f"  initial states no longer winning: {g.lost_initial}")
-        for key, title in (("gained", "gained"), ("lost", "lost"),
-                           ("initial_lost", "initial, lost"), ("removed", "no longer exist")):
+        for key, title in (
+            ("gained", "gained"),
+            ("lost", "lost"),
+            ("initial_lost", "initial, lost"),
+            ("removed", "no longer exist"),
+        ):
             for row in g.examples.get(key, []):
                 lines.append(f"    {title}: {_fmt_state(row)}")
         s = g.strategy
         if s.get("checked"):
             verdict = "still satisfies" if s["ok"] else "does NOT satisfy"
-            lines.append(f"  old strategy ({s['nodes']} nodes) {verdict} the new spec: "
-                         f"{s['reason']}")
+            lines.append(
+                f"  old strategy ({s['nodes']} nodes) {verdict} the new spec: {s['reason']}"
+            )
         else:
             lines.append(f"  old strategy not checked: {s.get('reason', '')}")
         worse = g.worse(fail_on)
-        lines.append("  verdict: " + ("WORSE (" + ", ".join(worse) + ")" if worse
-                                      else "nothing got worse"))
+        lines.append(
+            "  verdict: " + ("WORSE (" + ", ".join(worse) + ")" if worse else "nothing got worse")
+        )
     return "\n".join(lines) + "\n"

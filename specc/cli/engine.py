@@ -1,5 +1,6 @@
 """The expert engine options ``specc synth`` and ``specc bench`` share: ``--reorder`` and
 ``--order``, and their translation into ``SynthOptions`` fields."""
+
 from __future__ import annotations
 
 from specc.bitblast import ORDERS
@@ -10,11 +11,16 @@ REORDER = ("auto", "managed", "sift-once-then-freeze", "dynamic", "off")
 
 
 def add_engine_arguments(parser) -> None:
-    parser.add_argument("--reorder", choices=REORDER, default=None,
-                        help="BDD variable reordering policy (expert)")
-    parser.add_argument("--order", choices=ORDERS, default=None,
-                        help="initial BDD variable order (expert; interleave: bits of related "
-                             "integers interleaved, see specc.bitblast.order)")
+    parser.add_argument(
+        "--reorder", choices=REORDER, default=None, help="BDD variable reordering policy (expert)"
+    )
+    parser.add_argument(
+        "--order",
+        choices=ORDERS,
+        default=None,
+        help="initial BDD variable order (expert; interleave: bits of related "
+        "integers interleaved, see specc.bitblast.order)",
+    )
 
 
 def engine_options(args) -> dict:

@@ -5,6 +5,7 @@ cross-checked with SLUGS; ``json`` is specc's own dump of the game (``game_to_js
 draws the synthesized strategy (it solves the game). A spec with several games (navigation and
 action games) exports the one named by ``--game`` (default: the first). Exit 0, or 2 on any
 error (the input's own errors included: export is not a checker)."""
+
 from __future__ import annotations
 
 import json
@@ -16,13 +17,17 @@ HELP = "translate a spec to slugsin, structuredslugs, json (the game) or dot (it
 
 def add_arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", help=".spec, .structuredslugs or .slugsin file")
-    parser.add_argument("--format", required=True,
-                        choices=("slugsin", "structuredslugs", "json", "dot"))
+    parser.add_argument(
+        "--format", required=True, choices=("slugsin", "structuredslugs", "json", "dot")
+    )
     parser.add_argument("-o", "--output", metavar="OUT", help="output file (default stdout)")
     parser.add_argument("--game", metavar="NAME", help="which game, when the spec has several")
-    parser.add_argument("--output-format", default="full",
-                        choices=("full", "concise", "json", "github", "sarif"),
-                        help="diagnostics format")
+    parser.add_argument(
+        "--output-format",
+        default="full",
+        choices=("full", "concise", "json", "github", "sarif"),
+        help="diagnostics format",
+    )
 
 
 def game_to_json(game, base: str = ".") -> dict:
@@ -59,17 +64,36 @@ def game_to_json(game, base: str = ".") -> dict:
                     nodes.append(node_json(n))
                     ids[id(n)] = len(nodes) - 1
             sp = c.span
-            out.append({"expr": ids[id(c.expr)], "label": c.label,
-                        "span": None if sp is None else
-                        {"path": _rel(sp.path, base), "line": sp.line, "col": sp.col,
-                         "end_line": sp.end_line, "end_col": sp.end_col}})
+            out.append(
+                {
+                    "expr": ids[id(c.expr)],
+                    "label": c.label,
+                    "span": None
+                    if sp is None
+                    else {
+                        "path": _rel(sp.path, base),
+                        "line": sp.line,
+                        "col": sp.col,
+                        "end_line": sp.end_line,
+                        "end_col": sp.end_col,
+                    },
+                }
+            )
         sections[s] = out
     from specc import __version__
-    return {"format": "specc-game", "format_version": 1, "compiler": __version__,
-            "name": game.name, "variables": [v.to_json() for v in game.variables],
-            "sections": sections, "nodes": nodes,
-            "meta": {k: v for k, v in sorted(game.meta.items())
-                     if isinstance(v, (str, int, float, bool))}}
+
+    return {
+        "format": "specc-game",
+        "format_version": 1,
+        "compiler": __version__,
+        "name": game.name,
+        "variables": [v.to_json() for v in game.variables],
+        "sections": sections,
+        "nodes": nodes,
+        "meta": {
+            k: v for k, v in sorted(game.meta.items()) if isinstance(v, (str, int, float, bool))
+        },
+    }
 
 
 def _rel(path: str, base: str) -> str:
@@ -87,15 +111,24 @@ def export_text(game, fmt: str, base: str = ".") -> str:
     if fmt in ("slugsin", "structuredslugs"):
         try:
             import specc.slugs as slugs
+
             fn = getattr(slugs, f"write_{fmt}")
         except (ImportError, AttributeError):
-            raise SpeccError(Diagnostic("E0601", f"export to {fmt} is not available in this "
-                                                 "build (specc.slugs has no writer)",
-                                        help="use --format json")) from None
+            raise SpeccError(
+                Diagnostic(
+                    "E0601",
+                    f"export to {fmt} is not available in this build (specc.slugs has no writer)",
+                    help="use --format json",
+                )
+            ) from None
         return fn(game)
-    raise SpeccError(Diagnostic("E0601", "export to dot draws a strategy: use "
-                                         "`specc compile FILE -o DIR --dot`",
-                                help="compile writes <game>.dot with the other artifacts"))
+    raise SpeccError(
+        Diagnostic(
+            "E0601",
+            "export to dot draws a strategy: use `specc compile FILE -o DIR --dot`",
+            help="compile writes <game>.dot with the other artifacts",
+        )
+    )
 
 
 def run(args) -> int:
@@ -110,12 +143,18 @@ def run(args) -> int:
     if args.game:
         named = [g for g in games if g.name == args.game]
         if not named:
-            raise SpeccError(Diagnostic("E0602", f"no game named {args.game!r} in {args.file}",
-                                        help="games: " + ", ".join(g.name for g in games)))
+            raise SpeccError(
+                Diagnostic(
+                    "E0602",
+                    f"no game named {args.game!r} in {args.file}",
+                    help="games: " + ", ".join(g.name for g in games),
+                )
+            )
         game = named[0]
     text = export_text(game, args.format, os.path.dirname(args.file) or ".")
     if args.output:
         from specc.atomic import write_atomic
+
         write_atomic(args.output, text)
     else:
         sys.stdout.write(text)

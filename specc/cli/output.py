@@ -1,5 +1,6 @@
 """Printing diagnostics from the CLI. The language front end owns the real emitters
 (``specc.diagnostics.emit``); this module falls back to the short form when they are absent."""
+
 from __future__ import annotations
 
 import sys

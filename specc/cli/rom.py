@@ -8,6 +8,7 @@
 Exit status: 0 success (``step``: also when the step is not viable, which is reported), 2 bad
 input or a missing stage.
 """
+
 from __future__ import annotations
 
 import json
@@ -27,8 +28,14 @@ def add_arguments(parser) -> None:
     lim.add_argument("--v-min", type=float, default=0.2, help="minimal apex velocity (m/s)")
     lim.add_argument("--v-max", type=float, default=0.7, help="maximal apex velocity (m/s)")
     lim.add_argument("--g", type=float, default=9.81)
-    lim.add_argument("--turn", type=float, action="append", default=None, metavar="DEG",
-                     help="heading change to check; prints steps per 90-degree turn (repeatable)")
+    lim.add_argument(
+        "--turn",
+        type=float,
+        action="append",
+        default=None,
+        metavar="DEG",
+        help="heading change to check; prints steps per 90-degree turn (repeatable)",
+    )
     lim.add_argument("--json", action="store_true")
 
     st = sub.add_parser("step", help="closed-form plan of one walking step")
@@ -76,37 +83,55 @@ def run(args) -> int:
 def _limits(args) -> int:
     from specc.rom import max_heading_change, steps_for_turn
 
-    _finite(omega=args.omega, h_apex=args.h_apex, dy2=args.dy2, v_min=args.v_min,
-            v_max=args.v_max)
-    lim = max_heading_change(args.dy2, args.v_min, args.v_max, omega=args.omega,
-                             h_apex=args.h_apex, g=args.g)
+    _finite(omega=args.omega, h_apex=args.h_apex, dy2=args.dy2, v_min=args.v_min, v_max=args.v_max)
+    lim = max_heading_change(
+        args.dy2, args.v_min, args.v_max, omega=args.omega, h_apex=args.h_apex, g=args.g
+    )
     out = lim.as_dict()
     turns = args.turn if args.turn else [22.5, 18.0]
     table = []
     for t in turns:
         ok = abs(t) <= lim.degrees + 1e-9
-        table.append({"dtheta_deg": t, "admissible": ok,
-                      "steps_per_90_deg": steps_for_turn(t) if t else None})
+        table.append(
+            {
+                "dtheta_deg": t,
+                "admissible": ok,
+                "steps_per_90_deg": steps_for_turn(t) if t else None,
+            }
+        )
     out["turns"] = table
     if args.json:
         print(json.dumps(out, sort_keys=True, indent=2))
     else:
         print(f"max heading change: {lim.degrees:.3f} deg (decided by the {lim.bound} bound)")
         print(f"  {lim.explanation()}")
-        print(f"  sagittal limit {lim.sagittal_degrees:.3f} deg, lateral limit "
-              f"{lim.lateral_degrees:.3f} deg, omega {lim.omega:.4f} rad/s")
+        print(
+            f"  sagittal limit {lim.sagittal_degrees:.3f} deg, lateral limit "
+            f"{lim.lateral_degrees:.3f} deg, omega {lim.omega:.4f} rad/s"
+        )
         for row in table:
             flag = "ok" if row["admissible"] else "exceeds the limit"
-            print(f"  dtheta {row['dtheta_deg']:g} deg: {row['steps_per_90_deg']} steps per "
-                  f"90-degree turn ({flag})")
+            print(
+                f"  dtheta {row['dtheta_deg']:g} deg: {row['steps_per_90_deg']} steps per "
+                f"90-degree turn ({flag})"
+            )
     return 0
 
 
 def _step(args) -> int:
     from specc.rom import plan_step
 
-    _finite(d=args.d, v_c=args.v_c, v_n=args.v_n, dtheta=args.dtheta, dz=args.dz,
-            h_apex=args.h_apex, h_apex_n=args.h_apex_n, dy2=args.dy2, v_max=args.v_max)
+    _finite(
+        d=args.d,
+        v_c=args.v_c,
+        v_n=args.v_n,
+        dtheta=args.dtheta,
+        dz=args.dz,
+        h_apex=args.h_apex,
+        h_apex_n=args.h_apex_n,
+        dy2=args.dy2,
+        v_max=args.v_max,
+    )
     if not args.d > 0:
         raise _bad(f"--d must be positive, got {args.d}")
     if not (args.v_c > 0 and args.v_n > 0):
@@ -114,25 +139,44 @@ def _step(args) -> int:
     if not args.h_apex > 0 or (args.h_apex_n is not None and not args.h_apex_n > 0):
         raise _bad("apex heights must be positive")
     if not args.dy2 > 0:
-        raise _bad(f"--dy2 must be positive, got {args.dy2}",
-                   "dy2 is the lateral CoM-to-foot distance magnitude at the apex")
-    p = plan_step(args.d, args.v_c, args.v_n, dtheta_deg=args.dtheta, dz_foot=args.dz,
-                  h_apex=args.h_apex, h_apex_n=args.h_apex_n, g=args.g, dy2=args.dy2,
-                  stance=1 if args.stance == "left" else -1, v_max=args.v_max)
+        raise _bad(
+            f"--dy2 must be positive, got {args.dy2}",
+            "dy2 is the lateral CoM-to-foot distance magnitude at the apex",
+        )
+    p = plan_step(
+        args.d,
+        args.v_c,
+        args.v_n,
+        dtheta_deg=args.dtheta,
+        dz_foot=args.dz,
+        h_apex=args.h_apex,
+        h_apex_n=args.h_apex_n,
+        g=args.g,
+        dy2=args.dy2,
+        stance=1 if args.stance == "left" else -1,
+        v_max=args.v_max,
+    )
     out = p.as_dict()
-    out["frame"] = ("x from the current stance foot (current apex at x=0 when straight), "
-                    "next apex and foot at x_foot_n")
+    out["frame"] = (
+        "x from the current stance foot (current apex at x=0 when straight), "
+        "next apex and foot at x_foot_n"
+    )
     if args.json:
         print(json.dumps(out, sort_keys=True, indent=2))
         return 0
 
     def f(v, unit, nd=4):
         return "n/a" if v is None else f"{v:.{nd}f} {unit}"
+
     print(f"x_switch {f(out['x_switch'], 'm')}  v_switch {f(out['v_switch'], 'm/s', 3)}")
-    print(f"t_FHWS {f(out['t_fhws'], 's', 3)}  t_SHWS {f(out['t_shws'], 's', 3)}  "
-          f"step time {f(out['t_step'], 's', 3)}")
-    print(f"next foot: x {f(out['x_foot_n'], 'm')}  y {f(out['y_foot_n'], 'm')} "
-          f"(step width {f(out['step_width'], 'm')}, dy2_n {f(out['dy2_n'], 'm')})")
+    print(
+        f"t_FHWS {f(out['t_fhws'], 's', 3)}  t_SHWS {f(out['t_shws'], 's', 3)}  "
+        f"step time {f(out['t_step'], 's', 3)}"
+    )
+    print(
+        f"next foot: x {f(out['x_foot_n'], 'm')}  y {f(out['y_foot_n'], 'm')} "
+        f"(step width {f(out['step_width'], 'm')}, dy2_n {f(out['dy2_n'], 'm')})"
+    )
     if p.viable:
         print("viable: yes")
     else:
@@ -146,14 +190,20 @@ def _explain(args) -> int:
     try:
         from specc.locomotion import explain
     except ImportError as e:
-        print(f"specc rom explain: the locomotion stage is not available "
-              f"(specc.locomotion.explain): {e}", file=sys.stderr)
+        print(
+            f"specc rom explain: the locomotion stage is not available "
+            f"(specc.locomotion.explain): {e}",
+            file=sys.stderr,
+        )
         return 2
     try:
         text = explain(args.file)
     except NotImplementedError:
-        print("specc rom explain: the locomotion stage (specc.locomotion.explain) is not "
-              "implemented yet", file=sys.stderr)
+        print(
+            "specc rom explain: the locomotion stage (specc.locomotion.explain) is not "
+            "implemented yet",
+            file=sys.stderr,
+        )
         return 2
     sys.stdout.write(text if text.endswith("\n") else text + "\n")
     return 0

@@ -11,6 +11,7 @@ node limit, internal error).
 --jsonOutput`` JSON (``--json-strategy``: specc's own strategy JSON instead); with several games
 OUT is a directory and each game goes to ``<name>.json``.
 """
+
 from __future__ import annotations
 
 import json
@@ -24,27 +25,55 @@ HELP = "solve a GR(1) game; first line REALIZABLE/UNREALIZABLE; exit 0 / 1 / 2 (
 
 def add_arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", help=".spec, .structuredslugs or .slugsin file")
-    parser.add_argument("--strategy", choices=("none", "symbolic", "explicit"), default=None,
-                        help="strategy to build (default: explicit with -o, else none)")
-    parser.add_argument("-o", "--output", metavar="OUT", default=None,
-                        help="write the explicit strategy (SLUGS JSON) to OUT")
-    parser.add_argument("--robotics-init", action="store_true",
-                        help="initial condition: every state allowed by both initial "
-                             "conditions must be winning (default: SLUGS' forall-exists)")
-    parser.add_argument("--bias-for-action", action="store_true",
-                        help="prefer moves that progress towards the goal over waiting on the "
-                             "environment's liveness (SLUGS --biasForAction)")
-    parser.add_argument("--backend", choices=("cudd", "autoref"), default="cudd",
-                        help="BDD backend (default cudd)")
-    parser.add_argument("--timeout", type=float, default=None, metavar="S",
-                        help="stop with exit 2 after S seconds")
-    parser.add_argument("--node-limit", type=int, default=None, metavar="N",
-                        help="stop with exit 2 when the BDD manager holds more than N nodes")
-    parser.add_argument("--json-strategy", action="store_true",
-                        help="with -o: write specc's own strategy JSON instead of SLUGS'")
+    parser.add_argument(
+        "--strategy",
+        choices=("none", "symbolic", "explicit"),
+        default=None,
+        help="strategy to build (default: explicit with -o, else none)",
+    )
+    parser.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT",
+        default=None,
+        help="write the explicit strategy (SLUGS JSON) to OUT",
+    )
+    parser.add_argument(
+        "--robotics-init",
+        action="store_true",
+        help="initial condition: every state allowed by both initial "
+        "conditions must be winning (default: SLUGS' forall-exists)",
+    )
+    parser.add_argument(
+        "--bias-for-action",
+        action="store_true",
+        help="prefer moves that progress towards the goal over waiting on the "
+        "environment's liveness (SLUGS --biasForAction)",
+    )
+    parser.add_argument(
+        "--backend", choices=("cudd", "autoref"), default="cudd", help="BDD backend (default cudd)"
+    )
+    parser.add_argument(
+        "--timeout", type=float, default=None, metavar="S", help="stop with exit 2 after S seconds"
+    )
+    parser.add_argument(
+        "--node-limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="stop with exit 2 when the BDD manager holds more than N nodes",
+    )
+    parser.add_argument(
+        "--json-strategy",
+        action="store_true",
+        help="with -o: write specc's own strategy JSON instead of SLUGS'",
+    )
     add_engine_arguments(parser)
-    parser.add_argument("--stats-json", action="store_true",
-                        help="print the statistics as one JSON object per game after the summary")
+    parser.add_argument(
+        "--stats-json",
+        action="store_true",
+        help="print the statistics as one JSON object per game after the summary",
+    )
 
 
 def strategy_json(strategy, game) -> str:
@@ -57,9 +86,17 @@ def strategy_json(strategy, game) -> str:
         "inputs": [v.to_json() for v in strategy.inputs],
         "outputs": [v.to_json() for v in strategy.outputs],
         "initial": list(strategy.initial),
-        "nodes": [{"id": n.id, "goal": n.goal, "rank": n.rank, "inputs": list(n.inputs),
-                   "outputs": list(n.outputs), "successors": list(n.successors)}
-                  for n in strategy.nodes],
+        "nodes": [
+            {
+                "id": n.id,
+                "goal": n.goal,
+                "rank": n.rank,
+                "inputs": list(n.inputs),
+                "outputs": list(n.outputs),
+                "successors": list(n.successors),
+            }
+            for n in strategy.nodes
+        ],
     }
     return json.dumps(d, sort_keys=True, separators=(",", ":")) + "\n"
 
@@ -77,6 +114,7 @@ def _load(path):
     dt = time.process_time() - t
     if warnings:  # on stderr: stdout's first line stays the verdict
         from specc.cli.output import print_diagnostics
+
         print_diagnostics(warnings)
     for g in games:
         g.meta.setdefault("parse_seconds", dt / max(1, len(games)))
@@ -92,13 +130,25 @@ def run(args) -> int:
     strategy = args.strategy or ("explicit" if args.output else "none")
     if args.output and strategy != "explicit":
         from specc.diagnostics import Diagnostic, SpeccError
-        raise SpeccError(Diagnostic("E0908", "-o needs an explicit strategy",
-                                    help="drop --strategy, or use --strategy explicit"))
+
+        raise SpeccError(
+            Diagnostic(
+                "E0908",
+                "-o needs an explicit strategy",
+                help="drop --strategy, or use --strategy explicit",
+            )
+        )
     mode = InitMode.ROBOTICS if args.robotics_init else InitMode.SLUGS
     kw = engine_options(args)
-    opts = SynthOptions(init=mode, strategy=strategy, bias_for_action=args.bias_for_action,
-                        backend=args.backend, timeout=args.timeout, node_limit=args.node_limit,
-                        **kw)
+    opts = SynthOptions(
+        init=mode,
+        strategy=strategy,
+        bias_for_action=args.bias_for_action,
+        backend=args.backend,
+        timeout=args.timeout,
+        node_limit=args.node_limit,
+        **kw,
+    )
     results = []
     t0 = time.perf_counter()
     for g in games:
@@ -115,20 +165,27 @@ def run(args) -> int:
     for r in results:
         s = r.stats
         sec = s["seconds"]
-        phases = ", ".join(f"{k} {sec.get(k, 0.0):.2f}" for k in ("parse", "build", "fixpoint",
-                                                                 "strategy"))
+        phases = ", ".join(
+            f"{k} {sec.get(k, 0.0):.2f}" for k in ("parse", "build", "fixpoint", "strategy")
+        )
         size = []
         if s.get("strategy_nodes") is not None:
             size.append(f"symbolic strategy {s['strategy_nodes']} BDD nodes")
         if s.get("explicit_nodes") is not None:
             kind = r.strategy.kind if r.strategy is not None else "strategy"
             size.append(f"explicit {kind} {s['explicit_nodes']} nodes")
-        out.write(f"game {r.game.name}: {'realizable' if r.realizable else 'unrealizable'}; "
-                  f"CPU s: {phases}; peak BDD nodes {s['peak_nodes']}; "
-                  f"{s['cpre_steps']} CPre steps in {s['iterations']} rounds"
-                  + (f"; {'; '.join(size)}" if size else "")
-                  + (f"; winning states {s['winning_states']}"
-                     if s.get("winning_states") is not None else "") + "\n")
+        out.write(
+            f"game {r.game.name}: {'realizable' if r.realizable else 'unrealizable'}; "
+            f"CPU s: {phases}; peak BDD nodes {s['peak_nodes']}; "
+            f"{s['cpre_steps']} CPre steps in {s['iterations']} rounds"
+            + (f"; {'; '.join(size)}" if size else "")
+            + (
+                f"; winning states {s['winning_states']}"
+                if s.get("winning_states") is not None
+                else ""
+            )
+            + "\n"
+        )
         if args.stats_json:
             out.write(json.dumps({"game": r.game.name, **s}, sort_keys=True) + "\n")
     out.write("semantics: " + semantics_text(mode) + "\n")
@@ -139,6 +196,7 @@ def run(args) -> int:
             if args.json_strategy:
                 return strategy_json(r.strategy, r.game)
             from specc.slugs import strategy_to_slugs_json
+
             return strategy_to_slugs_json(r.strategy, r.game)
 
         if len(results) == 1:

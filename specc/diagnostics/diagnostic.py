@@ -1,9 +1,9 @@
 """The one diagnostic type shared by every stage."""
+
 from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
-from typing import Optional
 
 from specc.diagnostics.span import Span
 
@@ -17,7 +17,7 @@ class Severity(enum.Enum):
 class Diagnostic:
     code: str  # stable, e.g. "E0101"; long help via `specc explain CODE`
     message: str
-    span: Optional[Span] = None
+    span: Span | None = None
     help: str = ""
     severity: Severity = Severity.ERROR
 

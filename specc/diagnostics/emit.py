@@ -13,10 +13,11 @@ Source text comes from ``register_source`` (the front end registers every file i
 failing that, from the file itself. Output is deterministic: diagnostics keep the order given
 (the front end emits them in file order), JSON keys are sorted.
 """
+
 from __future__ import annotations
 
 import json
-from typing import Iterable, Optional
+from collections.abc import Iterable
 
 from specc.diagnostics.diagnostic import Diagnostic, Severity
 
@@ -30,7 +31,7 @@ def register_source(path: str, text: str) -> None:
     _SOURCES[path] = text.splitlines()
 
 
-def _lines(path: str) -> Optional[list[str]]:
+def _lines(path: str) -> list[str] | None:
     if path in _SOURCES:
         return _SOURCES[path]
     try:
@@ -57,6 +58,7 @@ def _help_of(d: Diagnostic) -> str:
     if d.help:
         return d.help
     from specc.diagnostics.codes import lookup
+
     info = lookup(d.code) if d.code else None
     if not info:
         return ""
@@ -123,9 +125,15 @@ def _to_json(d: Diagnostic) -> dict:
         "message": d.message,
         "severity": _sev(d),
         "help": d.help,
-        "location": None if sp is None else {
-            "path": sp.path, "line": sp.line, "column": sp.col,
-            "end_line": sp.end_line, "end_column": sp.end_col},
+        "location": None
+        if sp is None
+        else {
+            "path": sp.path,
+            "line": sp.line,
+            "column": sp.col,
+            "end_line": sp.end_line,
+            "end_column": sp.end_col,
+        },
     }
 
 
@@ -190,28 +198,42 @@ def render_sarif(diags: list) -> str:
                 region["endLine"] = sp.end_line
                 if sp.end_line > sp.line or sp.end_col > sp.col:
                     region["endColumn"] = sp.end_col
-            r["locations"] = [{"physicalLocation": {
-                "artifactLocation": {"uri": sp.path.replace("\\", "/")},
-                "region": region}}]
+            r["locations"] = [
+                {
+                    "physicalLocation": {
+                        "artifactLocation": {"uri": sp.path.replace("\\", "/")},
+                        "region": region,
+                    }
+                }
+            ]
         results.append(r)
     log = {
         "$schema": SARIF_SCHEMA,
         "version": "2.1.0",
-        "runs": [{
-            "tool": {"driver": {
-                "name": "specc",
-                "version": __version__,
-                "rules": rules,
-            }},
-            "columnKind": "unicodeCodePoints",
-            "results": results,
-        }],
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "specc",
+                        "version": __version__,
+                        "rules": rules,
+                    }
+                },
+                "columnKind": "unicodeCodePoints",
+                "results": results,
+            }
+        ],
     }
     return json.dumps(log, indent=2, sort_keys=True) + "\n"
 
 
-_RENDER = {"full": render_full, "concise": render_concise, "json": render_json,
-           "github": render_github, "sarif": render_sarif}
+_RENDER = {
+    "full": render_full,
+    "concise": render_concise,
+    "json": render_json,
+    "github": render_github,
+    "sarif": render_sarif,
+}
 
 
 def render(diagnostics: Iterable[Diagnostic], fmt: str = "full") -> str:
@@ -219,5 +241,7 @@ def render(diagnostics: Iterable[Diagnostic], fmt: str = "full") -> str:
     try:
         fn = _RENDER[fmt]
     except KeyError:
-        raise ValueError(f"unknown output format {fmt!r}; use one of {', '.join(FORMATS)}")
+        raise ValueError(
+            f"unknown output format {fmt!r}; use one of {', '.join(FORMATS)}"
+        ) from None
     return fn(diags)

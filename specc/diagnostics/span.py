@@ -1,4 +1,5 @@
 """Source spans: where a construct came from, for diagnostics and source-level reports."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

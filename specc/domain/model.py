@@ -11,10 +11,10 @@ character; north is row - 1, east col + 1. Lengths in metres, angles in degrees 
 
 Changes to this file are additive (new optional fields with defaults): several stages read it.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Optional
 
 from specc.diagnostics.span import Span
 
@@ -38,16 +38,17 @@ class GridMap:
     stairs: tuple = ()  # ((Cell, direction in DIRECTIONS), ...): a stair cell is entered and
     #                      left only moving in its direction (up) or the opposite (down)
     forbidden: frozenset = frozenset()  # cells the robot may not enter (but obstacles may)
-    start: Optional[Cell] = None  # robot start cell, if the map marks one
-    span: Optional[Span] = None
+    start: Cell | None = None  # robot start cell, if the map marks one
+    span: Span | None = None
 
     def in_bounds(self, c: Cell) -> bool:
         return 0 <= c[0] < self.rows and 0 <= c[1] < self.cols
 
     def free_cells(self) -> list[Cell]:
         """Cells that are not static obstacles, row-major (the canonical cell numbering)."""
-        return [(r, c) for r in range(self.rows) for c in range(self.cols)
-                if (r, c) not in self.static]
+        return [
+            (r, c) for r in range(self.rows) for c in range(self.cols) if (r, c) not in self.static
+        ]
 
     def goal(self, name: str) -> frozenset:
         for n, cells in self.goals:
@@ -65,7 +66,7 @@ class Regions:
 
     names: tuple  # region names, in declaration order
     cells: tuple  # frozenset of Cell per region, parallel to ``names``
-    span: Optional[Span] = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -75,11 +76,11 @@ class Obstacle:
     ``forbidden`` cells, and eventually gets out of the way (fairness)."""
 
     name: str
-    start: Optional[Cell] = None  # None: anywhere allowed initially
+    start: Cell | None = None  # None: anywhere allowed initially
     speed: int = 1
     neighbourhood: int = 4  # 4 or 8
     forbidden: frozenset = frozenset()
-    span: Optional[Span] = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -90,7 +91,7 @@ class Sensor:
     range: int
     metric: str = "chebyshev"  # chebyshev | manhattan | euclidean
     occlusion: bool = True
-    span: Optional[Span] = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -100,7 +101,7 @@ class Task:
 
     goals: tuple = ()  # goal names, in visiting order
     belief: str = "individual"  # individual | joint | none
-    span: Optional[Span] = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -119,17 +120,17 @@ class Locomotion:
     step_heights: tuple = (-0.2, -0.1, 0.0, 0.1, 0.2)
     b_safety: float = 0.52
     fine_cells: int = 26  # fine grid cells per coarse cell side
-    span: Optional[Span] = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
 class DomainSpec:
     """Everything a spec says about the world and the robot; any part may be absent."""
 
-    map: Optional[GridMap] = None
-    regions: Optional[Regions] = None
+    map: GridMap | None = None
+    regions: Regions | None = None
     obstacles: tuple = ()  # of Obstacle
-    sensor: Optional[Sensor] = None
-    task: Optional[Task] = None
-    locomotion: Optional[Locomotion] = None
+    sensor: Sensor | None = None
+    task: Task | None = None
+    locomotion: Locomotion | None = None
     extra: dict = field(default_factory=dict)

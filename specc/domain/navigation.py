@@ -87,6 +87,7 @@ environment's reappearance moves (liveness). With 8-neighbour moves, speed 2 or 
 obstacles behind corners do threaten the next move and belief makes moves safe that the
 baseline must refuse (Fig. 16; ``specs/nav_occlusion.spec``).
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -96,8 +97,24 @@ from specc.diagnostics import Diagnostic, SpeccError
 from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
 from specc.domain.visibility import visibility_table
 from specc.ir import (
-    And, BoolType, Clause, Cmp, Const, EnumType, FALSE, Game, Iff, Implies, IntType, Not, Owner,
-    TRUE, Var, Variable, conj, disj,
+    FALSE,
+    TRUE,
+    And,
+    BoolType,
+    Clause,
+    Cmp,
+    Const,
+    EnumType,
+    Game,
+    Iff,
+    Implies,
+    IntType,
+    Not,
+    Owner,
+    Var,
+    Variable,
+    conj,
+    disj,
 )
 
 ACTIONS = ("N", "E", "S", "W", "stop")
@@ -121,6 +138,7 @@ def _err(code: str, msg: str, span=None, help: str = "") -> SpeccError:
 # ---------------------------------------------------------------------------------------------
 # Layout: numbering and precomputed sets
 # ---------------------------------------------------------------------------------------------
+
 
 @dataclass
 class ObstacleLayout:
@@ -211,12 +229,19 @@ def layout(domain: DomainSpec) -> Layout:
     if g is None:
         raise _err("E0861", "a navigation game needs a map")
     if domain.sensor is None and domain.obstacles:
-        raise _err("E0862", "dynamic obstacles need a sensor block (range, metric, occlusion)",
-                   help="add e.g. `sensor { range 2 metric chebyshev occlusion on }`")
+        raise _err(
+            "E0862",
+            "dynamic obstacles need a sensor block (range, metric, occlusion)",
+            help="add e.g. `sensor { range 2 metric chebyshev occlusion on }`",
+        )
     sensor = domain.sensor
     if sensor is not None and sensor.range < 1:
-        raise _err("E0863", f"sensor range {sensor.range} is below 1", sensor.span,
-                   help="the game needs the robot to see its 4-neighbours (range >= 1)")
+        raise _err(
+            "E0863",
+            f"sensor range {sensor.range} is below 1",
+            sensor.span,
+            help="the game needs the robot to see its 4-neighbours (range >= 1)",
+        )
     cells = g.free_cells()
     if not cells:
         raise _err("E0864", "the map has no free cell", g.span)
@@ -236,9 +261,12 @@ def layout(domain: DomainSpec) -> Layout:
     moves = _robot_moves(domain, cells, index, robot_allowed)
     belief = domain.task.belief if domain.task is not None else "individual"
     if belief not in BELIEF_MODES:
-        raise _err("E0866", f"unknown belief mode {belief!r}",
-                   domain.task.span if domain.task else None,
-                   help="use individual, joint or none")
+        raise _err(
+            "E0866",
+            f"unknown belief mode {belief!r}",
+            domain.task.span if domain.task else None,
+            help="use individual, joint or none",
+        )
     obstacles = []
     names = set()
     for ob in domain.obstacles:
@@ -255,41 +283,53 @@ def layout(domain: DomainSpec) -> Layout:
         start = None
         if ob.start is not None:
             if ob.start not in index or index[ob.start] not in allowed:
-                raise _err("E0870", f"obstacle {ob.name!r} starts on {ob.start}, which is not a "
-                                    "cell it may occupy", ob.span)
+                raise _err(
+                    "E0870",
+                    f"obstacle {ob.name!r} starts on {ob.start}, which is not a cell it may occupy",
+                    ob.span,
+                )
             start = index[ob.start]
         reach = _obstacle_reach(g, index, allowed, ob.speed, ob.neighbourhood)
-        obstacles.append(ObstacleLayout(ob.name, ob.speed, ob.neighbourhood, allowed, reach,
-                                        start))
+        obstacles.append(ObstacleLayout(ob.name, ob.speed, ob.neighbourhood, allowed, reach, start))
     region_names: tuple = ()
     region_cells: tuple = ()
     if obstacles and belief != "none":
         regs = domain.regions
         if regs is None:
-            raise _err("E0871", f"belief {belief!r} needs a regions block",
-                       domain.task.span if domain.task else None,
-                       help="partition the free cells into belief regions, or use `belief none`")
+            raise _err(
+                "E0871",
+                f"belief {belief!r} needs a regions block",
+                domain.task.span if domain.task else None,
+                help="partition the free cells into belief regions, or use `belief none`",
+            )
         seen: dict = {}
         rc = []
         for name, cs in zip(regs.names, regs.cells):
             idx = set()
             for c in cs:
                 if c not in index:
-                    raise _err("E0872", f"region {name!r}: cell {c} is not a free cell",
-                               regs.span)
+                    raise _err("E0872", f"region {name!r}: cell {c} is not a free cell", regs.span)
                 if c in seen:
-                    raise _err("E0873", f"cell {c} is in regions {seen[c]!r} and {name!r}",
-                               regs.span, help="belief regions must be disjoint")
+                    raise _err(
+                        "E0873",
+                        f"cell {c} is in regions {seen[c]!r} and {name!r}",
+                        regs.span,
+                        help="belief regions must be disjoint",
+                    )
                 seen[c] = name
                 idx.add(index[c])
             rc.append(frozenset(idx))
         every = set().union(*(o.allowed for o in obstacles))
         missing = sorted(cells[i] for i in every if cells[i] not in seen)
         if missing:
-            raise _err("E0874", f"belief regions do not cover cells {missing[:6]}"
-                                + (" ..." if len(missing) > 6 else ""), regs.span,
-                       help="every cell an obstacle may occupy must be in some region "
-                            "(otherwise a hidden obstacle could be where no belief bit says)")
+            raise _err(
+                "E0874",
+                f"belief regions do not cover cells {missing[:6]}"
+                + (" ..." if len(missing) > 6 else ""),
+                regs.span,
+                help="every cell an obstacle may occupy must be in some region "
+                "(otherwise a hidden obstacle could be where no belief bit says)",
+            )
         region_names = tuple(regs.names)
         region_cells = tuple(rc)
     goals = []
@@ -298,26 +338,40 @@ def layout(domain: DomainSpec) -> Layout:
             try:
                 gc = g.goal(gname)
             except KeyError:
-                raise _err("E0875", f"task goal {gname!r} is not a goal of the map",
-                           domain.task.span) from None
+                raise _err(
+                    "E0875", f"task goal {gname!r} is not a goal of the map", domain.task.span
+                ) from None
             idx = frozenset(index[c] for c in gc if c in index and index[c] in robot_allowed)
             if not idx:
-                raise _err("E0876", f"goal {gname!r} has no cell the robot may enter",
-                           domain.task.span)
+                raise _err(
+                    "E0876", f"goal {gname!r} has no cell the robot may enter", domain.task.span
+                )
             goals.append((gname, idx))
     robot_start = None
     if g.start is not None:
         if g.start not in index or index[g.start] not in robot_allowed:
-            raise _err("E0877", f"robot start {g.start} is not a cell the robot may occupy",
-                       g.span)
+            raise _err("E0877", f"robot start {g.start} is not a cell the robot may occupy", g.span)
         robot_start = index[g.start]
-    return Layout(cells, index, n, robot_allowed, vis, moves, region_names, region_cells,
-                  obstacles, goals, belief, robot_start)
+    return Layout(
+        cells,
+        index,
+        n,
+        robot_allowed,
+        vis,
+        moves,
+        region_names,
+        region_cells,
+        obstacles,
+        goals,
+        belief,
+        robot_start,
+    )
 
 
 # ---------------------------------------------------------------------------------------------
 # Expression helpers
 # ---------------------------------------------------------------------------------------------
+
 
 def _eq(name: str, value: int, primed: bool = False):
     return Cmp("==", Var(name, primed), Const(value))
@@ -378,6 +432,7 @@ def _b(name: str, primed: bool = False):
 # ---------------------------------------------------------------------------------------------
 # The game
 # ---------------------------------------------------------------------------------------------
+
 
 def obs_var(ob_name: str) -> str:
     return f"obs_{ob_name}"
@@ -472,8 +527,10 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     bnames_per = [bnames(i) if lay.belief != "none" else {} for i in range(len(lay.obstacles))]
     # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
     # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
-    obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed)
-                       if var_order != "legacy" else 0)
+    obs_order = sorted(
+        range(len(lay.obstacles)),
+        key=lambda i: -len(lay.obstacles[i].allowed) if var_order != "legacy" else 0,
+    )
     for i in obs_order:
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
@@ -482,11 +539,12 @@ def _declare(lay: Layout, var_order: str, compact: bool):
         # joint bits in the order of the first obstacle that may enter the region, as the
         # individual bits are (so the two modes differ in meaning, not in variable order)
         def first(k):
-            return min(r for r, i in enumerate(obs_order)
-                       if lay.region_cells[k] & lay.obstacles[i].allowed)
+            return min(
+                r for r, i in enumerate(obs_order) if lay.region_cells[k] & lay.obstacles[i].allowed
+            )
+
         for k in sorted(bnames_per[0], key=lambda k: (first(k), k)):
             variables.append(Variable(bnames_per[0][k], BoolType(), Owner.SYS))
-
 
     def group(v):
         if var_order == "interleaved":  # robot, then each obstacle with its own belief
@@ -498,6 +556,7 @@ def _declare(lay: Layout, var_order: str, compact: bool):
         if v.name.startswith("belief_"):
             return {"robot_first": 2, "obstacles_first": 2, "beliefs_first": 0}[var_order]
         return {"robot_first": 0, "obstacles_first": 1, "beliefs_first": 2}[var_order]
+
     variables = sorted(variables, key=group)  # stable: declaration order inside a group
     return variables, obs_names, codes, nvs, bnames_per
 
@@ -505,8 +564,13 @@ def _declare(lay: Layout, var_order: str, compact: bool):
 VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved", "legacy")
 
 
-def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
-               var_order: str = "robot_first", compact: bool = True) -> Game:
+def build_game(
+    lay: Layout,
+    name: str,
+    domain: DomainSpec | None = None,
+    var_order: str = "robot_first",
+    compact: bool = True,
+) -> Game:
     """``compact`` (default): each obstacle numbered over its own allowed cells
     (``obstacle_codes``) and belief bits only for regions it may enter (``belief_regions``);
     ``compact=False`` is the older encoding (every obstacle over all free cells, a bit per
@@ -539,15 +603,28 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
     for p in sorted(lay.robot_allowed):
         m = lay.moves[p]
         parts = [Implies(_eq(A, a), _eq(R, q, True)) for a, q in sorted(m.items())]
-        cl(sys_safety, Implies(_eq(R, p), conj([act_in(m)] + parts)), f"move from cell {lay.cells[p]}")
+        cl(
+            sys_safety,
+            Implies(_eq(R, p), conj([act_in(m)] + parts)),
+            f"move from cell {lay.cells[p]}",
+        )
     # next action valid in the next cell; robot stays in allowed cells
     cl(sys_safety, rob_in(lay.robot_allowed, True), "robot stays in allowed cells")
     for p in sorted(lay.robot_allowed):
         if len(allowed_actions[p]) < len(ACTIONS):
-            cl(sys_safety, Implies(_eq(R, p, True), act_in(allowed_actions[p], True)),
-               f"valid actions in {lay.cells[p]}")
-    cl(sys_safety, conj([Implies(_eq(A, STOP), vars_equal(H, True, H, False, range(4)))]
-                        + [Implies(_eq(A, a), _eq(H, a, True)) for a in range(4)]), "heading")
+            cl(
+                sys_safety,
+                Implies(_eq(R, p, True), act_in(allowed_actions[p], True)),
+                f"valid actions in {lay.cells[p]}",
+            )
+    cl(
+        sys_safety,
+        conj(
+            [Implies(_eq(A, STOP), vars_equal(H, True, H, False, range(4)))]
+            + [Implies(_eq(A, a), _eq(H, a, True)) for a in range(4)]
+        ),
+        "heading",
+    )
     # init
     if lay.robot_start is not None:
         cl(sys_init, _eq(R, lay.robot_start), "robot start")
@@ -559,9 +636,19 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
         cl(sys_init, _eq(G, 0), "first goal first")
         for k, (gname, gcells) in enumerate(lay.goals):
             at = rob_in(gcells)
-            cl(sys_safety, Implies(_eq(G, k), conj([
-                Implies(at, _eq(G, (k + 1) % ngoals, True)),
-                Implies(Not(at), _eq(G, k, True))])), f"goal memory {gname}")
+            cl(
+                sys_safety,
+                Implies(
+                    _eq(G, k),
+                    conj(
+                        [
+                            Implies(at, _eq(G, (k + 1) % ngoals, True)),
+                            Implies(Not(at), _eq(G, k, True)),
+                        ]
+                    ),
+                ),
+                f"goal memory {gname}",
+            )
             cl(sys_live, And((_eq(G, k), at)), f"visit {gname}")
     elif ngoals == 1:
         cl(sys_live, rob_in(lay.goals[0][1]), f"visit {lay.goals[0][0]}")
@@ -591,32 +678,51 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
         # (5) observation relative to the robot's next cell
         for c in sorted(by_target):
             vis_c = (lay.vis[c] & A_i) | {nv}
-            cl(env_safety, Implies(target_is(c), obs_in(vis_c, True)),
-               f"{ob.name} seen from {lay.cells[c]}")
+            cl(
+                env_safety,
+                Implies(target_is(c), obs_in(vis_c, True)),
+                f"{ob.name} seen from {lay.cells[c]}",
+            )
         # (1) never onto a standing robot
-        cl(env_safety, Implies(_eq(A, STOP), Not(disj([And((oeq(i, x, True), _eq(R, x)))
-                                                       for x in sorted(A_i)]))),
-           f"{ob.name} does not run into a standing robot")
+        cl(
+            env_safety,
+            Implies(
+                _eq(A, STOP), Not(disj([And((oeq(i, x, True), _eq(R, x))) for x in sorted(A_i)]))
+            ),
+            f"{ob.name} does not run into a standing robot",
+        )
         # (2) visible moves
         for o in sorted(A_i):
-            cl(env_safety, Implies(oeq(i, o), obs_in(set(ob.reach[o]) | {nv}, True)),
-               f"{ob.name} moves from {lay.cells[o]}")
+            cl(
+                env_safety,
+                Implies(oeq(i, o), obs_in(set(ob.reach[o]) | {nv}, True)),
+                f"{ob.name} moves from {lay.cells[o]}",
+            )
         # visible -> hidden only if a reachable cell is hidden from the target
         for c in sorted(by_target):
             can_hide = {o for o in A_i if ob.reach[o] - lay.vis[c]}
-            cl(env_safety, Implies(And((target_is(c), NVe(True))), obs_in(can_hide | {nv})),
-               f"{ob.name} can hide from {lay.cells[c]}")
+            cl(
+                env_safety,
+                Implies(And((target_is(c), NVe(True))), obs_in(can_hide | {nv})),
+                f"{ob.name} can hide from {lay.cells[c]}",
+            )
         # hidden -> visible / hidden -> hidden, from the belief (or any hidden cell)
         if lay.belief == "none" or not bn:
             for p in sorted(lay.robot_allowed):
                 H_p = hidden_of[p] & A_i
                 reach = lay.reach_set(ob, H_p)
-                cl(env_safety, Implies(And((_eq(R, p), NVe())), obs_in(set(reach) | {nv}, True)),
-                   f"{ob.name} reappears near a hidden cell of {lay.cells[p]}")
+                cl(
+                    env_safety,
+                    Implies(And((_eq(R, p), NVe())), obs_in(set(reach) | {nv}, True)),
+                    f"{ob.name} reappears near a hidden cell of {lay.cells[p]}",
+                )
                 for a, c in sorted(lay.moves[p].items()):
                     if not (reach - lay.vis[c]):
-                        cl(env_safety, Implies(And((at_pa(p, a), NVe())), Not(NVe(True))),
-                           f"{ob.name} cannot stay hidden ({lay.cells[p]}, {ACTIONS[a]})")
+                        cl(
+                            env_safety,
+                            Implies(And((at_pa(p, a), NVe())), Not(NVe(True))),
+                            f"{ob.name} cannot stay hidden ({lay.cells[p]}, {ACTIONS[a]})",
+                        )
         else:
             for p in sorted(lay.robot_allowed):
                 Hk = {k: lay.region_cells[k] & A_i & hidden_of[p] for k in bn}
@@ -626,23 +732,35 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
                 for k, b in bn.items():
                     if reach_k[k]:
                         alts.append(And((_b(b), obs_in(reach_k[k], True))))
-                cl(env_safety, Implies(And((_eq(R, p), NVe())), disj(alts)),
-                   f"{ob.name} reappears from its belief near {lay.cells[p]}")
+                cl(
+                    env_safety,
+                    Implies(And((_eq(R, p), NVe())), disj(alts)),
+                    f"{ob.name} reappears from its belief near {lay.cells[p]}",
+                )
                 # belief -> belief needs an escape
                 for a, c in sorted(lay.moves[p].items()):
                     esc = [_b(b) for k, b in bn.items() if reach_k[k] - lay.vis[c]]
-                    cl(env_safety, Implies(And((at_pa(p, a), NVe(), NVe(True))), disj(esc)),
-                       f"{ob.name} stays hidden only where it can ({lay.cells[p]}, {ACTIONS[a]})")
+                    cl(
+                        env_safety,
+                        Implies(And((at_pa(p, a), NVe(), NVe(True))), disj(esc)),
+                        f"{ob.name} stays hidden only where it can ({lay.cells[p]}, {ACTIONS[a]})",
+                    )
         # safety guarantees
-        cl(sys_safety, Not(disj([And((_eq(R, x, True), oeq(i, x, True))) for x in sorted(A_i)])),
-           f"no collision with {ob.name}")
+        cl(
+            sys_safety,
+            Not(disj([And((_eq(R, x, True), oeq(i, x, True))) for x in sorted(A_i)])),
+            f"no collision with {ob.name}",
+        )
         # swap: obs = robot' and obs' = robot; robot' = target(robot, action) by the move
         # guarantee, so it is written per (robot, action) (small cubes instead of a comparison
         # of robot' with obs across the whole variable order)
         swaps = []
         for p in sorted(lay.robot_allowed & A_i):
-            parts = [Implies(_eq(A, a), Not(And((oeq(i, c), oeq(i, p, True)))))
-                     for a, c in sorted(lay.moves[p].items()) if a != STOP and c in A_i]
+            parts = [
+                Implies(_eq(A, a), Not(And((oeq(i, c), oeq(i, p, True)))))
+                for a, c in sorted(lay.moves[p].items())
+                if a != STOP and c in A_i
+            ]
             if parts:
                 swaps.append(Implies(_eq(R, p), conj(parts)))
         cl(sys_safety, conj(swaps), f"no swap with {ob.name}")
@@ -650,8 +768,13 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
         _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl)
 
     if lay.belief == "joint" and lay.obstacles:
-        _joint_init(lay, [lambda primed=False, i=i: oeq(i, nv, primed)
-                          for i in range(len(lay.obstacles))], bnames_per[0], sys_init, cl)
+        _joint_init(
+            lay,
+            [lambda primed=False, i=i: oeq(i, nv, primed) for i in range(len(lay.obstacles))],
+            bnames_per[0],
+            sys_init,
+            cl,
+        )
 
     # --- fairness: all obstacles out of the way at the same time, infinitely often -------------
     if lay.obstacles:
@@ -669,11 +792,12 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
 
     # --- belief update (system bookkeeping) ---------------------------------------------------
     if lay.belief == "individual":
-        for i, ob in enumerate(lay.obstacles):
+        for i in range(len(lay.obstacles)):
             _belief_update(lay, [i], bnames_per[i], oin, oeq, sys_safety, cl, hidden_of)
     elif lay.belief == "joint" and lay.obstacles:
-        _belief_update(lay, list(range(len(lay.obstacles))), bnames_per[0], oin, oeq,
-                       sys_safety, cl, hidden_of)
+        _belief_update(
+            lay, list(range(len(lay.obstacles))), bnames_per[0], oin, oeq, sys_safety, cl, hidden_of
+        )
 
     meta = {
         "generator": "specc.domain.navigation",
@@ -681,39 +805,66 @@ def build_game(lay: Layout, name: str, domain: DomainSpec | None = None,
         "belief": lay.belief,
         "cells": [list(c) for c in lay.cells],
         "actions": list(ACTIONS),
-        "regions": {nm: sorted(lay.cells[x] for x in cs)
-                    for nm, cs in zip(lay.region_names, lay.region_cells)},
-        "obstacles": [{"name": o.name, "speed": o.speed, "neighbourhood": o.neighbourhood,
-                       "start": (list(lay.cells[o.start]) if o.start is not None else None),
-                       "variable": obs_names[i],
-                       "cells": [list(lay.cells[x]) for x, _ in
-                                 sorted((x, k) for x, k in codes[i].items() if x != nv)],
-                       "not_visible": nvs[i]}
-                      for i, o in enumerate(lay.obstacles)],
+        "regions": {
+            nm: sorted(lay.cells[x] for x in cs)
+            for nm, cs in zip(lay.region_names, lay.region_cells)
+        },
+        "obstacles": [
+            {
+                "name": o.name,
+                "speed": o.speed,
+                "neighbourhood": o.neighbourhood,
+                "start": (list(lay.cells[o.start]) if o.start is not None else None),
+                "variable": obs_names[i],
+                "cells": [
+                    list(lay.cells[x])
+                    for x, _ in sorted((x, k) for x, k in codes[i].items() if x != nv)
+                ],
+                "not_visible": nvs[i],
+            }
+            for i, o in enumerate(lay.obstacles)
+        ],
         "goals": [[gname, sorted(list(lay.cells[x]) for x in cs)] for gname, cs in lay.goals],
         "visibility_rule": VISIBILITY_RULE,
         "encoding": "robot: index into the row-major list of free cells (meta.cells); "
-                    "obs_<name>: index into that obstacle's own cells (meta.obstacles[i].cells), "
-                    "its not_visible value: out of sight; action: committed move of the next "
-                    "turn; belief bits only for regions the obstacle(s) may enter",
+        "obs_<name>: index into that obstacle's own cells (meta.obstacles[i].cells), "
+        "its not_visible value: out of sight; action: committed move of the next "
+        "turn; belief bits only for regions the obstacle(s) may enter",
         "fairness": "GF out_of_way: the obstacle provably cannot reach the robot's closed "
-                    "neighbourhood in its next move",
+        "neighbourhood in its next move",
     }
     if domain is not None and domain.map is not None:
-        meta["map"] = {"name": domain.map.name, "rows": domain.map.rows, "cols": domain.map.cols,
-                       "cell_size": domain.map.cell_size}
+        meta["map"] = {
+            "name": domain.map.name,
+            "rows": domain.map.rows,
+            "cols": domain.map.cols,
+            "cell_size": domain.map.cell_size,
+        }
         if domain.sensor is not None:
-            meta["sensor"] = {"range": domain.sensor.range, "metric": domain.sensor.metric,
-                              "occlusion": domain.sensor.occlusion}
+            meta["sensor"] = {
+                "range": domain.sensor.range,
+                "metric": domain.sensor.metric,
+                "occlusion": domain.sensor.occlusion,
+            }
     meta["regions"] = {k: [list(c) for c in v] for k, v in meta["regions"].items()}
     # What each value of a cell variable means, for source-level reports and for `specc diff`,
     # which compares two versions of a map cell by cell even when the numbering changes.
     meta["value_labels"] = {R: [f"({r}, {c})" for r, c in lay.cells]}
     for ob in meta["obstacles"]:
-        meta["value_labels"][ob["variable"]] = ([f"({r}, {c})" for r, c in ob["cells"]]
-                                                + ["not visible"])
-    return Game(name, tuple(variables), tuple(env_init), tuple(sys_init), tuple(env_safety),
-                tuple(sys_safety), tuple(env_live), tuple(sys_live), meta)
+        meta["value_labels"][ob["variable"]] = [f"({r}, {c})" for r, c in ob["cells"]] + [
+            "not visible"
+        ]
+    return Game(
+        name,
+        tuple(variables),
+        tuple(env_init),
+        tuple(sys_init),
+        tuple(env_safety),
+        tuple(sys_safety),
+        tuple(env_live),
+        tuple(sys_live),
+        meta,
+    )
 
 
 def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
@@ -741,8 +892,11 @@ def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
                 val = bool(lay.region_cells[k] & hid_starts)
                 parts.append(Implies(NVe(), _b(b) if val else Not(_b(b))))
                 parts.append(Implies(Not(NVe()), Not(_b(b))))
-        cl(sys_init, Implies(_eq(R, p), conj(parts)),
-           f"{ob.name} initial observation at {lay.cells[p]}")
+        cl(
+            sys_init,
+            Implies(_eq(R, p), conj(parts)),
+            f"{ob.name} initial observation at {lay.cells[p]}",
+        )
 
 
 def _joint_init(lay, nves, bn, sys_init, cl):
@@ -756,8 +910,7 @@ def _joint_init(lay, nves, bn, sys_init, cl):
                 if lay.region_cells[k] & {s for s in st if s not in lay.vis[p]}:
                     alts.append(nves[j]())
             parts.append(Iff(_b(b), disj(alts)))
-        cl(sys_init, Implies(_eq(ROBOT, p), conj(parts)),
-           f"joint initial belief at {lay.cells[p]}")
+        cl(sys_init, Implies(_eq(ROBOT, p), conj(parts)), f"joint initial belief at {lay.cells[p]}")
 
 
 def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
@@ -792,13 +945,17 @@ def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
                     if src:
                         alts.append(And((oeq(i, nv, True), disj(src))))
                 parts.append(Iff(_b(bn[k], True), disj(alts)))
-            cl(sys_safety, Implies(And((_eq(R, p), _eq(A, a))), conj(parts)),
-               f"belief update ({lay.cells[p]}, {ACTIONS[a]})")
+            cl(
+                sys_safety,
+                Implies(And((_eq(R, p), _eq(A, a))), conj(parts)),
+                f"belief update ({lay.cells[p]}, {ACTIONS[a]})",
+            )
 
 
 # ---------------------------------------------------------------------------------------------
 # Reference belief tracker (runtime / simulation)
 # ---------------------------------------------------------------------------------------------
+
 
 class BeliefTracker:
     """The update ``f`` of the game, in Python: ``step(p, a, obs, b, obs_next) -> b_next`` with

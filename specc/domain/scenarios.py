@@ -5,13 +5,20 @@ The paper shows its maps only as figures; these are reconstructions (documented 
 the .spec files): sizes, belief-region counts, stairs and obstacle counts follow the text, cell
 layouts are ours.
 """
+
 from __future__ import annotations
 
 from specc.domain.model import DomainSpec, GridMap, Obstacle, Regions, Sensor, Task
 
 
-def grid_map(name: str, rows: list, cell_size: float = 1.0, stairs: dict | None = None,
-             heights: dict | None = None, obstacle_chars: str = "#") -> GridMap:
+def grid_map(
+    name: str,
+    rows: list,
+    cell_size: float = 1.0,
+    stairs: dict | None = None,
+    heights: dict | None = None,
+    obstacle_chars: str = "#",
+) -> GridMap:
     """ASCII map: ``#`` static, ``.`` free, uppercase letters goals (``S`` start), ``x`` forbidden
     to the robot, ``^ > v <`` stairs (N, E, S, W)."""
     static, forbidden, goals, stair_cells, start = set(), set(), {}, [], None
@@ -29,9 +36,18 @@ def grid_map(name: str, rows: list, cell_size: float = 1.0, stairs: dict | None 
             elif ch.isupper():
                 goals.setdefault(ch, set()).add((r, c))
     hs = tuple(sorted((c, h) for c, h in (heights or {}).items() if c not in static))
-    return GridMap(name, len(rows), len(rows[0]), cell_size, frozenset(static),
-                   tuple((g, frozenset(cs)) for g, cs in sorted(goals.items())), hs,
-                   tuple(sorted(stair_cells)), frozenset(forbidden), start)
+    return GridMap(
+        name,
+        len(rows),
+        len(rows[0]),
+        cell_size,
+        frozenset(static),
+        tuple((g, frozenset(cs)) for g, cs in sorted(goals.items())),
+        hs,
+        tuple(sorted(stair_cells)),
+        frozenset(forbidden),
+        start,
+    )
 
 
 def regions_from(rows: list, legend: dict) -> Regions:
@@ -59,8 +75,14 @@ TWO_ROOMS_REGIONS = [
     "c#cc#ff#ff",
     "cccc#fffff",
 ]
-TWO_ROOMS_LEGEND = {"a": "left_north", "b": "left_mid", "c": "left_south",
-                    "d": "right_north", "e": "right_mid", "f": "right_south"}
+TWO_ROOMS_LEGEND = {
+    "a": "left_north",
+    "b": "left_mid",
+    "c": "left_south",
+    "d": "right_north",
+    "e": "right_mid",
+    "f": "right_south",
+}
 
 
 def two_rooms(n_obstacles: int = 1, belief: str = "individual") -> DomainSpec:
@@ -74,8 +96,7 @@ def two_rooms(n_obstacles: int = 1, belief: str = "individual") -> DomainSpec:
     obs = [Obstacle("cart", start=(0, 7), forbidden=left | stairs)]
     if n_obstacles >= 2:
         obs.insert(0, Obstacle("rover", start=(4, 2), forbidden=right | stairs))
-    return DomainSpec(g, regs, tuple(obs), Sensor(2, "chebyshev", True),
-                      Task(("A", "B"), belief))
+    return DomainSpec(g, regs, tuple(obs), Sensor(2, "chebyshev", True), Task(("A", "B"), belief))
 
 
 # --- Figs. 10 and 16: occlusion around a static block, 6 belief regions ---------------------------
@@ -95,8 +116,14 @@ OCCLUSION_REGIONS = [
     "sssssss",
     "sssssss",
 ]
-OCCLUSION_LEGEND = {"n": "north", "s": "south", "w": "west", "a": "west_near",
-                    "b": "east_near", "e": "east"}
+OCCLUSION_LEGEND = {
+    "n": "north",
+    "s": "south",
+    "w": "west",
+    "a": "west_near",
+    "b": "east_near",
+    "e": "east",
+}
 
 
 def occlusion(belief: str = "individual", neighbourhood: int = 8) -> DomainSpec:
@@ -106,8 +133,13 @@ def occlusion(belief: str = "individual", neighbourhood: int = 8) -> DomainSpec:
     matter for the next step)."""
     g = grid_map("occlusion", OCCLUSION, 1.0)
     regs = regions_from(OCCLUSION_REGIONS, OCCLUSION_LEGEND)
-    return DomainSpec(g, regs, (Obstacle("bob", start=(5, 3), neighbourhood=neighbourhood),),
-                      Sensor(2, "chebyshev", True), Task(("A", "B"), belief))
+    return DomainSpec(
+        g,
+        regs,
+        (Obstacle("bob", start=(5, 3), neighbourhood=neighbourhood),),
+        Sensor(2, "chebyshev", True),
+        Task(("A", "B"), belief),
+    )
 
 
 # --- Sec. IX-D: 6x6 hardware map, two obstacles ---------------------------------------------------
@@ -154,8 +186,14 @@ PICK_PLACE_REGIONS = [
     "bcc#ff",
     "cc#fff",
 ]
-PICK_PLACE_LEGEND = {"u": "upstairs", "a": "hall_north", "b": "shelf", "c": "corner",
-                     "e": "east_north", "f": "east_south"}
+PICK_PLACE_LEGEND = {
+    "u": "upstairs",
+    "a": "hall_north",
+    "b": "shelf",
+    "c": "corner",
+    "e": "east_north",
+    "f": "east_south",
+}
 
 
 def pick_place(belief: str = "individual") -> DomainSpec:

@@ -12,6 +12,7 @@ behaviour is allowed by the game's assumptions), the robot moves as its committe
 a free allowed cell, never into an obstacle nor swapping with one, and every hidden obstacle's
 true cell lies in a region of its belief.
 """
+
 from __future__ import annotations
 
 import random
@@ -57,8 +58,7 @@ class Simulator:
         meta = game.meta
         self.cells = [tuple(c) for c in meta["cells"]]
         # each obstacle's own numbering of its cells, and its "not visible" value
-        self.codes = [{tuple(c): k for k, c in enumerate(ob["cells"])}
-                      for ob in meta["obstacles"]]
+        self.codes = [{tuple(c): k for k, c in enumerate(ob["cells"])} for ob in meta["obstacles"]]
         self.nvs = [ob["not_visible"] for ob in meta["obstacles"]]
         self.obs_vars = [ob["variable"] for ob in meta["obstacles"]]
         self.belief = meta["belief"]
@@ -81,8 +81,7 @@ class Simulator:
 
     def observe(self, robot, obst) -> list:
         """Per obstacle (domain order), the value its variable takes seen from ``robot``."""
-        return [self.codes[i][o] if self.vis(robot, o) else self.nvs[i]
-                for i, o in enumerate(obst)]
+        return [self.codes[i][o] if self.vis(robot, o) else self.nvs[i] for i, o in enumerate(obst)]
 
     def inputs_of(self, seen: list) -> tuple:
         """The strategy's input tuple (``game.inputs`` order, which need not be the domain's)."""
@@ -108,8 +107,9 @@ class Simulator:
         name = self.domain.obstacles[i].name
         return {r for r in regs if out.get(f"belief_{name}_{r}")}
 
-    def play(self, rng: random.Random, steps: int, policy: str = "random",
-             starts=None) -> PlayResult:
+    def play(
+        self, rng: random.Random, steps: int, policy: str = "random", starts=None
+    ) -> PlayResult:
         d = self.domain
         res = PlayResult()
         obst = []
@@ -150,15 +150,17 @@ class Simulator:
                     cand = [c for c in cand if c != robot]
                 if policy == "greedy" or (policy == "mixed" and rng.random() < 0.5):
                     best = min(abs(c[0] - target[0]) + abs(c[1] - target[1]) for c in cand)
-                    cand = [c for c in cand if abs(c[0] - target[0]) + abs(c[1] - target[1])
-                            == best]
+                    cand = [
+                        c for c in cand if abs(c[0] - target[0]) + abs(c[1] - target[1]) == best
+                    ]
                 new.append(rng.choice(cand))
             seen = self.observe(target, new)
             nxt = self.inputs_of(seen)
             r = self._step(mem, inputs, outputs, nxt)
             if r is None:
-                res.violations.append(("strategy refused a legal obstacle move", t, robot,
-                                       tuple(obst), a, tuple(new)))
+                res.violations.append(
+                    ("strategy refused a legal obstacle move", t, robot, tuple(obst), a, tuple(new))
+                )
                 return res
             outputs2, mem2 = r
             out2 = dict(zip(self.out_names, outputs2))

@@ -23,6 +23,7 @@ crosses, in order); ``tests/specc/domain/test_visibility.py`` checks it against 
 brute force (exact segment/open-square intersection for every static cell, every lattice point of
 the segment) on random maps.
 """
+
 from __future__ import annotations
 
 from math import gcd
@@ -114,14 +115,18 @@ def visibility_table(grid: GridMap, sensor: Sensor) -> dict:
 
 # --- brute force (independent oracle, used by the tests) -------------------------------------
 
+
 def _segment_meets_open_square(a, b, lo_r, lo_c, size) -> bool:
     """Exact: does the closed segment a-b meet the open square (lo_r, lo_r+size) x (lo_c, ...)?
     Liang-Barsky clipping with strict inequalities, in rationals (integer cross-multiplication).
     """
     from fractions import Fraction
+
     t0, t1 = Fraction(0), Fraction(1)
-    for (a_, d_, lo, hi) in ((a[0], b[0] - a[0], lo_r, lo_r + size),
-                             (a[1], b[1] - a[1], lo_c, lo_c + size)):
+    for a_, d_, lo, hi in (
+        (a[0], b[0] - a[0], lo_r, lo_r + size),
+        (a[1], b[1] - a[1], lo_c, lo_c + size),
+    ):
         if d_ == 0:
             if not (lo < a_ < hi):
                 return False
@@ -142,7 +147,7 @@ def line_of_sight_brute(p: Cell, q: Cell, static) -> bool:
         return True
     a = (2 * p[0] + 1, 2 * p[1] + 1)
     b = (2 * q[0] + 1, 2 * q[1] + 1)
-    for (r, c) in static:
+    for r, c in static:
         if (r, c) in (p, q):
             continue
         if _segment_meets_open_square(a, b, 2 * r, 2 * c, 2):

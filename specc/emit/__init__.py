@@ -13,19 +13,26 @@ gives byte-identical files and ``specc compile --check`` can recompile in memory
 seconds, peak BDD nodes: all differ run to run) are null unless ``specc compile --measure`` asks
 for them, and ``check_artifacts`` ignores them, so a measured report is never "stale".
 """
+
 from __future__ import annotations
 
 import json
 import os
 import tempfile
+from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Iterable, Mapping, Optional
 
 from specc.emit.c import ERROR_CODES, generate_c
 from specc.emit.dot import generate_dot
 from specc.emit.names import c_name, check_unique
 from specc.emit.table import (
-    FORMAT, VERSION, build_table, compiler_id, sha256_hex, table_bin, table_json,
+    FORMAT,
+    VERSION,
+    build_table,
+    compiler_id,
+    sha256_hex,
+    table_bin,
+    table_json,
 )
 from specc.ir import InitMode, semantics_text
 
@@ -39,11 +46,28 @@ AUTO_TABLE_MAX_EDGES = 2_000_000
 # between runs); those go to the report's "measured" entries, written only on request
 # (``specc compile --measure``) and ignored by ``--check``.
 MEASURED = "measured"
-REPORT_STATS = ("iterations", "cpre_steps", "strategy_nodes", "explicit_nodes",
-                "relation_nodes", "winning_states")
+REPORT_STATS = (
+    "iterations",
+    "cpre_steps",
+    "strategy_nodes",
+    "explicit_nodes",
+    "relation_nodes",
+    "winning_states",
+)
 
-__all__ = ["emit_file", "emit_game", "write_artifacts", "check_artifacts", "read_report",
-           "c_name", "ERROR_CODES", "FORMAT", "VERSION", "REPORT", "STRATEGY_FORMS"]
+__all__ = [
+    "emit_file",
+    "emit_game",
+    "write_artifacts",
+    "check_artifacts",
+    "read_report",
+    "c_name",
+    "ERROR_CODES",
+    "FORMAT",
+    "VERSION",
+    "REPORT",
+    "STRATEGY_FORMS",
+]
 
 
 def _dumps_report(obj) -> bytes:
@@ -52,6 +76,7 @@ def _dumps_report(obj) -> bytes:
 
 def _bdd_nodes(header: bytes) -> int:
     import re
+
     m = re.search(rb"BDD form, (\d+) BDD nodes", header)
     return int(m.group(1)) if m else 0
 
@@ -66,8 +91,9 @@ def measured_entry(stats: Mapping) -> dict:
     out: dict = {}
     if isinstance(stats.get("seconds"), Mapping):
         # parsing is measured per input file (the report's own "measured" entry)
-        out["cpu_seconds"] = {k: round(float(v), 3) for k, v in stats["seconds"].items()
-                              if k != "parse"}
+        out["cpu_seconds"] = {
+            k: round(float(v), 3) for k, v in stats["seconds"].items() if k != "parse"
+        }
     if stats.get("wall_seconds") is not None:
         out["wall_seconds"] = round(float(stats["wall_seconds"]), 3)
     if stats.get("peak_nodes") is not None:
@@ -75,17 +101,29 @@ def measured_entry(stats: Mapping) -> dict:
     return out
 
 
-def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = InitMode.SLUGS,
-              dot: bool = False, strategy_form: str = "auto",
-              measured: bool = False) -> tuple[dict[str, bytes], dict]:
+def emit_game(
+    result,
+    cname: str,
+    *,
+    source_sha256: str,
+    init_mode: InitMode = InitMode.SLUGS,
+    dot: bool = False,
+    strategy_form: str = "auto",
+    measured: bool = False,
+) -> tuple[dict[str, bytes], dict]:
     """The files of one game and its report entry (with ``measured`` statistics on request)."""
     if strategy_form not in STRATEGY_FORMS:
         raise ValueError(f"unknown strategy form {strategy_form!r}")
     game = result.game
     sem = semantics_text(init_mode)
     files: dict[str, bytes] = {}
-    entry: dict = {"game": game.name, "artifact": cname, "realizable": bool(result.realizable),
-                   "inputs": len(game.inputs), "outputs": len(game.outputs)}
+    entry: dict = {
+        "game": game.name,
+        "artifact": cname,
+        "realizable": bool(result.realizable),
+        "inputs": len(game.inputs),
+        "outputs": len(game.outputs),
+    }
     stats = getattr(result, "stats", None) or {}
     for k in REPORT_STATS:
         if k in stats and stats[k] is not None:
@@ -95,18 +133,25 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
     if strategy is None:
         entry["kind"] = None
         entry["strategy_form"] = None
-        if result.realizable and getattr(result, "symbolic", None) is not None and \
-                strategy_form in ("bdd", "auto"):
+        if (
+            result.realizable
+            and getattr(result, "symbolic", None) is not None
+            and strategy_form in ("bdd", "auto")
+        ):
             # no explicit table (too large): the BDD form only
             from specc.emit.bddc import generate_bdd_c
-            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256,
-                                        semantics=sem))
+
+            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256, semantics=sem))
             entry.update(kind="strategy", strategy_form="bdd")
             entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         return files, entry
     table = build_table(strategy, game.name, _n_goals(game))
-    entry.update(kind=table.kind, table_nodes=table.n_nodes, table_edges=table.n_edges,
-                 initial_nodes=len(table.initial))
+    entry.update(
+        kind=table.kind,
+        table_nodes=table.n_nodes,
+        table_edges=table.n_edges,
+        initial_nodes=len(table.initial),
+    )
     kw = dict(source_sha256=source_sha256, semantics=sem, init_mode=init_mode.value)
     files[f"{cname}.strategy.json"] = table_json(table, **kw)
     files[f"{cname}.strategy.bin"] = table_bin(table, **kw)
@@ -118,8 +163,8 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
             form = "table" if table.n_edges <= AUTO_TABLE_MAX_EDGES else "bdd"
         if form == "bdd":
             from specc.emit.bddc import generate_bdd_c  # raises SpeccError if not available
-            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256,
-                                        semantics=sem))
+
+            files.update(generate_bdd_c(result, cname, source_sha256=source_sha256, semantics=sem))
             entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         else:
             files.update(generate_c(table, cname, source_sha256=source_sha256, semantics=sem))
@@ -129,9 +174,16 @@ def emit_game(result, cname: str, *, source_sha256: str, init_mode: InitMode = I
     return files, entry
 
 
-def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
-              init_mode: InitMode = InitMode.SLUGS, dot: bool = False,
-              strategy_form: str = "auto", measured: Optional[Mapping] = None) -> dict[str, bytes]:
+def emit_file(
+    results: Iterable,
+    *,
+    source_name: str,
+    source_sha256: str,
+    init_mode: InitMode = InitMode.SLUGS,
+    dot: bool = False,
+    strategy_form: str = "auto",
+    measured: Mapping | None = None,
+) -> dict[str, bytes]:
     """All files of one input file, ``report.json`` included. ``measured`` (file-level timings,
     e.g. parse CPU seconds) turns on the nondeterministic "measured" entries of the report;
     without it the report is byte-identical across runs."""
@@ -140,15 +192,27 @@ def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
     files: dict[str, bytes] = {}
     games = []
     for r in results:
-        f, entry = emit_game(r, names[r.game.name], source_sha256=source_sha256,
-                             init_mode=init_mode, dot=dot, strategy_form=strategy_form,
-                             measured=measured is not None)
-        entry["files"] = {n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(f.items())}
+        f, entry = emit_game(
+            r,
+            names[r.game.name],
+            source_sha256=source_sha256,
+            init_mode=init_mode,
+            dot=dot,
+            strategy_form=strategy_form,
+            measured=measured is not None,
+        )
+        entry["files"] = {
+            n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(f.items())
+        }
         files.update(f)
         games.append(entry)
     report = {
-        "format": REPORT_FORMAT, "version": VERSION, "compiler": compiler_id(),
-        "source": source_name, "source_sha256": source_sha256, "init_mode": init_mode.value,
+        "format": REPORT_FORMAT,
+        "version": VERSION,
+        "compiler": compiler_id(),
+        "source": source_name,
+        "source_sha256": source_sha256,
+        "init_mode": init_mode.value,
         "semantics": semantics_text(init_mode),
         "realizable": all(g["realizable"] for g in games),
         "games": games,
@@ -159,7 +223,7 @@ def emit_file(results: Iterable, *, source_name: str, source_sha256: str,
     return files
 
 
-def read_report(directory) -> Optional[dict]:
+def read_report(directory) -> dict | None:
     p = Path(directory) / REPORT
     try:
         return json.loads(p.read_text("utf-8"))
@@ -167,12 +231,12 @@ def read_report(directory) -> Optional[dict]:
         return None
 
 
-def _listed_files(report: Optional[dict]) -> set[str]:
+def _listed_files(report: dict | None) -> set[str]:
     out: set[str] = set()
     if not report or report.get("format") != REPORT_FORMAT:
         return out
     for g in report.get("games", []):
-        for name in (g.get("files") or {}):
+        for name in g.get("files") or {}:
             if isinstance(name, str) and "/" not in name and not name.startswith("."):
                 out.add(name)
     return out
@@ -203,6 +267,7 @@ STALE_TEMP_SECONDS = 600
 def _remove_stale_temps(directory: Path, names) -> None:
     """Remove temporary files a killed compile left behind (``.<name>.*.tmp``, > 10 min old)."""
     import time
+
     now = time.time()
     for name in names:
         for p in directory.glob(f".{name}.*.tmp"):
@@ -256,7 +321,7 @@ def write_artifacts(directory, files: Mapping[str, bytes], *, remove_obsolete: b
                 pass
 
 
-def _without_measured(data: bytes) -> Optional[bytes]:
+def _without_measured(data: bytes) -> bytes | None:
     """A report's canonical bytes with every "measured" entry set to null (None if unreadable)."""
     try:
         obj = json.loads(data)

@@ -9,21 +9,34 @@ manager, the bit functions of the outputs (``y'_b = exists Y'. S_j & y'_b``), ex
 graph (``Manager.export``) and emit it as a const array with a tiny evaluator. Same ABI as the
 table form; the state holds the current values, the goal and a check word.
 """
+
 from __future__ import annotations
 
 import hashlib
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.emit.c import (
-    _array, _fill, _wrap, _index_macros, _template, c_comment, c_int, c_string, var_doc,
+    _array,
+    _fill,
+    _index_macros,
+    _template,
+    _wrap,
+    c_comment,
+    c_int,
+    c_string,
+    var_doc,
 )
 from specc.emit.table import INT32_MAX, INT32_MIN, VERSION, compiler_id
 
 
 def _unavailable(why: str) -> SpeccError:
-    return SpeccError(Diagnostic(
-        "E0706", f"the BDD form of the C code is not available: {why}",
-        help="use --strategy-form table"))
+    return SpeccError(
+        Diagnostic(
+            "E0706",
+            f"the BDD form of the C code is not available: {why}",
+            help="use --strategy-form table",
+        )
+    )
 
 
 class _TableView:
@@ -75,8 +88,10 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         for k, v in enumerate(vars_):
             names = (bb.pbits if primed else bb.bits)[v.name]
             lo = v.domain.start
-            lines.append(f"    {{\n        uint32_t d = (uint32_t)((int64_t){arr}[{k}] - "
-                         f"(int64_t){c_int(lo)});")
+            lines.append(
+                f"    {{\n        uint32_t d = (uint32_t)((int64_t){arr}[{k}] - "
+                f"(int64_t){c_int(lo)});"
+            )
             for i, n in enumerate(names):
                 allowed.add(level[n])
                 sh = f"(d >> {i})" if i else "d"
@@ -96,8 +111,9 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
     flat = [0, 0, 0]
     for k in range(1, len(var)):
         if var[k] not in allowed:
-            raise _unavailable(f"a strategy BDD tests {exp.names[var[k]]!r}, which is not a bit "
-                               "of a game variable")
+            raise _unavailable(
+                f"a strategy BDD tests {exp.names[var[k]]!r}, which is not a bit of a game variable"
+            )
         if not (lo[k] < k and hi[k] < k):
             raise _unavailable("exported BDD is not in children-first order")
         flat += [var[k], (lo[k] << 1) | int(lon[k]), (hi[k] << 1) | int(hin[k])]
@@ -110,10 +126,14 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         m = len(bb.bits[v.name])
         oc.append("    {\n        uint32_t v = 0u;")
         for i in range(m):
-            oc.append(f"        if (specc_{cname}_eval_(specc_{cname}_ybit_[first + {idx}u], bits)) "
-                      f"{{\n            v |= (uint32_t)1u << {i};\n        }}")
+            oc.append(
+                f"        if (specc_{cname}_eval_(specc_{cname}_ybit_[first + {idx}u], bits)) "
+                f"{{\n            v |= (uint32_t)1u << {i};\n        }}"
+            )
             idx += 1
-        oc.append(f"        y[{k}] = (int32_t)((int64_t){c_int(v.domain.start)} + (int64_t)v);\n    }}")
+        oc.append(
+            f"        y[{k}] = (int32_t)((int64_t){c_int(v.domain.start)} + (int64_t)v);\n    }}"
+        )
     if not outs:
         oc = [f"    (void)bits;\n    (void)first;\n    (void)y;\n    (void)specc_{cname}_ybit_;"]
     ni, no = len(ins), len(outs)
@@ -146,8 +166,13 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         sc.append("    (void)y;\n    (void)out;")
     lxy = [f"    x[{i}] = (int32_t)state->opaque_[{i}];" for i in range(ni)]
     lxy += [f"    y[{k}] = (int32_t)state->opaque_[{ni + k}];" for k in range(no)]
-    magic = int.from_bytes(hashlib.sha256(f"{result.game.name}\0bdd\0{source_sha256}".encode())
-                           .digest()[:4], "little") | 1
+    magic = (
+        int.from_bytes(
+            hashlib.sha256(f"{result.game.name}\0bdd\0{source_sha256}".encode()).digest()[:4],
+            "little",
+        )
+        | 1
+    )
     words = ni + no + 2
     view = _TableView(result.game.name, ins, outs)
     n_nodes = len(result.strategy) if getattr(result, "strategy", None) is not None else 0
@@ -159,26 +184,54 @@ def generate_bdd_c(result, cname: str, *, source_sha256: str, semantics: str) ->
         return ", ".join([c_int(v.domain.stop - 1 if high else v.domain.start) for v in vs] + ["0"])
 
     values = {
-        "cname": cname, "CNAME": cname.upper(), "game_c": c_comment(result.game.name),
-        "generator": compiler_id(), "sha": source_sha256, "format_version": VERSION,
-        "n_nodes": n_nodes, "n_goals": ng, "n_inputs": ni, "n_outputs": no,
-        "semantics_c": _wrap(c_comment(semantics)), "var_doc": var_doc(view),
-        "index_macros": _index_macros(cname, view), "form": "bdd", "state_size": 4 * words,
+        "cname": cname,
+        "CNAME": cname.upper(),
+        "game_c": c_comment(result.game.name),
+        "generator": compiler_id(),
+        "sha": source_sha256,
+        "format_version": VERSION,
+        "n_nodes": n_nodes,
+        "n_goals": ng,
+        "n_inputs": ni,
+        "n_outputs": no,
+        "semantics_c": _wrap(c_comment(semantics)),
+        "var_doc": var_doc(view),
+        "index_macros": _index_macros(cname, view),
+        "form": "bdd",
+        "state_size": 4 * words,
         "state_words": words,
         "form_doc": f"BDD form, {len(var)} BDD nodes"
-                    + (f" (explicit strategy: {n_nodes} nodes)." if n_nodes else "."),
+        + (f" (explicit strategy: {n_nodes} nodes)." if n_nodes else "."),
         "state_doc": "the current inputs, outputs, goal",
-        "magic": magic, "nbits": nbits, "w_goal": ni + no, "w_check": ni + no + 1,
-        "input_names": names(ins), "output_names": names(outs),
-        "input_min": bounds(ins, False), "input_max": bounds(ins, True),
-        "output_min": bounds(outs, False), "output_max": bounds(outs, True),
-        "bdd_nodes": len(var), "len_bdd": len(flat), "bdd": _array(flat, 15, "u"),
-        "len_root": len(roots), "roots": _array(roots, 12, "u"),
-        "len_ybit": max(len(ybits), 1), "ybits": _array(ybits, 12, "u"), "ybits_per": nyb,
-        "domain_code": "\n".join(dc), "bits_x": bits_x, "bits_y": bits_y, "bits_xp": bits_xp,
-        "bits_yp": bits_yp, "outputs_code": "\n".join(oc), "valid_values": "\n".join(vv),
-        "set_code": "\n".join(sc), "load_xy": "\n".join(lxy),
-        "null_in": " || in == NULL" if ni else "", "null_out": " || out == NULL" if no else "",
+        "magic": magic,
+        "nbits": nbits,
+        "w_goal": ni + no,
+        "w_check": ni + no + 1,
+        "input_names": names(ins),
+        "output_names": names(outs),
+        "input_min": bounds(ins, False),
+        "input_max": bounds(ins, True),
+        "output_min": bounds(outs, False),
+        "output_max": bounds(outs, True),
+        "bdd_nodes": len(var),
+        "len_bdd": len(flat),
+        "bdd": _array(flat, 15, "u"),
+        "len_root": len(roots),
+        "roots": _array(roots, 12, "u"),
+        "len_ybit": max(len(ybits), 1),
+        "ybits": _array(ybits, 12, "u"),
+        "ybits_per": nyb,
+        "domain_code": "\n".join(dc),
+        "bits_x": bits_x,
+        "bits_y": bits_y,
+        "bits_xp": bits_xp,
+        "bits_yp": bits_yp,
+        "outputs_code": "\n".join(oc),
+        "valid_values": "\n".join(vv),
+        "set_code": "\n".join(sc),
+        "load_xy": "\n".join(lxy),
+        "null_in": " || in == NULL" if ni else "",
+        "null_out": " || out == NULL" if no else "",
     }
     h = _fill(_template("strategy.h.in"), values)
     c = _fill(_template("strategy_bdd.c.in"), values)

@@ -7,6 +7,7 @@ returning ``SPECC_OK`` (0) or ``SPECC_E_NULL`` (1), ``SPECC_E_DOMAIN`` (2),
 ``SPECC_E_ASSUMPTION`` (3), ``SPECC_E_UNINIT`` (4); on error the state and outputs are unchanged.
 No malloc, no mutable globals; compiles with ``-std=c99 -Wall -Wextra -Werror -pedantic``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -16,11 +17,16 @@ from importlib import resources
 import numpy as np
 
 from specc.diagnostics import Diagnostic, SpeccError
-from specc.emit.table import INT32_MAX, INT32_MIN, Table, VERSION, compiler_id
+from specc.emit.table import INT32_MAX, INT32_MIN, VERSION, Table, compiler_id
 from specc.ir import BoolType, EnumType, Variable
 
-ERROR_CODES = {"SPECC_OK": 0, "SPECC_E_NULL": 1, "SPECC_E_DOMAIN": 2, "SPECC_E_ASSUMPTION": 3,
-               "SPECC_E_UNINIT": 4}
+ERROR_CODES = {
+    "SPECC_OK": 0,
+    "SPECC_E_NULL": 1,
+    "SPECC_E_DOMAIN": 2,
+    "SPECC_E_ASSUMPTION": 3,
+    "SPECC_E_UNINIT": 4,
+}
 
 
 # the generated lookup tries the direct index first when it hits for at least this share of the
@@ -38,6 +44,7 @@ def _fill(text: str, values: dict) -> str:
         if k not in values:
             raise KeyError(f"template placeholder @{k}@ has no value")
         return str(values[k])
+
     return re.sub(r"@([a-z_A-Z]+)@", sub, text)
 
 
@@ -66,6 +73,7 @@ def c_comment(s: str) -> str:
 def _wrap(text: str) -> str:
     """A long comment paragraph wrapped to 96 columns, continuation lines starting with ` * `."""
     import textwrap
+
     return "\n *   ".join(textwrap.wrap(text, 84, break_on_hyphens=False))
 
 
@@ -76,11 +84,11 @@ def c_int(v: int) -> str:
 
 
 def _uint_type(max_value: int) -> str:
-    if max_value < 2 ** 8:
+    if max_value < 2**8:
         return "uint8_t"
-    if max_value < 2 ** 16:
+    if max_value < 2**16:
         return "uint16_t"
-    if max_value < 2 ** 32:
+    if max_value < 2**32:
         return "uint32_t"
     return "uint64_t"
 
@@ -99,7 +107,7 @@ def _array(values, per_line: int = 16, suffix: str = "") -> str:
         vals = ["0"]  # C99 has no zero-length arrays: one padding entry, never read
     lines = []
     for i in range(0, len(vals), per_line):
-        lines.append("    " + ", ".join(vals[i:i + per_line]) + ",")
+        lines.append("    " + ", ".join(vals[i : i + per_line]) + ",")
     return "\n".join(lines) + "\n"
 
 
@@ -158,15 +166,19 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
     space = 1
     for r in radices(t.inputs):
         space *= r
-    if space <= 2 ** 32:
+    if space <= 2**32:
         key_t, key_suffix = "uint32_t", "u"
-    elif space <= 2 ** 64:
+    elif space <= 2**64:
         key_t, key_suffix = "uint64_t", "u"
     else:
-        raise SpeccError(Diagnostic(
-            "E0704", f"game {t.game!r}: the input space ({space.bit_length()} bits) is too large "
-                     "for the C table form (at most 64 bits of inputs)",
-            help="use --strategy-form bdd, or split the inputs over several games"))
+        raise SpeccError(
+            Diagnostic(
+                "E0704",
+                f"game {t.game!r}: the input space ({space.bit_length()} bits) is too large "
+                "for the C table form (at most 64 bits of inputs)",
+                help="use --strategy-form bdd, or split the inputs over several games",
+            )
+        )
     keys = input_keys(t.node_inputs, t.inputs)
     succ = t.succ.tolist()
     succ_key = [keys[s] for s in succ]
@@ -188,8 +200,10 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
     init_nodes = [first[k] for k in init_keys]
     out_lo = min([v.domain.start for v in t.outputs], default=0)
     out_hi = max([v.domain.stop - 1 for v in t.outputs], default=0)
-    magic = int.from_bytes(hashlib.sha256(f"{t.game}\0{source_sha256}".encode()).digest()[:4],
-                           "little") | 1
+    magic = (
+        int.from_bytes(hashlib.sha256(f"{t.game}\0{source_sha256}".encode()).digest()[:4], "little")
+        | 1
+    )
 
     up = cname.upper()
     # key computation, unrolled over the inputs
@@ -205,7 +219,9 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
             if hi < INT32_MAX:
                 conds.append(f"in[{i}] > {c_int(hi)}")
             if conds:
-                kl.append(f"    if ({' || '.join(conds)}) {{\n        return SPECC_E_DOMAIN;\n    }}")
+                kl.append(
+                    f"    if ({' || '.join(conds)}) {{\n        return SPECC_E_DOMAIN;\n    }}"
+                )
             digit = f"(specc_{cname}_key_t)((int64_t)in[{i}] - (int64_t){c_int(lo)})"
             r = len(v.domain)
             if i == 0:
@@ -217,16 +233,20 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
     if n == 0:
         valid_code = "    (void)state;\n    return 0;"
     else:
-        valid_code = (f"    return state->opaque_[0] < SPECC_{up}_N_NODES &&\n"
-                      f"           state->opaque_[1] == (state->opaque_[0] ^ SPECC_{up}_MAGIC_);")
+        valid_code = (
+            f"    return state->opaque_[0] < SPECC_{up}_N_NODES &&\n"
+            f"           state->opaque_[1] == (state->opaque_[0] ^ SPECC_{up}_MAGIC_);"
+        )
     if no == 0:
         out_code = f"    (void)out;\n    (void)specc_{cname}_node_out_;"
     else:
-        out_code = (f"    const specc_{cname}_out_t *row = "
-                    f"&specc_{cname}_node_out_[(size_t)node * SPECC_{up}_N_OUTPUTS];\n"
-                    f"    size_t i;\n"
-                    f"    for (i = 0; i < SPECC_{up}_N_OUTPUTS; ++i) {{\n"
-                    f"        out[i] = (int32_t)row[i];\n    }}")
+        out_code = (
+            f"    const specc_{cname}_out_t *row = "
+            f"&specc_{cname}_node_out_[(size_t)node * SPECC_{up}_N_OUTPUTS];\n"
+            f"    size_t i;\n"
+            f"    for (i = 0; i < SPECC_{up}_N_OUTPUTS; ++i) {{\n"
+            f"        out[i] = (int32_t)row[i];\n    }}"
+        )
 
     def names(vs):
         return ", ".join([c_string(v.name) for v in vs] + ["NULL"])
@@ -235,29 +255,56 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
         return ", ".join([c_int(v.domain.stop - 1 if hi else v.domain.start) for v in vs] + ["0"])
 
     values = {
-        "cname": cname, "CNAME": up, "game_c": c_comment(t.game), "generator": compiler_id(),
-        "sha": source_sha256, "format_version": VERSION, "n_nodes": n, "n_goals": t.n_goals,
-        "n_inputs": ni, "n_outputs": no, "form": "table", "state_size": 8, "state_words": 2,
-        "form_doc": f"table form, {n} nodes.", "state_doc": "the current strategy node", "semantics_c": _wrap(c_comment(semantics)),
-        "var_doc": var_doc(t), "index_macros": _index_macros(cname, t),
-        "key_t": key_t, "node_t": _uint_type(max(n - 1, 0)), "out_t": _int_type(out_lo, out_hi),
-        "goal_t": _uint_type(max(int(t.goal.max()) if n else 0, 0)), "magic": magic,
+        "cname": cname,
+        "CNAME": up,
+        "game_c": c_comment(t.game),
+        "generator": compiler_id(),
+        "sha": source_sha256,
+        "format_version": VERSION,
+        "n_nodes": n,
+        "n_goals": t.n_goals,
+        "n_inputs": ni,
+        "n_outputs": no,
+        "form": "table",
+        "state_size": 8,
+        "state_words": 2,
+        "form_doc": f"table form, {n} nodes.",
+        "state_doc": "the current strategy node",
+        "semantics_c": _wrap(c_comment(semantics)),
+        "var_doc": var_doc(t),
+        "index_macros": _index_macros(cname, t),
+        "key_t": key_t,
+        "node_t": _uint_type(max(n - 1, 0)),
+        "out_t": _int_type(out_lo, out_hi),
+        "goal_t": _uint_type(max(int(t.goal.max()) if n else 0, 0)),
+        "magic": magic,
         "n_init": len(init_keys),
-        "input_names": names(t.inputs), "output_names": names(t.outputs),
-        "input_min": bounds(t.inputs, False), "input_max": bounds(t.inputs, True),
-        "output_min": bounds(t.outputs, False), "output_max": bounds(t.outputs, True),
-        "len_start": n + 1, "len_edges": max(len(succ), 1), "len_out": max(n * no, 1),
-        "len_nodes": max(n, 1), "len_init": max(len(init_keys), 1),
+        "input_names": names(t.inputs),
+        "output_names": names(t.outputs),
+        "input_min": bounds(t.inputs, False),
+        "input_max": bounds(t.inputs, True),
+        "output_min": bounds(t.outputs, False),
+        "output_max": bounds(t.outputs, True),
+        "len_start": n + 1,
+        "len_edges": max(len(succ), 1),
+        "len_out": max(n * no, 1),
+        "len_nodes": max(n, 1),
+        "len_init": max(len(init_keys), 1),
         "succ_start": _array(t.succ_start.tolist(), 12, "u"),
         "succ_key": _array(succ_key, 12 if key_t == "uint32_t" else 6, key_suffix),
         "succ_node": _array(succ, 16, "u"),
         "node_out": _array(t.node_outputs.reshape(-1).tolist(), 24),
         "node_goal": _array(t.goal.tolist(), 32, "u"),
-        "init_key": _array(init_keys, 12, key_suffix), "init_node": _array(init_nodes, 16, "u"),
-        "direct_index": direct, "direct_pct": direct_pct,
+        "init_key": _array(init_keys, 12, key_suffix),
+        "init_node": _array(init_nodes, 16, "u"),
+        "direct_index": direct,
+        "direct_pct": direct_pct,
         "direct_onoff": "on" if direct else "off",
-        "key_code": key_code, "valid_code": valid_code, "out_code": out_code,
-        "null_in": " || in == NULL" if ni else "", "null_out": " || out == NULL" if no else "",
+        "key_code": key_code,
+        "valid_code": valid_code,
+        "out_code": out_code,
+        "null_in": " || in == NULL" if ni else "",
+        "null_out": " || out == NULL" if no else "",
     }
     if key_t == "uint64_t":
         values["succ_key"] = _array(succ_key, 6, "u").replace("u,", "ull,")

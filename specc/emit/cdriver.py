@@ -10,6 +10,7 @@ generated lookup code: linear scans, no keys) and exercises the generated ABI:
   call changes neither the state nor the outputs. Prints counts; exit 1 on any mismatch.
 - ``bench_driver``: a precomputed random walk through the strategy, then timed step calls.
 """
+
 from __future__ import annotations
 
 import os
@@ -40,24 +41,29 @@ def _oracle(t: Table, cname: str) -> str:
     init_in = t.node_inputs[init_nodes].reshape(-1).tolist() if init_nodes else []
     lo = [v.domain.start for v in t.inputs]
     hi = [v.domain.stop - 1 for v in t.inputs]
-    return "\n".join([
-        f"#define NI {ni}", f"#define NO {no}", f"#define NN {n}u",
-        f"#define NE {len(succ)}u", f"#define NINIT {len(init_nodes)}u",
-        f"#define INIT(s, i, o) specc_{cname}_init(s, i, o)",
-        f"#define STEP(s, i, o) specc_{cname}_step(s, i, o)",
-        f"#define GOAL(s) specc_{cname}_goal(s)",
-        f"typedef specc_{cname}_state state_t;",
-        f"static const int32_t o_lo[NI + 1] = {{{', '.join([c_int(x) for x in lo] + ['0'])}}};",
-        f"static const int32_t o_hi[NI + 1] = {{{', '.join([c_int(x) for x in hi] + ['0'])}}};",
-        f"static const uint32_t o_start[NN + 1] = {{\n{_array(t.succ_start.tolist(), 16, 'u')}}};",
-        f"static const uint32_t o_next[NE + 1] = {{\n{_array(succ + [0], 16, 'u')}}};",
-        f"static const int32_t o_succ_in[NE * NI + 1] = {{\n{_array(succ_in + [0], 16)}}};",
-        f"static const int32_t o_out[NN * NO + 1] = {{\n"
-        f"{_array(t.node_outputs.reshape(-1).tolist() + [0], 16)}}};",
-        f"static const int32_t o_goal[NN + 1] = {{\n{_array(t.goal.tolist() + [0], 32)}}};",
-        f"static const uint32_t o_init_node[NINIT + 1] = {{\n{_array(init_nodes + [0], 16, 'u')}}};",
-        f"static const int32_t o_init_in[NINIT * NI + 1] = {{\n{_array(init_in + [0], 16)}}};",
-    ])
+    return "\n".join(
+        [
+            f"#define NI {ni}",
+            f"#define NO {no}",
+            f"#define NN {n}u",
+            f"#define NE {len(succ)}u",
+            f"#define NINIT {len(init_nodes)}u",
+            f"#define INIT(s, i, o) specc_{cname}_init(s, i, o)",
+            f"#define STEP(s, i, o) specc_{cname}_step(s, i, o)",
+            f"#define GOAL(s) specc_{cname}_goal(s)",
+            f"typedef specc_{cname}_state state_t;",
+            f"static const int32_t o_lo[NI + 1] = {{{', '.join([c_int(x) for x in lo] + ['0'])}}};",
+            f"static const int32_t o_hi[NI + 1] = {{{', '.join([c_int(x) for x in hi] + ['0'])}}};",
+            f"static const uint32_t o_start[NN + 1] = {{\n{_array(t.succ_start.tolist(), 16, 'u')}}};",
+            f"static const uint32_t o_next[NE + 1] = {{\n{_array(succ + [0], 16, 'u')}}};",
+            f"static const int32_t o_succ_in[NE * NI + 1] = {{\n{_array(succ_in + [0], 16)}}};",
+            f"static const int32_t o_out[NN * NO + 1] = {{\n"
+            f"{_array(t.node_outputs.reshape(-1).tolist() + [0], 16)}}};",
+            f"static const int32_t o_goal[NN + 1] = {{\n{_array(t.goal.tolist() + [0], 32)}}};",
+            f"static const uint32_t o_init_node[NINIT + 1] = {{\n{_array(init_nodes + [0], 16, 'u')}}};",
+            f"static const int32_t o_init_in[NINIT * NI + 1] = {{\n{_array(init_in + [0], 16)}}};",
+        ]
+    )
 
 
 _FUZZ_MAIN = r"""
@@ -258,11 +264,20 @@ def fuzz_driver(t: Table, cname: str) -> str:
 
 
 def bench_driver(t: Table, cname: str) -> str:
-    return ("#define _POSIX_C_SOURCE 199309L\n" + f'#include "{cname}.h"\n' + _oracle(t, cname)
-            + _BENCH_MAIN)
+    return (
+        "#define _POSIX_C_SOURCE 199309L\n"
+        + f'#include "{cname}.h"\n'
+        + _oracle(t, cname)
+        + _BENCH_MAIN
+    )
 
 
 def build(sources, exe, flags=(), include=()) -> subprocess.CompletedProcess:
-    cmd = cc() + list(flags) + [f"-I{d}" for d in include] + [str(s) for s in sources] + \
-        ["-o", str(exe)]
+    cmd = (
+        cc()
+        + list(flags)
+        + [f"-I{d}" for d in include]
+        + [str(s) for s in sources]
+        + ["-o", str(exe)]
+    )
     return subprocess.run(cmd, capture_output=True, text=True)

@@ -1,4 +1,5 @@
 """Identifiers for artifacts: game names become C identifiers and file names."""
+
 from __future__ import annotations
 
 import re
@@ -34,9 +35,13 @@ def check_unique(game_names) -> dict[str, str]:
     for g in game_names:
         c = c_name(g)
         if c in seen and seen[c] != g:
-            raise SpeccError(Diagnostic(
-                "E0701", f"games {seen[c]!r} and {g!r} map to the same artifact name {c!r}",
-                help="rename one of the games; artifact names keep only letters, digits and _"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0701",
+                    f"games {seen[c]!r} and {g!r} map to the same artifact name {c!r}",
+                    help="rename one of the games; artifact names keep only letters, digits and _",
+                )
+            )
         seen[c] = g
         out[g] = c
     return out

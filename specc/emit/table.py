@@ -36,6 +36,7 @@ Binary (little-endian; every array 8-byte aligned; loadable with ``numpy.frombuf
       7 succ        uint32[n_edges]
       8 initial     uint32[n_initial]
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -54,9 +55,18 @@ VERSION = 1
 MAGIC = b"SPECCSTB"
 HEADER = struct.Struct("<8sIIIIIIIIII32s")
 SECTION = struct.Struct("<QQ")
-SECTION_NAMES = ("vars", "strings", "goal", "rank", "node_inputs", "node_outputs",
-                 "succ_start", "succ", "initial")
-INT32_MIN, INT32_MAX = -(2 ** 31), 2 ** 31 - 1
+SECTION_NAMES = (
+    "vars",
+    "strings",
+    "goal",
+    "rank",
+    "node_inputs",
+    "node_outputs",
+    "succ_start",
+    "succ",
+    "initial",
+)
+INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 
 
 def compiler_id() -> str:
@@ -64,9 +74,13 @@ def compiler_id() -> str:
 
 
 def _internal(msg: str) -> SpeccError:
-    return SpeccError(Diagnostic("E0702", f"malformed strategy from the engine: {msg}",
-                                 help="this is a bug in specc's synthesis engine; please report "
-                                      "it with the input"))
+    return SpeccError(
+        Diagnostic(
+            "E0702",
+            f"malformed strategy from the engine: {msg}",
+            help="this is a bug in specc's synthesis engine; please report it with the input",
+        )
+    )
 
 
 @dataclass
@@ -78,13 +92,13 @@ class Table:
     inputs: tuple[Variable, ...]
     outputs: tuple[Variable, ...]
     n_goals: int
-    goal: np.ndarray          # int32[n]
-    rank: np.ndarray          # int32[n]
-    node_inputs: np.ndarray   # int32[n, ni]
+    goal: np.ndarray  # int32[n]
+    rank: np.ndarray  # int32[n]
+    node_inputs: np.ndarray  # int32[n, ni]
     node_outputs: np.ndarray  # int32[n, no]
-    succ_start: np.ndarray    # uint32[n+1]
-    succ: np.ndarray          # uint32[e]
-    initial: np.ndarray       # uint32[i]
+    succ_start: np.ndarray  # uint32[n+1]
+    succ: np.ndarray  # uint32[e]
+    initial: np.ndarray  # uint32[i]
 
     @property
     def n_nodes(self) -> int:
@@ -95,16 +109,21 @@ class Table:
         return int(self.succ.shape[0])
 
     def successors(self, i: int) -> np.ndarray:
-        return self.succ[self.succ_start[i]:self.succ_start[i + 1]]
+        return self.succ[self.succ_start[i] : self.succ_start[i + 1]]
 
 
 def _check_domain(v: Variable) -> None:
     d = v.domain
     if d.start < INT32_MIN or d.stop - 1 > INT32_MAX:
-        raise SpeccError(Diagnostic(
-            "E0703", f"variable {v.name!r} has domain {d.start}..{d.stop - 1}, which does not fit "
-                     "the artifacts' 32-bit integers", span=v.span,
-            help="narrow the variable's range to -2^31..2^31-1"))
+        raise SpeccError(
+            Diagnostic(
+                "E0703",
+                f"variable {v.name!r} has domain {d.start}..{d.stop - 1}, which does not fit "
+                "the artifacts' 32-bit integers",
+                span=v.span,
+                help="narrow the variable's range to -2^31..2^31-1",
+            )
+        )
 
 
 def build_table(strategy: ExplicitStrategy, game_name: str, n_goals: int) -> Table:
@@ -147,8 +166,10 @@ def build_table(strategy: ExplicitStrategy, game_name: str, n_goals: int) -> Tab
         if strategy.kind == "strategy":
             for a, b in zip(ss, ss[1:]):
                 if nodes[a].inputs == nodes[b].inputs:
-                    raise _internal(f"node {i} has two successors ({a}, {b}) for the same inputs "
-                                    f"{nodes[a].inputs}")
+                    raise _internal(
+                        f"node {i} has two successors ({a}, {b}) for the same inputs "
+                        f"{nodes[a].inputs}"
+                    )
         succ.extend(ss)
         succ_start[i + 1] = len(succ)
     initial = list(strategy.initial)
@@ -156,10 +177,19 @@ def build_table(strategy: ExplicitStrategy, game_name: str, n_goals: int) -> Tab
         if not 0 <= s < n:
             raise _internal(f"initial node {s} out of range")
     return Table(
-        game=game_name, kind=strategy.kind, inputs=tuple(strategy.inputs),
-        outputs=tuple(strategy.outputs), n_goals=int(n_goals), goal=goal, rank=rank,
-        node_inputs=node_in, node_outputs=node_out, succ_start=succ_start,
-        succ=np.asarray(succ, dtype=np.uint32), initial=np.asarray(initial, dtype=np.uint32))
+        game=game_name,
+        kind=strategy.kind,
+        inputs=tuple(strategy.inputs),
+        outputs=tuple(strategy.outputs),
+        n_goals=int(n_goals),
+        goal=goal,
+        rank=rank,
+        node_inputs=node_in,
+        node_outputs=node_out,
+        succ_start=succ_start,
+        succ=np.asarray(succ, dtype=np.uint32),
+        initial=np.asarray(initial, dtype=np.uint32),
+    )
 
 
 def _dumps(x) -> str:
@@ -190,7 +220,7 @@ def table_json(t: Table, *, source_sha256: str, semantics: str, init_mode: str) 
     starts, succ = t.succ_start.tolist(), t.succ.tolist()
     lines = []
     for i in range(t.n_nodes):
-        lines.append(_dumps([goal[i], ins[i], outs[i], succ[starts[i]:starts[i + 1]], rank[i]]))
+        lines.append(_dumps([goal[i], ins[i], outs[i], succ[starts[i] : starts[i + 1]], rank[i]]))
     parts = []
     keys = sorted(list(head) + ["nodes"])
     for k in keys:
@@ -246,9 +276,20 @@ def table_bin(t: Table, *, source_sha256: str, semantics: str, init_mode: str) -
         body += b + b"\0" * pad
         offset += len(b) + pad
     sha = bytes.fromhex(source_sha256) if source_sha256 else b"\0" * 32
-    head = HEADER.pack(MAGIC, VERSION, header_bytes, 0 if t.kind == "strategy" else 1,
-                       len(t.inputs), len(t.outputs), t.n_nodes, t.n_edges, len(t.initial),
-                       t.n_goals, len(blobs), sha)
+    head = HEADER.pack(
+        MAGIC,
+        VERSION,
+        header_bytes,
+        0 if t.kind == "strategy" else 1,
+        len(t.inputs),
+        len(t.outputs),
+        t.n_nodes,
+        t.n_edges,
+        len(t.initial),
+        t.n_goals,
+        len(blobs),
+        sha,
+    )
     out = head + b"".join(table)
     out += b"\0" * ((-len(out)) % 8)
     return bytes(out + body)

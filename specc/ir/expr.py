@@ -15,10 +15,11 @@ Node kinds:
 - ``Arith(op, a, b)`` with ``op`` in ``+ -`` (``*`` by a constant is allowed too): exact integer
   arithmetic; the bit-blaster widens as needed, so ``x + y`` never wraps.
 """
+
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Iterator, Optional, Union
 
 from specc.ir.types import Type
 
@@ -31,14 +32,14 @@ class Expr:
 
     __slots__ = ()
 
-    def children(self) -> tuple["Expr", ...]:
+    def children(self) -> tuple[Expr, ...]:
         return ()
 
 
 @dataclass(frozen=True, eq=False)
 class Const(Expr):
-    value: Union[bool, int]
-    type: Optional[Type] = None  # set for enum literals so printers can name them
+    value: bool | int
+    type: Type | None = None  # set for enum literals so printers can name them
 
 
 @dataclass(frozen=True, eq=False)

@@ -19,11 +19,12 @@ Well-formedness (checked by ``Game.validate``): ``env_init`` mentions only env v
 ``sys_init`` mentions any variable, unprimed; ``env_safety`` may mention primed env variables but no
 primed sys variable; ``sys_safety`` anything.
 """
+
 from __future__ import annotations
 
 import enum
+from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Iterable, Optional
 
 from specc.diagnostics.span import Span
 from specc.ir.expr import Expr, variables
@@ -40,7 +41,7 @@ class Clause:
     """One formula of a section, with where it came from (for diagnostics, reports, cores)."""
 
     expr: Expr
-    span: Optional[Span] = None
+    span: Span | None = None
     label: str = ""  # a source-level name, e.g. "guarantee 'no_collision'"
 
 

@@ -4,10 +4,23 @@ Used for reports, semantic diffs and counterstrategy explanations. Iterative (fo
 100,000 conjuncts long); ``limit`` truncates huge formulas with an ellipsis so no caller builds
 megabyte strings by accident.
 """
+
 from __future__ import annotations
 
 from specc.ir.expr import (
-    And, Arith, Cmp, Const, Expr, Iff, Implies, Ite, Not, Or, Var, Xor, postorder,
+    And,
+    Arith,
+    Cmp,
+    Const,
+    Expr,
+    Iff,
+    Implies,
+    Ite,
+    Not,
+    Or,
+    Var,
+    Xor,
+    postorder,
 )
 from specc.ir.types import EnumType
 

@@ -14,6 +14,7 @@ Initial nodes: for a strategy, one per initial environment state (SLUGS init rea
 allowed initial state (robotics reading); for a counterstrategy, the environment's initial
 choices.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

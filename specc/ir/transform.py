@@ -1,13 +1,14 @@
 """Rebuild IR expressions bottom-up without recursion (renaming variables, substituting)."""
+
 from __future__ import annotations
 
 import dataclasses
-from typing import Callable, Optional
+from collections.abc import Callable
 
 from specc.ir.expr import And, Expr, Or, Var, postorder
 
 
-def rebuild(root: Expr, leaf: Callable[[Expr], Optional[Expr]]) -> Expr:
+def rebuild(root: Expr, leaf: Callable[[Expr], Expr | None]) -> Expr:
     """Return ``root`` with every node ``n`` for which ``leaf(n)`` is not None replaced by that
     value; parents of replaced nodes are rebuilt, shared sub-DAGs stay shared."""
     new: dict[int, Expr] = {}
@@ -35,8 +36,10 @@ def rebuild(root: Expr, leaf: Callable[[Expr], Optional[Expr]]) -> Expr:
 
 def rename_vars(root: Expr, mapping: dict[str, str]) -> Expr:
     """Rename variables (current and next state alike) by ``mapping``."""
+
     def leaf(n):
         if isinstance(n, Var) and n.name in mapping:
             return Var(mapping[n.name], n.primed)
         return None
+
     return rebuild(root, leaf)

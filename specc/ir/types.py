@@ -3,11 +3,11 @@
 Every value in the IR is an integer: a Boolean is 0/1, a bounded integer is itself, an enum value
 is its index in the enum's declaration order. Artifacts and the C ABI use the same encoding.
 """
+
 from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
-from typing import Optional, Union
 
 from specc.diagnostics.span import Span
 
@@ -68,7 +68,7 @@ class EnumType:
         return "{" + ", ".join(self.values) + "}"
 
 
-Type = Union[BoolType, IntType, EnumType]
+Type = BoolType | IntType | EnumType
 
 
 @dataclass(frozen=True)
@@ -78,7 +78,7 @@ class Variable:
     name: str
     type: Type
     owner: Owner
-    span: Optional[Span] = None
+    span: Span | None = None
 
     @property
     def domain(self) -> range:

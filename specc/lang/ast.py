@@ -28,10 +28,10 @@ range      (lo, hi)                                     None    (quantifier doma
 set        items                                        None    (quantifier domain)
 =========  ===========================================  ==========================
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Optional
 
 SpanT = tuple  # (line, col, end_line, end_col)
 
@@ -74,8 +74,8 @@ class ConstDecl:
 @dataclass
 class TypeNode:
     kind: str  # "bool" | "range" | "enum"
-    lo: Optional[Ex] = None
-    hi: Optional[Ex] = None
+    lo: Ex | None = None
+    hi: Ex | None = None
     values: tuple = ()  # ((name, span), ...) for enums
     sp: SpanT = (0, 0, 0, 0)
 
@@ -92,7 +92,7 @@ class VarDecl:
 class Define:
     name: str
     name_sp: SpanT
-    params: Optional[tuple]  # ((name, span), ...) or None for a plain macro
+    params: tuple | None  # ((name, span), ...) or None for a plain macro
     body: Ex
     sp: SpanT
 
@@ -101,7 +101,7 @@ class Define:
 class ClauseDecl:
     kind: str  # "assume" | "guarantee"
     label: str
-    label_sp: Optional[SpanT]
+    label_sp: SpanT | None
     body: Ex
     sp: SpanT
     kw_sp: SpanT = (0, 0, 0, 0)
@@ -152,7 +152,7 @@ class Block:
     kind: str  # map | regions | obstacle | sensor | task | robot | locomotion
     kind_sp: SpanT
     name: str
-    name_sp: Optional[SpanT]
+    name_sp: SpanT | None
     settings: list = field(default_factory=list)
     legends: list = field(default_factory=list)  # of list[LegendEntry] (one per legend block)
     grids: list = field(default_factory=list)  # of Grid
@@ -169,4 +169,5 @@ class SourceFile:
 
     def span(self, sp: SpanT):
         from specc.diagnostics import Span
+
         return Span(self.path, sp[0], sp[1], sp[2], sp[3])

@@ -9,15 +9,15 @@ Definitions are macros with call-by-name parameters: an argument is evaluated wh
 parameter is used, in the mode of that use (so ``next(adjacent(a, b))`` primes the arguments).
 Quantifiers are expanded. Constant sub-formulas are folded.
 """
+
 from __future__ import annotations
 
 import difflib
 import importlib
 import os
 from pathlib import Path
-from typing import Optional
 
-from specc.diagnostics import Diagnostic, Severity, SpeccError, Span
+from specc.diagnostics import Diagnostic, Severity, Span, SpeccError
 from specc.domain import model as M
 from specc.ir import expr as X
 from specc.ir.game import Clause, Game
@@ -77,6 +77,7 @@ def _tname(v: V) -> str:
 
 # ----------------------------------------------------------------------------- IR builders with folding
 
+
 def mk_not(a: V) -> V:
     if a.c is not None:
         return _const_bool(not a.c)
@@ -118,11 +119,18 @@ def mk_iff(a: V, b: V, neg=False) -> V:
     return V("bool", X.Xor(a.ir, b.ir) if neg else X.Iff(a.ir, b.ir))
 
 
-_CMP = {"==": lambda x, y: x == y, "!=": lambda x, y: x != y, "<": lambda x, y: x < y,
-        "<=": lambda x, y: x <= y, ">": lambda x, y: x > y, ">=": lambda x, y: x >= y}
+_CMP = {
+    "==": lambda x, y: x == y,
+    "!=": lambda x, y: x != y,
+    "<": lambda x, y: x < y,
+    "<=": lambda x, y: x <= y,
+    ">": lambda x, y: x > y,
+    ">=": lambda x, y: x >= y,
+}
 
 
 # ----------------------------------------------------------------------------- the checker
+
 
 class _Var:
     __slots__ = ("name", "owner", "type", "sp", "file", "used", "nav")
@@ -148,11 +156,11 @@ class _Checker:
         self.declared: dict = {}  # name -> (kind, Span)
         self.later: dict = {}  # name -> Span of a declaration later in the files
         self.expanding: list = []
-        self.file: Optional[A.SourceFile] = None
+        self.file: A.SourceFile | None = None
         self.ctx = "expr"  # const | init | safety | liveness | expr
         self.section = ""
         self.spec_name = ""
-        self.root: Optional[A.SourceFile] = None
+        self.root: A.SourceFile | None = None
         self.seq: list = []
         self.root_dir = "."
         self.broken: set = set()  # names whose declaration failed (no cascades)
@@ -160,7 +168,7 @@ class _Checker:
         self.steps = 0  # evaluation steps of the current clause (expansion budget)
 
     # --- diagnostics
-    def span(self, sp, file=None) -> Optional[Span]:
+    def span(self, sp, file=None) -> Span | None:
         f = file or self.file
         if sp is None or f is None:
             return None
@@ -197,11 +205,14 @@ class _Checker:
             if steps > STEP_LIMIT:
                 for g in reversed(stack):
                     g.close()
-                self.err("E1213", f"this formula expands to more than {STEP_LIMIT:,} "
-                                  "operations", node.sp,
-                         help="definitions and quantifiers are expanded in place; a definition "
-                              "that uses a parameter several times, nested many times, grows "
-                              "exponentially; split the formula")
+                self.err(
+                    "E1213",
+                    f"this formula expands to more than {STEP_LIMIT:,} operations",
+                    node.sp,
+                    help="definitions and quantifiers are expanded in place; a definition "
+                    "that uses a parameter several times, nested many times, grows "
+                    "exponentially; split the formula",
+                )
                 return ERR
             try:
                 req = stack[-1].send(result)
@@ -218,14 +229,18 @@ class _Checker:
         prev = self.declared.get(name)
         if prev is not None:
             pk, psp = prev
-            self.err("E1202", f"`{name}` is already declared (as a {pk} at {psp})", sp,
-                     help="every variable, constant, definition and enum value needs its own "
-                          "name; rename one of them")
+            self.err(
+                "E1202",
+                f"`{name}` is already declared (as a {pk} at {psp})",
+                sp,
+                help="every variable, constant, definition and enum value needs its own "
+                "name; rename one of them",
+            )
             return False
         self.declared[name] = (kind, self.span(sp))
         return True
 
-    def const_value(self, ex: A.Ex, what: str) -> Optional[V]:
+    def const_value(self, ex: A.Ex, what: str) -> V | None:
         saved = self.ctx
         self.ctx = "const"
         try:
@@ -235,9 +250,12 @@ class _Checker:
         if v.t == "err":
             return None
         if v.c is None:
-            self.err("E1211", f"{what} must be a constant", ex.sp,
-                     help="use numbers, `const` names and + - * on them here; variables are "
-                          "not allowed")
+            self.err(
+                "E1211",
+                f"{what} must be a constant",
+                ex.sp,
+                help="use numbers, `const` names and + - * on them here; variables are not allowed",
+            )
             return None
         return v
 
@@ -286,25 +304,41 @@ class _Checker:
             return V("int", X.Arith("-", X.Const(0), v.ir), lo=-v.hi, hi=-v.lo)
         if k == "prime" or k == "next":
             if self.ctx == "const":
-                self.err("E1211", "`next` cannot be used in a constant", n.sp,
-                         help="constants are fixed numbers; remove the `'` or `next`")
+                self.err(
+                    "E1211",
+                    "`next` cannot be used in a constant",
+                    n.sp,
+                    help="constants are fixed numbers; remove the `'` or `next`",
+                )
                 return ERR
             if self.ctx == "init":
-                self.err("E1401", "next-state value in an initial condition", n.sp,
-                         help="`initially F` talks about the first state only; remove `'`/`next`,"
-                              " or move the formula to an `always` clause")
+                self.err(
+                    "E1401",
+                    "next-state value in an initial condition",
+                    n.sp,
+                    help="`initially F` talks about the first state only; remove `'`/`next`,"
+                    " or move the formula to an `always` clause",
+                )
                 return (yield (n.a[0], env, primed, hint))
             if primed:
-                self.err("E1403", "`next` of a next-state value (a value two steps ahead)", n.sp,
-                         help="GR(1) transitions relate one state to the next only; remove the "
-                              "inner `'`/`next`, or add a variable that remembers the value")
+                self.err(
+                    "E1403",
+                    "`next` of a next-state value (a value two steps ahead)",
+                    n.sp,
+                    help="GR(1) transitions relate one state to the next only; remove the "
+                    "inner `'`/`next`, or add a variable that remembers the value",
+                )
                 return ERR
             return (yield (n.a[0], env, True, hint))
         if k == "ite":
             c = yield (n.a[0], env, primed, None)
             t = yield (n.a[1], env, primed, hint)
-            e = yield (n.a[2], env, primed, hint if hint is not None else
-                       (t.et if t.t == "enum" else None))
+            e = yield (
+                n.a[2],
+                env,
+                primed,
+                hint if hint is not None else (t.et if t.t == "enum" else None),
+            )
             if t.t == "lit" and e.t == "enum":
                 t = self.resolve_lit(t, e.et, n.a[1].sp)
             if not self.want_bool(c, n.a[0], "`if`"):
@@ -325,26 +359,42 @@ class _Checker:
     def temporal_misplaced(self, n: A.Ex):
         op = n.v
         if op == "eventually" and self.ctx == "safety":
-            self.err("E1405", "`eventually` inside an `always` formula is outside GR(1)", n.sp,
-                     help="GR(1) allows `eventually` only as `always eventually F` at the start "
-                          "of a clause. A response `always (a -> eventually b)` becomes: "
-                          "`sys wait: bool; guarantee initially !wait; guarantee always wait' <-> "
-                          "((a || wait) && !b'); guarantee always eventually !wait;` "
-                          "(see `specc explain E1405`)")
+            self.err(
+                "E1405",
+                "`eventually` inside an `always` formula is outside GR(1)",
+                n.sp,
+                help="GR(1) allows `eventually` only as `always eventually F` at the start "
+                "of a clause. A response `always (a -> eventually b)` becomes: "
+                "`sys wait: bool; guarantee initially !wait; guarantee always wait' <-> "
+                "((a || wait) && !b'); guarantee always eventually !wait;` "
+                "(see `specc explain E1405`)",
+            )
         elif op == "always" and self.ctx == "liveness":
-            self.err("E1408", "`always` inside `always eventually`: persistence is outside GR(1)",
-                     n.sp, help="`always eventually always F` (F from some point on forever) "
-                                "cannot be written in GR(1); use `always eventually F` "
-                                "(F infinitely often), or make F an invariant with `always F`")
+            self.err(
+                "E1408",
+                "`always` inside `always eventually`: persistence is outside GR(1)",
+                n.sp,
+                help="`always eventually always F` (F from some point on forever) "
+                "cannot be written in GR(1); use `always eventually F` "
+                "(F infinitely often), or make F an invariant with `always F`",
+            )
         elif op == "initially":
-            self.err("E1405", "`initially` must start a clause", n.sp,
-                     help="write `assume initially F;` or `guarantee initially F;` as a clause "
-                          "of its own")
+            self.err(
+                "E1405",
+                "`initially` must start a clause",
+                n.sp,
+                help="write `assume initially F;` or `guarantee initially F;` as a clause "
+                "of its own",
+            )
         else:
-            self.err("E1405", f"`{op}` in the middle of a formula is outside GR(1)", n.sp,
-                     help="temporal operators may only start a clause: `initially F`, `always F` "
-                          "or `always eventually F`, with no temporal operator inside F; split "
-                          "the formula into several clauses")
+            self.err(
+                "E1405",
+                f"`{op}` in the middle of a formula is outside GR(1)",
+                n.sp,
+                help="temporal operators may only start a clause: `initially F`, `always F` "
+                "or `always eventually F`, with no temporal operator inside F; split "
+                "the formula into several clauses",
+            )
 
     def want_bool(self, v: V, n: A.Ex, op: str) -> bool:
         if v.t == "bool":
@@ -354,9 +404,12 @@ class _Checker:
         if v.t == "lit":
             self.lit_unresolved(v, n)
             return False
-        self.err("E1301", f"{op} needs a Boolean operand, found {_tname(v)}", n.sp,
-                 help="compare integers and enums to get a Boolean, e.g. `pos == 3` or "
-                      "`mode != stop`")
+        self.err(
+            "E1301",
+            f"{op} needs a Boolean operand, found {_tname(v)}",
+            n.sp,
+            help="compare integers and enums to get a Boolean, e.g. `pos == 3` or `mode != stop`",
+        )
         return False
 
     def want_int(self, v: V, n: A.Ex, op: str) -> bool:
@@ -367,23 +420,35 @@ class _Checker:
         if v.t == "lit":
             self.lit_unresolved(v, n)
             return False
-        self.err("E1301", f"{op} needs an integer operand, found {_tname(v)}", n.sp,
-                 help="arithmetic works on integer variables (`sys pos: 0..9;`) and constants")
+        self.err(
+            "E1301",
+            f"{op} needs an integer operand, found {_tname(v)}",
+            n.sp,
+            help="arithmetic works on integer variables (`sys pos: 0..9;`) and constants",
+        )
         return False
 
     def lit_unresolved(self, v: V, n: A.Ex):
         owners = self.enum_lits.get(v.name, [])
-        self.err("E1210", f"the enum value `{v.name}` is used where its type is unknown", n.sp,
-                 help="compare it with a variable of its type, e.g. `mode == "
-                      f"{v.name}`" + (f" (it belongs to {', '.join(str(t) for t in owners)})"
-                                      if owners else ""))
+        self.err(
+            "E1210",
+            f"the enum value `{v.name}` is used where its type is unknown",
+            n.sp,
+            help="compare it with a variable of its type, e.g. `mode == "
+            f"{v.name}`"
+            + (f" (it belongs to {', '.join(str(t) for t in owners)})" if owners else ""),
+        )
 
     def resolve_lit(self, v: V, et: EnumType, sp=None) -> V:
         if v.name in et.values:
             return V("enum", X.Const(et.index(v.name), et), c=et.index(v.name), et=et)
         m = difflib.get_close_matches(v.name, et.values, n=1, cutoff=0.5)
-        self.err("E1303", f"`{v.name}` is not a value of {et}", sp or v.sp,
-                 help=(f"did you mean `{m[0]}`? " if m else "") + f"the values are {et}")
+        self.err(
+            "E1303",
+            f"`{v.name}` is not a value of {et}",
+            sp or v.sp,
+            help=(f"did you mean `{m[0]}`? " if m else "") + f"the values are {et}",
+        )
         return ERR
 
     def ev_name(self, n: A.Ex, env, primed, hint):
@@ -397,10 +462,13 @@ class _Checker:
                 return v
             _, node, cenv, cprimed, afile = b
             if primed and cprimed:
-                self.err("E1403", f"`next` of a next-state value (argument `{name}` is already "
-                                  "primed)", n.sp,
-                         help="the definition primes a parameter whose argument is already a "
-                              "next-state value; pass the current value instead")
+                self.err(
+                    "E1403",
+                    f"`next` of a next-state value (argument `{name}` is already primed)",
+                    n.sp,
+                    help="the definition primes a parameter whose argument is already a "
+                    "next-state value; pass the current value instead",
+                )
                 return ERR
             saved = self.file
             self.file = afile
@@ -412,8 +480,12 @@ class _Checker:
         var = self.vars.get(name)
         if var is not None:
             if self.ctx == "const":
-                self.err("E1211", f"`{name}` is a variable; a constant is required here", n.sp,
-                         help="ranges, constants and quantifier bounds must be fixed numbers")
+                self.err(
+                    "E1211",
+                    f"`{name}` is a variable; a constant is required here",
+                    n.sp,
+                    help="ranges, constants and quantifier bounds must be fixed numbers",
+                )
                 return ERR
             var.used = True
             self.check_use(var, primed, n.sp)
@@ -433,9 +505,12 @@ class _Checker:
         if d is not None:
             define, dfile = d
             if define.params:
-                self.err("E1209", f"`{name}` takes {len(define.params)} argument(s)", n.sp,
-                         help=f"call it as `{name}(" + ", ".join(p for p, _ in define.params)
-                              + ")`")
+                self.err(
+                    "E1209",
+                    f"`{name}` takes {len(define.params)} argument(s)",
+                    n.sp,
+                    help=f"call it as `{name}(" + ", ".join(p for p, _ in define.params) + ")`",
+                )
                 return ERR
             return (yield from self.expand(define, dfile, {}, n, primed, hint))
         if name in self.enum_lits:
@@ -443,34 +518,55 @@ class _Checker:
                 return V("enum", X.Const(hint.index(name), hint), c=hint.index(name), et=hint)
             return V("lit", name=name, sp=n.sp)
         if name in self.later:
-            self.err("E1201", f"`{name}` is used before it is declared (at {self.later[name]})",
-                     n.sp, help="move the declaration above its first use")
+            self.err(
+                "E1201",
+                f"`{name}` is used before it is declared (at {self.later[name]})",
+                n.sp,
+                help="move the declaration above its first use",
+            )
             return ERR
         s = self.suggest(name, [k for k in env])
-        self.err("E1201", f"undeclared name `{name}`", n.sp,
-                 help=(f"did you mean `{s}`?" if s else
-                       "declare it first, e.g. `sys " + name + ": bool;` or `const " + name +
-                       " = 1;`"))
+        self.err(
+            "E1201",
+            f"undeclared name `{name}`",
+            n.sp,
+            help=(
+                f"did you mean `{s}`?"
+                if s
+                else "declare it first, e.g. `sys " + name + ": bool;` or `const " + name + " = 1;`"
+            ),
+        )
         return ERR
 
     def check_use(self, var: _Var, primed: bool, sp):
         sec = self.section
         if sec == "env_init" and var.owner is Owner.SYS:
-            self.err("E1407", f"the initial assumption mentions the system variable `{var.name}`",
-                     sp, help="`assume initially` may only constrain environment variables; "
-                              "constrain system variables with `guarantee initially`")
+            self.err(
+                "E1407",
+                f"the initial assumption mentions the system variable `{var.name}`",
+                sp,
+                help="`assume initially` may only constrain environment variables; "
+                "constrain system variables with `guarantee initially`",
+            )
         elif sec == "env_safety" and primed and var.owner is Owner.SYS:
-            self.err("E1402", f"an assumption mentions the system's next value `{var.name}'`", sp,
-                     help="the environment moves first and cannot see the system's next move; "
-                          f"use the current value `{var.name}` instead")
+            self.err(
+                "E1402",
+                f"an assumption mentions the system's next value `{var.name}'`",
+                sp,
+                help="the environment moves first and cannot see the system's next move; "
+                f"use the current value `{var.name}` instead",
+            )
 
     def expand(self, define: A.Define, dfile, benv, n, primed, hint):
         if define.name in self.expanding:
-            chain = " -> ".join(self.expanding[self.expanding.index(define.name):]
-                                + [define.name])
-            self.err("E1206", f"recursive definition: {chain}", n.sp,
-                     help="definitions are expanded in place and may not refer to themselves, "
-                          "directly or through other definitions")
+            chain = " -> ".join(self.expanding[self.expanding.index(define.name) :] + [define.name])
+            self.err(
+                "E1206",
+                f"recursive definition: {chain}",
+                n.sp,
+                help="definitions are expanded in place and may not refer to themselves, "
+                "directly or through other definitions",
+            )
             return ERR
         self.expanding.append(define.name)
         saved = self.file
@@ -487,20 +583,32 @@ class _Checker:
         d = self.defines.get(name)
         if d is None:
             if name in self.vars or name in self.consts or name in env:
-                self.err("E1209", f"`{name}` is not a definition and cannot be called", nsp,
-                         help="only `define NAME(params) := ...;` can be called with arguments")
+                self.err(
+                    "E1209",
+                    f"`{name}` is not a definition and cannot be called",
+                    nsp,
+                    help="only `define NAME(params) := ...;` can be called with arguments",
+                )
             else:
                 s = difflib.get_close_matches(name, sorted(self.defines), n=1, cutoff=0.6)
-                self.err("E1201", f"undeclared definition `{name}`", nsp,
-                         help=f"did you mean `{s[0]}`?" if s else
-                         f"define it first: `define {name}(x) := ...;`")
+                self.err(
+                    "E1201",
+                    f"undeclared definition `{name}`",
+                    nsp,
+                    help=f"did you mean `{s[0]}`?"
+                    if s
+                    else f"define it first: `define {name}(x) := ...;`",
+                )
             return ERR
         define, dfile = d
         params = define.params or ()
         if len(params) != len(n.a):
-            self.err("E1205", f"`{name}` takes {len(params)} argument(s), {len(n.a)} given",
-                     n.sp, help=f"`{name}` is declared as `{name}("
-                                + ", ".join(p for p, _ in params) + ")`")
+            self.err(
+                "E1205",
+                f"`{name}` takes {len(params)} argument(s), {len(n.a)} given",
+                n.sp,
+                help=f"`{name}` is declared as `{name}(" + ", ".join(p for p, _ in params) + ")`",
+            )
             return ERR
         benv = {p: ("arg", a, env, primed, self.file) for (p, _), a in zip(params, n.a)}
         return (yield from self.expand(define, dfile, benv, n, False, hint))
@@ -523,25 +631,40 @@ class _Checker:
                 return ERR
             other = b if a.t == "lit" else a
             lit = a if a.t == "lit" else b
-            self.err("E1302", f"cannot compare {_tname(other)} with the enum value "
-                              f"`{lit.name}`", n.sp,
-                     help="enum values compare only with variables of their own enum type")
+            self.err(
+                "E1302",
+                f"cannot compare {_tname(other)} with the enum value `{lit.name}`",
+                n.sp,
+                help="enum values compare only with variables of their own enum type",
+            )
             return ERR
         if a.t != b.t or (a.t == "enum" and a.et != b.et):
-            self.err("E1302", f"cannot compare {_tname(a)} with {_tname(b)}", n.sp,
-                     help="both sides of a comparison need the same type (Booleans with "
-                          "Booleans, integers with integers, values of one enum)")
+            self.err(
+                "E1302",
+                f"cannot compare {_tname(a)} with {_tname(b)}",
+                n.sp,
+                help="both sides of a comparison need the same type (Booleans with "
+                "Booleans, integers with integers, values of one enum)",
+            )
             return ERR
         if a.t == "bool":
             if op not in ("==", "!="):
-                self.err("E1302", f"`{op}` does not order Booleans", n.sp,
-                         help="use `==`/`!=` (or `<->`) on Booleans")
+                self.err(
+                    "E1302",
+                    f"`{op}` does not order Booleans",
+                    n.sp,
+                    help="use `==`/`!=` (or `<->`) on Booleans",
+                )
                 return ERR
             return mk_iff(a, b, neg=(op == "!="))
         if a.t == "enum" and op not in ("==", "!="):
-            self.err("E1302", f"`{op}` does not order enum values", n.sp,
-                     help="enums compare with `==` and `!=` only; use an integer variable for "
-                          "ordered values")
+            self.err(
+                "E1302",
+                f"`{op}` does not order enum values",
+                n.sp,
+                help="enums compare with `==` and `!=` only; use an integer variable for "
+                "ordered values",
+            )
             return ERR
         if a.c is not None and b.c is not None:
             return _const_bool(_CMP[op](a.c, b.c))
@@ -556,10 +679,14 @@ class _Checker:
             k = c.c
             name = v.ir.name + ("'" if v.ir.primed else "")
             if op in ("==", "!=") and not (v.lo <= k <= v.hi):
-                self.err("E1304", f"{k} is outside the range {v.lo}..{v.hi} of `{name}`", n.sp,
-                         help=f"so `{name} {op} {k}` is always "
-                              f"{'false' if op == '==' else 'true'}; widen the declared range "
-                              "or fix the constant")
+                self.err(
+                    "E1304",
+                    f"{k} is outside the range {v.lo}..{v.hi} of `{name}`",
+                    n.sp,
+                    help=f"so `{name} {op} {k}` is always "
+                    f"{'false' if op == '==' else 'true'}; widen the declared range "
+                    "or fix the constant",
+                )
                 return
             if op not in ("==", "!="):
                 o = op
@@ -568,10 +695,14 @@ class _Checker:
                 f = _CMP[o]
                 vals = (f(v.lo, k), f(v.hi, k))
                 if vals[0] == vals[1] and not (v.lo < k < v.hi):
-                    self.warn("W1301", f"`{name} {o} {k}` is always {str(vals[0]).lower()} "
-                                       f"(`{name}` is {v.lo}..{v.hi})", n.sp,
-                              help="the comparison does not constrain anything; check the "
-                                   "constant or the declared range")
+                    self.warn(
+                        "W1301",
+                        f"`{name} {o} {k}` is always {str(vals[0]).lower()} "
+                        f"(`{name}` is {v.lo}..{v.hi})",
+                        n.sp,
+                        help="the comparison does not constrain anything; check the "
+                        "constant or the declared range",
+                    )
                     return
 
     def ev_arith(self, n: A.Ex, env, primed):
@@ -587,7 +718,7 @@ class _Checker:
         if bad:
             return ERR
         acc = vals[0]
-        for op, v, node in zip(ops, vals[1:], n.a[1:]):
+        for op, v, _node in zip(ops, vals[1:], n.a[1:]):
             bound = acc.bound or v.bound
             if acc.c is not None and v.c is not None:
                 r = acc.c + v.c if op == "+" else acc.c - v.c if op == "-" else acc.c * v.c
@@ -599,9 +730,13 @@ class _Checker:
                 acc = V("int", X.Arith("-", acc.ir, v.ir), lo=acc.lo - v.hi, hi=acc.hi - v.lo)
             else:
                 if acc.c is None and v.c is None:
-                    self.err("E1305", "multiplication of two variables", n.sp,
-                             help="`*` needs a constant on one side (GR(1) games are bit-blasted "
-                                  "to BDDs, where products of variables explode)")
+                    self.err(
+                        "E1305",
+                        "multiplication of two variables",
+                        n.sp,
+                        help="`*` needs a constant on one side (GR(1) games are bit-blasted "
+                        "to BDDs, where products of variables explode)",
+                    )
                     return ERR
                 k, e = (acc.c, v) if acc.c is not None else (v.c, acc)
                 if k == 0:
@@ -618,8 +753,12 @@ class _Checker:
             self.lit_unresolved(t if t.t == "lit" else e, n)
             return ERR
         if t.t != e.t or (t.t == "enum" and t.et != e.et):
-            self.err("E1302", f"the branches of `if` differ: {_tname(t)} and {_tname(e)}", n.sp,
-                     help="`then` and `else` must have the same type")
+            self.err(
+                "E1302",
+                f"the branches of `if` differ: {_tname(t)} and {_tname(e)}",
+                n.sp,
+                help="`then` and `else` must have the same type",
+            )
             return ERR
         if c.c is not None:
             return t if c.c else e
@@ -643,12 +782,20 @@ class _Checker:
                 if v.t == "err":
                     return ERR
                 if v.t != "int" or v.c is None:
-                    self.err("E1211", "a quantifier bound must be a constant integer", nd.sp,
-                             help="write `forall i in 0..N: ...` with numbers or `const` names")
+                    self.err(
+                        "E1211",
+                        "a quantifier bound must be a constant integer",
+                        nd.sp,
+                        help="write `forall i in 0..N: ...` with numbers or `const` names",
+                    )
                     return ERR
             if hi.c - lo.c > 100000:
-                self.err("E1211", f"the range {lo.c}..{hi.c} is too large to expand", dom.sp,
-                         help="quantifiers are expanded; keep ranges below 100,000 values")
+                self.err(
+                    "E1211",
+                    f"the range {lo.c}..{hi.c} is too large to expand",
+                    dom.sp,
+                    help="quantifiers are expanded; keep ranges below 100,000 values",
+                )
                 return ERR
             values = [_const_int(i, True) for i in range(lo.c, hi.c + 1)]
         else:
@@ -663,20 +810,30 @@ class _Checker:
                 elif v.c is not None:
                     values.append(V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et, bound=True))
                 else:
-                    self.err("E1211", "the values of a quantifier set must be constants or enum "
-                                      "values", item.sp,
-                             help="write e.g. `exists m in {walk, stop}: ...` or "
-                                  "`forall i in {1, 3, 5}: ...`")
+                    self.err(
+                        "E1211",
+                        "the values of a quantifier set must be constants or enum values",
+                        item.sp,
+                        help="write e.g. `exists m in {walk, stop}: ...` or "
+                        "`forall i in {1, 3, 5}: ...`",
+                    )
                     return ERR
         if self.qmult * max(len(values), 1) > QUANT_LIMIT:
-            self.err("E1213", f"expanding this quantifier gives more than {QUANT_LIMIT:,} "
-                              "copies of its body", n.sp,
-                     help="quantifiers are expanded in place (nested ones multiply); use smaller "
-                          "ranges, or split the formula")
+            self.err(
+                "E1213",
+                f"expanding this quantifier gives more than {QUANT_LIMIT:,} copies of its body",
+                n.sp,
+                help="quantifiers are expanded in place (nested ones multiply); use smaller "
+                "ranges, or split the formula",
+            )
             return ERR
         if var in self.vars:
-            self.warn("W1202", f"the quantifier variable `{var}` hides the variable `{var}`", vsp,
-                      help="inside the quantifier, the name means the bound value; rename one")
+            self.warn(
+                "W1202",
+                f"the quantifier variable `{var}` hides the variable `{var}`",
+                vsp,
+                help="inside the quantifier, the name means the bound value; rename one",
+            )
         parts = []
         self.qmult *= max(len(values), 1)
         try:
@@ -710,16 +867,19 @@ class _Checker:
                     d, _f = self.defines[name]
                     params = d.params or ()
                     if d.body.k in ("temporal", "name", "call") and (
-                            (node.k == "name" and not params) or
-                            (node.k == "call" and len(params) == len(node.a))):
+                        (node.k == "name" and not params)
+                        or (node.k == "call" and len(params) == len(node.a))
+                    ):
                         probe = d.body
                         if probe.k == "temporal" or (probe.k in ("name", "call")):
                             # only look through if a temporal operator is found inside
                             inner_ops, _, _ = self._peek(probe)
                             if inner_ops:
                                 args = node.a if node.k == "call" else ()
-                                env = {p: ("arg", a, env, False, self.file)
-                                       for (p, _), a in zip(params, args)}
+                                env = {
+                                    p: ("arg", a, env, False, self.file)
+                                    for (p, _), a in zip(params, args)
+                                }
                                 node = d.body
                                 file = _f
                                 seen += 1
@@ -755,36 +915,67 @@ class _Checker:
         elif kinds == ["always", "eventually"]:
             section, ctx = ("env_liveness" if env_side else "sys_liveness"), "liveness"
         elif not kinds:
-            self.err("E1406", f"this {cl.kind} has no temporal keyword", cl.body.sp,
-                     help=f"write `{cl.kind} initially F;` (first state), `{cl.kind} always F;` "
-                          f"(every step) or `{cl.kind} always eventually F;` (infinitely often)")
+            self.err(
+                "E1406",
+                f"this {cl.kind} has no temporal keyword",
+                cl.body.sp,
+                help=f"write `{cl.kind} initially F;` (first state), `{cl.kind} always F;` "
+                f"(every step) or `{cl.kind} always eventually F;` (infinitely often)",
+            )
         elif kinds == ["eventually"]:
-            self.err("E1404", "`eventually F` on its own (reachability) is outside GR(1)", where,
-                     help="write `always eventually F` (F infinitely often, which implies "
-                          "eventually F); to reach F once, add a flag: `sys done: bool; guarantee "
-                          "initially !done; guarantee always done' <-> (done || F'); guarantee "
-                          "always eventually done;`")
+            self.err(
+                "E1404",
+                "`eventually F` on its own (reachability) is outside GR(1)",
+                where,
+                help="write `always eventually F` (F infinitely often, which implies "
+                "eventually F); to reach F once, add a flag: `sys done: bool; guarantee "
+                "initially !done; guarantee always done' <-> (done || F'); guarantee "
+                "always eventually done;`",
+            )
         elif kinds[:2] == ["eventually", "always"]:
-            self.err("E1408", "`eventually always F` (persistence) is outside GR(1)", where,
-                     help="GR(1) cannot say `from some point on, F forever`; use `always "
-                          "eventually F` (infinitely often) or `always F` (from the start)")
+            self.err(
+                "E1408",
+                "`eventually always F` (persistence) is outside GR(1)",
+                where,
+                help="GR(1) cannot say `from some point on, F forever`; use `always "
+                "eventually F` (infinitely often) or `always F` (from the start)",
+            )
         elif kinds[0] == "initially":
-            self.err("E1405", f"`initially` followed by `{kinds[1]}` is outside GR(1)", ops[1][1],
-                     help="`initially F` needs a formula F without temporal operators; make the "
-                          "rest a separate `always` clause")
+            self.err(
+                "E1405",
+                f"`initially` followed by `{kinds[1]}` is outside GR(1)",
+                ops[1][1],
+                help="`initially F` needs a formula F without temporal operators; make the "
+                "rest a separate `always` clause",
+            )
         elif kinds[:2] == ["always", "always"]:
-            self.err("E1405", "`always always` is redundant and not accepted", ops[1][1],
-                     help="write a single `always`")
+            self.err(
+                "E1405",
+                "`always always` is redundant and not accepted",
+                ops[1][1],
+                help="write a single `always`",
+            )
         elif kinds[:3] == ["always", "eventually", "eventually"]:
-            self.err("E1405", "nested `eventually` is not accepted", ops[2][1],
-                     help="write `always eventually F`: `eventually eventually F` means "
-                          "`eventually F`")
+            self.err(
+                "E1405",
+                "nested `eventually` is not accepted",
+                ops[2][1],
+                help="write `always eventually F`: `eventually eventually F` means `eventually F`",
+            )
         elif kinds[:3] == ["always", "eventually", "always"]:
-            self.err("E1408", "`always eventually always F` (persistence) is outside GR(1)",
-                     ops[2][1], help="use `always eventually F` or `always F`")
+            self.err(
+                "E1408",
+                "`always eventually always F` (persistence) is outside GR(1)",
+                ops[2][1],
+                help="use `always eventually F` or `always F`",
+            )
         else:
-            self.err("E1405", "this combination of temporal operators is outside GR(1)", where,
-                     help="use `initially F`, `always F` or `always eventually F`")
+            self.err(
+                "E1405",
+                "this combination of temporal operators is outside GR(1)",
+                where,
+                help="use `initially F`, `always F` or `always eventually F`",
+            )
         if section is None:
             return None
         self.section = section
@@ -803,17 +994,25 @@ class _Checker:
             if v.t == "lit":
                 self.lit_unresolved(v, body)
             else:
-                self.err("E1306", f"a clause must be a Boolean formula, found {_tname(v)}",
-                         body.sp, help="compare the value with something, e.g. `pos == 3`")
+                self.err(
+                    "E1306",
+                    f"a clause must be a Boolean formula, found {_tname(v)}",
+                    body.sp,
+                    help="compare the value with something, e.g. `pos == 3`",
+                )
             return None
-        label = (f"{cl.kind} '{cl.label}'" if cl.label
-                 else f"{cl.kind} at {self.relpath(self.file.path)}:{cl.sp[0]}")
+        label = (
+            f"{cl.kind} '{cl.label}'"
+            if cl.label
+            else f"{cl.kind} at {self.relpath(self.file.path)}:{cl.sp[0]}"
+        )
         return section, Clause(v.ir, self.span(cl.sp), label)
 
 
 # ----------------------------------------------------------------------------- loading files
 
-def _read(path: str) -> Optional[str]:
+
+def _read(path: str) -> str | None:
     try:
         with open(path, encoding="utf-8-sig") as f:  # a leading BOM is not part of the text
             return f.read()
@@ -835,11 +1034,16 @@ def _load_files(root: str, ck: _Checker):
     done: dict[str, A.SourceFile] = {}
     text = _read(root)
     if text is None:
-        ck.diags.append(Diagnostic("E0001", f"cannot read {root}: "
-                                   + ("no such file" if not os.path.exists(root) else
-                                      "not a readable UTF-8 text file"),
-                                   help="check the path; specc reads .spec, .structuredslugs "
-                                        "and .slugsin files"))
+        ck.diags.append(
+            Diagnostic(
+                "E0001",
+                f"cannot read {root}: "
+                + (
+                    "no such file" if not os.path.exists(root) else "not a readable UTF-8 text file"
+                ),
+                help="check the path; specc reads .spec, .structuredslugs and .slugsin files",
+            )
+        )
         return order
 
     seq: list = []  # (item, file) in inlined order: an import's items at the import
@@ -855,19 +1059,28 @@ def _load_files(root: str, ck: _Checker):
                 continue
             target = os.path.normpath(os.path.join(os.path.dirname(path), it.path))
             if target in chain:
-                cyc = " -> ".join(chain[chain.index(target):] + [target])
-                ck.err("E1208", f"import cycle: {cyc}", it.path_sp, file=src,
-                       help="a file may not import itself, directly or through other files; "
-                            "move the shared items into a library both import")
+                cyc = " -> ".join(chain[chain.index(target) :] + [target])
+                ck.err(
+                    "E1208",
+                    f"import cycle: {cyc}",
+                    it.path_sp,
+                    file=src,
+                    help="a file may not import itself, directly or through other files; "
+                    "move the shared items into a library both import",
+                )
                 continue
             if target in done:
                 continue
             t2 = _read(target)
             if t2 is None:
-                ck.err("E1207", f"cannot import \"{it.path}\": {target} "
-                       + ("does not exist" if not os.path.exists(target) else "is not readable"),
-                       it.path_sp, file=src,
-                       help="import paths are relative to the importing file")
+                ck.err(
+                    "E1207",
+                    f'cannot import "{it.path}": {target} '
+                    + ("does not exist" if not os.path.exists(target) else "is not readable"),
+                    it.path_sp,
+                    file=src,
+                    help="import paths are relative to the importing file",
+                )
                 continue
             if len(chain) > 200:
                 continue
@@ -903,15 +1116,19 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
         if isinstance(it, A.SpecDecl):
             if f is ck.root:
                 if ck.spec_name:
-                    ck.err("E1202", "the spec name is given twice", it.sp,
-                           help="keep one `spec NAME;`")
+                    ck.err(
+                        "E1202", "the spec name is given twice", it.sp, help="keep one `spec NAME;`"
+                    )
                 ck.spec_name = it.name
         elif isinstance(it, A.ConstDecl):
             v = ck.const_value(it.expr, f"the value of `{it.name}`")
             if ck.declare(it.name, "constant", it.name_sp):
                 if v is not None:
-                    ck.consts[it.name] = (V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
-                                          it.name_sp, f)
+                    ck.consts[it.name] = (
+                        V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
+                        it.name_sp,
+                        f,
+                    )
                 else:
                     ck.broken.add(it.name)
             ck.later.pop(it.name, None)
@@ -922,8 +1139,12 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
                 seen = set()
                 for p, psp in it.params or ():
                     if p in seen:
-                        ck.err("E1202", f"parameter `{p}` appears twice", psp,
-                               help="give each parameter its own name")
+                        ck.err(
+                            "E1202",
+                            f"parameter `{p}` appears twice",
+                            psp,
+                            help="give each parameter its own name",
+                        )
                     seen.add(p)
                 ck.defines[it.name] = (it, f)
             ck.later.pop(it.name, None)
@@ -941,16 +1162,28 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
     if domain is not None and domain.map is not None and not _has_errors(ck):
         nav_game = _navigation(ck, domain, name, with_games)
     # pass 2: clauses
-    sections = {s: [] for s in ("env_init", "sys_init", "env_safety", "sys_safety",
-                                "env_liveness", "sys_liveness")}
+    sections = {
+        s: []
+        for s in (
+            "env_init",
+            "sys_init",
+            "env_safety",
+            "sys_safety",
+            "env_liveness",
+            "sys_liveness",
+        )
+    }
     labels = {}
     for cl, f in clauses:
         ck.file = f
         if cl.label:
             if cl.label in labels:
-                ck.err("E1212", f"the label `{cl.label}` is used twice (first at "
-                                f"{labels[cl.label]})", cl.label_sp,
-                       help="labels name clauses in reports and cores; make them unique")
+                ck.err(
+                    "E1212",
+                    f"the label `{cl.label}` is used twice (first at {labels[cl.label]})",
+                    cl.label_sp,
+                    help="labels name clauses in reports and cores; make them unique",
+                )
             else:
                 labels[cl.label] = ck.span(cl.label_sp)
         r = ck.clause(cl)
@@ -959,19 +1192,30 @@ def _analyse(path: str, with_games: bool, domain_only: bool = False):
     # unused variables (only in a spec without errors: a broken clause uses nothing)
     for v in ck.vars.values() if not _has_errors(ck) else ():
         if not v.used and not v.nav:
-            ck.warn("W1201", f"the variable `{v.name}` is never used", v.sp, file=v.file,
-                    help="remove it, or use it in an assumption or guarantee (unused variables "
-                         "still double the state space)")
+            ck.warn(
+                "W1201",
+                f"the variable `{v.name}` is never used",
+                v.sp,
+                file=v.file,
+                help="remove it, or use it in an assumption or guarantee (unused variables "
+                "still double the state space)",
+            )
     if not with_games or _has_errors(ck):
         return ck, domain, None
-    user_vars = tuple(Variable(v.name, v.type, v.owner, Span(v.file.path, *v.sp))
-                      for v in ck.vars.values() if not v.nav)
+    user_vars = tuple(
+        Variable(v.name, v.type, v.owner, Span(v.file.path, *v.sp))
+        for v in ck.vars.values()
+        if not v.nav
+    )
     meta = {"source": Path(path).name}
     if nav_game is not None:
         g = nav_game
-        game = Game(g.name, tuple(g.variables) + user_vars,
-                    **{s: tuple(getattr(g, s)) + tuple(sections[s]) for s in sections},
-                    meta=dict(g.meta, **meta))
+        game = Game(
+            g.name,
+            tuple(g.variables) + user_vars,
+            **{s: tuple(getattr(g, s)) + tuple(sections[s]) for s in sections},
+            meta=dict(g.meta, **meta),
+        )
     else:
         game = Game(name, user_vars, **{s: tuple(sections[s]) for s in sections}, meta=meta)
     return ck, domain, game
@@ -992,24 +1236,40 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
         hi = ck.const_value(tn.hi, "a range bound")
         if lo is not None and hi is not None:
             if lo.t != "int" or hi.t != "int":
-                ck.err("E1211", "range bounds must be integers", tn.sp,
-                       help="write e.g. `sys pos: 0..9;`")
+                ck.err(
+                    "E1211",
+                    "range bounds must be integers",
+                    tn.sp,
+                    help="write e.g. `sys pos: 0..9;`",
+                )
             elif lo.c > hi.c:
-                ck.err("E1203", f"empty range {lo.c}..{hi.c}", tn.sp,
-                       help=f"the lower bound comes first: `{hi.c}..{lo.c}`")
+                ck.err(
+                    "E1203",
+                    f"empty range {lo.c}..{hi.c}",
+                    tn.sp,
+                    help=f"the lower bound comes first: `{hi.c}..{lo.c}`",
+                )
             else:
                 typ = IntType(lo.c, hi.c)
     else:
         vals = []
         for vn, vsp in tn.values:
             if vn in vals:
-                ck.err("E1204", f"the enum value `{vn}` appears twice", vsp,
-                       help="list each value once")
+                ck.err(
+                    "E1204",
+                    f"the enum value `{vn}` appears twice",
+                    vsp,
+                    help="list each value once",
+                )
                 continue
             if vn in ck.vars or vn in ck.consts or vn in ck.defines:
-                ck.err("E1202", f"the enum value `{vn}` has the name of a "
-                                f"{ck.declared[vn][0]} (at {ck.declared[vn][1]})", vsp,
-                       help="enum values and other names share one namespace; rename one")
+                ck.err(
+                    "E1202",
+                    f"the enum value `{vn}` has the name of a "
+                    f"{ck.declared[vn][0]} (at {ck.declared[vn][1]})",
+                    vsp,
+                    help="enum values and other names share one namespace; rename one",
+                )
                 continue
             vals.append(vn)
         if vals:
@@ -1017,8 +1277,12 @@ def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
     for nm, sp in it.names:
         ck.later.pop(nm, None)
         if nm in ck.enum_lits:
-            ck.err("E1202", f"`{nm}` is already an enum value", sp,
-                   help="enum values and variables share one namespace; rename one")
+            ck.err(
+                "E1202",
+                f"`{nm}` is already an enum value",
+                sp,
+                help="enum values and variables share one namespace; rename one",
+            )
             continue
         if not ck.declare(nm, "variable", sp):
             continue
@@ -1062,12 +1326,17 @@ def _navigation(ck: _Checker, domain, name, with_games):
             raise  # compile/synth: an internal error (exit 2), as the CLI contract says
         # check: say so, and go on checking the rest of the spec without the map's variables
         m = domain.map.span
-        ck.diags.append(Diagnostic(
-            "W1501", f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
-                     "its variables are not in scope", Span(m.path, m.line, m.col, m.line,
-                                                            m.col + 3),
-            help="this is a bug in specc (specc.domain.navigation); please report it with this "
-                 "spec", severity=WARN))
+        ck.diags.append(
+            Diagnostic(
+                "W1501",
+                f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
+                "its variables are not in scope",
+                Span(m.path, m.line, m.col, m.line, m.col + 3),
+                help="this is a bug in specc (specc.domain.navigation); please report it with this "
+                "spec",
+                severity=WARN,
+            )
+        )
         return None
     _NAV_VARS[key] = tuple(variables)
     while len(_NAV_VARS) > 16:
@@ -1075,10 +1344,15 @@ def _navigation(ck: _Checker, domain, name, with_games):
     for v in variables:
         if v.name in ck.vars:
             uv = ck.vars[v.name]
-            ck.err("E1202", f"`{v.name}` is a variable of the navigation game (from the map); "
-                            "choose another name", uv.sp, file=uv.file,
-                   help="the map adds its own variables (robot cell, action, obstacles, "
-                        "belief); see specc/lang/REFERENCE.md")
+            ck.err(
+                "E1202",
+                f"`{v.name}` is a variable of the navigation game (from the map); "
+                "choose another name",
+                uv.sp,
+                file=uv.file,
+                help="the map adds its own variables (robot cell, action, obstacles, "
+                "belief); see specc/lang/REFERENCE.md",
+            )
             continue
         ck.vars[v.name] = _Var(v.name, v.owner, v.type, None, None, nav=True)
         ck.declared.setdefault(v.name, ("navigation variable", None))
@@ -1094,6 +1368,7 @@ def _located(diags, domain):
     """Give a domain stage's diagnostics without a location the map's (its `map` keyword):
     every diagnostic line of `specc check` starts with path:line:col."""
     import dataclasses
+
     sp = domain.map.span if domain.map is not None else None
     out = []
     for d in diags:
@@ -1105,12 +1380,14 @@ def _located(diags, domain):
 
 def _domain(ck: _Checker, blocks):
     from specc.lang.domain import build_domain
+
     if not blocks:
         return None
     return build_domain(ck, blocks)
 
 
 # ----------------------------------------------------------------------------- public API
+
 
 def check_files(paths) -> list:
     """All diagnostics (errors and warnings) for each file, in file order."""

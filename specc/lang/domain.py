@@ -1,6 +1,7 @@
 """Domain blocks (``map``, ``regions``, ``obstacle``, ``sensor``, ``task``, ``robot``) to
 ``specc.domain.model`` types, with their checks (ragged rows, unknown symbols, regions that
 overlap or leave free cells uncovered, unknown settings, bad values, cells off the map)."""
+
 from __future__ import annotations
 
 import difflib
@@ -11,20 +12,37 @@ from specc.lang import ast as A
 
 MAP_ATTRS = ("free", "obstacle", "goal", "stairs", "height", "forbidden", "start")
 DIRS = M.DIRECTIONS
-ALIASES = {"dy1_d": "dy1", "dy2_d": "dy2", "neighbourhood": "moves", "neighborhood": "moves",
-           "cellsize": "cell_size"}
+ALIASES = {
+    "dy1_d": "dy1",
+    "dy2_d": "dy2",
+    "neighbourhood": "moves",
+    "neighborhood": "moves",
+    "cellsize": "cell_size",
+}
 
 SCHEMA = {
     "map": {"cell_size": "pos_float"},
     "regions": {"rect": "rect", "cells": "cells"},
     "obstacle": {"start": "start", "speed": "pos_int", "moves": "nbhd", "forbidden": "forbidden"},
-    "sensor": {"range": "nonneg_int", "metric": ("chebyshev", "manhattan", "euclidean"),
-               "occlusion": "onoff"},
+    "sensor": {
+        "range": "nonneg_int",
+        "metric": ("chebyshev", "manhattan", "euclidean"),
+        "occlusion": "onoff",
+    },
     "task": {"visit": "names", "belief": ("individual", "joint", "none")},
-    "robot": {"h_apex": "pos_float", "g": "pos_float", "v_apex": "range", "v_max": "pos_float",
-              "dy1": "nonneg_float", "dy2": "nonneg_float", "step_lengths": "floats",
-              "heading_changes": "floats", "step_heights": "floats",
-              "b_safety": "nonneg_float", "fine_cells": "pos_int"},
+    "robot": {
+        "h_apex": "pos_float",
+        "g": "pos_float",
+        "v_apex": "range",
+        "v_max": "pos_float",
+        "dy1": "nonneg_float",
+        "dy2": "nonneg_float",
+        "step_lengths": "floats",
+        "heading_changes": "floats",
+        "step_heights": "floats",
+        "b_safety": "nonneg_float",
+        "fine_cells": "pos_int",
+    },
 }
 HELP_VALUE = {
     "pos_float": "a positive number, e.g. `2.7`",
@@ -110,9 +128,13 @@ def build_domain(ck, blocks) -> M.DomainSpec:
         if kind != "obstacle" and len(lst) > 1:
             b, f = lst[1]
             p, pf = lst[0]
-            ck.err("E1512", f"a second `{b.kind}` block (the first is at "
-                            f"{pf.path}:{p.kind_sp[0]})", b.kind_sp, file=f,
-                   help=f"a spec has at most one `{b.kind}` block; merge them")
+            ck.err(
+                "E1512",
+                f"a second `{b.kind}` block (the first is at {pf.path}:{p.kind_sp[0]})",
+                b.kind_sp,
+                file=f,
+                help=f"a spec has at most one `{b.kind}` block; merge them",
+            )
     gmap = None
     grid_chars = None  # the map's rows, for regions and symbol lookups
     if "map" in by_kind:
@@ -122,21 +144,36 @@ def build_domain(ck, blocks) -> M.DomainSpec:
         b, f = by_kind["regions"][0]
         if gmap is None:
             if "map" not in by_kind:
-                ck.err("E1512", "`regions` needs a `map` block", b.kind_sp, file=f,
-                       help="belief regions are an overlay of the map; add a `map` block")
+                ck.err(
+                    "E1512",
+                    "`regions` needs a `map` block",
+                    b.kind_sp,
+                    file=f,
+                    help="belief regions are an overlay of the map; add a `map` block",
+                )
         else:
             regions = _regions(ck, vals, b, f, gmap)
     obstacles = []
     names = set()
     for i, (b, f) in enumerate(by_kind.get("obstacle", [])):
         if gmap is None and "map" not in by_kind:
-            ck.err("E1512", "`obstacle` needs a `map` block", b.kind_sp, file=f,
-                   help="obstacles move on the map's cells; add a `map` block")
+            ck.err(
+                "E1512",
+                "`obstacle` needs a `map` block",
+                b.kind_sp,
+                file=f,
+                help="obstacles move on the map's cells; add a `map` block",
+            )
             continue
         name = b.name or f"obstacle{i}"
         if name in names:
-            ck.err("E1202", f"two obstacles are called `{name}`", b.name_sp or b.kind_sp, file=f,
-                   help="give each obstacle its own name")
+            ck.err(
+                "E1202",
+                f"two obstacles are called `{name}`",
+                b.name_sp or b.kind_sp,
+                file=f,
+                help="give each obstacle its own name",
+            )
         names.add(name)
         ob = _obstacle(ck, vals, b, f, name, gmap, grid_chars)
         if ob is not None:
@@ -150,8 +187,14 @@ def build_domain(ck, blocks) -> M.DomainSpec:
     loco = None
     if "robot" in by_kind:
         loco = _robot(ck, vals, *by_kind["robot"][0])
-    return M.DomainSpec(map=gmap, regions=regions, obstacles=tuple(obstacles), sensor=sensor,
-                        task=task, locomotion=loco)
+    return M.DomainSpec(
+        map=gmap,
+        regions=regions,
+        obstacles=tuple(obstacles),
+        sensor=sensor,
+        task=task,
+        locomotion=loco,
+    )
 
 
 def _settings(ck, vals, b: A.Block, f, kind) -> dict:
@@ -163,14 +206,24 @@ def _settings(ck, vals, b: A.Block, f, kind) -> dict:
         if key not in schema:
             m = difflib.get_close_matches(key, list(schema), n=1, cutoff=0.5)
             art = "an" if b.kind[0] in "aeiou" else "a"
-            ck.err("E1505", f"unknown setting `{s.key}` in {art} `{b.kind}` block", s.key_sp,
-                   file=f,
-                   help=(f"did you mean `{m[0]}`? " if m else "")
-                   + f"`{b.kind}` takes: " + ", ".join(sorted(schema)))
+            ck.err(
+                "E1505",
+                f"unknown setting `{s.key}` in {art} `{b.kind}` block",
+                s.key_sp,
+                file=f,
+                help=(f"did you mean `{m[0]}`? " if m else "")
+                + f"`{b.kind}` takes: "
+                + ", ".join(sorted(schema)),
+            )
             continue
         if key in out and key not in ("rect", "cells", "forbidden"):
-            ck.err("E1518", f"`{s.key}` is set twice", s.key_sp, file=f,
-                   help="keep one of the two settings")
+            ck.err(
+                "E1518",
+                f"`{s.key}` is set twice",
+                s.key_sp,
+                file=f,
+                help="keep one of the two settings",
+            )
             continue
         out.setdefault(key, []).append(s)
     return out
@@ -178,21 +231,35 @@ def _settings(ck, vals, b: A.Block, f, kind) -> dict:
 
 def _bad_value(ck, f, s: A.Setting, kind, e: _Bad, key):
     spec = SCHEMA[kind][key]
-    want = HELP_VALUE.get(spec) if isinstance(spec, str) else \
-        "one of " + ", ".join(f"`{x}`" for x in spec)
-    ck.err("E1506", f"bad value for `{s.key}`: expected {e.msg}", e.sp, file=f,
-           help=f"`{s.key}` takes {want}")
+    want = (
+        HELP_VALUE.get(spec)
+        if isinstance(spec, str)
+        else "one of " + ", ".join(f"`{x}`" for x in spec)
+    )
+    ck.err(
+        "E1506",
+        f"bad value for `{s.key}`: expected {e.msg}",
+        e.sp,
+        file=f,
+        help=f"`{s.key}` takes {want}",
+    )
 
 
 def _check_cell(ck, f, c, sp, gmap, what) -> bool:
     if gmap is not None and not gmap.in_bounds(c):
-        ck.err("E1510", f"{what} {c} is outside the map ({gmap.rows} rows x {gmap.cols} columns)",
-               sp, file=f, help="cells are (row, col), counted from 0 at the top-left corner")
+        ck.err(
+            "E1510",
+            f"{what} {c} is outside the map ({gmap.rows} rows x {gmap.cols} columns)",
+            sp,
+            file=f,
+            help="cells are (row, col), counted from 0 at the top-left corner",
+        )
         return False
     return True
 
 
 # ----------------------------------------------------------------------------- map
+
 
 def _map(ck, vals, b: A.Block, f):
     st = _settings(ck, vals, b, f, "map")
@@ -212,8 +279,13 @@ def _map(ck, vals, b: A.Block, f):
     for entries in b.legends:
         for en in entries:
             if en.char in legend and en.char not in builtin:
-                ck.err("E1503", f"the symbol '{en.char}' is defined twice in the legend",
-                       en.char_sp, file=f, help="each symbol has one meaning; merge the entries")
+                ck.err(
+                    "E1503",
+                    f"the symbol '{en.char}' is defined twice in the legend",
+                    en.char_sp,
+                    file=f,
+                    help="each symbol has one meaning; merge the entries",
+                )
                 continue
             builtin.discard(en.char)
             attrs = []
@@ -221,46 +293,82 @@ def _map(ck, vals, b: A.Block, f):
                 name = at.name
                 if name not in MAP_ATTRS:
                     m = difflib.get_close_matches(name, MAP_ATTRS, n=1, cutoff=0.5)
-                    ck.err("E1504", f"unknown legend attribute `{name}`", at.name_sp, file=f,
-                           help=(f"did you mean `{m[0]}`? " if m else "")
-                           + "map symbols can be: " + ", ".join(MAP_ATTRS))
+                    ck.err(
+                        "E1504",
+                        f"unknown legend attribute `{name}`",
+                        at.name_sp,
+                        file=f,
+                        help=(f"did you mean `{m[0]}`? " if m else "")
+                        + "map symbols can be: "
+                        + ", ".join(MAP_ATTRS),
+                    )
                     continue
                 try:
                     attrs.append(_map_attr(vals, at))
                 except _Bad as e:
-                    ck.err("E1506", f"bad value for `{name}`: expected {e.msg}", e.sp, file=f,
-                           help="legend forms: `free`, `obstacle`, `goal NAME`, `stairs N|E|S|W`, "
-                                "`height METRES`, `forbidden`, `start`")
+                    ck.err(
+                        "E1506",
+                        f"bad value for `{name}`: expected {e.msg}",
+                        e.sp,
+                        file=f,
+                        help="legend forms: `free`, `obstacle`, `goal NAME`, `stairs N|E|S|W`, "
+                        "`height METRES`, `forbidden`, `start`",
+                    )
             legend[en.char] = ("entry", en, attrs)
     # grid
     if not b.grids:
-        ck.err("E1516", "the map has no `grid`", b.kind_sp, file=f,
-               help='add `grid { "...." "...." }` with one quoted string per row')
+        ck.err(
+            "E1516",
+            "the map has no `grid`",
+            b.kind_sp,
+            file=f,
+            help='add `grid { "...." "...." }` with one quoted string per row',
+        )
         return None, None
     if len(b.grids) > 1:
-        ck.err("E1512", "the map has two `grid` blocks", b.grids[1].sp, file=f,
-               help="put all rows into one `grid { ... }`")
+        ck.err(
+            "E1512",
+            "the map has two `grid` blocks",
+            b.grids[1].sp,
+            file=f,
+            help="put all rows into one `grid { ... }`",
+        )
     rows = b.grids[0].rows
     if not rows or not rows[0][0]:
-        ck.err("E1515", "the map grid is empty", b.grids[0].sp, file=f,
-               help='write one quoted string per row, e.g. "..#.."')
+        ck.err(
+            "E1515",
+            "the map grid is empty",
+            b.grids[0].sp,
+            file=f,
+            help='write one quoted string per row, e.g. "..#.."',
+        )
         return None, None
     width = len(rows[0][0])
     ok = True
     for i, (text, sp) in enumerate(rows):
         if len(text) != width:
-            ck.err("E1501", f"row {i} of the map has {len(text)} cells, row 0 has {width}", sp,
-                   file=f, help="all rows of a grid have the same length; pad with '.' or '#'")
+            ck.err(
+                "E1501",
+                f"row {i} of the map has {len(text)} cells, row 0 has {width}",
+                sp,
+                file=f,
+                help="all rows of a grid have the same length; pad with '.' or '#'",
+            )
             ok = False
     unknown = {}
-    for i, (text, sp) in enumerate(rows):
+    for text, sp in rows:
         for j, ch in enumerate(text):
             if ch not in legend and ch not in unknown:
                 unknown[ch] = (sp[0], sp[1] + j, sp[0], sp[1] + j + 1)
     for ch, sp in unknown.items():
-        ck.err("E1502", f"the symbol '{ch}' is not in the legend", sp, file=f,
-               help=f"add it to the legend, e.g. `legend {{ '{ch}' free; }}`; the built-in "
-                    "symbols are '.' (free) and '#' (obstacle)")
+        ck.err(
+            "E1502",
+            f"the symbol '{ch}' is not in the legend",
+            sp,
+            file=f,
+            help=f"add it to the legend, e.g. `legend {{ '{ch}' free; }}`; the built-in "
+            "symbols are '.' (free) and '#' (obstacle)",
+        )
         ok = False
     if not ok:
         return None, None
@@ -292,22 +400,44 @@ def _map(ck, vals, b: A.Block, f):
                     starts.append(((r, c), (sp[0], sp[1] + c, sp[0], sp[1] + c + 1)))
     start = None
     if len(starts) > 1:
-        ck.err("E1517", f"the start symbol is used {len(starts)} times; the robot has one start",
-               starts[1][1], file=f, help="mark one start cell, or none")
+        ck.err(
+            "E1517",
+            f"the start symbol is used {len(starts)} times; the robot has one start",
+            starts[1][1],
+            file=f,
+            help="mark one start cell, or none",
+        )
     elif starts:
         start = starts[0][0]
         if start in static:
-            ck.err("E1514", f"the start cell {start} is a static obstacle", starts[0][1], file=f,
-                   help="a cell cannot be both `start` and `obstacle`")
+            ck.err(
+                "E1514",
+                f"the start cell {start} is a static obstacle",
+                starts[0][1],
+                file=f,
+                help="a cell cannot be both `start` and `obstacle`",
+            )
     if len(static) == len(rows) * width:
-        ck.err("E1515", "the map has no free cell", b.grids[0].sp, file=f,
-               help="mark free cells with '.'")
+        ck.err(
+            "E1515",
+            "the map has no free cell",
+            b.grids[0].sp,
+            file=f,
+            help="mark free cells with '.'",
+        )
     gmap = M.GridMap(
-        name=b.name or "map", rows=len(rows), cols=width, cell_size=cell_size,
+        name=b.name or "map",
+        rows=len(rows),
+        cols=width,
+        cell_size=cell_size,
         static=frozenset(static),
         goals=tuple((g, frozenset(cs)) for g, cs in goals.items()),
-        heights=tuple(heights), stairs=tuple(stairs), forbidden=frozenset(forbidden),
-        start=start, span=ck.span(b.sp, f))
+        heights=tuple(heights),
+        stairs=tuple(stairs),
+        forbidden=frozenset(forbidden),
+        start=start,
+        span=ck.span(b.sp, f),
+    )
     return gmap, [t for t, _ in rows]
 
 
@@ -319,8 +449,14 @@ def _map_attr(vals, at: A.LegendAttr):
             raise _Bad(v[0].sp, f"nothing after `{n}`")
         return (n, None)
     if len(v) != 1:
-        raise _Bad(at.sp, {"goal": "a goal name", "stairs": "a direction N, E, S or W",
-                           "height": "a height in metres"}[n])
+        raise _Bad(
+            at.sp,
+            {
+                "goal": "a goal name",
+                "stairs": "a direction N, E, S or W",
+                "height": "a height in metres",
+            }[n],
+        )
     if n == "goal":
         return (n, vals.name(v[0]))
     if n == "stairs":
@@ -332,6 +468,7 @@ def _map_attr(vals, at: A.LegendAttr):
 
 
 # ----------------------------------------------------------------------------- regions
+
 
 def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
     st = _settings(ck, vals, b, f, "regions")
@@ -356,8 +493,13 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
     for entries in b.legends:
         for en in entries:
             if en.char in legend:
-                ck.err("E1503", f"the symbol '{en.char}' is defined twice in the legend",
-                       en.char_sp, file=f, help="each symbol names one region")
+                ck.err(
+                    "E1503",
+                    f"the symbol '{en.char}' is defined twice in the legend",
+                    en.char_sp,
+                    file=f,
+                    help="each symbol names one region",
+                )
                 continue
             rnames = []
             for at in en.attrs:
@@ -370,8 +512,13 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
                 elif not at.values:
                     rnames.append(at.name)
                 else:
-                    ck.err("E1504", "a region legend entry is `'a' NAME;` (or `'a' region NAME;`)",
-                           at.sp, file=f, help="e.g. `legend { 'a' left; 'b' right; }`")
+                    ck.err(
+                        "E1504",
+                        "a region legend entry is `'a' NAME;` (or `'a' region NAME;`)",
+                        at.sp,
+                        file=f,
+                        help="e.g. `legend { 'a' left; 'b' right; }`",
+                    )
             legend[en.char] = rnames
     legend.setdefault("#", ["#"])
     legend.setdefault(".", [])
@@ -379,10 +526,15 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
         rows = b.grids[0].rows
         if len(rows) != gmap.rows or any(len(t) != gmap.cols for t, _ in rows):
             bad = next(((t, sp) for t, sp in rows if len(t) != gmap.cols), None)
-            ck.err("E1509", f"the regions grid is {len(rows)} x "
-                            f"{len(rows[0][0]) if rows else 0}, the map is "
-                            f"{gmap.rows} x {gmap.cols}", bad[1] if bad else b.grids[0].sp,
-                   file=f, help="the overlay must have the map's rows and columns exactly")
+            ck.err(
+                "E1509",
+                f"the regions grid is {len(rows)} x "
+                f"{len(rows[0][0]) if rows else 0}, the map is "
+                f"{gmap.rows} x {gmap.cols}",
+                bad[1] if bad else b.grids[0].sp,
+                file=f,
+                help="the overlay must have the map's rows and columns exactly",
+            )
             return None
         unknown = {}
         for r, (text, sp) in enumerate(rows):
@@ -397,22 +549,35 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
                     if nm == "#":
                         if (r, c) not in gmap.static:
                             reported.add((r, c))
-                            ck.err("E1513", f"cell {(r, c)} is '#' in the regions overlay but "
-                                            "free in the map", csp, file=f,
-                                   help="'#' in the overlay marks the map's static obstacles")
+                            ck.err(
+                                "E1513",
+                                f"cell {(r, c)} is '#' in the regions overlay but free in the map",
+                                csp,
+                                file=f,
+                                help="'#' in the overlay marks the map's static obstacles",
+                            )
                         continue
                     if (r, c) in gmap.static:
                         reported.add((r, c))
-                        ck.err("E1513", f"cell {(r, c)} is a static obstacle in the map but in "
-                                        f"region `{nm}` in the regions overlay", csp, file=f,
-                               help="regions cover free cells only: write '#' there in the "
-                                    "overlay, or free the cell in the map")
+                        ck.err(
+                            "E1513",
+                            f"cell {(r, c)} is a static obstacle in the map but in "
+                            f"region `{nm}` in the regions overlay",
+                            csp,
+                            file=f,
+                            help="regions cover free cells only: write '#' there in the "
+                            "overlay, or free the cell in the map",
+                        )
                         continue
                     add(nm, (r, c), csp)
         for ch, sp in unknown.items():
-            ck.err("E1502", f"the symbol '{ch}' is not in the regions legend", sp, file=f,
-                   help=f"add `'{ch}' NAME;` to the regions legend ('.' = no region, "
-                        "'#' = obstacle)")
+            ck.err(
+                "E1502",
+                f"the symbol '{ch}' is not in the regions legend",
+                sp,
+                file=f,
+                help=f"add `'{ch}' NAME;` to the regions legend ('.' = no region, '#' = obstacle)",
+            )
     for s in st.get("rect", []):
         try:
             fl = _flat(s)
@@ -444,28 +609,42 @@ def _regions(ck, vals, b: A.Block, f, gmap: M.GridMap):
         for cell in cs:
             if _check_cell(ck, f, cell, s.sp, gmap, "the cell"):
                 if cell in gmap.static:
-                    ck.err("E1513", f"cell {cell} of region `{name}` is a static obstacle", s.sp,
-                           file=f, help="regions cover free cells only")
+                    ck.err(
+                        "E1513",
+                        f"cell {cell} of region `{name}` is a static obstacle",
+                        s.sp,
+                        file=f,
+                        help="regions cover free cells only",
+                    )
                 else:
                     add(name, cell, s.sp)
     for cell, a, bname, sp in overlaps[:5]:
-        ck.err("E1507", f"belief regions `{a}` and `{bname}` overlap at cell {cell}", sp, file=f,
-               help="belief regions partition the free cells: each cell belongs to exactly one "
-                    "region")
+        ck.err(
+            "E1507",
+            f"belief regions `{a}` and `{bname}` overlap at cell {cell}",
+            sp,
+            file=f,
+            help="belief regions partition the free cells: each cell belongs to exactly one region",
+        )
     free = [c for c in gmap.free_cells() if c not in owner]
     todo = [c for c in free if c not in reported]
     if todo and not overlaps:
         shown = ", ".join(str(c) for c in todo[:5]) + (", ..." if len(todo) > 5 else "")
-        ck.err("E1508", f"{len(todo)} free cell(s) are in no belief region: {shown}",
-               cell_sp.get(todo[0], b.grids[0].sp if b.grids else b.kind_sp), file=f,
-               help="every free cell of the map must belong to one region; give those cells a "
-                    "region symbol")
+        ck.err(
+            "E1508",
+            f"{len(todo)} free cell(s) are in no belief region: {shown}",
+            cell_sp.get(todo[0], b.grids[0].sp if b.grids else b.kind_sp),
+            file=f,
+            help="every free cell of the map must belong to one region; give those cells a "
+            "region symbol",
+        )
     if overlaps or free:
         return None
     return M.Regions(tuple(names), tuple(frozenset(cells[n]) for n in names), ck.span(b.sp, f))
 
 
 # ----------------------------------------------------------------------------- obstacle, sensor, task, robot
+
 
 def _obstacle(ck, vals, b, f, name, gmap, grid_chars):
     st = _settings(ck, vals, b, f, "obstacle")
@@ -481,8 +660,13 @@ def _obstacle(ck, vals, b, f, name, gmap, grid_chars):
                     c = vals.cell(v)
                     if _check_cell(ck, f, c, v.sp, gmap, "the start cell"):
                         if gmap is not None and c in gmap.static:
-                            ck.err("E1514", f"obstacle `{name}` starts on a static obstacle {c}",
-                                   v.sp, file=f, help="choose a free cell")
+                            ck.err(
+                                "E1514",
+                                f"obstacle `{name}` starts on a static obstacle {c}",
+                                v.sp,
+                                file=f,
+                                help="choose a free cell",
+                            )
                         kw["start"] = c
             elif key == "speed":
                 k = vals.int_(_one(s))
@@ -500,13 +684,21 @@ def _obstacle(ck, vals, b, f, name, gmap, grid_chars):
                     for v in _flat(s2):
                         if v.kind == "char":
                             if grid_chars is not None:
-                                hits = {(r, c) for r, t in enumerate(grid_chars)
-                                        for c, ch in enumerate(t) if ch == v.v}
+                                hits = {
+                                    (r, c)
+                                    for r, t in enumerate(grid_chars)
+                                    for c, ch in enumerate(t)
+                                    if ch == v.v
+                                }
                                 if not hits:
-                                    ck.err("E1502", f"the symbol '{v.v}' does not occur in the "
-                                                    "map", v.sp, file=f,
-                                           help="`forbidden 'x';` names the map cells drawn "
-                                                "with that symbol")
+                                    ck.err(
+                                        "E1502",
+                                        f"the symbol '{v.v}' does not occur in the map",
+                                        v.sp,
+                                        file=f,
+                                        help="`forbidden 'x';` names the map cells drawn "
+                                        "with that symbol",
+                                    )
                                 cs |= hits
                         else:
                             c = vals.cell(v)
@@ -542,8 +734,13 @@ def _sensor(ck, vals, b, f):
             _bad_value(ck, f, s, "sensor", e, key)
     if "range" not in kw:
         if "range" not in st:
-            ck.err("E1516", "the sensor has no `range`", b.kind_sp, file=f,
-                   help="add e.g. `range 2;` (in cells)")
+            ck.err(
+                "E1516",
+                "the sensor has no `range`",
+                b.kind_sp,
+                file=f,
+                help="add e.g. `range 2;` (in cells)",
+            )
         return None
     return M.Sensor(span=ck.span(b.sp, f), **kw)
 
@@ -561,10 +758,18 @@ def _task(ck, vals, b, f, gmap):
                     if gmap is not None and g not in dict(gmap.goals):
                         known = [n for n, _ in gmap.goals]
                         m = difflib.get_close_matches(g, known, n=1, cutoff=0.5)
-                        ck.err("E1511", f"the goal `{g}` is not in the map", v.sp, file=f,
-                               help=(f"did you mean `{m[0]}`? " if m else "")
-                               + ("the map's goals are " + ", ".join(known) if known else
-                                  "mark goal cells in the map legend, e.g. `'A' goal A;`"))
+                        ck.err(
+                            "E1511",
+                            f"the goal `{g}` is not in the map",
+                            v.sp,
+                            file=f,
+                            help=(f"did you mean `{m[0]}`? " if m else "")
+                            + (
+                                "the map's goals are " + ", ".join(known)
+                                if known
+                                else "mark goal cells in the map legend, e.g. `'A' goal A;`"
+                            ),
+                        )
                     goals.append(g)
                 kw["goals"] = tuple(goals)
             elif key == "belief":

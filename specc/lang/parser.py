@@ -10,15 +10,14 @@ Error recovery: the file is first split into top-level items (an item ends at ``
 ``guarantee``). Each item is parsed on its own, so every syntax error is reported, not only the
 first, and a missing ``;`` does not swallow the next statement.
 """
+
 from __future__ import annotations
 
 import re
 from functools import lru_cache
 from importlib import resources
-from typing import Optional
 
 # lark is imported lazily (``_lark``), so modules that only need the AST types stay cheap.
-
 from specc.diagnostics import Diagnostic, Span
 from specc.lang import ast as A
 
@@ -27,12 +26,14 @@ STMT_KWS = frozenset(("spec", "import", "const", "define", "env", "sys", "assume
 BLOCK_KWS = frozenset(("map", "regions", "obstacle", "sensor", "task", "robot", "locomotion"))
 
 _SCAN = re.compile(
-    r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"?|'[^'\n]'|[A-Za-z_][A-Za-z0-9_]*|[;{}]", re.S)
+    r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"?|'[^'\n]'|[A-Za-z_][A-Za-z0-9_]*|[;{}]", re.S
+)
 
 
 @lru_cache(maxsize=1)
 def _lark():
     from lark import Lark
+
     grammar = resources.files("specc.lang").joinpath("spec.lark").read_text(encoding="utf-8")
     kw = dict(parser="lalr", lexer="contextual", maybe_placeholders=True, transformer=_BUILD)
     try:  # lark caches the LALR tables in the temp directory (keyed by grammar and version)
@@ -158,17 +159,23 @@ class _Build:
 
     def clause(self, c):
         kw, label, body, semi = c
-        return A.ClauseDecl(str(kw), str(label) if label is not None else "",
-                            self.tsp(label) if label is not None else None, body,
-                            self.join(kw, semi), self.tsp(kw))
+        return A.ClauseDecl(
+            str(kw),
+            str(label) if label is not None else "",
+            self.tsp(label) if label is not None else None,
+            body,
+            self.join(kw, semi),
+            self.tsp(kw),
+        )
 
     # --- expressions
     def temporal(self, c):
         return A.Ex("temporal", (c[1],), str(c[0]), self.join(c[0], c[1]))
 
     def quant(self, c):
-        return A.Ex("quant", (c[2], c[3]), (str(c[0]), str(c[1]), self.tsp(c[1])),
-                    self.join(c[0], c[3]))
+        return A.Ex(
+            "quant", (c[2], c[3]), (str(c[0]), str(c[1]), self.tsp(c[1])), self.join(c[0], c[3])
+        )
 
     def ite(self, c):
         return A.Ex("ite", (c[1], c[2], c[3]), None, self.join(c[0], c[3]))
@@ -201,8 +208,7 @@ class _Build:
         return A.Ex("cmp", (c[0], c[2]), op, self.join(c[0], c[2]))
 
     def sum(self, c):
-        return A.Ex("arith", tuple(c[0::2]), tuple(str(t) for t in c[1::2]),
-                    self.join(c[0], c[-1]))
+        return A.Ex("arith", tuple(c[0::2]), tuple(str(t) for t in c[1::2]), self.join(c[0], c[-1]))
 
     def product(self, c):
         return A.Ex("arith", tuple(c), ("*",) * (len(c) - 1), self.join(c[0], c[-1]))
@@ -243,8 +249,13 @@ class _Build:
 
     def block(self, c):
         kw, name, _lb = c[0], c[1], c[2]
-        b = A.Block(str(kw), self.tsp(kw), str(name) if name is not None else "",
-                    self.tsp(name) if name is not None else None, sp=self.join(kw, c[-1]))
+        b = A.Block(
+            str(kw),
+            self.tsp(kw),
+            str(name) if name is not None else "",
+            self.tsp(name) if name is not None else None,
+            sp=self.join(kw, c[-1]),
+        )
         for it in c[3:-1]:
             if isinstance(it, A.Setting):
                 b.settings.append(it)
@@ -322,14 +333,49 @@ _BUILD = _Build()
 # ------------------------------------------------------------------------- syntax errors in words
 
 _WORDS = {
-    "NAME": "a name", "INT": "an integer", "FLOAT": "a number", "STRING": 'a quoted row like "..#.."',
-    "CHAR": "a symbol in single quotes like '#'", "SEMI": "`;`", "$END": "the end of the file",
-    "CMPOP": "a comparison (`==`, `!=`, `<`, `<=`, `>`, `>=`)", "PRIME": "`'`",
+    "NAME": "a name",
+    "INT": "an integer",
+    "FLOAT": "a number",
+    "STRING": 'a quoted row like "..#.."',
+    "CHAR": "a symbol in single quotes like '#'",
+    "SEMI": "`;`",
+    "$END": "the end of the file",
+    "CMPOP": "a comparison (`==`, `!=`, `<`, `<=`, `>`, `>=`)",
+    "PRIME": "`'`",
 }
-_EXPR_START = {"NAME", "INT", "LPAR", "BANG", "MINUS", "TRUE", "FALSE", "NEXT", "ALWAYS",
-               "EVENTUALLY", "INITIALLY", "FORALL", "EXISTS", "IF"}
-_ITEM_START = {"SPEC", "IMPORT", "CONST", "DEFINE", "ENV", "SYS", "ASSUME", "GUARANTEE", "MAP",
-               "REGIONS", "OBSTACLE", "SENSOR", "TASK", "ROBOT", "LOCOMOTION"}
+_EXPR_START = {
+    "NAME",
+    "INT",
+    "LPAR",
+    "BANG",
+    "MINUS",
+    "TRUE",
+    "FALSE",
+    "NEXT",
+    "ALWAYS",
+    "EVENTUALLY",
+    "INITIALLY",
+    "FORALL",
+    "EXISTS",
+    "IF",
+}
+_ITEM_START = {
+    "SPEC",
+    "IMPORT",
+    "CONST",
+    "DEFINE",
+    "ENV",
+    "SYS",
+    "ASSUME",
+    "GUARANTEE",
+    "MAP",
+    "REGIONS",
+    "OBSTACLE",
+    "SENSOR",
+    "TASK",
+    "ROBOT",
+    "LOCOMOTION",
+}
 
 
 @lru_cache(maxsize=1)
@@ -356,8 +402,9 @@ def expected_words(expected) -> list[str]:
     if exp == {"NAME", "OBSTACLE"}:
         return ["a legend attribute such as `free`, `obstacle`, `goal A` or `height 0.1`"]
     if {"NAME", "INT", "FLOAT", "LSQB"} <= exp:
-        words.append("a value (a number, a name, a cell `(row, col)`, a range `lo..hi` or a "
-                     "list `[...]`)")
+        words.append(
+            "a value (a number, a name, a cell `(row, col)`, a range `lo..hi` or a list `[...]`)"
+        )
         exp -= {"NAME", "INT", "FLOAT", "LSQB", "LPAR", "MINUS", "CHAR", "STRING"}
     elif {"NAME", "INT", "LPAR"} <= exp:
         words.append("an expression" if "BANG" in exp else "a number or name")
@@ -371,8 +418,10 @@ def expected_words(expected) -> list[str]:
         words.append("an operator")
         exp -= ops
     if len(exp & _ITEM_START) >= 4:
-        words.append("a declaration, clause or block (`env`, `sys`, `const`, `define`, `import`, "
-                     "`assume`, `guarantee`, `map`, ...)")
+        words.append(
+            "a declaration, clause or block (`env`, `sys`, `const`, `define`, `import`, "
+            "`assume`, `guarantee`, `map`, ...)"
+        )
         exp -= _ITEM_START
     rest = sorted(exp, key=lambda n: (n not in ("SEMI", "RBRACE", "RPAR"), _word(n)))
     words.extend(_word(n) for n in rest)
@@ -410,15 +459,40 @@ def _describe(tok) -> str:
 _SIG = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)|\"[^\"\n]*\"|'[^'\n]'|\S", re.S)
 
 
-_KEYWORDS = ("spec", "import", "const", "define", "env", "sys", "assume", "guarantee", "always",
-             "eventually", "initially", "forall", "exists", "next", "bool", "int", "map",
-             "regions", "obstacle", "sensor", "task", "robot", "locomotion", "legend", "grid")
+_KEYWORDS = (
+    "spec",
+    "import",
+    "const",
+    "define",
+    "env",
+    "sys",
+    "assume",
+    "guarantee",
+    "always",
+    "eventually",
+    "initially",
+    "forall",
+    "exists",
+    "next",
+    "bool",
+    "int",
+    "map",
+    "regions",
+    "obstacle",
+    "sensor",
+    "task",
+    "robot",
+    "locomotion",
+    "legend",
+    "grid",
+)
 
 
 def _keyword_hint(chunk: str, rel: int, tok) -> str:
-    """"did you mean `guarantee`?" for a misspelled keyword: the unexpected name itself, or the
+    """ "did you mean `guarantee`?" for a misspelled keyword: the unexpected name itself, or the
     name just before it (`guarantee alway x;` fails at `x`)."""
     import difflib
+
     cands = []
     if tok.type == "NAME":
         cands.append(str(tok))
@@ -446,11 +520,11 @@ _CHAR_HINTS = {
     "#": "comments start with `//` (legend symbols are quoted: '#')",
     ".": "ranges are written `lo..hi`",
     "$": "`$` is SLUGS syntax; write formulas in infix (`a && b`)",
-    "\"": "a string must end on the same line",
+    '"': "a string must end on the same line",
 }
 
 
-def _prev_token_end(text: str, pos: int) -> Optional[int]:
+def _prev_token_end(text: str, pos: int) -> int | None:
     end = None
     for m in _SIG.finditer(text, 0, pos):
         if not m.group().startswith(("//", "/*")):
@@ -497,9 +571,14 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
             continue
         except RecursionError:
             l, c = _pos_to_linecol(text, start)
-            diags.append(Diagnostic(
-                "E1106", "this item is nested too deeply to parse", Span(path, l, c, l, c + 1),
-                help="split the formula with definitions (`define part := ...;`)"))
+            diags.append(
+                Diagnostic(
+                    "E1106",
+                    "this item is nested too deeply to parse",
+                    Span(path, l, c, l, c + 1),
+                    help="split the formula with definitions (`define part := ...;`)",
+                )
+            )
             continue
         src.items.extend(items)
     return src, diags
@@ -513,33 +592,45 @@ def _abs_span(text: str, base: int, rel: int, width: int, path: str) -> Span:
 
 def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagnostic:
     from lark.exceptions import UnexpectedCharacters, UnexpectedToken
+
     first_word = re.match(r"\s*(?://[^\n]*\s*|/\*.*?\*/\s*)*([A-Za-z_]\w*)?", chunk, re.S)
     head = first_word.group(1) if first_word else None
     if isinstance(e, UnexpectedCharacters):
         rel = e.pos_in_stream
         ch = chunk[rel] if rel < len(chunk) else ""
         if ch == '"':
-            return Diagnostic("E1104", "unterminated string: a quoted row must end on the same line",
-                              _abs_span(text, base, rel, len(chunk[rel:].split("\n")[0]), path),
-                              help='close the string with `"` before the end of the line')
+            return Diagnostic(
+                "E1104",
+                "unterminated string: a quoted row must end on the same line",
+                _abs_span(text, base, rel, len(chunk[rel:].split("\n")[0]), path),
+                help='close the string with `"` before the end of the line',
+            )
         if chunk.startswith("/*", rel):
-            return Diagnostic("E1104", "unterminated comment: `/*` without a closing `*/`",
-                              _abs_span(text, base, rel, 2, path),
-                              help="close the comment with `*/`, or use `//` for a line comment")
+            return Diagnostic(
+                "E1104",
+                "unterminated comment: `/*` without a closing `*/`",
+                _abs_span(text, base, rel, 2, path),
+                help="close the comment with `*/`, or use `//` for a line comment",
+            )
         if ch == "'":
             return Diagnostic(
-                "E1102", "a legend symbol is exactly one character in single quotes, like '#'",
+                "E1102",
+                "a legend symbol is exactly one character in single quotes, like '#'",
                 _abs_span(text, base, rel, 1, path),
                 help="write the symbol as 'X' (one character); outside legends `'` marks the next "
-                     "value of a variable, as in `pos'`")
+                "value of a variable, as in `pos'`",
+            )
         shown = f"'{ch}'" if ch == "`" else f"`{ch}`"
-        two = chunk[rel:rel + 2]
+        two = chunk[rel : rel + 2]
         hint = _CHAR_HINTS.get(two) or _CHAR_HINTS.get(ch)
         return Diagnostic(
-            "E1102", f"unexpected character {shown}",
+            "E1102",
+            f"unexpected character {shown}",
             _abs_span(text, base, rel, 1, path),
-            help=hint or "this character is not part of the .spec language here; see "
-                         "`specc explain E1102` for the operators and symbols it has")
+            help=hint
+            or "this character is not part of the .spec language here; see "
+            "`specc explain E1102` for the operators and symbols it has",
+        )
     assert isinstance(e, UnexpectedToken)
     tok = e.token
     expected = set(e.expected or ())
@@ -555,38 +646,51 @@ def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagno
         if "SEMI" in expected:
             pend = _prev_token_end(chunk, len(chunk))
             if pend is not None:
-                return Diagnostic("E1105", "missing `;` at the end of the statement",
-                                  _abs_span(text, base, pend - 1, 1, path),
-                                  help="every declaration and clause ends with `;` (a new line "
-                                       "does not end a statement)")
+                return Diagnostic(
+                    "E1105",
+                    "missing `;` at the end of the statement",
+                    _abs_span(text, base, pend - 1, 1, path),
+                    help="every declaration and clause ends with `;` (a new line "
+                    "does not end a statement)",
+                )
         if "RBRACE" in expected and head in BLOCK_KWS:
             m = re.search(r"\b" + head + r"\b", chunk)
             hs = m.start() if m else 0
-            return Diagnostic("E1103", f"the `{head}` block is not closed: expected `}}`",
-                              _abs_span(text, base, hs, len(head), path),
-                              help="add `}` at the end of the block; every `{` needs a `}`")
-        return Diagnostic("E1103", f"unexpected end of file: expected {_join_words(words)}",
-                          _abs_span(text, base, max(rel - 1, 0), 1, path),
-                          help="the last item is incomplete; every declaration and clause ends "
-                               "with `;`")
+            return Diagnostic(
+                "E1103",
+                f"the `{head}` block is not closed: expected `}}`",
+                _abs_span(text, base, hs, len(head), path),
+                help="add `}` at the end of the block; every `{` needs a `}`",
+            )
+        return Diagnostic(
+            "E1103",
+            f"unexpected end of file: expected {_join_words(words)}",
+            _abs_span(text, base, max(rel - 1, 0), 1, path),
+            help="the last item is incomplete; every declaration and clause ends with `;`",
+        )
     rel = tok.start_pos
     if "SEMI" in expected:
         pend = _prev_token_end(chunk, rel)
         if pend is not None and "\n" in chunk[pend:rel]:
-            return Diagnostic("E1105", "missing `;` at the end of the statement",
-                              _abs_span(text, base, pend - 1, 1, path),
-                              help="every declaration and clause ends with `;` (a new line does "
-                                   "not end a statement)")
+            return Diagnostic(
+                "E1105",
+                "missing `;` at the end of the statement",
+                _abs_span(text, base, pend - 1, 1, path),
+                help="every declaration and clause ends with `;` (a new line does "
+                "not end a statement)",
+            )
     found = _describe(tok)
     help_ = "see the syntax reference (specc/lang/REFERENCE.md) for the form of each item"
     if tok.type in ("NAME",) and str(tok) in ("and", "or", "not", "implies"):
         help_ = "write `&&` for and, `||` for or, `!` for not and `->` for implies"
     elif tok.type == "NAME" and str(tok) in ("G", "F", "X", "U", "W", "GF", "FG"):
-        help_ = ("LTL operators are words here: `always` (G), `always eventually` (G F), "
-                 "`next(...)` or `x'` (X); `U` and `W` are outside GR(1)")
-    elif str(tok) in ("[", "<") and chunk[rel:rel + 2] in ("[]", "<>"):
+        help_ = (
+            "LTL operators are words here: `always` (G), `always eventually` (G F), "
+            "`next(...)` or `x'` (X); `U` and `W` are outside GR(1)"
+        )
+    elif str(tok) in ("[", "<") and chunk[rel : rel + 2] in ("[]", "<>"):
         help_ = "write `always` for `[]` and `eventually` for `<>`"
-    elif chunk[rel:rel + 2] == "=>" or (str(tok).startswith(">") and chunk[rel - 1:rel] == "="):
+    elif chunk[rel : rel + 2] == "=>" or (str(tok).startswith(">") and chunk[rel - 1 : rel] == "="):
         help_ = "implication is `->` (and equivalence `<->`)"
     elif tok.type == "CMPOP" and str(tok) == "=" and "EQUAL" not in expected:
         help_ = "`=` compares values here; check the operators around it"
@@ -595,5 +699,9 @@ def _syntax_diagnostic(e, text: str, base: int, chunk: str, path: str) -> Diagno
     hint = _keyword_hint(chunk, rel, tok)
     if hint:
         help_ = hint
-    return Diagnostic("E1101", f"syntax error: expected {_join_words(words)}, found {found}",
-                      _abs_span(text, base, rel, max(1, len(str(tok))), path), help=help_)
+    return Diagnostic(
+        "E1101",
+        f"syntax error: expected {_join_words(words)}, found {found}",
+        _abs_span(text, base, rel, max(1, len(str(tok))), path),
+        help=help_,
+    )

@@ -42,6 +42,7 @@ and no U-turn game (``u_turn`` is False in their ``meta``).
 Game naming: ``<name>_action_<k>`` with ``k`` the index of the key in :func:`game_keys` order;
 each game's ``meta`` has ``turn``, ``exit``, ``dz_exit``.
 """
+
 from __future__ import annotations
 
 from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
@@ -140,11 +141,24 @@ _CONTRACTS: dict = {}  # in-process memo: the contract is a pure function of the
 
 
 def _contract_key(model, dzs, turns):
-    rules = tuple(sorted((r.stance or "", r.turn, tuple(sorted(r.steps))) for r in model.turn_rules))
+    rules = tuple(
+        sorted((r.stance or "", r.turn, tuple(sorted(r.steps))) for r in model.turn_rules)
+    )
     viable = tuple(sorted((i, tuple(sorted(js))) for i, js in model.viable.items()))
-    return (model.N, round(model.cell_size, 9), model.H, model.step_lengths, model.turn_units,
-            model.heights, round(model.b_safety, 9), model.cross_units, rules, viable,
-            tuple(sorted(round(z, 6) for z in dzs)), tuple(turns))
+    return (
+        model.N,
+        round(model.cell_size, 9),
+        model.H,
+        model.step_lengths,
+        model.turn_units,
+        model.heights,
+        round(model.b_safety, 9),
+        model.cross_units,
+        rules,
+        viable,
+        tuple(sorted(round(z, 6) for z in dzs)),
+        tuple(turns),
+    )
 
 
 def game_keys(domain: DomainSpec, model: FineModel, u_turn: bool = True) -> list:
@@ -156,7 +170,7 @@ def game_keys(domain: DomainSpec, model: FineModel, u_turn: bool = True) -> list
     dzs = {0.0}
     mp = domain.map
     if mp is not None:
-        for (r, c) in mp.free_cells():
+        for r, c in mp.free_cells():
             for dr, dc in DELTAS.values():
                 nb = (r + dr, c + dc)
                 if mp.in_bounds(nb) and nb not in mp.static:
@@ -195,19 +209,31 @@ def action_games(domain: DomainSpec, name: str) -> list:
     if not E:
         E3, _ = entry_contract(model, dzs, turns=CONTRACT_TURNS)
         if E3 and domain.map is not None:
-            raise SpeccError(Diagnostic(
-                "L0107", "no entry state of a coarse cell lets the robot turn back (leave "
-                "through the side it entered) safely with this locomotion model, and the "
-                "navigation game may ask for that", loco.span,
-                help="use larger cells or more fine cells, a smaller b_safety, or shorter step "
-                     "lengths"), exit_code=1)
+            raise SpeccError(
+                Diagnostic(
+                    "L0107",
+                    "no entry state of a coarse cell lets the robot turn back (leave "
+                    "through the side it entered) safely with this locomotion model, and the "
+                    "navigation game may ask for that",
+                    loco.span,
+                    help="use larger cells or more fine cells, a smaller b_safety, or shorter step "
+                    "lengths",
+                ),
+                exit_code=1,
+            )
         E = E3
         keys = game_keys(domain, model, u_turn=False)
     if not E:
-        raise SpeccError(Diagnostic(
-            "L0106", "no entry state of a coarse cell lets the robot complete every move "
-            "(straight, left, right) safely with this locomotion model", loco.span,
-            help="use larger cells, a smaller b_safety, or shorter step lengths"), exit_code=1)
+        raise SpeccError(
+            Diagnostic(
+                "L0106",
+                "no entry state of a coarse cell lets the robot complete every move "
+                "(straight, left, right) safely with this locomotion model",
+                loco.span,
+                help="use larger cells, a smaller b_safety, or shorter step lengths",
+            ),
+            exit_code=1,
+        )
     u_turn = any(t == "back" for t, _ in keys)
     games = []
     for k, (turn, dz) in enumerate(keys):

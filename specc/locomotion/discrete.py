@@ -39,6 +39,7 @@ within this game) and the exit cell (the navigation game guarantees it is free w
 the move). The waypoint must stay in safe cells of C, or cross into the exit cell; it never
 crosses into any other neighbour.
 """
+
 from __future__ import annotations
 
 import math
@@ -148,8 +149,10 @@ class FineModel:
 
     def region(self, fx: int, fy: int):
         """The coarse cell offset (drow, dcol) in {-1,0,1}^2 that contains the fine cell."""
-        return (fy // self.N if fy >= 0 else -1 if fy >= -self.N else -2,
-                fx // self.N if fx >= 0 else -1 if fx >= -self.N else -2)
+        return (
+            fy // self.N if fy >= 0 else -1 if fy >= -self.N else -2,
+            fx // self.N if fx >= 0 else -1 if fx >= -self.N else -2,
+        )
 
     def dist_to_cell(self, fx: int, fy: int, off) -> float:
         """Euclidean distance (m) from the centre of (fx, fy) to the coarse cell at ``off``."""
@@ -163,15 +166,21 @@ class FineModel:
     def obstacle_cells(self, exit_side: str):
         """Neighbour offsets that may hold obstacles for a game with this exit side."""
         keep = {SIDES[ENTRY], SIDES[exit_side]}
-        return [(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)
-                if (dr, dc) != (0, 0) and (dr, dc) not in keep]
+        return [
+            (dr, dc)
+            for dr in (-1, 0, 1)
+            for dc in (-1, 0, 1)
+            if (dr, dc) != (0, 0) and (dr, dc) not in keep
+        ]
 
     def safe(self, fx: int, fy: int, exit_side: str) -> bool:
         key = (fx, fy, exit_side)
         cache = self.__dict__.setdefault("_safe_cache", {})
         if key not in cache:
-            cache[key] = all(self.dist_to_cell(fx, fy, o) >= self.b_safety - EPS
-                             for o in self.obstacle_cells(exit_side))
+            cache[key] = all(
+                self.dist_to_cell(fx, fy, o) >= self.b_safety - EPS
+                for o in self.obstacle_cells(exit_side)
+            )
         return cache[key]
 
     def in_goal_region(self, fx: int, fy: int, exit_side: str) -> bool:
@@ -205,8 +214,9 @@ class FineModel:
 
     def entry_states(self) -> frozenset:
         if self.entry_set is None:
-            self.entry_set = frozenset((x, y, k) for x, y in self.entry_cells()
-                                       for k in self.entry_headings())
+            self.entry_set = frozenset(
+                (x, y, k) for x, y in self.entry_cells() for k in self.entry_headings()
+            )
         return self.entry_set
 
     def hand_over(self, exit_side: str, fx: int, fy: int, h: int):
@@ -223,8 +233,11 @@ class FineModel:
     def crossing_ok(self, fx: int, fy: int, h: int, exit_side: str) -> bool:
         """The waypoint may enter the exit cell at (fx, fy) with heading h: the next game can
         start there (its image is in the entry set)."""
-        return (self.in_goal_region(fx, fy, exit_side) and self.heading_ok(h, exit_side)
-                and self.hand_over(exit_side, fx, fy, h) in self.entry_states())
+        return (
+            self.in_goal_region(fx, fy, exit_side)
+            and self.heading_ok(h, exit_side)
+            and self.hand_over(exit_side, fx, fy, h) in self.entry_states()
+        )
 
     def entry_headings(self):
         return [k for k in range(self.H) if self.heading_ok(k, "N")]

@@ -5,6 +5,7 @@ lists the model's derived limits, then every ruled-out action with the theorem t
 then the fine abstraction the action games use. An infeasible model is explained, not rejected
 (the same model makes ``specc compile`` fail with the ROM's diagnostic).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -29,13 +30,20 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     info = rom_analysis(loco, strict=False)
     lim = info["limit"]
     out = [f"{name}: locomotion constraints from the reduced-order model"]
-    out.append(f"  omega = sqrt(g / h_apex) = {lim.omega:.4f} rad/s (h_apex {loco.h_apex:g} m, "
-               f"g {loco.g:g} m/s^2)")
-    out.append(f"  maximal heading change: {lim.degrees:.2f} deg, decided by the {lim.bound} bound "
-               f"of Theorem IV.2 ({lim.explanation()})")
+    out.append(
+        f"  omega = sqrt(g / h_apex) = {lim.omega:.4f} rad/s (h_apex {loco.h_apex:g} m, "
+        f"g {loco.g:g} m/s^2)"
+    )
+    out.append(
+        f"  maximal heading change: {lim.degrees:.2f} deg, decided by the {lim.bound} bound "
+        f"of Theorem IV.2 ({lim.explanation()})"
+    )
     s90 = info["steps_per_90"]
-    out.append("  steps per 90-degree turn: " + (str(s90) if s90 else "none (no admissible turn)")
-               + f" (heading changes {_fmt(loco.heading_changes)} deg)")
+    out.append(
+        "  steps per 90-degree turn: "
+        + (str(s90) if s90 else "none (no admissible turn)")
+        + f" (heading changes {_fmt(loco.heading_changes)} deg)"
+    )
     ruled = info["ruled_out"]
     out.append("")
     if ruled:
@@ -50,29 +58,40 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     ok_pairs = sum(1 for v in info["transitions"].values() if v)
     out.append(f"viable step-length transitions: {ok_pairs} of {len(info['transitions'])}")
     for r in info["library"]:
-        out.append(f"  turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot "
-                   f"({r.case}): step lengths {_fmt(r.step_lengths)} m")
-    out.append("step heights (no ROM restriction in this model): "
-               f"{_fmt(loco.step_heights)} m")
+        out.append(
+            f"  turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot "
+            f"({r.case}): step lengths {_fmt(r.step_lengths)} m"
+        )
+    out.append(f"step heights (no ROM restriction in this model): {_fmt(loco.step_heights)} m")
     out.append("")
     try:
         m = build_model(loco, cell_size, strict=False)
     except SpeccError as e:
-        out.append("fine abstraction: not buildable: " + "; ".join(d.message for d in e.diagnostics))
+        out.append(
+            "fine abstraction: not buildable: " + "; ".join(d.message for d in e.diagnostics)
+        )
         return "\n".join(out) + "\n"
     L = m.cell_size
     src = "map" if cell_size is not None else f"no map: the paper's {PAPER_CELL_SIZE:g} m"
-    out.append(f"fine abstraction: {m.N} x {m.N} fine cells of {m.c:.4f} m per {L:g} m coarse cell "
-               f"({src}); {m.H} headings of {m.g_deg:g} deg; waypoint domain "
-               f"{m.lo}..{m.hi} (one step reaches {m.margin} cells)")
+    out.append(
+        f"fine abstraction: {m.N} x {m.N} fine cells of {m.c:.4f} m per {L:g} m coarse cell "
+        f"({src}); {m.H} headings of {m.g_deg:g} deg; waypoint domain "
+        f"{m.lo}..{m.hi} (one step reaches {m.margin} cells)"
+    )
     band = [x for x in range(m.N) if m.safe(x, m.N // 2, "N")]
-    out.append(f"  b_safety {m.b_safety:g} m keeps the waypoint in columns {band[0]}..{band[-1]} "
-               f"of a straight move ({len(band)} of {m.N})")
-    out.append("  perturbations (environment): forward/backward one fine cell on every step; a "
-               "lateral shift of one fine cell on the first straight step after a turn")
-    out.append("  action games: one per relative move (straight, left, right, back: a U-turn "
-               "leaving through the entry side) and exit height change; without a map, no "
-               "U-turn game when no entry state allows one (with a map: L0107)")
+    out.append(
+        f"  b_safety {m.b_safety:g} m keeps the waypoint in columns {band[0]}..{band[-1]} "
+        f"of a straight move ({len(band)} of {m.N})"
+    )
+    out.append(
+        "  perturbations (environment): forward/backward one fine cell on every step; a "
+        "lateral shift of one fine cell on the first straight step after a turn"
+    )
+    out.append(
+        "  action games: one per relative move (straight, left, right, back: a U-turn "
+        "leaving through the entry side) and exit height change; without a map, no "
+        "U-turn game when no entry state allows one (with a map: L0107)"
+    )
     out.append("  step table (fine cells per step along headings 0 and 1):")
     for i, d in enumerate(m.step_lengths):
         out.append(f"    {m.step_names[i]} = {d:g} m: {m.nominal[(0, i)]}, {m.nominal[(1, i)]}")

@@ -12,12 +12,13 @@ turn index) chosen at that state. ``last_d`` only matters initially (the first a
 viable successor of it) and is handled by :meth:`initial_actions`; afterwards it equals ``d`` of
 the previous state.
 """
+
 from __future__ import annotations
 
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 
-from specc.locomotion.discrete import LAT, TND, TURNS, SIDES, FineModel
+from specc.locomotion.discrete import LAT, SIDES, TND, TURNS, FineModel
 
 UNREACHED = np.iinfo(np.int32).max
 
@@ -48,7 +49,7 @@ class ExplicitGame:
         rule = np.ones((2, self.U, self.nd), bool)
         for r in m.turn_rules:
             ui = self.units.index(r.turn)
-            for s in ((0, 1) if r.stance is None else (("left", "right").index(r.stance),)):
+            for s in (0, 1) if r.stance is None else (("left", "right").index(r.stance),):
                 mask = np.zeros(self.nd, bool)
                 mask[list(r.steps)] = True
                 rule[s, ui] &= mask
@@ -78,9 +79,11 @@ class ExplicitGame:
                 k2 = (k + u) % H
                 for di in range(self.nd):
                     vals = {m.displacement(k2, di, t, l)[comp] for t in TND for l in LAT}
+
                     def crosses(a):
                         p = coords + a
                         return (p < 0) if (dr == -1 or dc == -1) else (p >= m.N)
+
                     cs = np.array([crosses(a) for a in vals])  # [outcome, coord]
                     bad = cs.any(0) & ~cs.all(0)
                     if comp == 1:
@@ -120,8 +123,11 @@ class ExplicitGame:
         # M[h, st, 1, d, u, fy, fx]: the action (d, u) is allowed by the turning library and
         # the height rule there
         M = np.ascontiguousarray(
-            (self.rule.transpose(0, 2, 1)[None, :, :, :, None, None]
-             & self.amb.transpose(2, 4, 3, 0, 1)[:, None])[:, :, None])
+            (
+                self.rule.transpose(0, 2, 1)[None, :, :, :, None, None]
+                & self.amb.transpose(2, 4, 3, 0, 1)[:, None]
+            )[:, :, None]
+        )
         succ = [np.nonzero(self.V[d])[0].tolist() for d in range(nd)]
         pad = m.margin + 2
         Qp = np.zeros((H, 2, U, nd, W + 2 * pad, W + 2 * pad), bool)
@@ -130,8 +136,11 @@ class ExplicitGame:
         for after_turn in (False, True):
             if after_turn and (u0 is None or not lt_turning.any()):
                 continue
-            keys = ([(h, ui, di) for h in range(H) for ui in range(U) for di in range(nd)]
-                    if not after_turn else [(h, u0, di) for h in range(H) for di in range(nd)])
+            keys = (
+                [(h, ui, di) for h in range(H) for ui in range(U) for di in range(nd)]
+                if not after_turn
+                else [(h, u0, di) for h in range(H) for di in range(nd)]
+            )
             outs = m.outcomes(after_turn)
             idx = [[], [], [], [], []]  # h', lt' = ui, d, window row, window column
             for h, ui, di in keys:
@@ -150,7 +159,7 @@ class ExplicitGame:
             for ui in range(1, U):
                 R |= win[:, :, :, :, ui] & M[:, :, :, :, ui]
             # Q[h, st, lt, d] = entering, or allowed and some viable next step d' wins
-            inner = Qp[:, :, :, :, pad:pad + W, pad:pad + W]
+            inner = Qp[:, :, :, :, pad : pad + W, pad : pad + W]
             for d in range(nd):
                 acc = np.zeros((H, 2, U, W, W), bool)
                 for d2 in succ[d]:
@@ -215,10 +224,14 @@ class ExplicitGame:
         """Entry (fx, fy, h) with some (stance, last turn, last step) that is not winning."""
         m = self.m
         off = m.margin
-        ok_init = (self.rule.transpose(0, 2, 1)[:, None, :, :])  # [st, 1, d, u]
+        ok_init = self.rule.transpose(0, 2, 1)[:, None, :, :]  # [st, 1, d, u]
         bad = set()
         for fx, fy, h in m.entry_states():
-            w = self.win[fy + off, fx + off, h] & ok_init & self.amb[fy + off, fx + off, h].T[None, None]
+            w = (
+                self.win[fy + off, fx + off, h]
+                & ok_init
+                & self.amb[fy + off, fx + off, h].T[None, None]
+            )
             R = w.any(axis=-1)  # [st, lt, d]
             # for every last step ld: some viable d
             good = (R[:, :, None, :] & self.V[None, None, :, :]).any(axis=-1)  # [st, lt, ld]

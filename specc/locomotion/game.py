@@ -33,11 +33,26 @@ waypoint update one clause per heading and axis, grouping the (step length, tnd,
 by the table's displacement: ``h' = k -> AND_a (selectors with displacement a -> fx' = fx + a)``.
 Regions (safe cells, exit crossings, entry band) are per-row interval tests.
 """
+
 from __future__ import annotations
 
 from specc.ir import (
-    And, Arith, Clause, Cmp, Const, EnumType, Game, Implies, IntType, Not, Or, Owner, Var,
-    Variable, conj, disj,
+    And,
+    Arith,
+    Clause,
+    Cmp,
+    Const,
+    EnumType,
+    Game,
+    Implies,
+    IntType,
+    Not,
+    Or,
+    Owner,
+    Var,
+    Variable,
+    conj,
+    disj,
 )
 from specc.locomotion.discrete import LAT, SIDES, TND, TURNS, FineModel, intervals
 
@@ -62,8 +77,14 @@ def _region(model: FineModel, rows: dict, primed: bool):
             if lo == hi:
                 spans.append(_eq("fx", lo, primed))
             else:
-                spans.append(And((Cmp(">=", Var("fx", primed), Const(lo)),
-                                  Cmp("<=", Var("fx", primed), Const(hi)))))
+                spans.append(
+                    And(
+                        (
+                            Cmp(">=", Var("fx", primed), Const(lo)),
+                            Cmp("<=", Var("fx", primed), Const(hi)),
+                        )
+                    )
+                )
         terms.append(And((_eq("fy", fy, primed), disj(spans))))
     return disj(terms)
 
@@ -73,9 +94,12 @@ def _states(model, triples, primed):
     byh: dict = {}
     for x, y, k in triples:
         byh.setdefault(k, {}).setdefault(y, []).append(x)
-    return disj(And((_eq("h", k, primed), _region(model, {y: sorted(xs) for y, xs in rows.items()},
-                                                  primed)))
-                for k, rows in sorted(byh.items()))
+    return disj(
+        And(
+            (_eq("h", k, primed), _region(model, {y: sorted(xs) for y, xs in rows.items()}, primed))
+        )
+        for k, rows in sorted(byh.items())
+    )
 
 
 def _c(expr, label):
@@ -117,10 +141,16 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
 
     goal_rows = model.rows_allowed(ex, lambda x, y: model.in_goal_region(x, y, ex))
     inside_rows = model.rows_allowed(
-        ex, lambda x, y: model.region(x, y) == (0, 0) and model.safe(x, y, ex))
+        ex, lambda x, y: model.region(x, y) == (0, 0) and model.safe(x, y, ex)
+    )
     entry = model.entry_states()
-    cross = {(x, y, k) for y, xs in goal_rows.items() for x in xs for k in range(H)
-             if model.crossing_ok(x, y, k, ex)}
+    cross = {
+        (x, y, k)
+        for y, xs in goal_rows.items()
+        for x in xs
+        for k in range(H)
+        if model.crossing_ok(x, y, k, ex)
+    }
 
     def goal(p):
         return _region(model, goal_rows, p)
@@ -129,8 +159,10 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
     env_init = [
         _c(_eq("tnd", 0), "start: nominal"),
         _c(_eq("lat", 0), "start: no lateral shift"),
-        _c(_states(model, entry, False),
-           "start: waypoint in the entry band, heading into the cell (the entry contract)"),
+        _c(
+            _states(model, entry, False),
+            "start: waypoint in the entry band, heading into the cell (the entry contract)",
+        ),
     ]
     if len(units) < umax - umin + 1:
         env_init.append(_c(_in("last_turn", units), "start: last turn is an allowed one"))
@@ -140,20 +172,35 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
         _c(Cmp("!=", Var("st", True), Var("st")), "stance foot alternates"),
         _c(Cmp("==", Var("last_d", True), Var("d")), "last_d records the executed step"),
         _c(Cmp("==", Var("last_turn", True), Var("dth")), "last_turn records the executed turn"),
-        _c(Implies(g0, conj((Cmp("==", Var("fx", True), Var("fx")),
-                              Cmp("==", Var("fy", True), Var("fy")),
-                              Cmp("==", Var("h", True), Var("h")),
-                              _eq("tnd", 0, True), _eq("lat", 0, True)))),
-           "exit cell reached: the game is over (absorbing)"),
-        _c(Implies(Not(And((_eq("dth", 0), Cmp("!=", Var("last_turn"), Const(0))))),
-                   _eq("lat", 0, True)),
-           "lateral waypoint shift only on the first straight step after a turn"),
+        _c(
+            Implies(
+                g0,
+                conj(
+                    (
+                        Cmp("==", Var("fx", True), Var("fx")),
+                        Cmp("==", Var("fy", True), Var("fy")),
+                        Cmp("==", Var("h", True), Var("h")),
+                        _eq("tnd", 0, True),
+                        _eq("lat", 0, True),
+                    )
+                ),
+            ),
+            "exit cell reached: the game is over (absorbing)",
+        ),
+        _c(
+            Implies(
+                Not(And((_eq("dth", 0), Cmp("!=", Var("last_turn"), Const(0))))),
+                _eq("lat", 0, True),
+            ),
+            "lateral waypoint shift only on the first straight step after a turn",
+        ),
     ]
     heading_terms = []
     for k in range(H):
         for u in units:
-            heading_terms.append(Implies(And((_eq("h", k), _eq("dth", u))),
-                                         _eq("h", (k + u) % H, True)))
+            heading_terms.append(
+                Implies(And((_eq("h", k), _eq("dth", u))), _eq("h", (k + u) % H, True))
+            )
     env.append(_c(Implies(Not(g0), conj(heading_terms)), "heading changes by the executed turn"))
 
     for axis, comp in (("fx", 0), ("fy", 1)):
@@ -167,14 +214,29 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
                         byval.setdefault(a, []).append((di, t, l))
             cases = []
             for a, combos in sorted(byval.items()):
-                sel = disj(And((_eq("d", di), _eq("tnd", TND.index(t), True),
-                                _eq("lat", LAT.index(l), True))) for di, t, l in combos)
-                rhs = (Cmp("==", Var(axis, True), Var(axis)) if a == 0 else
-                       Cmp("==", Var(axis, True), Arith("+", Var(axis), Const(a))))
+                sel = disj(
+                    And(
+                        (
+                            _eq("d", di),
+                            _eq("tnd", TND.index(t), True),
+                            _eq("lat", LAT.index(l), True),
+                        )
+                    )
+                    for di, t, l in combos
+                )
+                rhs = (
+                    Cmp("==", Var(axis, True), Var(axis))
+                    if a == 0
+                    else Cmp("==", Var(axis, True), Arith("+", Var(axis), Const(a)))
+                )
                 cases.append(Implies(sel, rhs))
             per_k.append(Implies(_eq("h", k, True), conj(cases)))
-        env.append(_c(Implies(Not(g0), conj(per_k)),
-                      f"waypoint {axis} moves by the step table (heading, length, tnd, lat)"))
+        env.append(
+            _c(
+                Implies(Not(g0), conj(per_k)),
+                f"waypoint {axis} moves by the step table (heading, length, tnd, lat)",
+            )
+        )
 
     # ---- system --------------------------------------------------------------------------
     def action_rules(p):
@@ -184,15 +246,21 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
         for di in range(nd):
             nxt = model.viable[di]
             if len(nxt) < nd:
-                rules.append(_c(Implies(_eq("last_d", di, p), _in("d", nxt, p)),
-                                f"ROM: step-length transition from {model.step_names[di]}"))
+                rules.append(
+                    _c(
+                        Implies(_eq("last_d", di, p), _in("d", nxt, p)),
+                        f"ROM: step-length transition from {model.step_names[di]}",
+                    )
+                )
         if len(units) < umax - umin + 1:
             rules.append(_c(_in("dth", units, p), "ROM: heading change within the maximum"))
         for r in model.turn_rules:
             cond = [_eq("dth", r.turn, p)]
             if r.stance is not None:
                 cond.append(_eq("st", STANCE.index(r.stance), p))
-            rules.append(_c(Implies(conj(cond), _in("d", r.steps, p)), f"turning library: {r.reason}"))
+            rules.append(
+                _c(Implies(conj(cond), _in("d", r.steps, p)), f"turning library: {r.reason}")
+            )
         # step height from the terrain of the nominal landing cell
         if zex == flat:
             rules.append(_c(_eq("dz", flat, p), "step height: flat terrain"))
@@ -207,18 +275,36 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
                         outs = [model.displacement(k2, di, t, l) for t in TND for l in LAT]
                         sel = conj((_eq("h", k, p), _eq("dth", u, p), _eq("d", di, p)))
                         cross, amb = _crossing(model, side, dx, dy, outs, p)
-                        terms.append(Implies(sel, conj((
-                            Implies(cross, _eq("dz", zex, p)),
-                            Implies(Not(cross), _eq("dz", flat, p)),
-                            Not(amb)))))
-            rules.append(_c(conj(terms), "step height from the terrain of the landing cell; "
-                                         "no step whose outcomes disagree about the height change"))
+                        terms.append(
+                            Implies(
+                                sel,
+                                conj(
+                                    (
+                                        Implies(cross, _eq("dz", zex, p)),
+                                        Implies(Not(cross), _eq("dz", flat, p)),
+                                        Not(amb),
+                                    )
+                                ),
+                            )
+                        )
+            rules.append(
+                _c(
+                    conj(terms),
+                    "step height from the terrain of the landing cell; "
+                    "no step whose outcomes disagree about the height change",
+                )
+            )
         return rules
 
     allowed_next = Or((_region(model, inside_rows, True), _states(model, cross, True)))
-    sys = [_c(allowed_next, f"waypoint keeps b_safety = {model.b_safety:g} m from neighbours that "
-                            f"may hold obstacles; crosses only into the exit cell ({ex}), heading "
-                            f"within {model.cross_units * model.g_deg:g} deg of it")]
+    sys = [
+        _c(
+            allowed_next,
+            f"waypoint keeps b_safety = {model.b_safety:g} m from neighbours that "
+            f"may hold obstacles; crosses only into the exit cell ({ex}), heading "
+            f"within {model.cross_units * model.g_deg:g} deg of it",
+        )
+    ]
     g1 = goal(True)
     for cl in action_rules(True):
         sys.append(_c(Implies(Not(g1), cl.expr), cl.label))
@@ -231,7 +317,7 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
         "exit": ex,
         "dz_exit": dz_exit,
         "frame": "canonical: entered through the south side; fx east, fy south; heading 0 = "
-                 "north, clockwise, units of %g deg" % model.g_deg,
+        f"north, clockwise, units of {model.g_deg:g} deg",
         "fine_cells": model.N,
         "fine_cell_m": model.c,
         "headings": H,
@@ -242,10 +328,17 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
         "b_safety": model.b_safety,
         "margin": model.margin,
     }
-    return Game(name=name, variables=tuple(V), env_init=tuple(env_init),
-                sys_init=tuple(sys_init), env_safety=tuple(env), sys_safety=tuple(sys),
-                env_liveness=(), sys_liveness=(_c(goal(False), f"reach the exit cell ({ex})"),),
-                meta=meta)
+    return Game(
+        name=name,
+        variables=tuple(V),
+        env_init=tuple(env_init),
+        sys_init=tuple(sys_init),
+        env_safety=tuple(env),
+        sys_safety=tuple(sys),
+        env_liveness=(),
+        sys_liveness=(_c(goal(False), f"reach the exit cell ({ex})"),),
+        meta=meta,
+    )
 
 
 def _crossing(model, side, dx, dy, outs, p):
@@ -253,9 +346,9 @@ def _crossing(model, side, dx, dy, outs, p):
     N = model.N
     dr, dc = side
     if dr == -1:
-        comp, test = 1, lambda a: Cmp("<", Var("fy", p), Const(-a))        # fy + a < 0
+        comp, test = 1, lambda a: Cmp("<", Var("fy", p), Const(-a))  # fy + a < 0
     elif dr == 1:
-        comp, test = 1, lambda a: Cmp(">=", Var("fy", p), Const(N - a))    # fy + a >= N
+        comp, test = 1, lambda a: Cmp(">=", Var("fy", p), Const(N - a))  # fy + a >= N
     elif dc == 1:
         comp, test = 0, lambda a: Cmp(">=", Var("fx", p), Const(N - a))
     else:

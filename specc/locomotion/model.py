@@ -7,6 +7,7 @@ turning-sequence library (directional Theorem IV.2 with Corollaries IV.3/IV.4). 
 translates them into indices of the game's enums and records what they rule out (for
 ``specc rom explain``).
 """
+
 from __future__ import annotations
 
 import math
@@ -14,7 +15,14 @@ from dataclasses import replace
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.locomotion.discrete import (
-    LAT, TND, FineModel, TurnRule, heading_granularity, height_name, rhalf, step_name,
+    LAT,
+    TND,
+    FineModel,
+    TurnRule,
+    heading_granularity,
+    height_name,
+    rhalf,
+    step_name,
 )
 
 PAPER_CELL_SIZE = 2.7  # m, Sec. IX-A (10 x 5 grid of 2.7 m cells)
@@ -35,45 +43,65 @@ def rom_analysis(loco, strict: bool = True) -> dict:
 
     if strict:
         rom.check_model(loco)
-    lim = rom.max_heading_change(loco.dy2_d, loco.v_apex_min, loco.v_apex_max,
-                                 h_apex=loco.h_apex, g=loco.g)
+    lim = rom.max_heading_change(
+        loco.dy2_d, loco.v_apex_min, loco.v_apex_max, h_apex=loco.h_apex, g=loco.g
+    )
     ruled = []
     ok_turns = []
     for h in loco.heading_changes:
         if abs(h) > lim.degrees + 1e-9:
-            ruled.append({"action": f"heading change {h:+g} deg",
-                          "reason": f"exceeds the Theorem IV.2 limit {lim.degrees:.2f} deg "
-                                    f"({lim.explanation()})"})
+            ruled.append(
+                {
+                    "action": f"heading change {h:+g} deg",
+                    "reason": f"exceeds the Theorem IV.2 limit {lim.degrees:.2f} deg "
+                    f"({lim.explanation()})",
+                }
+            )
         else:
             ok_turns.append(float(h))
     loco_ok = replace(loco, heading_changes=tuple(ok_turns))
     trans = rom.viable_step_transitions(loco_ok)
     for (dc, dn), ok in sorted(trans.items()):
         if not ok:
-            ruled.append({"action": f"step length {dc:g} m -> {dn:g} m",
-                          "reason": "some apex velocity a straight step of "
-                                    f"{dc:g} m can end with admits no next step of {dn:g} m "
-                                    "(Theorem IV.1 / v_switch <= v_max)"})
+            ruled.append(
+                {
+                    "action": f"step length {dc:g} m -> {dn:g} m",
+                    "reason": "some apex velocity a straight step of "
+                    f"{dc:g} m can end with admits no next step of {dn:g} m "
+                    "(Theorem IV.1 / v_switch <= v_max)",
+                }
+            )
     lib = rom.turning_library(loco_ok) if any(h != 0 for h in ok_turns) else []
     for r in lib:
         bad = [d for d in loco.step_lengths if float(d) not in r.step_lengths]
         for d in bad:
-            ruled.append({"action": f"turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} "
-                                    f"stance foot with step length {d:g} m",
-                          "reason": f"{r.case}: some apex velocity allowed by the directional "
-                                    "Theorem IV.2 has no viable next apex velocity"})
+            ruled.append(
+                {
+                    "action": f"turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} "
+                    f"stance foot with step length {d:g} m",
+                    "reason": f"{r.case}: some apex velocity allowed by the directional "
+                    "Theorem IV.2 has no viable next apex velocity",
+                }
+            )
     try:
         steps90 = rom.min_steps_for_turn(loco.heading_changes, 90.0, lim)
     except SpeccError:
         if strict:
             raise
         steps90 = None
-    return {"limit": lim, "turns": ok_turns, "transitions": trans, "library": lib,
-            "steps_per_90": steps90, "ruled_out": ruled}
+    return {
+        "limit": lim,
+        "turns": ok_turns,
+        "transitions": trans,
+        "library": lib,
+        "steps_per_90": steps90,
+        "ruled_out": ruled,
+    }
 
 
-def build_model(loco, cell_size: float | None = None, strict: bool = True,
-                cross_units: int | None = None) -> FineModel:
+def build_model(
+    loco, cell_size: float | None = None, strict: bool = True, cross_units: int | None = None
+) -> FineModel:
     """The fine model of ``loco`` for coarse cells of ``cell_size`` metres (the map's; the
     paper's 2.7 m when the spec has no map)."""
     span = getattr(loco, "span", None)
@@ -89,9 +117,13 @@ def build_model(loco, cell_size: float | None = None, strict: bool = True,
     g = heading_granularity(info["turns"])
     H = 360 / g
     if H.denominator != 1 or int(H) % 4:
-        raise _err("L0103", f"heading changes {info['turns']} have granularity "
-                   f"{float(g):g} deg, which does not divide 90 deg",
-                   span, help="use heading changes whose gcd divides 90 (e.g. 22.5 or 18)")
+        raise _err(
+            "L0103",
+            f"heading changes {info['turns']} have granularity "
+            f"{float(g):g} deg, which does not divide 90 deg",
+            span,
+            help="use heading changes whose gcd divides 90 (e.g. 22.5 or 18)",
+        )
     H = int(H)
     g_deg = float(g)
     units = sorted({int(round(h / g_deg)) for h in info["turns"]} | {0})
@@ -110,31 +142,63 @@ def build_model(loco, cell_size: float | None = None, strict: bool = True,
         for i, d in enumerate(lengths):
             nominal[(k, i)] = (rhalf(d * s / c), -rhalf(d * co / c))
     trans = info["transitions"]
-    viable = {i: frozenset(j for j, dn in enumerate(lengths) if trans[(dc, dn)])
-              for i, dc in enumerate(lengths)}
+    viable = {
+        i: frozenset(j for j, dn in enumerate(lengths) if trans[(dc, dn)])
+        for i, dc in enumerate(lengths)
+    }
     rules = []
     for r in info["library"]:
         u = int(round(r.dtheta_deg / g_deg))
         u = -u  # ROM: + is left; the game: + is right (clockwise compass headings)
         steps = frozenset(i for i, d in enumerate(lengths) if d in r.step_lengths)
-        rules.append(TurnRule(r.stance, u, steps,
-                              f"{r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot: {r.case}"))
+        rules.append(
+            TurnRule(
+                r.stance,
+                u,
+                steps,
+                f"{r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot: {r.case}",
+            )
+        )
     steps90 = info["steps_per_90"]
     if cross_units is None:
         cross_units = max(1, (steps90 or 2) // 2)
     m = FineModel(
-        N=N, cell_size=L, c=c, H=H, g_deg=g_deg, step_lengths=lengths, step_names=names,
-        turn_units=tuple(units), heights=tuple(float(z) for z in loco.step_heights),
+        N=N,
+        cell_size=L,
+        c=c,
+        H=H,
+        g_deg=g_deg,
+        step_lengths=lengths,
+        step_names=names,
+        turn_units=tuple(units),
+        heights=tuple(float(z) for z in loco.step_heights),
         height_names=tuple(height_name(z) for z in loco.step_heights),
-        b_safety=float(loco.b_safety), margin=0, nominal=nominal, unit=unit, viable=viable,
-        turn_rules=rules, steps_per_90=steps90, max_turn_deg=info["limit"].degrees,
-        cross_units=cross_units, rom_info={"heading_limit": info["limit"].as_dict()},
-        ruled_out=info["ruled_out"])
-    m.margin = max(max(abs(a) for a in m.displacement(k, i, t, l))
-                   for k in range(H) for i in range(len(lengths)) for t in TND for l in LAT)
+        b_safety=float(loco.b_safety),
+        margin=0,
+        nominal=nominal,
+        unit=unit,
+        viable=viable,
+        turn_rules=rules,
+        steps_per_90=steps90,
+        max_turn_deg=info["limit"].degrees,
+        cross_units=cross_units,
+        rom_info={"heading_limit": info["limit"].as_dict()},
+        ruled_out=info["ruled_out"],
+    )
+    m.margin = max(
+        max(abs(a) for a in m.displacement(k, i, t, l))
+        for k in range(H)
+        for i in range(len(lengths))
+        for t in TND
+        for l in LAT
+    )
     if not m.entry_cells():
-        raise _err("L0105", f"b_safety {loco.b_safety:g} m leaves no room in a {L:g} m cell "
-                   f"({N} fine cells of {c:.3f} m): no fine cell is {loco.b_safety:g} m from "
-                   "both side neighbours", span,
-                   help="use larger coarse cells or a smaller b_safety")
+        raise _err(
+            "L0105",
+            f"b_safety {loco.b_safety:g} m leaves no room in a {L:g} m cell "
+            f"({N} fine cells of {c:.3f} m): no fine cell is {loco.b_safety:g} m from "
+            "both side neighbours",
+            span,
+            help="use larger coarse cells or a smaller b_safety",
+        )
     return m

@@ -35,6 +35,7 @@ check_model`` (raises ``SpeccError``, codes R0101-R0105, see ``limits.CODES``).
 
 Scalar convenience: :class:`Keyframe`, :func:`plan_step` -> :class:`StepPlan`.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,29 +43,99 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from specc.rom.pendulum import (G, H_APEX, com_height_line, flow, flow_matrix, h_from_omega,
-                                half_step_times, lateral_step, omega_from_h, orbital_energy,
-                                plan_sagittal, switch_state, time_between, turn_frame)
-from specc.rom.theorems import (corollary_bounds, corollary_iv3, corollary_iv4, dy1_viable,
-                                dy2_viable_range, step_violations, theorem_iv1,
-                                theorem_iv1_bounds, theorem_iv2, theorem_iv2_bounds,
-                                theorem_iv2_directional, turn_case, v_switch, v_switch_ok)
-from specc.rom.limits import (CODES, HeadingLimit, TurnRule, analyze, check_model,
-                              max_heading_change, min_steps_for_turn, step_velocity_ranges,
-                              steps_for_turn, transition_matrix, turning_library, velocity_grid,
-                              viable_step_transitions)
+from specc.rom.limits import (
+    CODES,
+    HeadingLimit,
+    TurnRule,
+    analyze,
+    check_model,
+    max_heading_change,
+    min_steps_for_turn,
+    step_velocity_ranges,
+    steps_for_turn,
+    transition_matrix,
+    turning_library,
+    velocity_grid,
+    viable_step_transitions,
+)
+from specc.rom.pendulum import (
+    H_APEX,
+    G,
+    com_height_line,
+    flow,
+    flow_matrix,
+    h_from_omega,
+    half_step_times,
+    lateral_step,
+    omega_from_h,
+    orbital_energy,
+    plan_sagittal,
+    switch_state,
+    time_between,
+    turn_frame,
+)
+from specc.rom.theorems import (
+    corollary_bounds,
+    corollary_iv3,
+    corollary_iv4,
+    dy1_viable,
+    dy2_viable_range,
+    step_violations,
+    theorem_iv1,
+    theorem_iv1_bounds,
+    theorem_iv2,
+    theorem_iv2_bounds,
+    theorem_iv2_directional,
+    turn_case,
+    v_switch,
+    v_switch_ok,
+)
 
 __all__ = [
-    "G", "H_APEX", "Keyframe", "StepPlan", "plan_step",
-    "omega_from_h", "h_from_omega", "orbital_energy", "flow", "flow_matrix", "time_between",
-    "switch_state", "half_step_times", "turn_frame", "plan_sagittal", "lateral_step",
+    "G",
+    "H_APEX",
+    "Keyframe",
+    "StepPlan",
+    "plan_step",
+    "omega_from_h",
+    "h_from_omega",
+    "orbital_energy",
+    "flow",
+    "flow_matrix",
+    "time_between",
+    "switch_state",
+    "half_step_times",
+    "turn_frame",
+    "plan_sagittal",
+    "lateral_step",
     "com_height_line",
-    "theorem_iv1", "theorem_iv1_bounds", "v_switch", "v_switch_ok", "theorem_iv2",
-    "theorem_iv2_bounds", "theorem_iv2_directional", "turn_case", "corollary_bounds",
-    "corollary_iv3", "corollary_iv4", "dy1_viable", "dy2_viable_range", "step_violations",
-    "CODES", "HeadingLimit", "TurnRule", "analyze", "check_model", "max_heading_change",
-    "min_steps_for_turn", "step_velocity_ranges", "steps_for_turn", "transition_matrix",
-    "turning_library", "velocity_grid", "viable_step_transitions",
+    "theorem_iv1",
+    "theorem_iv1_bounds",
+    "v_switch",
+    "v_switch_ok",
+    "theorem_iv2",
+    "theorem_iv2_bounds",
+    "theorem_iv2_directional",
+    "turn_case",
+    "corollary_bounds",
+    "corollary_iv3",
+    "corollary_iv4",
+    "dy1_viable",
+    "dy2_viable_range",
+    "step_violations",
+    "CODES",
+    "HeadingLimit",
+    "TurnRule",
+    "analyze",
+    "check_model",
+    "max_heading_change",
+    "min_steps_for_turn",
+    "step_velocity_ranges",
+    "steps_for_turn",
+    "transition_matrix",
+    "turning_library",
+    "velocity_grid",
+    "viable_step_transitions",
 ]
 
 
@@ -141,8 +212,20 @@ class StepPlan:
         return out
 
 
-def plan_step(d, v_apex_c, v_apex_n, *, dtheta_deg=0.0, dz_foot=0.0, h_apex=H_APEX,
-              h_apex_n=None, g=G, dy2=0.14, stance=1, v_max=None) -> StepPlan:
+def plan_step(
+    d,
+    v_apex_c,
+    v_apex_n,
+    *,
+    dtheta_deg=0.0,
+    dz_foot=0.0,
+    h_apex=H_APEX,
+    h_apex_n=None,
+    g=G,
+    dy2=0.14,
+    stance=1,
+    v_max=None,
+) -> StepPlan:
     """Closed-form plan of one walking step between apex states (sagittal + lateral).
 
     ``h_apex_n`` (default ``h_apex``) is the next apex height above the next foot; the CoM moves
@@ -175,10 +258,28 @@ def plan_step(d, v_apex_c, v_apex_n, *, dtheta_deg=0.0, dz_foot=0.0, h_apex=H_AP
     if not np.isnan(lat["ydot_switch"]) and lat["ydot_switch"] * stance > 0:
         viol.append("lateral: velocity at the switch points at the stance foot (leg crossing)")
     return StepPlan(
-        d=float(d), v_apex_c=float(v_apex_c), v_apex_n=float(v_apex_n),
-        dtheta_deg=float(dtheta_deg), dz_foot=float(dz_foot), omega_c=float(wc),
-        omega_n=float(wn), x0=x0, xdot0=xd0, x_foot_n=X, x_switch=xs, v_switch=vs, t_fhws=t1,
-        t_shws=t2, z_slope=float(line["slope"]), z_switch=float(h_apex + line["slope"] * xs),
-        y0=float(y0), ydot0=float(yd0), y_switch=lat["y_switch"], ydot_switch=lat["ydot_switch"],
-        y_foot_n=lat["y_foot_n"], dy2_n=abs(lat["y_apex_n"] - lat["y_foot_n"]),
-        step_width=abs(lat["y_foot_n"]), violations=tuple(viol))
+        d=float(d),
+        v_apex_c=float(v_apex_c),
+        v_apex_n=float(v_apex_n),
+        dtheta_deg=float(dtheta_deg),
+        dz_foot=float(dz_foot),
+        omega_c=float(wc),
+        omega_n=float(wn),
+        x0=x0,
+        xdot0=xd0,
+        x_foot_n=X,
+        x_switch=xs,
+        v_switch=vs,
+        t_fhws=t1,
+        t_shws=t2,
+        z_slope=float(line["slope"]),
+        z_switch=float(h_apex + line["slope"] * xs),
+        y0=float(y0),
+        ydot0=float(yd0),
+        y_switch=lat["y_switch"],
+        ydot_switch=lat["ydot_switch"],
+        y_foot_n=lat["y_foot_n"],
+        dy2_n=abs(lat["y_apex_n"] - lat["y_foot_n"]),
+        step_width=abs(lat["y_foot_n"]),
+        violations=tuple(viol),
+    )

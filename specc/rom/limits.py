@@ -4,6 +4,7 @@ Inputs are plain numbers or a :class:`specc.domain.model.Locomotion` (read by at
 module does not import the domain package). Infeasible models raise ``SpeccError`` with a
 ``Diagnostic`` naming the theorem and the numbers (codes ``R0101``-``R0106``).
 """
+
 from __future__ import annotations
 
 import math
@@ -18,31 +19,46 @@ from specc.rom.theorems import corollary_bounds, theorem_iv2_bounds, turn_case
 EPS_DEG = 1e-9
 
 CODES = {  # code -> (title, long help), shown by `specc explain CODE`
-    "R0101": ("heading change exceeds the Theorem IV.2 limit", """\
+    "R0101": (
+        "heading change exceeds the Theorem IV.2 limit",
+        """\
 Theorem IV.2 bounds the apex velocity of a turning step: dy2*w*tan(dth) <= v_apex <=
 dy2*w/tan(dth), w = sqrt(g/h_apex). For every apex velocity in [v_apex_min, v_apex_max] to be
 safe, tan(dth) <= min(v_apex_min/(dy2*w), dy2*w/v_apex_max). The message names the deciding
 bound (sagittal: the CoM cannot climb over the stance foot in the new frame; lateral: the
 lateral velocity cannot vanish before the CoM passes over the foot). Use a smaller heading
 change, or change dy2_d, h_apex or the apex velocity range. `specc rom limits` prints the
-limit."""),
-    "R0102": ("empty apex-velocity range or non-positive parameter", """\
+limit.""",
+    ),
+    "R0102": (
+        "empty apex-velocity range or non-positive parameter",
+        """\
 The reduced-order model needs h_apex > 0 (or omega > 0), dy2 > 0, positive step lengths and
-0 < v_apex_min <= v_apex_max."""),
-    "R0103": ("a step length admits no viable apex-velocity transition", """\
+0 < v_apex_min <= v_apex_max.""",
+    ),
+    "R0103": (
+        "a step length admits no viable apex-velocity transition",
+        """\
 A straight step of length d is viable from v_c to v_n when the switch lies inside the step
 (Theorem IV.1: |v_n^2 - v_c^2| <= w^2 d^2) and the switching velocity stays below v_max. Even the
 slowest transition (v_apex_min to v_apex_min) switches at sqrt(v_min^2 + w^2 d^2 / 4); if that
-exceeds v_max the step length can never be executed. Shorten the step or raise v_max."""),
-    "R0104": ("a 90-degree turn cannot be composed from the heading changes", """\
+exceeds v_max the step length can never be executed. Shorten the step or raise v_max.""",
+    ),
+    "R0104": (
+        "a 90-degree turn cannot be composed from the heading changes",
+        """\
 The locomotion block needs a non-zero admissible heading change to turn; the number of steps per
-90-degree turn is ceil(90 / |dtheta|)."""),
-    "R0105": ("no viable step length after a turn (Corollary IV.3/IV.4)", """\
+90-degree turn is ceil(90 / |dtheta|).""",
+    ),
+    "R0105": (
+        "no viable step length after a turn (Corollary IV.3/IV.4)",
+        """\
 After a heading change the apex state is a non-apex state in the new frame; Corollary IV.3
 (turning away from the stance foot, d_+^2 = d^2 + 2 dy2 d sin(dth)) or IV.4 (towards it, d_-^2)
 bounds v_n^2 - (v_c cos dth)^2. No step length of the model satisfies it, with v_switch <=
 v_max, for every admissible apex velocity. Add shorter step lengths or reduce the heading
-change."""),
+change.""",
+    ),
 }
 
 
@@ -77,18 +93,28 @@ class HeadingLimit:
 
     def explanation(self) -> str:
         if self.bound == "sagittal":
-            return (f"Theorem IV.2 lower bound dy2*w*tan(dth) <= v_apex,min: "
-                    f"tan(dth) <= {self.v_min:g}/({self.dy2:g}*{self.omega:.4g})")
-        return (f"Theorem IV.2 upper bound v_apex,max <= dy2*w/tan(dth): "
-                f"tan(dth) <= {self.dy2:g}*{self.omega:.4g}/{self.v_max:g}")
+            return (
+                f"Theorem IV.2 lower bound dy2*w*tan(dth) <= v_apex,min: "
+                f"tan(dth) <= {self.v_min:g}/({self.dy2:g}*{self.omega:.4g})"
+            )
+        return (
+            f"Theorem IV.2 upper bound v_apex,max <= dy2*w/tan(dth): "
+            f"tan(dth) <= {self.dy2:g}*{self.omega:.4g}/{self.v_max:g}"
+        )
 
     def as_dict(self) -> dict:
-        return {"max_heading_change_deg": round(self.degrees, 6), "bound": self.bound,
-                "theorem": "Theorem IV.2", "explanation": self.explanation(),
-                "sagittal_limit_deg": round(self.sagittal_degrees, 6),
-                "lateral_limit_deg": round(self.lateral_degrees, 6),
-                "omega": round(self.omega, 6), "dy2": self.dy2, "v_min": self.v_min,
-                "v_max": self.v_max}
+        return {
+            "max_heading_change_deg": round(self.degrees, 6),
+            "bound": self.bound,
+            "theorem": "Theorem IV.2",
+            "explanation": self.explanation(),
+            "sagittal_limit_deg": round(self.sagittal_degrees, 6),
+            "lateral_limit_deg": round(self.lateral_degrees, 6),
+            "omega": round(self.omega, 6),
+            "dy2": self.dy2,
+            "v_min": self.v_min,
+            "v_max": self.v_max,
+        }
 
 
 def max_heading_change(dy2, v_min, v_max, omega=None, h_apex=None, g=G) -> HeadingLimit:
@@ -102,8 +128,11 @@ def max_heading_change(dy2, v_min, v_max, omega=None, h_apex=None, g=G) -> Headi
     if not (dy2 > 0):
         raise _err("R0102", f"dy2 must be positive, got {dy2}")
     if not (0 < v_min <= v_max):
-        raise _err("R0102", f"apex velocity range [{v_min}, {v_max}] m/s is empty or not positive",
-                   "need 0 < v_apex_min <= v_apex_max")
+        raise _err(
+            "R0102",
+            f"apex velocity range [{v_min}, {v_max}] m/s is empty or not positive",
+            "need 0 < v_apex_min <= v_apex_max",
+        )
     sag = math.degrees(math.atan(v_min / (dy2 * w)))
     lat = math.degrees(math.atan(dy2 * w / v_max))
     bound = "sagittal" if sag <= lat else "lateral"
@@ -115,12 +144,18 @@ def steps_for_turn(dtheta_deg, total_deg=90.0, limit: HeadingLimit | None = None
     (22.5 -> 4, 18 -> 5 for 90 degrees). With ``limit``, a heading change above it raises R0101."""
     a = abs(float(dtheta_deg))
     if a <= 0:
-        raise _err("R0104", "a zero heading change cannot complete a turn",
-                   "add a non-zero heading change to the locomotion block")
+        raise _err(
+            "R0104",
+            "a zero heading change cannot complete a turn",
+            "add a non-zero heading change to the locomotion block",
+        )
     if limit is not None and a > limit.degrees + EPS_DEG:
-        raise _err("R0101", f"heading change {a:g} deg exceeds the Theorem IV.2 limit "
-                   f"{limit.degrees:.2f} deg ({limit.explanation()})",
-                   f"use |heading change| <= {limit.degrees:.2f} deg or widen the v_apex range")
+        raise _err(
+            "R0101",
+            f"heading change {a:g} deg exceeds the Theorem IV.2 limit "
+            f"{limit.degrees:.2f} deg ({limit.explanation()})",
+            f"use |heading change| <= {limit.degrees:.2f} deg or widen the v_apex range",
+        )
     return int(math.ceil(total_deg / a - 1e-9))
 
 
@@ -131,7 +166,9 @@ def min_steps_for_turn(heading_changes_deg, total_deg=90.0, limit=None) -> int:
     if limit is not None:
         mags = [m for m in mags if m <= limit.degrees + EPS_DEG]
     if not mags:
-        raise _err("R0104", f"no admissible non-zero heading change among {list(heading_changes_deg)}")
+        raise _err(
+            "R0104", f"no admissible non-zero heading change among {list(heading_changes_deg)}"
+        )
     return steps_for_turn(mags[-1], total_deg)
 
 
@@ -162,7 +199,7 @@ def transition_matrix(d, omega, v_grid, v_switch_max, dtheta_rad=0.0, dy2=0.0, s
     ok = ok & (xs >= x0 - 1e-12) & (xs <= X + 1e-12) & (vs <= v_switch_max)
     if case != 0:
         lo, hi = corollary_bounds(d, dy2, omega, dtheta_rad, case)
-        diff = vn ** 2 - (vc * math.cos(dtheta_rad)) ** 2
+        diff = vn**2 - (vc * math.cos(dtheta_rad)) ** 2
         ok = ok & (diff >= lo - 1e-12) & (diff <= hi + 1e-12)
     return ok
 
@@ -200,8 +237,10 @@ def step_velocity_ranges(model) -> dict:
     for d in model.step_lengths:
         m = transition_matrix(d, w, grid, model.v_max)
         fr, to = grid[m.any(axis=1)], grid[m.any(axis=0)]
-        res[d] = {"from": [float(fr.min()), float(fr.max())] if fr.size else None,
-                  "to": [float(to.min()), float(to.max())] if to.size else None}
+        res[d] = {
+            "from": [float(fr.min()), float(fr.max())] if fr.size else None,
+            "to": [float(to.min()), float(to.max())] if to.size else None,
+        }
     return res
 
 
@@ -217,9 +256,14 @@ class TurnRule:
     recommended: float | None  # the smallest viable length for d_- turns, the middle one for d_+
 
     def as_dict(self):
-        return {"stance": self.stance, "turn": self.turn, "dtheta_deg": self.dtheta_deg,
-                "case": self.case, "step_lengths": list(self.step_lengths),
-                "recommended": self.recommended}
+        return {
+            "stance": self.stance,
+            "turn": self.turn,
+            "dtheta_deg": self.dtheta_deg,
+            "case": self.case,
+            "step_lengths": list(self.step_lengths),
+            "recommended": self.recommended,
+        }
 
 
 def turning_library(model) -> list:
@@ -259,8 +303,13 @@ def analyze(model) -> dict:
     Raises ``SpeccError`` for infeasible models (see :func:`check_model`).
     """
     check_model(model)
-    lim = max_heading_change(model.dy2_d, model.v_apex_min, model.v_apex_max, h_apex=model.h_apex,
-                             g=getattr(model, "g", G))
+    lim = max_heading_change(
+        model.dy2_d,
+        model.v_apex_min,
+        model.v_apex_max,
+        h_apex=model.h_apex,
+        g=getattr(model, "g", G),
+    )
     trans = viable_step_transitions(model)
     return {
         "heading_limit": lim.as_dict(),
@@ -277,31 +326,48 @@ def check_model(model) -> None:
     if not (model.h_apex > 0):
         raise _err("R0102", f"h_apex must be positive, got {model.h_apex} m", span=span)
     if not (0 < model.v_apex_min <= model.v_apex_max):
-        raise _err("R0102", f"apex velocity range [{model.v_apex_min}, {model.v_apex_max}] m/s "
-                   "is empty or not positive", "need 0 < v_apex_min <= v_apex_max", span)
+        raise _err(
+            "R0102",
+            f"apex velocity range [{model.v_apex_min}, {model.v_apex_max}] m/s "
+            "is empty or not positive",
+            "need 0 < v_apex_min <= v_apex_max",
+            span,
+        )
     w = omega_from_h(model.h_apex, getattr(model, "g", G))
     lim = max_heading_change(model.dy2_d, model.v_apex_min, model.v_apex_max, omega=w)
     for h in model.heading_changes:
         if abs(h) > lim.degrees + EPS_DEG:
-            raise _err("R0101", f"heading change {h:g} deg exceeds the Theorem IV.2 limit "
-                       f"{lim.degrees:.2f} deg for omega {w:.4f} rad/s, dy2 {model.dy2_d:g} m, "
-                       f"v_apex in [{model.v_apex_min:g}, {model.v_apex_max:g}] m/s "
-                       f"({lim.explanation()})",
-                       f"use |heading change| <= {lim.degrees:.2f} deg", span)
+            raise _err(
+                "R0101",
+                f"heading change {h:g} deg exceeds the Theorem IV.2 limit "
+                f"{lim.degrees:.2f} deg for omega {w:.4f} rad/s, dy2 {model.dy2_d:g} m, "
+                f"v_apex in [{model.v_apex_min:g}, {model.v_apex_max:g}] m/s "
+                f"({lim.explanation()})",
+                f"use |heading change| <= {lim.degrees:.2f} deg",
+                span,
+            )
     grid = velocity_grid(model.v_apex_min, model.v_apex_max, getattr(model, "v_inc", 0.01))
     for d in model.step_lengths:
         if not d > 0:
             raise _err("R0102", f"step length must be positive, got {d} m", span=span)
         if not transition_matrix(d, w, grid, model.v_max).any():
             vs = float(switch_state(0.0, model.v_apex_min, d, model.v_apex_min, w)[1])
-            raise _err("R0103", f"step length {d:g} m admits no apex-velocity transition in "
-                       f"[{model.v_apex_min:g}, {model.v_apex_max:g}] m/s: the slowest plan "
-                       f"switches at {vs:.3f} m/s > v_max {model.v_max:g} m/s "
-                       "(v_switch <= v_max, Sec. IV-A; Theorem IV.1)",
-                       "shorten the step or raise v_max", span)
+            raise _err(
+                "R0103",
+                f"step length {d:g} m admits no apex-velocity transition in "
+                f"[{model.v_apex_min:g}, {model.v_apex_max:g}] m/s: the slowest plan "
+                f"switches at {vs:.3f} m/s > v_max {model.v_max:g} m/s "
+                "(v_switch <= v_max, Sec. IV-A; Theorem IV.1)",
+                "shorten the step or raise v_max",
+                span,
+            )
     if any(h != 0 for h in model.heading_changes):
         for r in turning_library(model):
             if not r.step_lengths:
-                raise _err("R0105", f"no step length is viable for a {r.turn} turn of "
-                           f"{abs(r.dtheta_deg):g} deg on the {r.stance} stance foot ({r.case})",
-                           "add shorter step lengths or reduce the heading change", span)
+                raise _err(
+                    "R0105",
+                    f"no step length is viable for a {r.turn} turn of "
+                    f"{abs(r.dtheta_deg):g} deg on the {r.stance} stance foot ({r.case})",
+                    "add shorter step lengths or reduce the heading change",
+                    span,
+                )

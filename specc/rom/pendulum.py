@@ -24,6 +24,7 @@ With this convention ``specc rom step --d 0.416 --v-c 0.45 --v-n 0.6`` gives
 ``x_switch = 0.2270 m`` (from the current foot), ``v_switch = 0.846 m/s``, ``t_FHWS = 0.394 s``,
 ``t_SHWS = 0.278 s``.
 """
+
 from __future__ import annotations
 
 import math
@@ -39,7 +40,9 @@ H_APEX = 0.985
 
 def omega_from_h(h_apex=H_APEX, g=G):
     """Asymptote slope ``omega = sqrt(g / h_apex)`` (rad/s) of eq. (2)."""
-    return np.sqrt(g / np.asarray(h_apex, dtype=float)) if np.ndim(h_apex) else math.sqrt(g / h_apex)
+    return (
+        np.sqrt(g / np.asarray(h_apex, dtype=float)) if np.ndim(h_apex) else math.sqrt(g / h_apex)
+    )
 
 
 def h_from_omega(omega, g=G):
@@ -132,8 +135,7 @@ def turn_frame(v_apex_c, dy2, dtheta_rad, stance=1):
     return r * s, v_apex_c * c, r * c, -np.asarray(v_apex_c, dtype=float) * s
 
 
-def plan_sagittal(d, v_apex_c, v_apex_n, omega, omega_n=None, dtheta_rad=0.0, dy2=0.0,
-                  stance=1):
+def plan_sagittal(d, v_apex_c, v_apex_n, omega, omega_n=None, dtheta_rad=0.0, dy2=0.0, stance=1):
     """Closed-form sagittal PSP of one walking step. Broadcasts over all arguments.
 
     Returns a dict of arrays: ``x0, xdot0`` (start in the step frame), ``x_next`` (next apex =
@@ -148,8 +150,16 @@ def plan_sagittal(d, v_apex_c, v_apex_n, omega, omega_n=None, dtheta_rad=0.0, dy
     X = np.add(x0, d)
     xs, vs = switch_state(x0, xd0, X, v_apex_n, omega, omega_n)
     t1, t2 = half_step_times(x0, xd0, xs, vs, X, v_apex_n, omega, omega_n)
-    return {"x0": x0, "xdot0": xd0, "x_next": X, "x_switch": xs, "v_switch": vs,
-            "t_fhws": t1, "t_shws": t2, "e_c": orbital_energy(x0, xd0, 0.0, omega)}
+    return {
+        "x0": x0,
+        "xdot0": xd0,
+        "x_next": X,
+        "x_switch": xs,
+        "v_switch": vs,
+        "t_fhws": t1,
+        "t_shws": t2,
+        "e_c": orbital_energy(x0, xd0, 0.0, omega),
+    }
 
 
 def com_height_line(x_next, dz_foot=0.0, h_apex_c=H_APEX, h_apex_n=None):

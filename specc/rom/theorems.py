@@ -12,6 +12,7 @@ in the new frame (sagittal bound, Theorem IV.2 lower, Corollary IV.4 with ``d_-`
 Theorem IV.2 upper, Corollary IV.3 with ``d_+``). Theorem IV.2 as stated in the paper is the
 conjunction of both (safe for either stance foot).
 """
+
 from __future__ import annotations
 
 import numpy as np

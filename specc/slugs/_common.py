@@ -15,6 +15,7 @@ Diagnostic codes of this stage (``specc explain CODE`` shows the long help):
 - E0120 the game cannot be written in the requested SLUGS format
 - E0121 a strategy that does not fit the game it is written for
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -47,24 +48,24 @@ UNSUPPORTED_HEADERS = {
 
 CODES_HELP = {
     "E0101": "A formula line could not be parsed. In .slugsin files formulas are in prefix "
-             "(Polish) notation: `& a b`, `| a b`, `^ a b`, `! a`, `1`, `0`, buffers `$ N f1 .. fN` "
-             "and references `? i`; every line holds exactly one formula.",
+    "(Polish) notation: `& a b`, `| a b`, `^ a b`, `! a`, `1`, `0`, buffers `$ N f1 .. fN` "
+    "and references `? i`; every line holds exactly one formula.",
     "E0102": "A formula mentions a name that no [INPUT] or [OUTPUT] line declares.",
     "E0103": "ENV_INIT may mention current inputs only; SYS_INIT current inputs and outputs; "
-             "ENV_TRANS anything but next outputs; SYS_TRANS and liveness sections anything.",
+    "ENV_TRANS anything but next outputs; SYS_TRANS and liveness sections anything.",
     "E0104": "Only [INPUT] [OUTPUT] [ENV_INIT] [SYS_INIT] [ENV_TRANS] [SYS_TRANS] [ENV_LIVENESS] "
-             "[SYS_LIVENESS] are supported; other SLUGS sections belong to options specc does not "
-             "offer.",
+    "[SYS_LIVENESS] are supported; other SLUGS sections belong to options specc does not "
+    "offer.",
     "E0105": "Every declaration and formula must follow a section header such as [INPUT].",
     "E0106": "Declare a Boolean as `name`, an integer as `name:lo...hi` (lo <= hi, negative "
-             "bounds allowed in .structuredslugs); names must be unique and contain no `'`.",
+    "bounds allowed in .structuredslugs); names must be unique and contain no `'`.",
     "E0107": "`$ N f1 .. fN` stores N formulas and stands for the last one; inside it, `? i` "
-             "(0 <= i < the number stored so far) recalls formula i of the innermost buffer.",
+    "(0 <= i < the number stored so far) recalls formula i of the innermost buffer.",
     "E0108": "The file must exist and be UTF-8 text.",
     "E0109": "Comparisons (=, !=, <, <=, >, >=) take integer expressions (integer variables, "
-             "numerals, + - *); Boolean operators take Booleans or comparisons.",
+    "numerals, + - *); Boolean operators take Booleans or comparisons.",
     "E0110": "GR(1) sections hold state or transition formulas: use primes (x') or next(...) "
-             "once; F, G, U and W are not allowed.",
+    "once; F, G, U and W are not allowed.",
     "E0120": "The game uses a construct that the target SLUGS format cannot represent.",
     "E0121": "The strategy's variables must be the game's inputs and outputs.",
 }
@@ -83,12 +84,19 @@ def read_text(path) -> str:
     try:
         data = p.read_bytes()
     except (OSError, ValueError) as e:
-        raise error("E0108", f"cannot read {path}: {e.strerror or e}", None,
-                    "check the path and the file's permissions")
+        raise error(
+            "E0108",
+            f"cannot read {path}: {e.strerror or e}",
+            None,
+            "check the path and the file's permissions",
+        ) from None
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
         line = data[: e.start].count(b"\n") + 1
         col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
-        raise error("E0108", f"{path} is not UTF-8 text (byte 0x{data[e.start]:02x})",
-                    span(str(path), line, col))
+        raise error(
+            "E0108",
+            f"{path} is not UTF-8 text (byte 0x{data[e.start]:02x})",
+            span(str(path), line, col),
+        ) from None

@@ -23,6 +23,7 @@ prints the index of the liveness guarantee being pursued there); ``trans`` the s
 Node keys are the node ids (BFS order). SLUGS has no JSON form for counterstrategies; specc writes
 them in the same layout, ``rank`` holding the environment's memory (the blocked goal).
 """
+
 from __future__ import annotations
 
 from specc.slugs._common import error
@@ -34,8 +35,11 @@ def strategy_to_slugs_json(strategy, game) -> str:
     svars = list(strategy.inputs) + list(strategy.outputs)
     gvars = list(game.inputs) + list(game.outputs)
     if [v.name for v in svars] != [v.name for v in gvars]:
-        raise error("E0121", f"the strategy's variables {[v.name for v in svars]} are not the "
-                    f"inputs and outputs of game {game.name!r}")
+        raise error(
+            "E0121",
+            f"the strategy's variables {[v.name for v in svars]} are not the "
+            f"inputs and outputs of game {game.name!r}",
+        )
     names = []
     for v in gvars:
         names.extend(slugs_bit_names(by_name[v.name]))

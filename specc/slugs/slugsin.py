@@ -15,15 +15,20 @@ SLUGS' structured compiler are kept as they are (bits, not integers).
 
 Parsing is iterative (an explicit stack), so a line with 100,000 nested operators is fine.
 """
+
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
-from specc.ir import And, Clause, FALSE, Game, Not, Or, TRUE, Var, Variable, Xor
+from specc.ir import FALSE, TRUE, And, Clause, Game, Not, Or, Var, Variable, Xor
 from specc.ir.types import BoolType, Owner
 from specc.slugs._common import (
-    SECTION_OF_HEADER, UNSUPPORTED_HEADERS, error, read_text, span,
+    SECTION_OF_HEADER,
+    UNSUPPORTED_HEADERS,
+    error,
+    read_text,
+    span,
 )
 
 _TOKEN = re.compile(r"\S+")
@@ -39,8 +44,12 @@ ALLOWED = {
     "sys_liveness": {(Owner.ENV, False), (Owner.SYS, False), (Owner.ENV, True), (Owner.SYS, True)},
 }
 SECTION_WORDS = {
-    "env_init": "ENV_INIT", "sys_init": "SYS_INIT", "env_safety": "ENV_TRANS",
-    "sys_safety": "SYS_TRANS", "env_liveness": "ENV_LIVENESS", "sys_liveness": "SYS_LIVENESS",
+    "env_init": "ENV_INIT",
+    "sys_init": "SYS_INIT",
+    "env_safety": "ENV_TRANS",
+    "sys_safety": "SYS_TRANS",
+    "env_liveness": "ENV_LIVENESS",
+    "sys_liveness": "SYS_LIVENESS",
 }
 
 
@@ -72,27 +81,38 @@ def scan_sections(text: str, path: str, extra_headers=()):
                 continue
             sp = span(path, lineno, col, col + len(head))
             if head in UNSUPPORTED_HEADERS:
-                raise error("E0104", f"unsupported section {head}: "
-                            f"{UNSUPPORTED_HEADERS[head]}", sp,
-                            "specc solves plain GR(1) games; remove the section or use SLUGS "
-                            "with the option it needs")
+                raise error(
+                    "E0104",
+                    f"unsupported section {head}: {UNSUPPORTED_HEADERS[head]}",
+                    sp,
+                    "specc solves plain GR(1) games; remove the section or use SLUGS "
+                    "with the option it needs",
+                )
             raise error("E0104", f"unknown section header {head}", sp)
         if section is None:
             col = len(line) - len(line.lstrip()) + 1
-            raise error("E0105", "this line is outside of any section",
-                        span(path, lineno, col, len(line) + 1),
-                        "start the file with a section header such as [INPUT]")
+            raise error(
+                "E0105",
+                "this line is outside of any section",
+                span(path, lineno, col, len(line) + 1),
+                "start the file with a section header such as [INPUT]",
+            )
         yield section, lineno, line
 
 
 def check_name(name: str, path: str, lineno: int, col: int) -> None:
     sp = span(path, lineno, col, col + len(name))
     if name in _RESERVED:
-        raise error("E0106", f"{name!r} is an operator of the format and cannot name a variable",
-                    sp)
+        raise error(
+            "E0106", f"{name!r} is an operator of the format and cannot name a variable", sp
+        )
     if "'" in name:
-        raise error("E0106", f"variable name {name!r} contains a prime (')", sp,
-                    "primes mark next-state copies, which SLUGS creates for every variable")
+        raise error(
+            "E0106",
+            f"variable name {name!r} contains a prime (')",
+            sp,
+            "primes mark next-state copies, which SLUGS creates for every variable",
+        )
 
 
 class PrefixParser:
@@ -115,9 +135,12 @@ class PrefixParser:
         while True:
             if i >= n:
                 last_col = toks[-1][1] + len(toks[-1][0]) if toks else 1
-                raise error("E0101", "premature end of line: the formula is incomplete",
-                            span(path, lineno, last_col, last_col + 1),
-                            self._expect_help(stack))
+                raise error(
+                    "E0101",
+                    "premature end of line: the formula is incomplete",
+                    span(path, lineno, last_col, last_col + 1),
+                    self._expect_help(stack),
+                )
             t, col = toks[i]
             i += 1
             value = None
@@ -131,18 +154,27 @@ class PrefixParser:
                 value = FALSE
             elif t == "$":
                 if i >= n or not toks[i][0].isdigit():
-                    raise error("E0107", "expected the number of buffer elements after '$'",
-                                span(path, lineno, col, col + 1))
+                    raise error(
+                        "E0107",
+                        "expected the number of buffer elements after '$'",
+                        span(path, lineno, col, col + 1),
+                    )
                 cnt = int(toks[i][0])
                 if cnt < 1:
-                    raise error("E0107", "a buffer '$ N' needs at least one element",
-                                span(path, lineno, toks[i][1], toks[i][1] + len(toks[i][0])))
+                    raise error(
+                        "E0107",
+                        "a buffer '$ N' needs at least one element",
+                        span(path, lineno, toks[i][1], toks[i][1] + len(toks[i][0])),
+                    )
                 i += 1
                 stack.append(["buf", cnt, [], col])
             elif t == "?":
                 if i >= n or not toks[i][0].isdigit():
-                    raise error("E0107", "expected a buffer index after '?'",
-                                span(path, lineno, col, col + 1))
+                    raise error(
+                        "E0107",
+                        "expected a buffer index after '?'",
+                        span(path, lineno, col, col + 1),
+                    )
                 idx = int(toks[i][0])
                 icol = toks[i][1]
                 i += 1
@@ -152,13 +184,18 @@ class PrefixParser:
                         buf = fr
                         break
                 if buf is None:
-                    raise error("E0107", f"'? {idx}' outside of any '$' buffer",
-                                span(path, lineno, col, icol + len(toks[i - 1][0])))
+                    raise error(
+                        "E0107",
+                        f"'? {idx}' outside of any '$' buffer",
+                        span(path, lineno, col, icol + len(toks[i - 1][0])),
+                    )
                 if idx >= len(buf[2]):
-                    raise error("E0107",
-                                f"'? {idx}' recalls a buffer element that is not stored yet "
-                                f"({len(buf[2])} stored so far)",
-                                span(path, lineno, col, icol + len(toks[i - 1][0])))
+                    raise error(
+                        "E0107",
+                        f"'? {idx}' recalls a buffer element that is not stored yet "
+                        f"({len(buf[2])} stored so far)",
+                        span(path, lineno, col, icol + len(toks[i - 1][0])),
+                    )
                 value = buf[2][idx]
             else:
                 primed = t.endswith("'")
@@ -196,10 +233,13 @@ class PrefixParser:
                 break
         if i < n:
             t, col = toks[i]
-            raise error("E0101", f"stray token {t!r} after a complete formula",
-                        span(path, lineno, col, toks[-1][1] + len(toks[-1][0])),
-                        "each line holds exactly one prefix formula; to conjoin two formulas "
-                        "write them on separate lines or as `& f g`")
+            raise error(
+                "E0101",
+                f"stray token {t!r} after a complete formula",
+                span(path, lineno, col, toks[-1][1] + len(toks[-1][0])),
+                "each line holds exactly one prefix formula; to conjoin two formulas "
+                "write them on separate lines or as `& f g`",
+            )
         return result
 
     @staticmethod
@@ -225,9 +265,12 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
                 continue
             if len(toks) > 1:
                 t, col = toks[1]
-                raise error("E0106", "a variable name cannot contain spaces",
-                            span(path, lineno, toks[0][1], col + len(t)),
-                            "declare one variable per line")
+                raise error(
+                    "E0106",
+                    "a variable name cannot contain spaces",
+                    span(path, lineno, toks[0][1], col + len(t)),
+                    "declare one variable per line",
+                )
             vname, col = toks[0]
             check_name(vname, path, lineno, col)
             decls.append((vname, Owner.ENV if section == "input" else Owner.SYS, lineno, col))
@@ -250,15 +293,19 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
         sp = span(path, lineno, col, col + len(text_))
         owner = owners.get(vname)
         if owner is None:
-            raise error("E0102", f"unknown variable {vname!r}", sp,
-                        "declare it under [INPUT] or [OUTPUT] (prefix formulas use only "
-                        "! & | ^ $ ? 1 0 and variable names)")
+            raise error(
+                "E0102",
+                f"unknown variable {vname!r}",
+                sp,
+                "declare it under [INPUT] or [OUTPUT] (prefix formulas use only "
+                "! & | ^ $ ? 1 0 and variable names)",
+            )
         sec = current["section"]
         if (owner, primed) not in ALLOWED[sec]:
-            kind = ("next " if primed else "current ") + ("input" if owner is Owner.ENV
-                                                         else "output")
-            raise error("E0103", f"{SECTION_WORDS[sec]} may not mention the {kind} {text_!r}",
-                        sp)
+            kind = ("next " if primed else "current ") + (
+                "input" if owner is Owner.ENV else "output"
+            )
+            raise error("E0103", f"{SECTION_WORDS[sec]} may not mention the {kind} {text_!r}", sp)
         key = (vname, primed)
         node = var_nodes.get(key)
         if node is None:
@@ -274,8 +321,11 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
         current["section"] = section
         expr = parser.parse(toks, lineno)
         end = toks[-1][1] + len(toks[-1][0])
-        clauses[section].append(Clause(expr, span(path, lineno, toks[0][1], end),
-                                       f"{SECTION_WORDS[section]} line {lineno}"))
+        clauses[section].append(
+            Clause(
+                expr, span(path, lineno, toks[0][1], end), f"{SECTION_WORDS[section]} line {lineno}"
+            )
+        )
     return Game(
         name=name or Path(path).stem,
         variables=tuple(variables),

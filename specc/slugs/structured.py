@@ -25,13 +25,28 @@ are accepted as Booleans (bit i of ``x - lo``), as SLUGS does.
 
 Parsing is an iterative shunting-yard; each line is one ``Clause`` with its span.
 """
+
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
 from specc.ir import (
-    And, Arith, Clause, Cmp, Const, FALSE, Game, Iff, Implies, Not, Or, TRUE, Var, Variable, Xor,
+    FALSE,
+    TRUE,
+    And,
+    Arith,
+    Clause,
+    Cmp,
+    Const,
+    Game,
+    Iff,
+    Implies,
+    Not,
+    Or,
+    Var,
+    Variable,
+    Xor,
 )
 from specc.ir.types import BoolType, IntType, Owner
 from specc.slugs._common import error, read_text, span
@@ -49,19 +64,42 @@ _SINGLE = set("()[]!~&|^=<>+-*")
 
 # binary operators: token -> (precedence, canonical)
 _BINARY = {
-    "<->": (1, "<->"), "<-->": (1, "<->"),
-    "->": (2, "->"), "-->": (2, "->"),
+    "<->": (1, "<->"),
+    "<-->": (1, "<->"),
+    "->": (2, "->"),
+    "-->": (2, "->"),
     "^": (3, "^"),
-    "|": (4, "|"), "||": (4, "|"), "\\/": (4, "|"),
-    "&": (5, "&"), "&&": (5, "&"), "/\\": (5, "&"),
-    "U": (6, "U"), "W": (6, "W"),
-    "=": (8, "=="), "==": (8, "=="), "!=": (8, "!="), "<": (8, "<"), "<=": (8, "<="),
-    ">": (8, ">"), ">=": (8, ">="),
-    "+": (9, "+"), "-": (9, "-"),
+    "|": (4, "|"),
+    "||": (4, "|"),
+    "\\/": (4, "|"),
+    "&": (5, "&"),
+    "&&": (5, "&"),
+    "/\\": (5, "&"),
+    "U": (6, "U"),
+    "W": (6, "W"),
+    "=": (8, "=="),
+    "==": (8, "=="),
+    "!=": (8, "!="),
+    "<": (8, "<"),
+    "<=": (8, "<="),
+    ">": (8, ">"),
+    ">=": (8, ">="),
+    "+": (9, "+"),
+    "-": (9, "-"),
     "*": (10, "*"),
 }
-_PREFIX = {"!": (7, "!"), "~": (7, "!"), "X": (7, "X"), "next": (7, "X"), "()": (7, "X"),
-           "F": (7, "F"), "<>": (7, "F"), "G": (7, "G"), "[]": (7, "G"), "-": (11, "neg")}
+_PREFIX = {
+    "!": (7, "!"),
+    "~": (7, "!"),
+    "X": (7, "X"),
+    "next": (7, "X"),
+    "()": (7, "X"),
+    "F": (7, "F"),
+    "<>": (7, "F"),
+    "G": (7, "G"),
+    "[]": (7, "G"),
+    "-": (11, "neg"),
+}
 _CMP = {"==", "!=", "<", "<=", ">", ">="}
 
 
@@ -113,9 +151,13 @@ def _tokenize(line: str, path: str, lineno: int):
                 out.append(("op", c, i + 1, i + 2))
                 i += 1
             else:
-                raise error("E0101", f"unexpected character {c!r}", span(path, lineno, i + 1),
-                            "formulas use names, numbers, ( ) and the operators "
-                            "! & | ^ -> <-> = != < <= > >= + - *")
+                raise error(
+                    "E0101",
+                    f"unexpected character {c!r}",
+                    span(path, lineno, i + 1),
+                    "formulas use names, numbers, ( ) and the operators "
+                    "! & | ^ -> <-> = != < <= > >= + - *",
+                )
     return out
 
 
@@ -184,13 +226,18 @@ def _is_prefix_line(toks, scope: _Scope) -> bool:
 def _prime(expr, path, sp, check=None):
     """Rebuild ``expr`` with every variable primed (iteratively); error if one already is.
     ``check(name)`` vets each newly primed variable against the section."""
-    from specc.ir import postorder, Ite
+    from specc.ir import Ite, postorder
+
     done = {}
     for node in postorder(expr):
         if isinstance(node, Var):
             if node.primed:
-                raise error("E0110", f"{node.name}' is primed inside next(...)", sp,
-                            "write either x' or next(x), not both")
+                raise error(
+                    "E0110",
+                    f"{node.name}' is primed inside next(...)",
+                    sp,
+                    "write either x' or next(x), not both",
+                )
             if check is not None:
                 check(node.name)
             done[id(node)] = Var(node.name, True)
@@ -230,8 +277,9 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
         if entry[1] != typ:
             word = "a truth value" if typ == "b" else "a number"
             got = "a number" if entry[1] == "i" else "a truth value"
-            raise error("E0109", f"{what} needs {word} here, but this is {got}",
-                        sp(entry[3], entry[4]))
+            raise error(
+                "E0109", f"{what} needs {word} here, but this is {got}", sp(entry[3], entry[4])
+            )
 
     def reduce_top():
         kind, canon, prec, col, text = ops.pop()
@@ -243,12 +291,18 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                 operands.append((Not(a[0]), "b", a[2], col, a[4]))
             elif canon == "X":
                 if a[2]:
-                    raise error("E0110", "nested next operators", s,
-                                "GR(1) transition formulas look one step ahead only")
+                    raise error(
+                        "E0110",
+                        "nested next operators",
+                        s,
+                        "GR(1) transition formulas look one step ahead only",
+                    )
+
                 def vet(name, s=s):
                     v = scope.vars.get(name)
                     if v is not None:
                         _check_allowed(v.owner, True, section, f"next({name})", s)
+
                 operands.append((_prime(a[0], path, s, vet), a[1], True, col, a[4]))
             elif canon == "neg":
                 need(a, "i", "unary '-'")
@@ -258,16 +312,22 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                 else:
                     operands.append((Arith("-", Const(0), e), "i", a[2], col, a[4]))
             else:
-                raise error("E0110", f"the temporal operator '{text}' cannot appear in a "
-                            "GR(1) section", sp(col, col + len(text)))
+                raise error(
+                    "E0110",
+                    f"the temporal operator '{text}' cannot appear in a GR(1) section",
+                    sp(col, col + len(text)),
+                )
             return
         b = operands.pop()
         a = operands.pop()
         s = sp(a[3], b[4])
         hn = a[2] or b[2]
         if canon in ("U", "W"):
-            raise error("E0110", f"the temporal operator '{text}' cannot appear in a GR(1) "
-                        "section", sp(col, col + len(text)))
+            raise error(
+                "E0110",
+                f"the temporal operator '{text}' cannot appear in a GR(1) section",
+                sp(col, col + len(text)),
+            )
         if canon in _CMP:
             need(a, "i", f"the comparison '{text}'")
             need(b, "i", f"the comparison '{text}'")
@@ -276,8 +336,12 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
             need(a, "i", f"'{text}'")
             need(b, "i", f"'{text}'")
             if canon == "*" and not (isinstance(a[0], Const) or isinstance(b[0], Const)):
-                raise error("E0109", "multiplication needs a constant factor", s,
-                            "write e.g. 2 * x; the product of two variables is not linear")
+                raise error(
+                    "E0109",
+                    "multiplication needs a constant factor",
+                    s,
+                    "write e.g. 2 * x; the product of two variables is not linear",
+                )
             operands.append((Arith(canon, a[0], b[0]), "i", hn, a[3], b[4]))
         else:
             need(a, "b", f"'{text}'")
@@ -310,8 +374,11 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                     primed = text.endswith("'")
                     name = text[:-1] if primed else text
                     if "'" in name:
-                        raise error("E0101", f"malformed name {text!r}: a prime may only end "
-                                    "a name", sp(col, end))
+                        raise error(
+                            "E0101",
+                            f"malformed name {text!r}: a prime may only end a name",
+                            sp(col, end),
+                        )
                     v = scope.vars.get(name)
                     if v is not None:
                         _check_allowed(v.owner, primed, section, text, sp(col, end))
@@ -322,8 +389,12 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                         _check_allowed(iv.owner, primed, section, text, sp(col, end))
                         operands.append((scope.bit(iv, bit, primed), "b", False, col, end))
                     else:
-                        raise error("E0102", f"unknown variable {name!r}", sp(col, end),
-                                    "declare it under [INPUT] or [OUTPUT]")
+                        raise error(
+                            "E0102",
+                            f"unknown variable {name!r}",
+                            sp(col, end),
+                            "declare it under [INPUT] or [OUTPUT]",
+                        )
                     expect_operand = False
             elif kind == "num":
                 operands.append((Const(int(text)), "i", False, col, end))
@@ -334,8 +405,11 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                 p, canon = _PREFIX[text]
                 ops.append(("pre", canon, p, col, text))
             else:
-                raise error("E0101", f"expected a value (a name, a number, TRUE, FALSE or "
-                            f"'(') but found {text!r}", sp(col, end))
+                raise error(
+                    "E0101",
+                    f"expected a value (a name, a number, TRUE, FALSE or '(') but found {text!r}",
+                    sp(col, end),
+                )
         else:
             if kind == "close":
                 while ops and ops[-1][0] != "paren":
@@ -344,28 +418,39 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
                     raise error("E0101", f"unmatched '{text}'", sp(col, end))
                 opening = ops.pop()
                 if (opening[1], text) not in (("(", ")"), ("[", "]")):
-                    raise error("E0101", f"'{opening[1]}' at column {opening[3]} is closed by "
-                                f"'{text}'", sp(col, end))
+                    raise error(
+                        "E0101",
+                        f"'{opening[1]}' at column {opening[3]} is closed by '{text}'",
+                        sp(col, end),
+                    )
                 # the bracketed value keeps its own span start
                 e = operands[-1]
                 operands[-1] = (e[0], e[1], e[2], opening[3], end)
             elif (kind == "op" or kind == "word") and text in _BINARY:
                 p, canon = _BINARY[text]
                 if p == 8 and ops and ops[-1][0] == "bin" and ops[-1][2] == 8:
-                    raise error("E0101", "comparisons cannot be chained", sp(col, end),
-                                "write a < b & b < c")
+                    raise error(
+                        "E0101",
+                        "comparisons cannot be chained",
+                        sp(col, end),
+                        "write a < b & b < c",
+                    )
                 while ops and ops[-1][0] != "paren" and ops[-1][2] >= p:
                     reduce_top()
                 ops.append(("bin", canon, p, col, text))
                 expect_operand = True
             else:
-                raise error("E0101", f"expected an operator or the end of the line but found "
-                            f"{text!r}", sp(col, end))
+                raise error(
+                    "E0101",
+                    f"expected an operator or the end of the line but found {text!r}",
+                    sp(col, end),
+                )
     if expect_operand:
         if toks:
             last = toks[-1]
-            raise error("E0101", "premature end of line: an operand is missing",
-                        sp(last[3], last[3] + 1))
+            raise error(
+                "E0101", "premature end of line: an operand is missing", sp(last[3], last[3] + 1)
+            )
         raise error("E0101", "empty formula", sp(1))
     while ops:
         if ops[-1][0] == "paren":
@@ -374,8 +459,12 @@ def _parse_infix(toks, scope: _Scope, path: str, lineno: int, section: str):
         reduce_top()
     (res,) = operands
     if res[1] != "b":
-        raise error("E0109", "a formula line must be a truth value, not a number",
-                    sp(res[3], res[4]), "compare it, e.g. x = 3")
+        raise error(
+            "E0109",
+            "a formula line must be a truth value, not a number",
+            sp(res[3], res[4]),
+            "compare it, e.g. x = 3",
+        )
     return res[0]
 
 
@@ -406,24 +495,40 @@ def parse_structuredslugs(text: str, path: str = "<string>", name: str | None = 
         if ":" in body:
             m = _DECL.match(body)
             if not m:
-                raise error("E0106", f"malformed integer declaration {body!r}", sp,
-                            "write name:lo...hi, e.g. pos:0...3 or t:-2...2")
+                raise error(
+                    "E0106",
+                    f"malformed integer declaration {body!r}",
+                    sp,
+                    "write name:lo...hi, e.g. pos:0...3 or t:-2...2",
+                )
             vname, lo_s, hi_s = m.groups()
             try:
                 lo, hi = int(lo_s), int(hi_s)
             except ValueError:
-                raise error("E0106", f"the bounds of {vname!r} are not integers", sp,
-                            "write name:lo...hi, e.g. pos:0...3 or t:-2...2")
+                raise error(
+                    "E0106",
+                    f"the bounds of {vname!r} are not integers",
+                    sp,
+                    "write name:lo...hi, e.g. pos:0...3 or t:-2...2",
+                ) from None
             if lo > hi:
-                raise error("E0106", f"empty range {lo}...{hi} for {vname!r}", sp,
-                            "the lower bound must not exceed the upper bound")
+                raise error(
+                    "E0106",
+                    f"empty range {lo}...{hi} for {vname!r}",
+                    sp,
+                    "the lower bound must not exceed the upper bound",
+                )
             typ = IntType(lo, hi)
         else:
             vname, typ = body, BoolType()
         if not _NAME.fullmatch(vname) or vname in KEYWORDS:
-            raise error("E0106", f"invalid variable name {vname!r}", sp,
-                        "names are letters, digits, '_' and '.', not starting with a digit, "
-                        "and not one of X F G U W TRUE FALSE next")
+            raise error(
+                "E0106",
+                f"invalid variable name {vname!r}",
+                sp,
+                "names are letters, digits, '_' and '.', not starting with a digit, "
+                "and not one of X F G U W TRUE FALSE next",
+            )
         if vname in seen:
             raise error("E0106", f"variable {vname!r} is declared twice", sp)
         seen.add(vname)
@@ -459,8 +564,13 @@ def parse_structuredslugs(text: str, path: str = "<string>", name: str | None = 
         else:
             expr = _parse_infix(_tokenize(line, path, lineno), scope, path, lineno, section)
         end = ptoks[-1][1] + len(ptoks[-1][0])
-        clauses[section].append(Clause(expr, span(path, lineno, ptoks[0][1], end),
-                                       f"{SECTION_WORDS[section]} line {lineno}"))
+        clauses[section].append(
+            Clause(
+                expr,
+                span(path, lineno, ptoks[0][1], end),
+                f"{SECTION_WORDS[section]} line {lineno}",
+            )
+        )
     return Game(
         name=name or Path(path).stem,
         variables=tuple(variables),

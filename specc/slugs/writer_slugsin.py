@@ -13,10 +13,21 @@ wrap. Gates are hash-consed and constant-folded; per line, every gate used more 
 an element of one ``$ N`` buffer and is recalled with ``? i``, so the output is linear in the size
 of the IR DAG. Everything is iterative.
 """
+
 from __future__ import annotations
 
 from specc.ir import (
-    And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor,
+    And,
+    Arith,
+    Cmp,
+    Const,
+    Iff,
+    Implies,
+    Ite,
+    Not,
+    Or,
+    Var,
+    Xor,
 )
 from specc.ir.types import BoolType, EnumType, IntType, Owner
 from specc.slugs._common import HEADER_OF_SECTION, error
@@ -319,8 +330,11 @@ class _Blaster:
                     elif y[1] == y[2]:
                         r = c.mul_const(x, y[1])
                     else:
-                        raise error("E0120", "multiplication of two non-constant integers "
-                                    "cannot be bit-blasted linearly")
+                        raise error(
+                            "E0120",
+                            "multiplication of two non-constant integers "
+                            "cannot be bit-blasted linearly",
+                        )
             else:
                 raise error("E0120", f"unknown IR node {type(node).__name__}")
             val[id(node)] = r
@@ -396,9 +410,13 @@ class _Blaster:
                 if ch not in seen:
                     seen.add(ch)
                     stack.append(ch)
-        shared = sorted(g for g, n in refs.items()
-                        if n > 1 and gates[g][0] != "v"
-                        and not (gates[g][0] == "!" and gates[gates[g][1]][0] == "v"))
+        shared = sorted(
+            g
+            for g, n in refs.items()
+            if n > 1
+            and gates[g][0] != "v"
+            and not (gates[g][0] == "!" and gates[gates[g][1]][0] == "v")
+        )
         slot = {g: k for k, g in enumerate(shared)}
 
         def text(g0, out):
@@ -440,25 +458,37 @@ def write_slugsin(game) -> str:
     used: dict[str, str] = {}
     for v in game.variables:
         for n in slugs_bit_names(v):
-            if not n or any(ch in _BAD_CHARS for ch in n) or n in ("0", "1", "!", "&", "|",
-                                                                   "^"):
-                raise error("E0120", f"the name {n!r} cannot be written in .slugsin",
-                            v.span, "rename the variable: .slugsin names are single tokens "
-                                    "without spaces, '#', brackets, '$', '?' or primes")
+            if not n or any(ch in _BAD_CHARS for ch in n) or n in ("0", "1", "!", "&", "|", "^"):
+                raise error(
+                    "E0120",
+                    f"the name {n!r} cannot be written in .slugsin",
+                    v.span,
+                    "rename the variable: .slugsin names are single tokens "
+                    "without spaces, '#', brackets, '$', '?' or primes",
+                )
             if n in used:
-                raise error("E0120", f"the bit name {n!r} of {v.name!r} collides with "
-                            f"{used[n]!r}", v.span, "rename one of the variables")
+                raise error(
+                    "E0120",
+                    f"the bit name {n!r} of {v.name!r} collides with {used[n]!r}",
+                    v.span,
+                    "rename one of the variables",
+                )
             used[n] = v.name
     bl = _Blaster(game)
-    lines = [f"# {game.name}: written by specc (specc.slugs.write_slugsin)",
-             "# integers are offset binary, least significant bit first: x@0.lo.hi x@1 ...", ""]
+    lines = [
+        f"# {game.name}: written by specc (specc.slugs.write_slugsin)",
+        "# integers are offset binary, least significant bit first: x@0.lo.hi x@1 ...",
+        "",
+    ]
     for header, owner in (("[INPUT]", Owner.ENV), ("[OUTPUT]", Owner.SYS)):
         lines.append(header)
         for v in game.variables:
             if v.owner is owner:
                 if isinstance(v.type, EnumType):
-                    lines.append(f"# {v.name}: enum " + ", ".join(
-                        f"{i}={s}" for i, s in enumerate(v.type.values)))
+                    lines.append(
+                        f"# {v.name}: enum "
+                        + ", ".join(f"{i}={s}" for i, s in enumerate(v.type.values))
+                    )
                 lines.extend(slugs_bit_names(v))
         lines.append("")
     # domain constraints
@@ -475,8 +505,7 @@ def write_slugsin(game) -> str:
             note = f"## Variable limits: {lo}<={v.name}{chr(39) if primed else ''}<={hi}"
             lit = bl.blast(Cmp("<=", Var(v.name, primed), Const(hi)))
             limits[sec].append((note, bl.emit(lit)))
-    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness",
-                "sys_liveness"):
+    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness"):
         clauses = getattr(game, sec)
         extra = limits.get(sec, [])
         if not clauses and not extra:

@@ -8,6 +8,7 @@ exceed ``MAX_TOKENS`` (SLUGS' infix has no sharing: write ``.slugsin`` instead).
 ``-`` and ``*`` are written (specc reads them) with a header comment, since SLUGS' own compiler
 rejects them. Parentheses follow SLUGS' precedence (``grammar.wi``); printing is iterative.
 """
+
 from __future__ import annotations
 
 import re
@@ -33,8 +34,12 @@ def write_structuredslugs(game) -> str:
     decl = {"[INPUT]": [], "[OUTPUT]": []}
     for v in game.variables:
         if not _NAME.fullmatch(v.name) or v.name in _KEYWORDS:
-            raise error("E0120", f"the name {v.name!r} is not a .structuredslugs identifier",
-                        v.span, "rename it (letters, digits, '_' and '.'), or write .slugsin")
+            raise error(
+                "E0120",
+                f"the name {v.name!r} is not a .structuredslugs identifier",
+                v.span,
+                "rename it (letters, digits, '_' and '.'), or write .slugsin",
+            )
         head = "[INPUT]" if v.owner is Owner.ENV else "[OUTPUT]"
         t = v.type
         if isinstance(t, BoolType):
@@ -44,12 +49,12 @@ def write_structuredslugs(game) -> str:
                 extensions.add("negative ranges")
             decl[head].append(f"{v.name}:{t.lo}...{t.hi}")
         else:
-            decl[head].append("# " + v.name + ": enum " + ", ".join(
-                f"{i}={s}" for i, s in enumerate(t.values)))
+            decl[head].append(
+                "# " + v.name + ": enum " + ", ".join(f"{i}={s}" for i, s in enumerate(t.values))
+            )
             decl[head].append(f"{v.name}:0...{len(t.values) - 1}")
     body = []
-    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness",
-                "sys_liveness"):
+    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness"):
         clauses = getattr(game, sec)
         if not clauses:
             continue
@@ -58,8 +63,10 @@ def write_structuredslugs(game) -> str:
             body.append(_infix(c.expr, types, extensions, c))
         body.append("")
     if extensions:
-        lines.append("# uses specc extensions that SLUGS' own compiler rejects: "
-                     + ", ".join(sorted(extensions)))
+        lines.append(
+            "# uses specc extensions that SLUGS' own compiler rejects: "
+            + ", ".join(sorted(extensions))
+        )
     lines.append("")
     for head in ("[INPUT]", "[OUTPUT]"):
         lines.append(head)
@@ -104,14 +111,22 @@ def _infix(expr, types, extensions, clause) -> str:
         elif isinstance(n, Ite):
             b = isbool[id(kids[1])] and isbool[id(kids[2])]
             if not b:
-                raise error("E0120", "an integer-valued if-then-else cannot be written in "
-                            ".structuredslugs", clause.span, "write .slugsin instead")
+                raise error(
+                    "E0120",
+                    "an integer-valued if-then-else cannot be written in .structuredslugs",
+                    clause.span,
+                    "write .slugsin instead",
+                )
         elif isinstance(n, Cmp):
             b = True
             lb, rb = isbool[id(kids[0])], isbool[id(kids[1])]
             if lb != rb or (lb and n.op not in ("==", "!=")):
-                raise error("E0120", f"the comparison {n.op!r} between a truth value and a "
-                            "number cannot be written in .structuredslugs", clause.span)
+                raise error(
+                    "E0120",
+                    f"the comparison {n.op!r} between a truth value and a "
+                    "number cannot be written in .structuredslugs",
+                    clause.span,
+                )
         else:
             b = True
         isbool[id(n)] = b
@@ -120,9 +135,13 @@ def _infix(expr, types, extensions, clause) -> str:
             s += size[id(kids[0])]
         size[id(n)] = s
     if size[id(expr)] > MAX_TOKENS:
-        raise error("E0120", f"this formula's textual expansion has {size[id(expr)]} nodes "
-                    "(its shared subformulas would be copied)", clause.span,
-                    "write .slugsin, whose $ buffers keep the sharing")
+        raise error(
+            "E0120",
+            f"this formula's textual expansion has {size[id(expr)]} nodes "
+            "(its shared subformulas would be copied)",
+            clause.span,
+            "write .slugsin, whose $ buffers keep the sharing",
+        )
     # pass 2: emit
     out: list[str] = []
     stack = [expr]

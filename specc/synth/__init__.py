@@ -4,6 +4,7 @@
 optimisations are described in ``specc.synth.solver``, strategy construction in
 ``specc.synth.strategy``. Semantics: ``specc.ir.semantics_text``.
 """
+
 from __future__ import annotations
 
 import time
@@ -13,7 +14,12 @@ from specc.bdd import REORDER_METHODS, Manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.synth.solver import (
-    Relations, SynthOptions, _Limits, _Settle, env_fixpoint, gr1_fixpoint,
+    Relations,
+    SynthOptions,
+    _Limits,
+    _Settle,
+    env_fixpoint,
+    gr1_fixpoint,
 )
 from specc.synth.strategy import SymbolicStrategy, build_counter, build_explicit, build_symbolic
 
@@ -62,8 +68,9 @@ class SynthResult:
         return rel.mgr.count(self._winning(), rel.XY)
 
     def _examples(self, u, vars_, k):
-        return [{v.name: x for v, x in zip(vars_, vals)}
-                for vals in self._rel.bb.smallest(u, vars_, k)]
+        return [
+            {v.name: x for v, x in zip(vars_, vals)} for vals in self._rel.bb.smallest(u, vars_, k)
+        ]
 
     def winning_examples(self, k: int) -> list[dict]:
         """The k lexicographically smallest winning states (variables in declaration order)."""
@@ -84,8 +91,10 @@ class SynthResult:
 
 def _check_options(o: SynthOptions) -> None:
     def bad(what, val, allowed):
-        raise SpeccError(Diagnostic("E0905", f"unknown {what} {val!r}",
-                                    help=f"use one of: {', '.join(allowed)}"))
+        raise SpeccError(
+            Diagnostic("E0905", f"unknown {what} {val!r}", help=f"use one of: {', '.join(allowed)}")
+        )
+
     if o.strategy not in STRATEGIES:
         bad("strategy kind", o.strategy, STRATEGIES)
     if o.reorder not in REORDER:
@@ -130,8 +139,11 @@ def _resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
             # moving_obstacle_24x24_7.structuredslugs > 120 s blocked, 0.52 s interleaved
             order = "interleave"
         return dataclasses.replace(opts, reorder="off", order=order)
-    if opts.order == "blocked" and any(w.endswith("@") for w in word_groups(game.variables)) \
-            and paired_share(game.variables, formulas) >= 0.5:
+    if (
+        opts.order == "blocked"
+        and any(w.endswith("@") for w in word_groups(game.variables))
+        and paired_share(game.variables, formulas) >= 0.5
+    ):
         # SLUGS' bit-level grid games (bit groups x@0.0.23, x@1, ...): interleaving the compared
         # coordinates with reordering off beats sifting (moving_obstacle_24x24_7: 0.32 vs
         # 0.77 s; 32x32_11: 1.68 vs 2.74 s); factory_assembly (a third of its bits paired) does
@@ -157,15 +169,24 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     _check_options(opts)
     problems = game.validate()
     if problems:
-        raise SpeccError([Diagnostic("E0906", f"game {game.name!r}: {p}",
-                                     help="fix the specification") for p in problems])
+        raise SpeccError(
+            [
+                Diagnostic("E0906", f"game {game.name!r}: {p}", help="fix the specification")
+                for p in problems
+            ]
+        )
     t0 = time.perf_counter()
     c0 = time.process_time()
     try:
         mgr = Manager(opts.backend)
     except ImportError as e:  # pragma: no cover - depends on the installation
-        raise SpeccError(Diagnostic("E0907", f"BDD backend {opts.backend!r} unavailable: {e}",
-                                    help="install dd with CUDD, or use --backend autoref"))
+        raise SpeccError(
+            Diagnostic(
+                "E0907",
+                f"BDD backend {opts.backend!r} unavailable: {e}",
+                help="install dd with CUDD, or use --backend autoref",
+            )
+        ) from None
     lim = _Limits(opts, mgr, t0)
     secs = {"parse": game.meta.get("parse_seconds", 0.0)}
     opts = _resolve_auto(game, opts)
@@ -187,8 +208,11 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     method = "group-sift" if opts.algorithm == "plain" else _reorder_method(game, opts)
     mgr.set_reordering(dynamic and opts.backend == "cudd", method)
     try:
-        sift_once = opts.reorder in ("sift-once-then-freeze", "managed") \
-            and opts.algorithm != "plain" and opts.backend == "cudd"
+        sift_once = (
+            opts.reorder in ("sift-once-then-freeze", "managed")
+            and opts.algorithm != "plain"
+            and opts.backend == "cudd"
+        )
         if sift_once:
             mgr.set_reordering(True, method)  # sifting while building keeps conjunctions small
         rel = Relations(game, mgr, opts)
@@ -197,14 +221,17 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
             mgr.set_reordering(False)
             if opts.reorder == "managed":
                 lim.start_managed()
-        if opts.reorder == "dynamic" and opts.algorithm != "plain" and opts.reorder_settle > 0 \
-                and mgr.cheap_polls():
+        if (
+            opts.reorder == "dynamic"
+            and opts.algorithm != "plain"
+            and opts.reorder_settle > 0
+            and mgr.cheap_polls()
+        ):
             lim.settle = _Settle(mgr, rel.XY, method, opts.reorder_settle, opts.reorder_regrow)
         c1 = time.process_time()
         secs["build"] = c1 - c0
         want_strategy = opts.strategy != "none"
-        fp = gr1_fixpoint(rel, opts, lim, record=want_strategy,
-                          early_exit=True)
+        fp = gr1_fixpoint(rel, opts, lim, record=want_strategy, early_exit=True)
         c2 = time.process_time()
         secs["fixpoint"] = c2 - c1
         strategy = None
@@ -243,8 +270,18 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         "managed_reorders": lim.reorders,
         "reorder_freezes": [settle.freezes, settle.thaws] if settle is not None else None,
     }
-    res = SynthResult(game, fp.realizable, strategy, symbolic, stats, _rel=rel, _Z=Z,
-                      _complete=complete, _mode=opts.init, _opts=opts)
+    res = SynthResult(
+        game,
+        fp.realizable,
+        strategy,
+        symbolic,
+        stats,
+        _rel=rel,
+        _Z=Z,
+        _complete=complete,
+        _mode=opts.init,
+        _opts=opts,
+    )
     if complete:
         stats["winning_states"] = res.count_winning()
     else:

@@ -117,6 +117,7 @@ lowering it to 4,000: 1.4).
 ``algorithm="plain"`` is the benchmark baseline: monolithic relations, one fused product per
 CPre, no iterate reuse, Jacobi outer loop, dynamic sifting on.
 """
+
 from __future__ import annotations
 
 import os
@@ -199,19 +200,26 @@ class _Limits:
         now = time.perf_counter()
         if self.deadline is not None and now > self.deadline:
             self._clear()
-            raise SpeccError(Diagnostic(
-                "E0901", f"synthesis timed out after {self.opts.timeout:g} s ({what})",
-                help="raise --timeout, or simplify the specification"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0901",
+                    f"synthesis timed out after {self.opts.timeout:g} s ({what})",
+                    help="raise --timeout, or simplify the specification",
+                )
+            )
         if self.opts.node_limit is not None or self.progress or self._counter % 64 == 0:
             n = self.mgr.live_nodes()
             if n > self.peak:
                 self.peak = n
             if self.opts.node_limit is not None and n > self.opts.node_limit:
                 self._clear()
-                raise SpeccError(Diagnostic(
-                    "E0902", f"BDD node limit of {self.opts.node_limit} exceeded "
-                             f"({n} nodes, {what})",
-                    help="raise --node-limit, or simplify the specification"))
+                raise SpeccError(
+                    Diagnostic(
+                        "E0902",
+                        f"BDD node limit of {self.opts.node_limit} exceeded ({n} nodes, {what})",
+                        help="raise --node-limit, or simplify the specification",
+                    )
+                )
             if self.progress and now - self._last > 0.25:
                 self._last = now
                 sys.stderr.write(f"\r\x1b[Kspecc: {what}  nodes {n}  {now - self.t0:.1f} s")
@@ -234,8 +242,7 @@ class _Settle:
     footrule, normalised by its maximum n^2/2); below ``threshold`` the order is frozen. While
     frozen, live nodes above ``regrow`` x their number at freezing turn reordering back on."""
 
-    def __init__(self, mgr: Manager, names: list, method: str, threshold: float,
-                 regrow: float):
+    def __init__(self, mgr: Manager, names: list, method: str, threshold: float, regrow: float):
         self.mgr, self.names, self.method = mgr, names, method
         self.threshold, self.regrow = threshold, regrow
         self.count = mgr.reorderings()
@@ -278,8 +285,11 @@ class Relations:
     def __init__(self, game: Game, mgr: Manager, opts: SynthOptions):
         self.game = game
         self.mgr = mgr
-        formulas = [c.expr for c in game.env_safety + game.sys_safety] \
-            if opts.order == "interleave" else ()
+        formulas = (
+            [c.expr for c in game.env_safety + game.sys_safety]
+            if opts.order == "interleave"
+            else ()
+        )
         bb = self.bb = BitBlaster(mgr, game.variables, opts.order, formulas)
         if opts.group_primes and opts.order != "split":
             for v in game.variables:
@@ -350,8 +360,10 @@ class Relations:
         return self._sys_trans
 
     def relation_nodes(self) -> tuple[int, int]:
-        return (self.mgr.shared_size(self.env_clusters + [self.env_inv]),
-                self.mgr.shared_size(self.sys_clusters + [self.sys_inv]))
+        return (
+            self.mgr.shared_size(self.env_clusters + [self.env_inv]),
+            self.mgr.shared_size(self.sys_clusters + [self.sys_inv]),
+        )
 
     # ---- the predecessor operators ------------------------------------------------------
     def esys0(self, t):
@@ -476,8 +488,9 @@ def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
     return (rel.env_init & rel.sys_init & ~Z) == mgr.false
 
 
-def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
-                 early_exit: bool) -> Fixpoint:
+def gr1_fixpoint(
+    rel: Relations, opts: SynthOptions, lim: _Limits, record: bool, early_exit: bool
+) -> Fixpoint:
     mgr = rel.mgr
     plain = opts.algorithm == "plain"
     n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
@@ -559,14 +572,15 @@ def gr1_fixpoint(rel: Relations, opts: SynthOptions, lim: _Limits, record: bool,
                     nA = ~rel.env_live[i]
                     if not plain and nA == mgr.false:
                         # an assumption that always holds: waiting never helps, one step
-                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
-                                  f"Y step {r + 1}")
+                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, Y step {r + 1}")
                         X = rel.cpre0(A)
                         E = None
                         steps += 1
                     while not (not plain and nA == mgr.false):
-                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
-                                  f"Y step {r + 1}, assumption {i + 1}/{n_asm}")
+                        lim.check(
+                            f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
+                            f"Y step {r + 1}, assumption {i + 1}/{n_asm}"
+                        )
                         if plain or not opts.distribute:
                             Xn = rel.cpre(GZ | Yp | (nA & rel.primed(X)))
                         else:
@@ -633,7 +647,7 @@ class EnvFixpoint:
 
 
 def env_fixpoint(rel: Relations, lim: _Limits) -> EnvFixpoint:
-    """ Wbar = mu Zb. OR_j nu Yb. AND_i mu Xb. EPre( (~G_j | Zb') & Yb' & (A_i | Xb') )."""
+    """Wbar = mu Zb. OR_j nu Yb. AND_i mu Xb. EPre( (~G_j | Zb') & Yb' & (A_i | Xb') )."""
     mgr = rel.mgr
     n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
     Zb = mgr.false

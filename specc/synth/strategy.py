@@ -33,6 +33,7 @@ environment picks the lexicographically smallest x' that, whatever legal y' the 
 keeps G_j false (or drops to an earlier stage), stays in Ybar_{k,j} and reaches A_i or a lower
 layer of the attractor to A_i; i advances when A_i holds on the transition.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -67,7 +68,7 @@ def build_symbolic(rel, fp, bias: bool):
         GZ = rel.sys_live[j] & Zp
         targets = [GZ]
         last_r = -1
-        for (r, i, X, Yprev) in rec:
+        for r, i, X, Yprev in rec:
             Yp = rel.primed(Yprev)
             wait = ~rel.env_live[i] & rel.primed(X)
             if bias:
@@ -125,8 +126,11 @@ class SymbolicStrategy:
 
     def step(self, memory, inputs, outputs, next_inputs):
         rel, mgr = self.rel, self.rel.mgr
-        if not (self._valid(self.inputs, inputs) and self._valid(self.outputs, outputs)
-                and self._valid(self.inputs, next_inputs)):
+        if not (
+            self._valid(self.inputs, inputs)
+            and self._valid(self.outputs, outputs)
+            and self._valid(self.inputs, next_inputs)
+        ):
             return None
         a = self._assign(self.inputs, inputs, False)
         a.update(self._assign(self.outputs, outputs, False))
@@ -148,6 +152,7 @@ class SymbolicStrategy:
 
 
 # ---- explicit construction ----------------------------------------------------------------
+
 
 class _Layout:
     """Levels and value decoding for the explicit search."""
@@ -178,7 +183,7 @@ class _Layout:
         c = 0
         for n, (k, lo) in enumerate(w):
             weights = np.int64(1) << np.arange(k, dtype=np.int64)
-            out[:, n] = bits[:, c:c + k].astype(np.int64) @ weights + lo
+            out[:, n] = bits[:, c : c + k].astype(np.int64) @ weights + lo
             c += k
         return out
 
@@ -239,9 +244,13 @@ def _lex_weights(w) -> np.ndarray:
 
 
 def _not_total() -> SpeccError:
-    return SpeccError(Diagnostic(
-        "E0903", "internal: the symbolic strategy is not total on a reachable node",
-        help="this is a bug in specc; please report it with the input"))
+    return SpeccError(
+        Diagnostic(
+            "E0903",
+            "internal: the symbolic strategy is not total on a reachable node",
+            help="this is a bug in specc; please report it with the input",
+        )
+    )
 
 
 def _sort_rows(values: np.ndarray, first: np.ndarray | None = None) -> np.ndarray:
@@ -377,17 +386,24 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
         bounds = np.searchsorted(par, np.arange(len(F) + 1))
         cl = child.tolist()
         for f in range(len(F)):
-            succ.append(tuple(cl[bounds[f]:bounds[f + 1]]))
+            succ.append(tuple(cl[bounds[f] : bounds[f + 1]]))
         if max_nodes is not None and len(ids) > max_nodes:
-            raise SpeccError(Diagnostic(
-                "E0904", f"explicit strategy exceeds {max_nodes} nodes",
-                help="use --strategy symbolic, or raise the limit"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0904",
+                    f"explicit strategy exceeds {max_nodes} nodes",
+                    help="use --strategy symbolic, or raise the limit",
+                )
+            )
         F = np.concatenate([xpb[nr], ypb[nr]], axis=1) if len(nr) else F[:0]
         Fg = g2[nr] if len(nr) else Fg[:0]
-    nodes = [Node(id=k, goal=node_goal[k], inputs=node_in[k], outputs=node_out[k],
-                  successors=succ[k]) for k in range(len(ids))]
-    return ExplicitStrategy("strategy", rel.inputs, rel.outputs, nodes, initial,
-                            meta={"init": mode.value})
+    nodes = [
+        Node(id=k, goal=node_goal[k], inputs=node_in[k], outputs=node_out[k], successors=succ[k])
+        for k in range(len(ids))
+    ]
+    return ExplicitStrategy(
+        "strategy", rel.inputs, rel.outputs, nodes, initial, meta={"init": mode.value}
+    )
 
 
 def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
@@ -423,8 +439,10 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
                     covered = covered | Xl
                     prev = Xl
                 choice[j][i] = choice[j][i] | ch
-    chosen = [[lexmin(rel, choice[j][i], rel.inputs, primed=True) for i in range(n_asm)]
-              for j in range(n_goals)]
+    chosen = [
+        [lexmin(rel, choice[j][i], rel.inputs, primed=True) for i in range(n_asm)]
+        for j in range(n_goals)
+    ]
     if mode is InitMode.SLUGS:
         bad_x = rel.env_init & ~mgr.exist(rel.Y, rel.sys_init & ~W)
         x0 = mgr.pick_min(bad_x, _msb_order(rel, rel.inputs, False))
@@ -521,8 +539,14 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
         vout2 = L.decode(yb, L.wout)
         vin2 = L.decode(xpb, L.win)
         order = _sort_rows(vout2, par)
-        par, nxt, jj, ii, vin2, vout2 = (par[order], nxt[order], jj[order], ii[order],
-                                         vin2[order], vout2[order])
+        par, nxt, jj, ii, vin2, vout2 = (
+            par[order],
+            nxt[order],
+            jj[order],
+            ii[order],
+            vin2[order],
+            vout2[order],
+        )
         child, nr = _intern(ids, _packed(nxt, mem_bits(jj, ii)))
         child = child.tolist()
         if len(nr):
@@ -532,22 +556,42 @@ def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
             node_rank.extend(ii[nr].tolist())
         b = np.searchsorted(par, np.arange(len(F) + 1))
         for f in range(len(F)):
-            succ.append(tuple(child[b[f]:b[f + 1]]))
+            succ.append(tuple(child[b[f] : b[f + 1]]))
         if max_nodes is not None and len(ids) > max_nodes:
-            raise SpeccError(Diagnostic(
-                "E0904", f"explicit counterstrategy exceeds {max_nodes} nodes",
-                help="use --strategy none, or raise the limit"))
+            raise SpeccError(
+                Diagnostic(
+                    "E0904",
+                    f"explicit counterstrategy exceeds {max_nodes} nodes",
+                    help="use --strategy none, or raise the limit",
+                )
+            )
         if len(nr):
             F, Fj, Fi = nxt[nr], jj[nr], ii[nr]
         else:
             F = F[:0]
             Fj, Fi = Fj[:0], Fi[:0]
-    nodes = [Node(id=k, goal=node_goal[k], inputs=node_in[k], outputs=node_out[k],
-                  successors=succ[k], rank=node_rank[k]) for k in range(len(ids))]
-    return ExplicitStrategy("counterstrategy", rel.inputs, rel.outputs, nodes, initial,
-                            meta={"init": mode.value,
-                                  "memory": "goal: blocked system goal; rank: environment "
-                                            "liveness pursued"})
+    nodes = [
+        Node(
+            id=k,
+            goal=node_goal[k],
+            inputs=node_in[k],
+            outputs=node_out[k],
+            successors=succ[k],
+            rank=node_rank[k],
+        )
+        for k in range(len(ids))
+    ]
+    return ExplicitStrategy(
+        "counterstrategy",
+        rel.inputs,
+        rel.outputs,
+        nodes,
+        initial,
+        meta={
+            "init": mode.value,
+            "memory": "goal: blocked system goal; rank: environment liveness pursued",
+        },
+    )
 
 
 def _msb_order(rel, vars_, primed):

@@ -4,6 +4,7 @@ Building an explicit table one BDD cofactor at a time costs tens of microseconds
 Python; here a whole BFS frontier is pushed through the BDD graph at once, level by level, so
 the cost per edge is a few numpy element operations.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -52,8 +53,9 @@ class Graph:
             self._cone[root] = got
         return got
 
-    def enumerate(self, root: int, known: np.ndarray, known_levels: np.ndarray,
-                  free_levels: np.ndarray):
+    def enumerate(
+        self, root: int, known: np.ndarray, known_levels: np.ndarray, free_levels: np.ndarray
+    ):
         """Expand every row of ``known`` (M x len(known_levels) bits) into all assignments of
         ``free_levels`` that satisfy root ``root`` (index into exp.roots).
 
@@ -83,8 +85,9 @@ class Graph:
         src = np.repeat(starts[inv] - (np.cumsum(c) - c), c) + np.arange(total, dtype=np.int64)
         return parent, ufb[src]
 
-    def _walk(self, root: int, known: np.ndarray, known_levels: np.ndarray,
-              free_levels: np.ndarray):
+    def _walk(
+        self, root: int, known: np.ndarray, known_levels: np.ndarray, free_levels: np.ndarray
+    ):
         node0, neg0 = self.exp.roots[root]
         M = known.shape[0]
         nf = len(free_levels)
@@ -142,7 +145,13 @@ class Graph:
                 dc = np.concatenate([da, da, dc[dcn]])
                 keep = ~((node == 0) & neg)
                 if not keep.all():
-                    row, node, neg, code, dc = row[keep], node[keep], neg[keep], code[keep], dc[keep]
+                    row, node, neg, code, dc = (
+                        row[keep],
+                        node[keep],
+                        neg[keep],
+                        code[keep],
+                        dc[keep],
+                    )
             elif at.any():
                 kc = kcol[lev]
                 if kc < 0:
@@ -153,7 +162,13 @@ class Graph:
                 neg[at] ^= np.where(b, self.hi_neg[sel], self.lo_neg[sel])
                 keep = ~((node == 0) & neg)
                 if not keep.all():
-                    row, node, neg, code, dc = row[keep], node[keep], neg[keep], code[keep], dc[keep]
+                    row, node, neg, code, dc = (
+                        row[keep],
+                        node[keep],
+                        neg[keep],
+                        code[keep],
+                        dc[keep],
+                    )
         if done:
             row = np.concatenate([row] + [d[0] for d in done])
             code = np.concatenate([code] + [d[1] for d in done])

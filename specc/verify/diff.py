@@ -26,11 +26,11 @@ variable, so the result copies onto the new bits by name. (Renaming the old bits
 through a bridge relation, the first design, put the renamed bits below the new ones and took
 43 CPU s against 3 s for this on an occlusion-map edit.)
 """
+
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Optional
 
 from specc.bitblast import bits_cube
 from specc.diagnostics import Diagnostic, SpeccError
@@ -92,13 +92,16 @@ class GameDiff:
         return {
             "game": self.name,
             "realizable": {"old": self.realizable[0], "new": self.realizable[1]},
-            "clauses": {"added": self.added, "removed": self.removed,
-                        "changed": self.changed},
+            "clauses": {"added": self.added, "removed": self.removed, "changed": self.changed},
             "variables": self.variables,
-            "winning_states": {"old": self.winning[0], "new": self.winning[1],
-                               "gained": self.gained, "lost": self.lost,
-                               "removed": self.removed_states,
-                               "initial_lost": self.lost_initial},
+            "winning_states": {
+                "old": self.winning[0],
+                "new": self.winning[1],
+                "gained": self.gained,
+                "lost": self.lost,
+                "removed": self.removed_states,
+                "initial_lost": self.lost_initial,
+            },
             "examples": self.examples,
             "old_strategy": self.strategy,
             "worse": self.worse(fail_on),
@@ -115,12 +118,16 @@ def _clause_set(game: Game) -> dict[tuple[str, str], Clause]:
 
 
 def _clause_row(section: str, text: str, c: Clause) -> dict:
-    return {"section": section, "text": text, "label": c.label,
-            "where": str(c.span) if c.span else ""}
+    return {
+        "section": section,
+        "text": text,
+        "label": c.label,
+        "where": str(c.span) if c.span else "",
+    }
 
 
 # ---- value mapping between versions ----------------------------------------------------------
-def _labels(game: Game, v: Variable) -> Optional[list[str]]:
+def _labels(game: Game, v: Variable) -> list[str] | None:
     labels = game.meta.get("value_labels", {}).get(v.name)
     if labels is not None:
         return [str(x) for x in labels]
@@ -152,13 +159,21 @@ def render_value(game: Game, v: Variable, x: int):
 
 
 def _examples(bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
-    return [{v.name: render_value(game, v, x) for v, x in zip(variables, vals)}
-            for vals in bb.smallest(u, variables, k)]
+    return [
+        {v.name: render_value(game, v, x) for v, x in zip(variables, vals)}
+        for vals in bb.smallest(u, variables, k)
+    ]
 
 
 # ---- the diff --------------------------------------------------------------------------------
-def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: str = "cudd",
-               check_strategy: bool = True, max_strategy_nodes: int = 200_000) -> GameDiff:
+def diff_games(
+    old: Game,
+    new: Game,
+    init: InitMode = InitMode.SLUGS,
+    backend: str = "cudd",
+    check_strategy: bool = True,
+    max_strategy_nodes: int = 200_000,
+) -> GameDiff:
     from specc.synth import SynthOptions, solve
 
     t0 = time.process_time()
@@ -166,11 +181,18 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     # (same names, the new manager's order), no renaming and no bridge relation.
     identity = _same_encoding(old, new)
     want = "explicit" if check_strategy else "none"
-    res_old = solve(old, SynthOptions(init=init, strategy=want, backend=backend,
-                                        progress=False, max_explicit_nodes=max_strategy_nodes))
+    res_old = solve(
+        old,
+        SynthOptions(
+            init=init,
+            strategy=want,
+            backend=backend,
+            progress=False,
+            max_explicit_nodes=max_strategy_nodes,
+        ),
+    )
     t1 = time.process_time()
-    res_new = solve(new, SynthOptions(init=init, strategy="none", backend=backend,
-                                      progress=False))
+    res_new = solve(new, SynthOptions(init=init, strategy="none", backend=backend, progress=False))
     t2 = time.process_time()
 
     d = GameDiff(new.name, (res_old.realizable, res_new.realizable))
@@ -190,10 +212,15 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     d.variables = {
         "added": sorted(set(nv) - set(ov)),
         "removed": sorted(set(ov) - set(nv)),
-        "changed": [{"name": n, "old": f"{ov[n].owner.value} {ov[n].type}",
-                     "new": f"{nv[n].owner.value} {nv[n].type}"}
-                    for n in sorted(set(ov) & set(nv))
-                    if (ov[n].type, ov[n].owner) != (nv[n].type, nv[n].owner)],
+        "changed": [
+            {
+                "name": n,
+                "old": f"{ov[n].owner.value} {ov[n].type}",
+                "new": f"{nv[n].owner.value} {nv[n].type}",
+            }
+            for n in sorted(set(ov) & set(nv))
+            if (ov[n].type, ov[n].owner) != (nv[n].type, nv[n].owner)
+        ],
     }
 
     rel_n = res_new._rel
@@ -210,8 +237,12 @@ def diff_games(old: Game, new: Game, init: InitMode = InitMode.SLUGS, backend: s
     t3 = time.process_time()
     _strategy_part(d, check_strategy, res_old, old, res_new, init)
     t4 = time.process_time()
-    d.seconds = {"solve_old": round(t1 - t0, 3), "solve_new": round(t2 - t1, 3),
-                 "compare": round(t3 - t2, 3), "strategy_check": round(t4 - t3, 3)}
+    d.seconds = {
+        "solve_old": round(t1 - t0, 3),
+        "solve_new": round(t2 - t1, 3),
+        "compare": round(t3 - t2, 3),
+        "strategy_check": round(t4 - t3, 3),
+    }
     return d
 
 
@@ -219,8 +250,12 @@ def _same_encoding(old: Game, new: Game) -> bool:
     ov = {v.name: v for v in old.variables}
     if set(ov) != {v.name for v in new.variables}:
         return False
-    return all(ov[v.name].type == v.type and ov[v.name].owner is v.owner
-               and _labels(old, ov[v.name]) == _labels(new, v) for v in new.variables)
+    return all(
+        ov[v.name].type == v.type
+        and ov[v.name].owner is v.owner
+        and _labels(old, ov[v.name]) == _labels(new, v)
+        for v in new.variables
+    )
 
 
 def _map_old_region(d, res_new, res_old, old: Game, new: Game, W_old):
@@ -235,8 +270,9 @@ def _map_old_region(d, res_new, res_old, old: Game, new: Game, W_old):
     old_only = [v for v in old.variables if v.name not in new_names]
     maps = {v.name: value_map(old, new, v.name) for v in shared}
     # old states whose every shared value has a counterpart
-    has_image = om.conj(om.disj(ob.value_cube(old.variable(n), a) for a in m)
-                        for n, m in maps.items())
+    has_image = om.conj(
+        om.disj(ob.value_cube(old.variable(n), a) for a in m) for n, m in maps.items()
+    )
     removed = W_old & ~has_image & rel_o.dom_x & rel_o.dom_y
     d.removed_states = om.count(removed, ob.all_bits(False))
     if d.removed_states:
@@ -268,11 +304,13 @@ def _compare(d, mgr, rel_n, W_new, W_old_mapped, new):
     d.gained, d.lost = mgr.count(gained, XY), mgr.count(lost, XY)
     d.lost_initial = mgr.count(lost_init, XY)
     nvars = new.variables
-    d.examples.update({
-        "gained": _examples(rel_n.bb, gained, nvars, new),
-        "lost": _examples(rel_n.bb, lost, nvars, new),
-        "initial_lost": _examples(rel_n.bb, lost_init, nvars, new),
-    })
+    d.examples.update(
+        {
+            "gained": _examples(rel_n.bb, gained, nvars, new),
+            "lost": _examples(rel_n.bb, lost, nvars, new),
+            "initial_lost": _examples(rel_n.bb, lost_init, nvars, new),
+        }
+    )
 
 
 def _strategy_part(d, check_strategy, res_old, old, res_new, init):
@@ -284,8 +322,7 @@ def _strategy_part(d, check_strategy, res_old, old, res_new, init):
         from specc.verify.strategy_check import check_strategy_against
 
         ok, reason = check_strategy_against(res_old.strategy, old, res_new, init)
-        d.strategy = {"checked": True, "ok": ok, "reason": reason,
-                      "nodes": len(res_old.strategy)}
+        d.strategy = {"checked": True, "ok": ok, "reason": reason, "nodes": len(res_old.strategy)}
 
 
 @dataclass
@@ -305,8 +342,13 @@ class SpecDiff:
         return out
 
 
-def diff_files(old_path: str, new_path: str, init: InitMode = InitMode.SLUGS,
-               backend: str = "cudd", check_strategy: bool = True) -> SpecDiff:
+def diff_files(
+    old_path: str,
+    new_path: str,
+    init: InitMode = InitMode.SLUGS,
+    backend: str = "cudd",
+    check_strategy: bool = True,
+) -> SpecDiff:
     from specc.frontend import load_games
 
     old_games = {g.name: g for g in load_games(old_path)}
@@ -330,7 +372,11 @@ def parse_fail_on(text: str) -> tuple[str, ...]:
         return ()
     bad = [x for x in items if x not in CRITERIA]
     if bad or not items:
-        raise SpeccError(Diagnostic(
-            "E0804", f"unknown --fail-on criterion {', '.join(bad) or '(empty)'}",
-            help="use a comma-separated subset of: " + ", ".join(CRITERIA) + ", or 'none'"))
+        raise SpeccError(
+            Diagnostic(
+                "E0804",
+                f"unknown --fail-on criterion {', '.join(bad) or '(empty)'}",
+                help="use a comma-separated subset of: " + ", ".join(CRITERIA) + ", or 'none'",
+            )
+        )
     return items

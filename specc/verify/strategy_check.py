@@ -13,9 +13,8 @@ A model check of the strategy graph against the new game's BDDs (``specc diff``)
 Liveness formulas are evaluated on edges (x, y, x', y'), so transition goals are exact. Values are
 mapped from the old variables to the new ones as ``specc.verify.diff`` describes.
 """
-from __future__ import annotations
 
-from typing import Optional
+from __future__ import annotations
 
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.verify.diff import render_value, value_map
@@ -63,21 +62,23 @@ def _sccs(n: int, succ: list[list[int]]) -> list[list[int]]:
     return out
 
 
-def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
-                           init: InitMode) -> tuple[bool, str]:
+def check_strategy_against(
+    strategy: ExplicitStrategy, old: Game, res_new, init: InitMode
+) -> tuple[bool, str]:
     """Return (ok, reason). ``strategy`` is over the old game's variables; ``res_new`` is the
     engine's result for the new game."""
     new = res_new.game
     in_names = [v.name for v in strategy.inputs]
     out_names = [v.name for v in strategy.outputs]
-    if sorted(in_names) != sorted(v.name for v in new.inputs) or \
-            sorted(out_names) != sorted(v.name for v in new.outputs):
+    if sorted(in_names) != sorted(v.name for v in new.inputs) or sorted(out_names) != sorted(
+        v.name for v in new.outputs
+    ):
         return False, "not comparable: the variables changed (names or owners)"
     maps = {n: value_map(old, new, n) for n in in_names + out_names}
     rel = res_new._rel
     mgr, bb = rel.mgr, rel.bb
 
-    def state(node) -> Optional[dict]:
+    def state(node) -> dict | None:
         vals = {}
         for n, x in zip(in_names, node.inputs):
             if x not in maps[n]:
@@ -93,7 +94,7 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
     states = [state(nd) for nd in nodes]
     env_trans, sys_trans = rel.env_trans, rel.sys_trans
 
-    def holds(u, cur: dict, nxt: Optional[dict] = None) -> bool:
+    def holds(u, cur: dict, nxt: dict | None = None) -> bool:
         a = bb.assignment(cur, False)
         if nxt is not None:
             a.update(bb.assignment(nxt, True))
@@ -117,8 +118,11 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
         missing = rel.env_init & rel.sys_init & ~cover
     if missing != mgr.false:
         return False, "an initial state of the new spec is not covered by the old strategy"
-    starts = [i for i in strategy.initial if states[i] is not None
-              and holds(rel.env_init & rel.sys_init, states[i])]
+    starts = [
+        i
+        for i in strategy.initial
+        if states[i] is not None and holds(rel.env_init & rel.sys_init, states[i])
+    ]
 
     # 2. reachable part under the new assumptions, with legal answers
     ins = new.inputs
@@ -144,16 +148,19 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
                 cube = cube & bb.value_cube(v, t[v.name], True)
             handled = handled | cube
             if not holds(sys_trans, s, t):
-                return False, (f"from {describe(s)} the old answer {describe(t)} violates the "
-                               "new guarantees")
+                return False, (
+                    f"from {describe(s)} the old answer {describe(t)} violates the new guarantees"
+                )
             legal.append(j)
             if j not in seen:
                 seen.add(j)
                 todo.append(j)
         left = mgr.exist(rel.Yp, allowed) & ~handled
         if left != mgr.false:
-            return False, (f"from {describe(s)} the new assumptions allow an environment move "
-                           "the old strategy does not handle")
+            return False, (
+                f"from {describe(s)} the new assumptions allow an environment move "
+                "the old strategy does not handle"
+            )
         succ[i] = legal
 
     # 3. liveness: Streett emptiness on the reachable graph
@@ -183,6 +190,8 @@ def check_strategy_against(strategy: ExplicitStrategy, old: Game, res_new,
             inner = inner_of[k]
             if all(any(sat_env[e][i] for e in inner) for i in range(len(env_live))):
                 s = states[order[comps[k][0]]]
-                return False, (f"a run through {describe(s)} meets every assumption infinitely "
-                               f"often but never reaches system goal {j}")
+                return False, (
+                    f"a run through {describe(s)} meets every assumption infinitely "
+                    f"often but never reaches system goal {j}"
+                )
     return True, f"checked {len(seen)} reachable nodes, {len(edges)} edges"

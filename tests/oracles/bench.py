@@ -1,4 +1,5 @@
 """Locating the shared benchmark folder (../shared/bench beside the repository)."""
+
 from __future__ import annotations
 
 import json

@@ -18,14 +18,15 @@ system answer is not (dead ends, DESIGN.md section 3). An empty liveness list me
 ``strategy()`` extracts an explicit winning strategy (goal counter as memory; rank/X-index
 priority), used to test the checker itself.
 """
+
 from __future__ import annotations
 
 import itertools
 from collections import deque
 
-from specc.ir import ExplicitStrategy, InitMode, Node
-
 from oracles.evaluate import compile_conj, compile_expr
+
+from specc.ir import ExplicitStrategy, InitMode, Node
 
 
 class BruteForce:
@@ -63,7 +64,7 @@ class BruteForce:
                 self.init_sys.add(k)
         # moves[s] = [(x', [(t, envmask, sysmask, y'), ...]), ...]
         self.moves = []
-        for (x, y) in self.states:
+        for x, y in self.states:
             v = dict(zip(inames, x))
             v.update(zip(onames, y))
             mv = []
@@ -112,8 +113,11 @@ class BruteForce:
                 bit_i = 1 << i
                 X = set(range(len(self.states)))
                 while True:
-                    Xn = self._cpre(lambda t, em, sm: ((sm & bit_j) and t in Z) or t in Y
-                                    or (not (em & bit_i) and t in X))
+                    Xn = self._cpre(
+                        lambda t, em, sm, X=X, Y=Y, bit_i=bit_i: (
+                            ((sm & bit_j) and t in Z) or t in Y or (not (em & bit_i) and t in X)
+                        )
+                    )
                     if Xn == X:
                         break
                     X = Xn
@@ -147,8 +151,9 @@ class BruteForce:
         for x in self.X:
             if not self.init_env[x]:
                 continue
-            if not any(self.index[(x, y)] in W and self.index[(x, y)] in self.init_sys
-                       for y in self.Y):
+            if not any(
+                self.index[(x, y)] in W and self.index[(x, y)] in self.init_sys for y in self.Y
+            ):
                 return False
         return True
 
@@ -177,14 +182,14 @@ class BruteForce:
             layers = layer_sets[j]
             lower = set().union(*layers[r - 1]) if r > 0 else set()
             bj, bi = 1 << j, 1 << i
-            for (t, em, sm, y2) in ans:
+            for t, _em, sm, y2 in ans:
                 if (sm & bj) and t in Z:
                     return y2, t, (j + 1) % self.n_sys_goals
-            for (t, em, sm, y2) in ans:
+            for t, _em, _sm, y2 in ans:
                 if t in lower:
                     return y2, t, j
             Xri = layers[r][i]
-            for (t, em, sm, y2) in ans:
+            for t, em, _sm, y2 in ans:
                 if not (em & bi) and t in Xri:
                     return y2, t, j
             raise AssertionError("no strategy move from a winning state")
@@ -213,7 +218,7 @@ class BruteForce:
         while queue:
             s, j = key = queue.popleft()
             out = []
-            for (x2, ans) in self.moves[s]:
+            for _x2, ans in self.moves[s]:
                 y2, t, j2 = choose(s, j, ans)
                 k2 = (t, j2)
                 if k2 not in ids:
@@ -226,5 +231,6 @@ class BruteForce:
         for n, (s, j) in enumerate(order):
             x, y = self.states[s]
             nodes.append(Node(n, j, tuple(x), tuple(y), succ[(s, j)]))
-        return ExplicitStrategy("strategy", self.inputs, self.outputs, nodes,
-                                tuple(ids[(s, 0)] for s in starts))
+        return ExplicitStrategy(
+            "strategy", self.inputs, self.outputs, nodes, tuple(ids[(s, 0)] for s in starts)
+        )

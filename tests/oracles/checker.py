@@ -40,13 +40,14 @@ Counterstrategy (``kind == "counterstrategy"``):
 ``check(game, strategy, init)`` returns a list of problems (empty: valid). Large input/output
 spaces are enumerated per node, so keep it to small games (``max_moves`` guards the cost).
 """
+
 from __future__ import annotations
 
 import itertools
 
-from specc.ir import InitMode
-
 from oracles.evaluate import compile_conj, compile_expr
+
+from specc.ir import InitMode
 
 
 def sccs(n_nodes, adj):
@@ -122,8 +123,9 @@ class _Ctx:
 
 
 def _common(ctx, strat, problems):
-    if [v.name for v in strat.inputs] != ctx.inames or [v.name for v in strat.outputs] != \
-            ctx.onames:
+    if [v.name for v in strat.inputs] != ctx.inames or [
+        v.name for v in strat.outputs
+    ] != ctx.onames:
         problems.append("strategy variables differ from the game's inputs/outputs")
         return False
     doms_i = [set(v.domain) for v in ctx.inputs]
@@ -132,9 +134,12 @@ def _common(ctx, strat, problems):
         if n.id != k:
             problems.append(f"node at position {k} has id {n.id}")
             return False
-        if len(n.inputs) != len(doms_i) or len(n.outputs) != len(doms_o) or \
-                any(a not in d for a, d in zip(n.inputs, doms_i)) or \
-                any(a not in d for a, d in zip(n.outputs, doms_o)):
+        if (
+            len(n.inputs) != len(doms_i)
+            or len(n.outputs) != len(doms_o)
+            or any(a not in d for a, d in zip(n.inputs, doms_i))
+            or any(a not in d for a, d in zip(n.outputs, doms_o))
+        ):
             problems.append(f"node {k}: state {n.inputs}/{n.outputs} outside the domains")
             return False
         for t in n.successors:
@@ -172,8 +177,10 @@ def _edge_masks(ctx, strat, reach):
             key = (n.inputs, n.outputs, m.inputs, m.outputs)
             if key not in memo:
                 v = ctx.vals(*key)
-                memo[key] = (sum(1 << i for i, f in enumerate(ctx.env_live) if f(v)),
-                             sum(1 << j for j, f in enumerate(ctx.sys_live) if f(v)))
+                memo[key] = (
+                    sum(1 << i for i, f in enumerate(ctx.env_live) if f(v)),
+                    sum(1 << j for j, f in enumerate(ctx.sys_live) if f(v)),
+                )
             em, sm = memo[key]
             lst.append((w, em, sm))
         out[u] = lst
@@ -193,7 +200,7 @@ def _scc_with_all(reach, masks, keep, which, n_goals):
         internal = False
         for k in comp:
             u = nodes[k]
-            for (w, em, sm) in masks[u]:
+            for w, em, sm in masks[u]:
                 if keep(em, sm) and pos[w] in cs:
                     internal = True
                     cover |= em if which == "env" else sm
@@ -240,8 +247,9 @@ def check_strategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000):
             by_in.setdefault(nodes[w].inputs, []).append(w)
         key = (n.inputs, n.outputs)
         if key not in allowed_in:
-            allowed_in[key] = {x2 for x2 in ctx.X
-                               if ctx.env_safe(ctx.vals(n.inputs, n.outputs, x2))}
+            allowed_in[key] = {
+                x2 for x2 in ctx.X if ctx.env_safe(ctx.vals(n.inputs, n.outputs, x2))
+            }
         env_ok = allowed_in[key]
         for x2 in ctx.X:
             allowed = x2 in env_ok
@@ -254,8 +262,9 @@ def check_strategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000):
                 m = nodes[w]
                 ek = (key, m.inputs, m.outputs)
                 if ek not in edge_ok:
-                    edge_ok[ek] = bool(ctx.sys_safe(ctx.vals(n.inputs, n.outputs, m.inputs,
-                                                             m.outputs)))
+                    edge_ok[ek] = bool(
+                        ctx.sys_safe(ctx.vals(n.inputs, n.outputs, m.inputs, m.outputs))
+                    )
                 if not edge_ok[ek]:
                     problems.append(f"node {u} -> {w}: answer {m.outputs} violates SYS_TRANS")
         if by_in:
@@ -268,8 +277,10 @@ def check_strategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000):
     for j in range(len(ctx.sys_live)):
         bad = _scc_with_all(reach, masks, lambda em, sm, j=j: not (sm >> j) & 1, "env", n_env)
         if bad is not None:
-            problems.append(f"a cycle through nodes {bad[:10]} satisfies every environment "
-                            f"liveness but never system liveness {j}")
+            problems.append(
+                f"a cycle through nodes {bad[:10]} satisfies every environment "
+                f"liveness but never system liveness {j}"
+            )
     return problems
 
 
@@ -292,10 +303,15 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
         if len(xs) > 1:
             problems.append(f"initial nodes disagree on the environment's initial choice {xs}")
         elif not xs:
-            if not any(ctx.env_init(dict(zip(ctx.inames, x))) and
-                       not any(ctx.sys_init(ctx.vals(x, y)) for y in ctx.Y) for x in ctx.X):
-                problems.append("no initial node, yet every initial environment state has an "
-                                "initial system state")
+            if not any(
+                ctx.env_init(dict(zip(ctx.inames, x)))
+                and not any(ctx.sys_init(ctx.vals(x, y)) for y in ctx.Y)
+                for x in ctx.X
+            ):
+                problems.append(
+                    "no initial node, yet every initial environment state has an "
+                    "initial system state"
+                )
         else:
             (x,) = xs
             have = {n.outputs for n in init_nodes}
@@ -313,7 +329,8 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
             dead = False
             for x2 in ctx.X:
                 if ctx.env_safe(ctx.vals(n.inputs, n.outputs, x2)) and not any(
-                        ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2)) for y2 in ctx.Y):
+                    ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2)) for y2 in ctx.Y
+                ):
                     dead = True
                     break
             if not dead:
@@ -331,15 +348,15 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
             by_out.setdefault(m.outputs, []).append(m.id)
         key = (n.inputs, n.outputs, x2)
         if key not in answers:
-            answers[key] = {y2 for y2 in ctx.Y
-                            if ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2))}
+            answers[key] = {
+                y2 for y2 in ctx.Y if ctx.sys_safe(ctx.vals(n.inputs, n.outputs, x2, y2))
+            }
         sys_ok = answers[key]
         for y2 in ctx.Y:
             allowed = y2 in sys_ok
             got = by_out.pop(y2, [])
             if allowed and len(got) != 1:
-                problems.append(f"node {u}: system answer {y2} has {len(got)} successors, "
-                                "want 1")
+                problems.append(f"node {u}: system answer {y2} has {len(got)} successors, want 1")
             elif not allowed and got:
                 problems.append(f"node {u}: successor(s) {got} for disallowed answer {y2}")
         if len(problems) > 20:
@@ -348,8 +365,9 @@ def check_counterstrategy(game, strat, init=InitMode.SLUGS, max_moves=2_000_000)
     for i in range(len(ctx.env_live)):
         bad = _scc_with_all(reach, masks, lambda em, sm, i=i: not (em >> i) & 1, "sys", 0)
         if bad is not None:
-            problems.append(f"a cycle through nodes {bad[:10]} never satisfies environment "
-                            f"liveness {i}")
+            problems.append(
+                f"a cycle through nodes {bad[:10]} never satisfies environment liveness {i}"
+            )
     bad = _scc_with_all(reach, masks, lambda em, sm: True, "sys", len(ctx.sys_live))
     if bad is not None:
         problems.append(f"a cycle through nodes {bad[:10]} satisfies every system liveness")

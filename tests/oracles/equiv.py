@@ -6,6 +6,7 @@ the same truth value in both games. ``to2`` maps an assignment of g1's variables
 integers to SLUGS' offset-binary bits); SLUGS' domain-limit lines are true there, as the values
 are in range.
 """
+
 from __future__ import annotations
 
 from oracles.evaluate import compile_conj, compile_expr
@@ -25,6 +26,7 @@ def random_assignment(game, rng):
 def slugs_bits(game):
     """A map from assignments of ``game`` (integers) to SLUGS' bit names x@0.lo.hi, x@i."""
     from specc.ir.types import BoolType, EnumType
+
     plan = []
     for var in game.variables:
         t = var.type
@@ -40,7 +42,7 @@ def slugs_bits(game):
 
     def to2(v):
         out = {}
-        for name, lo, nb, names in plan:
+        for name, lo, _nb, names in plan:
             for p in ("", "'"):
                 val = v[name + p]
                 if lo is None:
@@ -49,6 +51,7 @@ def slugs_bits(game):
                     for i, bn in enumerate(names):
                         out[bn + p] = ((val - lo) >> i) & 1
         return out
+
     return to2
 
 

@@ -8,10 +8,21 @@ Values are integers (bool 0/1, int itself, enum index); a truth value is any non
 ``compile_expr`` turns the DAG into a straight-line Python function (one assignment per node),
 for the brute-force solver's inner loops; it is equally iterative and linear in the DAG size.
 """
+
 from __future__ import annotations
 
 from specc.ir.expr import (
-    And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor,
+    And,
+    Arith,
+    Cmp,
+    Const,
+    Iff,
+    Implies,
+    Ite,
+    Not,
+    Or,
+    Var,
+    Xor,
 )
 
 
@@ -40,8 +51,12 @@ def _order(root):
 
 
 _CMP = {
-    "==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
-    "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b,
+    "==": lambda a, b: a == b,
+    "!=": lambda a, b: a != b,
+    "<": lambda a, b: a < b,
+    "<=": lambda a, b: a <= b,
+    ">": lambda a, b: a > b,
+    ">=": lambda a, b: a >= b,
 }
 
 
@@ -136,4 +151,5 @@ def compile_conj(clauses):
             if not g(v):
                 return 0
         return 1
+
     return f

@@ -5,12 +5,26 @@ A few Boolean/integer variables per side (product of domain sizes per side at mo
 Boolean connectives, comparisons, ``+ - *const``, integer if-then-else, constants outside the
 range; transition goals in liveness; random safety produces dead ends for either player.
 """
+
 from __future__ import annotations
 
 import random
 
 from specc.ir import (
-    And, Arith, Clause, Cmp, Const, Game, Iff, Implies, Ite, Not, Or, Var, Variable, Xor,
+    And,
+    Arith,
+    Clause,
+    Cmp,
+    Const,
+    Game,
+    Iff,
+    Implies,
+    Ite,
+    Not,
+    Or,
+    Var,
+    Variable,
+    Xor,
 )
 from specc.ir.types import BoolType, IntType, Owner
 
@@ -38,10 +52,18 @@ def _vars(rng, owner, prefix, max_side):
 class _Gen:
     def __init__(self, rng, variables, allowed):
         self.rng = rng
-        self.bools = [(v.name, p) for v in variables for p in (False, True)
-                      if isinstance(v.type, BoolType) and (v.owner, p) in allowed]
-        self.ints = [(v, p) for v in variables for p in (False, True)
-                     if isinstance(v.type, IntType) and (v.owner, p) in allowed]
+        self.bools = [
+            (v.name, p)
+            for v in variables
+            for p in (False, True)
+            if isinstance(v.type, BoolType) and (v.owner, p) in allowed
+        ]
+        self.ints = [
+            (v, p)
+            for v in variables
+            for p in (False, True)
+            if isinstance(v.type, IntType) and (v.owner, p) in allowed
+        ]
 
     def int_expr(self, depth):
         r = self.rng
@@ -67,8 +89,9 @@ class _Gen:
                 n, p = r.choice(self.bools)
                 return Var(n, p)
             if self.ints and k < 0.95:
-                return Cmp(r.choice(["==", "!=", "<", "<=", ">", ">="]),
-                           self.int_expr(1), self.int_expr(1))
+                return Cmp(
+                    r.choice(["==", "!=", "<", "<=", ">", ">="]), self.int_expr(1), self.int_expr(1)
+                )
             return Const(r.random() < 0.7)
         k = r.random()
         a = self.bool_expr(depth - 1)
@@ -97,8 +120,14 @@ ALLOWED = {
     "env_liveness": {(E, False), (S, False), (E, True)},
     "sys_liveness": {(E, False), (S, False), (E, True), (S, True)},
 }
-COUNTS = {"env_init": (0, 1), "sys_init": (0, 2), "env_safety": (0, 2), "sys_safety": (0, 3),
-          "env_liveness": (0, 2), "sys_liveness": (0, 2)}
+COUNTS = {
+    "env_init": (0, 1),
+    "sys_init": (0, 2),
+    "env_safety": (0, 2),
+    "sys_safety": (0, 3),
+    "env_liveness": (0, 2),
+    "sys_liveness": (0, 2),
+}
 
 
 def random_game(seed: int, max_side: int = 8, depth: int = 3) -> Game:

@@ -15,7 +15,7 @@ def test_alip_prediction_matches_numerical_integration():
     r, v = r0.copy(), L0 / mh
     dt = 1e-5
     for _ in range(int(0.3 / dt)):
-        v = v + lam ** 2 * r * dt
+        v = v + lam**2 * r * dt
         r = r + v * dt
     re, Le = alip_predict(r0, L0, mh, lam, 0.3)
     assert np.allclose(re, r, atol=1e-4)
@@ -35,10 +35,24 @@ def _simulate_lip(pl, dv0, heading_of_frame=0.0, absolute=True):
         for j in range(int(round(st.T / dt))):
             cr, vr, _ = P.ref_at(pl, pl.t_switch[k] + j * dt)
             if j < 0.8 * st.T / dt:
-                f, _ = alip_foothold(c, p, mh * v, cr[:2], pl.stance_pos[k][:2], mh * vr[:2],
-                                     st.T - j * dt, pl.steps[k + 1].T, mh, lam, st.pos[:2],
-                                     heading_of_frame, st.side, REACH, absolute=absolute)
-            v = v + lam ** 2 * (c - p) * dt
+                f, _ = alip_foothold(
+                    c,
+                    p,
+                    mh * v,
+                    cr[:2],
+                    pl.stance_pos[k][:2],
+                    mh * vr[:2],
+                    st.T - j * dt,
+                    pl.steps[k + 1].T,
+                    mh,
+                    lam,
+                    st.pos[:2],
+                    heading_of_frame,
+                    st.side,
+                    REACH,
+                    absolute=absolute,
+                )
+            v = v + lam**2 * (c - p) * dt
             c = c + v * dt
         cr, vr, _ = P.ref_at(pl, pl.t_switch[k] + st.T)
         errs.append(np.linalg.norm(v - vr[:2]))
@@ -50,8 +64,8 @@ def _simulate_lip(pl, dv0, heading_of_frame=0.0, absolute=True):
 def test_alip_is_deadbeat_on_the_lip(dv0):
     pl = P.build_reference(P.straight(8, 0.25, 0.22, 0.4, 0.985))
     errs = _simulate_lip(pl, np.array(dv0))
-    assert errs[0] > 0.02          # the perturbation is visible at the end of the first step
-    assert max(errs[1:]) < 0.01    # and gone one step later
+    assert errs[0] > 0.02  # the perturbation is visible at the end of the first step
+    assert max(errs[1:]) < 0.01  # and gone one step later
 
 
 def test_alip_unperturbed_keeps_planned_footholds():
@@ -60,8 +74,22 @@ def test_alip_unperturbed_keeps_planned_footholds():
     k = 2
     i = int(round((pl.t_switch[k] + 0.1) / pl.dt))
     c, v = pl.com[i, :2], pl.vel[i, :2]
-    f, delta = alip_foothold(c, pl.stance_pos[k][:2], mh * v, c, pl.stance_pos[k][:2], mh * v,
-                             0.3, 0.4, mh, lam, pl.steps[k].pos[:2], 0.0, pl.steps[k].side, REACH)
+    f, delta = alip_foothold(
+        c,
+        pl.stance_pos[k][:2],
+        mh * v,
+        c,
+        pl.stance_pos[k][:2],
+        mh * v,
+        0.3,
+        0.4,
+        mh,
+        lam,
+        pl.steps[k].pos[:2],
+        0.0,
+        pl.steps[k].side,
+        REACH,
+    )
     assert np.allclose(f, pl.steps[k].pos[:2]) and np.allclose(delta, 0)
 
 
@@ -73,14 +101,30 @@ def test_heading_frame_transform_is_equivariant_and_clip_is_in_heading_frame():
     fp = np.array([0.35, 0.1])
     th = math.radians(22.5)
     R = np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
-    f0, _ = alip_foothold(c, p, L, cr, p, Lr, args["tau"], args["Tn"], mh, lam, fp, 0.0, "left",
-                          REACH)
-    f1, _ = alip_foothold(R @ c, R @ p, R @ L, R @ cr, R @ p, R @ Lr, args["tau"], args["Tn"], mh,
-                          lam, R @ fp, th, "left", REACH)
+    f0, _ = alip_foothold(
+        c, p, L, cr, p, Lr, args["tau"], args["Tn"], mh, lam, fp, 0.0, "left", REACH
+    )
+    f1, _ = alip_foothold(
+        R @ c,
+        R @ p,
+        R @ L,
+        R @ cr,
+        R @ p,
+        R @ Lr,
+        args["tau"],
+        args["Tn"],
+        mh,
+        lam,
+        R @ fp,
+        th,
+        "left",
+        REACH,
+    )
     assert np.allclose(R @ f0, f1)
     tight = dict(REACH, sagittal=0.2)
-    f2, _ = alip_foothold(R @ c, R @ p, R @ L, R @ cr, R @ p, R @ Lr, 0.2, 0.4, mh, lam, R @ fp,
-                          th, "left", tight)
+    f2, _ = alip_foothold(
+        R @ c, R @ p, R @ L, R @ cr, R @ p, R @ Lr, 0.2, 0.4, mh, lam, R @ fp, th, "left", tight
+    )
     rel = R.T @ (f2 - R @ p)
     assert rel[0] == pytest.approx(0.2)
 
@@ -94,7 +138,7 @@ def test_cosine_blend_boundaries():
 
 def test_reference_is_lip_consistent_and_stops():
     pl = P.build_reference(P.straight(8, 0.3, 0.22, 0.4, 0.985))
-    w2 = pl.omega ** 2
+    w2 = pl.omega**2
     mid = slice(100, len(pl.t) - 100)
     acc_fd = np.gradient(pl.vel[:, 0], pl.dt)
     e = np.abs(acc_fd[mid] - w2 * (pl.com[mid, 0] - pl.zmp[mid, 0]))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from runtime.biped import model as M
-from runtime.biped.robot import load, load_default, standing_pose, default_map
+from runtime.biped.robot import default_map, load, load_default, standing_pose
 from specc.diagnostics import SpeccError
 
 
@@ -29,9 +29,13 @@ def test_structure_mass_lengths_sensors():
         assert np.linalg.norm(m.body(f"{s}_tarsus").pos) == pytest.approx(0.435)
         assert np.linalg.norm(m.body(f"{s}_toe_pitch").pos) == pytest.approx(0.41)
     kinds = sorted(int(m.sensor_type[i]) for i in range(m.nsensor))
-    for t in (mujoco.mjtSensor.mjSENS_TOUCH, mujoco.mjtSensor.mjSENS_FORCE,
-              mujoco.mjtSensor.mjSENS_FRAMEQUAT, mujoco.mjtSensor.mjSENS_GYRO,
-              mujoco.mjtSensor.mjSENS_ACCELEROMETER):
+    for t in (
+        mujoco.mjtSensor.mjSENS_TOUCH,
+        mujoco.mjtSensor.mjSENS_FORCE,
+        mujoco.mjtSensor.mjSENS_FRAMEQUAT,
+        mujoco.mjtSensor.mjSENS_GYRO,
+        mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+    ):
         assert int(t) in kinds
     assert all(m.actuator_ctrllimited)
     # tarsus has no motor
@@ -64,9 +68,12 @@ def _renamed():
     mp = default_map()
     for logical in list(mp["joints"]):
         new = "J_" + logical.upper()
-        xml = xml.replace(f'name="{logical}"', f'name="{new}"').replace(
-            f'joint="{logical}"', f'joint="{new}"').replace(
-            f'joint1="{logical}"', f'joint1="{new}"').replace(f'joint2="{logical}"', f'joint2="{new}"')
+        xml = (
+            xml.replace(f'name="{logical}"', f'name="{new}"')
+            .replace(f'joint="{logical}"', f'joint="{new}"')
+            .replace(f'joint1="{logical}"', f'joint1="{new}"')
+            .replace(f'joint2="{logical}"', f'joint2="{new}"')
+        )
         mp["joints"][logical] = new
     return xml, mp
 

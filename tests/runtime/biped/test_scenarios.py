@@ -3,6 +3,7 @@
 Oracles are the simulator state (torso height/attitude, landed sole positions read from MuJoCo)
 against the plan handed to the controller; nothing here re-uses the controller's own estimates.
 """
+
 import json
 
 import numpy as np
@@ -47,7 +48,7 @@ def test_stairs_up_short():
     _no_fall(met)
     assert met["steps_taken"] == met["steps_planned"]
     assert met["placement_height_error_max_m"] < 0.01
-    assert met["final_com"][2] > 1.05     # standing on the 0.1 m platform
+    assert met["final_com"][2] > 1.05  # standing on the 0.1 m platform
 
 
 def test_stop_short():
@@ -61,18 +62,21 @@ def test_stop_short():
 def test_push_short(direction):
     met, _ = run_scenario("push", short=True, dv=0.2 if direction == "-y" else 0.4, dir=direction)
     _no_fall(met)
-    assert met["push"]["measured_dv"] > 0.15   # the push really changed the CoM velocity
+    assert met["push"]["measured_dv"] > 0.15  # the push really changed the CoM velocity
 
 
 def test_metrics_are_deterministic(tmp_path):
     # (stepping runs are checked bit-for-bit in the renamed-model test below)
     from runtime.walk import main
+
     assert main(["stand", "--short", "--no-frames", "--out", str(tmp_path / "a")]) == 0
     assert main(["stand", "--short", "--no-frames", "--out", str(tmp_path / "b")]) == 0
     met = json.loads((tmp_path / "a" / "metrics.json").read_text())
     assert met["completed"] and not met["fell"]
     assert "real_time_factor" in json.loads((tmp_path / "a" / "timing.json").read_text())
-    assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
+    assert (tmp_path / "a" / "metrics.json").read_text() == (
+        tmp_path / "b" / "metrics.json"
+    ).read_text()
     assert (tmp_path / "a" / "com_footholds.png").exists()
     assert (tmp_path / "a" / "velocity_tracking.png").exists()
 
@@ -88,10 +92,13 @@ def test_same_controller_runs_a_renamed_model_identically():
     out = []
     for r in (load_default(), load(xml, mp, xml_string=True)):
         standing_pose(r, 1.04, foot_y=0.11)
-        feet = {s: r.d.xpos[r.foot[s]] + r.d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s]
-                for s in ("left", "right")}
-        pl = P.build_reference(P.straight(2, 0.1, 0.22, 0.4, float(r.d.subtree_com[1][2]),
-                                          feet0=feet))
+        feet = {
+            s: r.d.xpos[r.foot[s]] + r.d.xmat[r.foot[s]].reshape(3, 3) @ r.sole_center[s]
+            for s in ("left", "right")
+        }
+        pl = P.build_reference(
+            P.straight(2, 0.1, 0.22, 0.4, float(r.d.subtree_com[1][2]), feet0=feet)
+        )
         pl.t_pre = 0.5
         P.build_reference(pl)
         ctl = Controller(r, pl)

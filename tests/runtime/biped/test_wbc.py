@@ -46,7 +46,7 @@ def test_double_support_qp_is_physically_consistent(robot):
         for c in r.sole_corners[s]:
             pc = r.d.xpos[b] + R @ c
             mujoco.mj_jac(r.m, r.d, jacp, None, pc, b)
-            f = qp.G @ beta[4 * k:4 * k + 4]
+            f = qp.G @ beta[4 * k : 4 * k + 4]
             forces.append(f)
             gen += jacp.T @ f
             k += 1

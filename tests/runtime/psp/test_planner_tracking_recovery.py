@@ -1,14 +1,21 @@
 """Online OWS planner (global frame), Proposition V.1 tracking, eq. (7) recovery."""
+
 import math
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from specc import rom
-from runtime.psp import (ApexState, InfeasibleStep, PhaseSpacePlanner, capture_foot,
-                         check_tracking, recover)
+from runtime.psp import (
+    ApexState,
+    InfeasibleStep,
+    PhaseSpacePlanner,
+    capture_foot,
+    check_tracking,
+    recover,
+)
 from runtime.psp.tracking import conditions
+from specc import rom
 
 TOL = dict(method="DOP853", rtol=1e-12, atol=1e-12)
 
@@ -55,13 +62,17 @@ def test_global_switch_state_matches_integration_of_a_turning_step():
 
     def f(t, s):
         return [s[2], s[3], w * w * (s[0] - st.foot[0]), w * w * (s[1] - st.foot[1])]
+
     sol = solve_ivp(f, (0, r.t_fhws), [com[0], com[1], *v0], **TOL)
     x, y, vx, vy = sol.y[:, -1]
     assert np.allclose([x, y], r.com_switch[:2], atol=1e-8)
     assert np.allclose([vx, vy], r.vel_switch, atol=1e-8)
-    sol2 = solve_ivp(lambda t, s: [s[2], s[3], w * w * (s[0] - r.foot_n[0]),
-                                   w * w * (s[1] - r.foot_n[1])],
-                     (0, r.t_shws), [x, y, vx, vy], **TOL)
+    sol2 = solve_ivp(
+        lambda t, s: [s[2], s[3], w * w * (s[0] - r.foot_n[0]), w * w * (s[1] - r.foot_n[1])],
+        (0, r.t_shws),
+        [x, y, vx, vy],
+        **TOL,
+    )
     vx, vy = sol2.y[2:, -1]
     h = r.next_state.heading  # next apex: velocity v_apex,n along the new heading, no lateral
     assert vx * math.cos(h) + vy * math.sin(h) == pytest.approx(r.v_apex_n, abs=1e-8)
@@ -79,14 +90,24 @@ def test_prop_v1_conditions():
     assert conditions(0.1, 0.14, 0.1, 0.14, 0.52) == []
     assert any("V.1" in c for c in conditions(0.45, 0.14, 0.1, 0.14, 0.52))
     assert any("(ii)" in c for c in conditions(-0.3, 0.14, 0.1, 0.14, 0.52))
-    assert any("V.2" in c for c in conditions(0.1, 0.3, 0.1, 0.14, 0.52, omega=3.156,
-                                              dtheta_next=math.radians(22.5)))
+    assert any(
+        "V.2" in c
+        for c in conditions(0.1, 0.3, 0.1, 0.14, 0.52, omega=3.156, dtheta_next=math.radians(22.5))
+    )
 
 
 def test_waypoint_shift_fixes_dy1():
     cell = 2.7 / 26
-    r = check_tracking(dy1_n=0.5, dy2_n=0.14, dy1_c=0.1, dy2_c=0.14, b_safety=0.52, dy1_d=0.1,
-                       stance_n=1, fine_cell=cell)
+    r = check_tracking(
+        dy1_n=0.5,
+        dy2_n=0.14,
+        dy1_c=0.1,
+        dy2_c=0.14,
+        b_safety=0.52,
+        dy1_d=0.1,
+        stance_n=1,
+        fine_cell=cell,
+    )
     assert not r.ok and r.ok_after_shift
     assert r.shift_cells == round(0.4 / cell) and r.direction == "left"
     # applying the shift in the planner moves dy1 accordingly
@@ -101,6 +122,7 @@ def _integrate_to(x0, v0, xf, w, x_event):
 
     def ev(t, s):
         return s[0] - x_event
+
     ev.terminal, ev.direction = True, 1
     r = solve_ivp(f, (0, 5), [x0, v0], events=ev, **TOL)
     return r.y_events[0][0] if len(r.t_events[0]) else None
@@ -122,7 +144,7 @@ def test_eq7_recovery_reaches_apex_velocity(seed):
     s2 = _integrate_to(s[0], s[1], r.x_foot_n, w, r.x_foot_n)  # reaches the new apex
     assert s2[1] == pytest.approx(vn, abs=1e-8)
     # the printed sign of eq. (7) would place the foot where the CoM never arrives
-    xf_plus = plan.x_switch + math.sqrt(r.v_switch_dist ** 2 + vn ** 2) / w
+    xf_plus = plan.x_switch + math.sqrt(r.v_switch_dist**2 + vn**2) / w
     assert _integrate_to(s[0], s[1], xf_plus, w, xf_plus) is None
 
 

@@ -1,13 +1,21 @@
 """Controllable regions: the fast synthesis equals a naive fixpoint, post boxes are sound
 against integration, and the closed loop reaches T_OWS from every sampled start."""
+
 import math
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from runtime.psp.regions import (Grid, RegionParams, _hulls, composes, composition_gaps,
-                                 synthesize_half, synthesize_step)
+from runtime.psp.regions import (
+    Grid,
+    RegionParams,
+    _hulls,
+    composes,
+    composition_gaps,
+    synthesize_half,
+    synthesize_step,
+)
 from runtime.psp.table1 import _propagate, run_table, simulate
 
 COARSE = RegionParams(hx=0.01, hv=0.02, omega_step=0.1, tau=0.06, substeps=3)
@@ -39,18 +47,31 @@ def naive_half(grid, x_foot, target, candidates, p):
         return i0, i1, j0, j1
 
     def inside(b, m):
-        return b is not None and m[b[0]:b[1] + 1, b[2]:b[3] + 1].all()
+        return b is not None and m[b[0] : b[1] + 1, b[2] : b[3] + 1].all()
 
-    cells = [(i, j) for i in range(grid.nx) for j in range(grid.nv)
-             if candidates[i, j] and not target[i, j]]
+    cells = [
+        (i, j)
+        for i in range(grid.nx)
+        for j in range(grid.nv)
+        if candidates[i, j] and not target[i, j]
+    ]
     for i, j in cells:
-        if any(inside(box(i, j, w, p.tau * m / p.substeps), target) for w in omegas
-               for m in range(1, p.substeps + 1)):
+        if any(
+            inside(box(i, j, w, p.tau * m / p.substeps), target)
+            for w in omegas
+            for m in range(1, p.substeps + 1)
+        ):
             region[i, j] = True
     while True:
-        new = [(i, j) for i, j in cells if not region[i, j]
-               and any(inside(box(i, j, w, p.tau), region) and inside(box(i, j, w, p.tau), dom)
-                       for w in omegas)]
+        new = [
+            (i, j)
+            for i, j in cells
+            if not region[i, j]
+            and any(
+                inside(box(i, j, w, p.tau), region) and inside(box(i, j, w, p.tau), dom)
+                for w in omegas
+            )
+        ]
         if not new:
             return region
         for c in new:
@@ -61,8 +82,10 @@ def test_fast_synthesis_equals_naive_fixpoint():
     d, (vlo, vhi) = 0.3, (0.3, 0.6)
     g = Grid(-0.05, COARSE.hx, 40, 0.04, COARSE.hv, 60)
     rng = np.random.default_rng(0)
-    for x_foot, target in ((d, g.box_mask(d - 0.02, d + 0.02, vlo, vhi)),
-                           (0.0, g.box_mask(0.12, 0.2, 0.5, 0.9))):
+    for x_foot, target in (
+        (d, g.box_mask(d - 0.02, d + 0.02, vlo, vhi)),
+        (0.0, g.box_mask(0.12, 0.2, 0.5, 0.9)),
+    ):
         cand = rng.random((g.nx, g.nv)) < 0.9
         for sweep in (True, False):
             p = RegionParams(**{**COARSE.__dict__, "sweep": sweep})
@@ -92,11 +115,13 @@ def test_post_boxes_contain_integrated_states():
             v0 = g.v_lo + (j + rng.random()) * g.hv
             knots = rng.uniform(-1, 1, (4, 2)) * [p.dist_x, p.dist_v]
 
-            def f(t, s):
+            def f(t, s, knots=knots, w=w, xf=xf):
                 k = min(int(t / p.tau * 4), 3)  # piecewise-constant disturbance
                 return [s[1] + knots[k, 1], w * w * (s[0] + knots[k, 0] - xf)]
-            r = solve_ivp(f, (0, p.tau), [x0, v0], method="DOP853", rtol=1e-11, atol=1e-12,
-                          max_step=p.tau / 8)
+
+            r = solve_ivp(
+                f, (0, p.tau), [x0, v0], method="DOP853", rtol=1e-11, atol=1e-12, max_step=p.tau / 8
+            )
             xe, ve = r.y[:, -1]
             ie, je = g.cell(xe, ve)
             assert i0[0, 0] <= ie <= i1[0, 0] and j0[0, 0] <= je <= j1[0, 0]
@@ -108,8 +133,14 @@ def test_propagate_matches_integration():
         x, v, xf = rng.uniform(-0.1, 0.4), rng.uniform(0.2, 1.0), rng.choice([0.0, 0.4])
         w, t = rng.uniform(2.8, 3.5), rng.uniform(0.001, 0.1)
         xt, vt = rng.uniform(-0.01, 0.01), rng.uniform(-0.02, 0.02)
-        r = solve_ivp(lambda _, s: [s[1] + vt, w * w * (s[0] + xt - xf)], (0, t), [x, v],
-                      method="DOP853", rtol=1e-12, atol=1e-13)
+        r = solve_ivp(
+            lambda _, s, vt=vt, w=w, xt=xt, xf=xf: [s[1] + vt, w * w * (s[0] + xt - xf)],
+            (0, t),
+            [x, v],
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-13,
+        )
         assert np.allclose(_propagate(x, v, xf, w, t, xt, vt), r.y[:, -1], atol=1e-10)
 
 

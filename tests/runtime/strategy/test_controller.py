@@ -1,4 +1,5 @@
 """runtime.strategy: one controller interface over the table and the C code."""
+
 import json
 import shutil
 import subprocess
@@ -7,14 +8,19 @@ from pathlib import Path
 
 import pytest
 
+import runtime.strategy as rs
+from runtime.strategy import (
+    ArtifactError,
+    AssumptionViolation,
+    InputDomainError,
+    NotInitialised,
+    load,
+    open_game,
+)
+from runtime.strategy.cbinding import _json_head
 from specc.emit import emit_file, write_artifacts
 from specc.emit.synthetic import fake_result, random_strategy
 from specc.ir import BoolType, EnumType, ExplicitStrategy, IntType, Node, Owner, Variable
-import runtime.strategy as rs
-from runtime.strategy import (
-    ArtifactError, AssumptionViolation, InputDomainError, NotInitialised, load, open_game,
-)
-from runtime.strategy.cbinding import _json_head
 
 ROOT = Path(__file__).resolve().parents[3]
 HAVE_CC = shutil.which("cc") is not None
@@ -27,17 +33,20 @@ def _door_strategy():
     mode = Variable("mode", EnumType(("wait", "go")), Owner.SYS)
     speed = Variable("speed", IntType(-2, 2), Owner.SYS)
     nodes = [
-        Node(0, 0, (0, 0), (1, 2), (0, 1)),    # open, no bump -> go fast
-        Node(1, 1, (1, 0), (0, 0), (0, 2)),    # closed -> wait
-        Node(2, 0, (1, 1), (0, -2), (1,)),     # closed + bump -> back off
+        Node(0, 0, (0, 0), (1, 2), (0, 1)),  # open, no bump -> go fast
+        Node(1, 1, (1, 0), (0, 0), (0, 2)),  # closed -> wait
+        Node(2, 0, (1, 1), (0, -2), (1,)),  # closed + bump -> back off
     ]
     return ExplicitStrategy("strategy", (door, bump), (mode, speed), nodes, (0, 1))
 
 
 @pytest.fixture()
 def door_dir(tmp_path):
-    files = emit_file([fake_result(_door_strategy(), "door", n_goals=2)], source_name="door.spec",
-                      source_sha256="d" * 64)
+    files = emit_file(
+        [fake_result(_door_strategy(), "door", n_goals=2)],
+        source_name="door.spec",
+        source_sha256="d" * 64,
+    )
     write_artifacts(tmp_path, files)
     return tmp_path
 
@@ -58,7 +67,7 @@ def test_interface(door_dir, backend):
         ctl.step((0, 0))
     assert e.value.code == rs.SPECC_E_UNINIT
     with pytest.raises(AssumptionViolation):
-        ctl.init({"door": "unknown", "bump": False})   # no initial node has these inputs
+        ctl.init({"door": "unknown", "bump": False})  # no initial node has these inputs
     assert ctl.init({"door": "open", "bump": False}) == (1, 2)
     assert ctl.named((1, 2)) == {"mode": "go", "speed": 2}
     assert (ctl.node, ctl.goal) == (0, 0)
@@ -69,9 +78,13 @@ def test_interface(door_dir, backend):
     assert ctl.node is None
     assert ctl.init(("closed", 0)) == (0, 0) and (ctl.node, ctl.goal) == (1, 1)
     assert ctl.step(("closed", True)) == (0, -2) and ctl.node == 2
-    for bad, exc in [(("open", 0), AssumptionViolation),     # node 2 allows only (closed, 0)
-                     (("ajar", 0), InputDomainError), ((3, 0), InputDomainError),
-                     ((0, 2), InputDomainError), ((0, -1), InputDomainError)]:
+    for bad, exc in [
+        (("open", 0), AssumptionViolation),  # node 2 allows only (closed, 0)
+        (("ajar", 0), InputDomainError),
+        ((3, 0), InputDomainError),
+        ((0, 2), InputDomainError),
+        ((0, -1), InputDomainError),
+    ]:
         with pytest.raises(exc) as e:
             ctl.step(bad)
         assert e.value.code in (rs.SPECC_E_ASSUMPTION, rs.SPECC_E_DOMAIN)
@@ -99,8 +112,12 @@ def test_bad_artifacts(tmp_path, door_dir):
     with pytest.raises(ArtifactError):
         load(door_dir / "report.txt")
     doc = json.loads((door_dir / "door.strategy.json").read_text())
-    for change in ({"version": 99}, {"format": "other"}, {"nodes": [[0, [0], [1, 2], [], 0]]},
-                   {"initial": [7]}):
+    for change in (
+        {"version": 99},
+        {"format": "other"},
+        {"nodes": [[0, [0], [1, 2], [], 0]]},
+        {"initial": [7]},
+    ):
         bad = dict(doc, **change)
         p = tmp_path / "bad.strategy.json"
         p.write_text(json.dumps(bad))
@@ -114,8 +131,9 @@ def test_bad_artifacts(tmp_path, door_dir):
 def test_counterstrategy_cannot_drive(tmp_path):
     s = random_strategy(8, seed=1)
     cs = ExplicitStrategy("counterstrategy", s.inputs, s.outputs, s.nodes, s.initial)
-    write_artifacts(tmp_path, emit_file([fake_result(cs, "g")], source_name="g",
-                                        source_sha256="0" * 64))
+    write_artifacts(
+        tmp_path, emit_file([fake_result(cs, "g")], source_name="g", source_sha256="0" * 64)
+    )
     t = rs.load_table(tmp_path / "g.strategy.json")
     assert t.kind == "counterstrategy"
     with pytest.raises(ValueError):
@@ -141,8 +159,10 @@ def test_c_without_matching_json_has_integer_metadata(door_dir, tmp_path):
 
 
 def test_runtime_imports_nothing_from_the_compiler():
-    code = ("import sys, runtime.strategy, runtime.strategy.cbinding; "
-            "print(sorted(m for m in sys.modules if m == 'specc' or m.startswith('specc.')))")
+    code = (
+        "import sys, runtime.strategy, runtime.strategy.cbinding; "
+        "print(sorted(m for m in sys.modules if m == 'specc' or m.startswith('specc.')))"
+    )
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
@@ -154,8 +174,9 @@ def test_c_with_wrong_name_is_an_artifact_error(door_dir, tmp_path):
     d.mkdir()
     shutil.copy(door_dir / "door.c", d / "other.c")
     shutil.copy(door_dir / "door.h", d / "other.h")
-    (d / "other.c").write_text((d / "other.c").read_text().replace('#include "door.h"',
-                                                                   '#include "other.h"'))
+    (d / "other.c").write_text(
+        (d / "other.c").read_text().replace('#include "door.h"', '#include "other.h"')
+    )
     with pytest.raises(ArtifactError, match="no specc_other_"):
         load(d / "other.c", build_dir=tmp_path / "build")
     (d / "broken.c").write_text("this is not C\n")

@@ -1,4 +1,5 @@
 """Conformance suite of the BDD interface, run against every backend."""
+
 import itertools
 
 import pytest

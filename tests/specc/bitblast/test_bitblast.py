@@ -1,4 +1,5 @@
 """Bit-blasting against an independent evaluator of IR expressions on every assignment."""
+
 import itertools
 import random
 import sys
@@ -9,8 +10,22 @@ from specc.bdd import BACKENDS, Manager
 from specc.bitblast import ORDERS, BitBlaster
 from specc.diagnostics import SpeccError
 from specc.ir import (
-    And, Arith, BoolType, Cmp, Const, EnumType, Iff, Implies, IntType, Ite, Not, Or, Owner, Var,
-    Variable, Xor,
+    And,
+    Arith,
+    BoolType,
+    Cmp,
+    Const,
+    EnumType,
+    Iff,
+    Implies,
+    IntType,
+    Ite,
+    Not,
+    Or,
+    Owner,
+    Var,
+    Variable,
+    Xor,
 )
 
 VARS = (
@@ -43,8 +58,9 @@ def evaluate(node, env):
         return evaluate(node.then, env) if evaluate(node.cond, env) else evaluate(node.other, env)
     if isinstance(node, Cmp):
         a, b = int(evaluate(node.lhs, env)), int(evaluate(node.rhs, env))
-        return {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b,
-                ">=": a >= b}[node.op]
+        return {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[
+            node.op
+        ]
     if isinstance(node, Arith):
         a, b = int(evaluate(node.lhs, env)), int(evaluate(node.rhs, env))
         return {"+": a + b, "-": a - b, "*": a * b}[node.op]
@@ -73,8 +89,11 @@ def rand_bool(rng, depth):
         return Var("b", rng.random() < 0.3)
     k = rng.random()
     if k < 0.4:
-        return Cmp(rng.choice(("==", "!=", "<", "<=", ">", ">=")),
-                   rand_int(rng, depth - 1), rand_int(rng, depth - 1))
+        return Cmp(
+            rng.choice(("==", "!=", "<", "<=", ">", ">=")),
+            rand_int(rng, depth - 1),
+            rand_int(rng, depth - 1),
+        )
     if k < 0.55:
         return Not(rand_bool(rng, depth - 1))
     if k < 0.7:
@@ -154,10 +173,18 @@ def test_variable_equality_and_arith_are_exact():
     # x + y never wraps: x + y == 7 is unsatisfiable (max 2 + 4), x + y == -3 has one model
     dom = bb.domain(VARS[1]) & bb.domain(VARS[2])
     assert bb.lower(Cmp("==", Arith("+", Var("x"), Var("y")), Const(7))) & dom == mgr.false
-    assert mgr.count(bb.lower(Cmp("==", Arith("+", Var("x"), Var("y")), Const(6))) & dom,
-                     bb.bits["x"] + bb.bits["y"]) == 1
-    u = bb.lower(Cmp("==", Arith("+", Var("x"), Var("y")), Const(-3))) & bb.domain(VARS[1]) \
+    assert (
+        mgr.count(
+            bb.lower(Cmp("==", Arith("+", Var("x"), Var("y")), Const(6))) & dom,
+            bb.bits["x"] + bb.bits["y"],
+        )
+        == 1
+    )
+    u = (
+        bb.lower(Cmp("==", Arith("+", Var("x"), Var("y")), Const(-3)))
+        & bb.domain(VARS[1])
         & bb.domain(VARS[2])
+    )
     assert mgr.count(u, bb.bits["x"] + bb.bits["y"]) == 1
     # x' == x: bitwise, one model per value
     u = bb.lower(Cmp("==", Var("x", True), Var("x"))) & bb.domain(VARS[1])
@@ -196,8 +223,11 @@ def test_100k_conjuncts_and_deep_chains_do_not_recurse():
         sys.setrecursionlimit(old)
     assert u != mgr.false and w != mgr.false
     # reference value at one assignment: all v true, y = 0  ->  every Or holds via y <= k%5
-    a = {b: True for k in range(20) for b in bb.assignment({f"v{k}": 1}) | bb.assignment(
-        {f"v{k}": 1}, True)}
+    a = {
+        b: True
+        for k in range(20)
+        for b in bb.assignment({f"v{k}": 1}) | bb.assignment({f"v{k}": 1}, True)
+    }
     a.update(bb.assignment({"y": 0}))
     assert mgr.let(a, mgr.exist(set(mgr.support(u)) - set(a), u)) == mgr.true
 

@@ -1,5 +1,6 @@
 """The support-based interleaving order (specc.bitblast.order): which words it pairs, the
 resulting level layout, and that lowering is order-independent."""
+
 from specc.bdd import Manager
 from specc.bitblast import BitBlaster
 from specc.bitblast.order import interleaved_words, paired_share, word_groups
@@ -9,8 +10,10 @@ from specc.ir import And, Arith, BoolType, Cmp, Const, IntType, Or, Owner, Var, 
 def slugs_word(name, nbits, owner=Owner.ENV):
     """SLUGS' bit-level encoding of an integer: name@0.0.hi, name@1, ..."""
     hi = (1 << nbits) - 1
-    return [Variable(f"{name}@0.0.{hi}" if k == 0 else f"{name}@{k}", BoolType(), owner)
-            for k in range(nbits)]
+    return [
+        Variable(f"{name}@0.0.{hi}" if k == 0 else f"{name}@{k}", BoolType(), owner)
+        for k in range(nbits)
+    ]
 
 
 def bit_value(bits):
@@ -44,19 +47,31 @@ def test_compared_words_are_paired_and_interleaved_msb_first():
     assert paired_share(vs, [f1, f2, f3]) == 8 / 11
     mgr = Manager("cudd")
     bb = BitBlaster(mgr, vs, "interleave", [f1, f2, f3])
-    assert mgr.order()[:8] == ["flag#0", "flag#0'", "obsx@3#0", "obsx@3#0'", "robx@3#0",
-                               "robx@3#0'", "obsx@2#0", "obsx@2#0'"]
+    assert mgr.order()[:8] == [
+        "flag#0",
+        "flag#0'",
+        "obsx@3#0",
+        "obsx@3#0'",
+        "robx@3#0",
+        "robx@3#0'",
+        "obsx@2#0",
+        "obsx@2#0'",
+    ]
     assert bb.paired_bits == 8
     # the same formulas mean the same under the declaration order
     other = BitBlaster(Manager("cudd"), vs, "blocked")
     for f in (f1, f2, f3):
-        assert mgr.count(bb.lower(f), bb.all_bits(False)) == \
-            other.mgr.count(other.lower(f), other.all_bits(False))
+        assert mgr.count(bb.lower(f), bb.all_bits(False)) == other.mgr.count(
+            other.lower(f), other.all_bits(False)
+        )
 
 
 def test_words_without_bits_to_pair_keep_declaration_order():
-    vs = [Variable("a", BoolType(), Owner.ENV), Variable("b", BoolType(), Owner.SYS),
-          Variable("n", IntType(0, 1), Owner.SYS)]
+    vs = [
+        Variable("a", BoolType(), Owner.ENV),
+        Variable("b", BoolType(), Owner.SYS),
+        Variable("n", IntType(0, 1), Owner.SYS),
+    ]
     units, paired = interleaved_words(vs, [Cmp("==", Var("a"), Var("b"))], lambda w: 1)
     assert units == [["a"], ["b"], ["n"]] and paired == []
 
@@ -64,8 +79,14 @@ def test_words_without_bits_to_pair_keep_declaration_order():
 def test_word_level_words_pair_only_through_order_comparisons():
     # robx < obsx + 2 (a distance) pairs the words; an equality between words (a collision)
     # or a Boolean combination of separate constraints over both does not
-    ox, rx = Variable("obsx", IntType(0, 31), Owner.ENV), Variable("robx", IntType(0, 31), Owner.SYS)
-    oy, ry = Variable("obsy", IntType(0, 31), Owner.ENV), Variable("roby", IntType(0, 31), Owner.SYS)
+    ox, rx = (
+        Variable("obsx", IntType(0, 31), Owner.ENV),
+        Variable("robx", IntType(0, 31), Owner.SYS),
+    )
+    oy, ry = (
+        Variable("obsy", IntType(0, 31), Owner.ENV),
+        Variable("roby", IntType(0, 31), Owner.SYS),
+    )
     vs = [ox, oy, rx, ry]
 
     def width(w):

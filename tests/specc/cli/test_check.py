@@ -1,5 +1,6 @@
 """`specc check`: exit codes, the five output formats (snapshots), SARIF 2.1.0 validity,
 GitHub workflow annotations, and `specc explain`."""
+
 import contextlib
 import io
 import json
@@ -43,12 +44,12 @@ def files(tmp_path, monkeypatch):
 
 def test_exit_codes(files):
     assert run("check", "clean.spec")[0] == 0
-    assert run("check", "warn.spec")[0] == 0          # warnings do not fail
+    assert run("check", "warn.spec")[0] == 0  # warnings do not fail
     assert run("check", "bad.spec")[0] == 1
     assert run("check", "clean.spec", "bad.spec")[0] == 1
-    assert run("check", "missing.spec")[0] == 2       # tool failure
+    assert run("check", "missing.spec")[0] == 2  # tool failure
     assert run("check", "clean.spec", "missing.spec")[0] == 2
-    assert run("check")[0] == 2                       # usage
+    assert run("check")[0] == 2  # usage
 
 
 def test_clean_output(files):
@@ -119,8 +120,10 @@ def test_sarif_schema_rejects_a_broken_log(files):
 def test_github_annotations(files):
     rc, out, _ = run("check", "--output-format", "github", "bad.spec", "warn.spec")
     lines = out.splitlines()
-    assert lines[0].startswith("::error file=bad.spec,line=3,col=29,endLine=3,endColumn=37,"
-                               "title=E1304::E1304 7 is outside the range 0..3 of `pos`")
+    assert lines[0].startswith(
+        "::error file=bad.spec,line=3,col=29,endLine=3,endColumn=37,"
+        "title=E1304::E1304 7 is outside the range 0..3 of `pos`"
+    )
     assert lines[2].startswith("::warning file=warn.spec,line=1,col=5,")
     for ln in lines:
         assert re.match(r"^::(error|warning) file=[^,]+,line=\d+,col=\d+,.*::\S", ln)
@@ -130,10 +133,12 @@ def test_github_annotations(files):
 def test_json_fields(files):
     data = json.loads(run("check", "--output-format", "json", "bad.spec")[1])
     assert data[1] == {
-        "code": "E1201", "message": "undeclared name `dor`", "severity": "error",
+        "code": "E1201",
+        "message": "undeclared name `dor`",
+        "severity": "error",
         "help": "did you mean `door`?",
-        "location": {"path": "bad.spec", "line": 4, "column": 18, "end_line": 4,
-                     "end_column": 21}}
+        "location": {"path": "bad.spec", "line": 4, "column": 18, "end_line": 4, "end_column": 21},
+    }
 
 
 def test_explain():
@@ -155,13 +160,17 @@ def test_explain_knows_other_stages_codes():
 def test_github_escapes_properties_and_messages():
     from specc.diagnostics import Diagnostic, Span
     from specc.diagnostics.emit import render
+
     d = Diagnostic("E1201", "100% wrong\nreally", Span("a,b:c.spec", 2, 3, 2, 5), help="x")
     line = render([d], "github")
-    assert line == ("::error file=a%2Cb%3Ac.spec,line=2,col=3,endLine=2,endColumn=5,"
-                    "title=E1201::E1201 100%25 wrong%0Areally%0A%0Ahelp: x\n")
+    assert line == (
+        "::error file=a%2Cb%3Ac.spec,line=2,col=3,endLine=2,endColumn=5,"
+        "title=E1201::E1201 100%25 wrong%0Areally%0A%0Ahelp: x\n"
+    )
 
 
 def test_render_rejects_unknown_formats():
     from specc.diagnostics.emit import render
+
     with pytest.raises(ValueError):
         render([], "xml")

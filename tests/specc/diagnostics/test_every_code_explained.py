@@ -2,6 +2,7 @@
 
 The oracle is the source itself: every string literal that looks like a code and is passed to
 ``Diagnostic(...)`` (or a stage's error helper) must be documented."""
+
 import re
 from pathlib import Path
 

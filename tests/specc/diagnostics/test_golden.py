@@ -3,6 +3,7 @@
 Regenerate after an intended change with ``SPECC_UPDATE_GOLDEN=1 pytest tests/specc/diagnostics``
 and review the diff: these files are the user-visible contract.
 """
+
 import os
 import re
 import sys
@@ -58,6 +59,7 @@ def test_every_code_has_long_help():
 
 def test_every_code_the_front_end_emits_is_documented():
     import specc.lang
+
     src = Path(specc.lang.__file__).parent
     used = set()
     for f in src.glob("*.py"):

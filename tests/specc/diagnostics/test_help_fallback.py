@@ -1,5 +1,6 @@
 """A diagnostic raised without advice still says what to do: the full format falls back to the
 first sentence of its code's long help (``specc explain CODE``), and leaves own help alone."""
+
 from specc.diagnostics import Diagnostic
 from specc.diagnostics.codes import lookup
 from specc.diagnostics.emit import render

@@ -6,6 +6,7 @@ check the *meaning* of the encoding: every physically possible obstacle move is 
 assumptions (soundness), the belief guarantee holds for exactly one belief (determinism) and that
 belief contains every cell the obstacle can truly be in (over-approximation).
 """
+
 import random
 
 import pytest
@@ -13,7 +14,11 @@ import pytest
 from specc.diagnostics import SpeccError
 from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec, Obstacle, Regions, Sensor, Task
 from specc.domain.navigation import (
-    STOP, BeliefTracker, layout, navigation_game, in_set,
+    STOP,
+    BeliefTracker,
+    in_set,
+    layout,
+    navigation_game,
 )
 from specc.domain.scenarios import SCENARIOS, grid_map, occlusion, two_rooms
 from specc.domain.visibility import visible
@@ -44,8 +49,11 @@ def evaluate(expr, env: dict) -> int:
             val[id(n)] = val[id(n.then)] if val[id(n.cond)] else val[id(n.other)]
         elif isinstance(n, Cmp):
             a, b = val[id(n.lhs)], val[id(n.rhs)]
-            val[id(n)] = int({"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b,
-                              ">": a > b, ">=": a >= b}[n.op])
+            val[id(n)] = int(
+                {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[
+                    n.op
+                ]
+            )
         else:
             raise TypeError(type(n))
     return val[id(expr)]
@@ -84,8 +92,10 @@ _compiled = {}
 def _fns(clauses):
     key = id(clauses)
     if key not in _compiled:
-        _compiled[key] = (clauses, [(c.label, eval("lambda e: " + to_python(c.expr)))
-                                    for c in clauses])
+        _compiled[key] = (
+            clauses,
+            [(c.label, eval("lambda e: " + to_python(c.expr))) for c in clauses],
+        )
     return _compiled[key][1]
 
 
@@ -102,8 +112,9 @@ def test_compiled_evaluator_agrees_with_interpreter():
     game = navigation_game(dom, "t")
     rnd = random.Random(3)
     for _ in range(8):
-        env = {(v.name, pr): rnd.choice(list(v.domain)) for v in game.variables
-               for pr in (False, True)}
+        env = {
+            (v.name, pr): rnd.choice(list(v.domain)) for v in game.variables for pr in (False, True)
+        }
         for c in game.env_safety[:40] + game.sys_safety[:40]:
             assert bool(evaluate(c.expr, env)) == bool(eval("lambda e: " + to_python(c.expr))(env))
 
@@ -127,11 +138,17 @@ def test_layout_moves_respect_map():
         assert p not in g.static
         for a, d in enumerate(DIRECTIONS):
             q = (p[0] + DELTAS[d][0], p[1] + DELTAS[d][1])
-            ok = (g.in_bounds(q) and q not in g.static and q not in g.forbidden
-                  and p not in g.forbidden)
+            ok = (
+                g.in_bounds(q)
+                and q not in g.static
+                and q not in g.forbidden
+                and p not in g.forbidden
+            )
             for s in (p, q):
-                if s in stairs and d not in (stairs[s], {"N": "S", "S": "N", "E": "W",
-                                                         "W": "E"}[stairs[s]]):
+                if s in stairs and d not in (
+                    stairs[s],
+                    {"N": "S", "S": "N", "E": "W", "W": "E"}[stairs[s]],
+                ):
                     ok = False
             assert (a in lay.moves[i]) == ok, (p, d)
             if ok:
@@ -158,11 +175,16 @@ def _moves(dom, ob, cell):
     return out
 
 
-@pytest.mark.parametrize("make", [
-    lambda: occlusion("individual"), lambda: occlusion("none"),
-    lambda: two_rooms(2, "joint"),
-    pytest.param(lambda: two_rooms(2, "individual"), marks=pytest.mark.slow)],
-    ids=["occlusion-individual", "occlusion-none", "two-rooms-joint", "two-rooms-individual"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: occlusion("individual"),
+        lambda: occlusion("none"),
+        lambda: two_rooms(2, "joint"),
+        pytest.param(lambda: two_rooms(2, "individual"), marks=pytest.mark.slow),
+    ],
+    ids=["occlusion-individual", "occlusion-none", "two-rooms-joint", "two-rooms-individual"],
+)
 def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
     """Random true plays: each step's concrete (x, y, x', y') must satisfy every env safety
     clause (soundness of the assumptions); the belief guarantees hold for the BeliefTracker's
@@ -199,19 +221,34 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                     st[nme] = int(b[k])
                 else:
                     assert not b[k], (nme, b)
+
     rnd = random.Random(7)
     n_checked = 0
-    for play in range(8):
+    for _play in range(8):
         robot = g.start
         os_ = [o.start for o in dom.obstacles]
         obs = [lay.index[o] if visible(robot, o, g, sensor) else nv for o in os_]
         poss = [{o} for o in os_]
         if lay.belief == "individual":
-            bel = [tuple(int(obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k])
-                         for k in range(nreg)) for i in range(m)]
+            bel = [
+                tuple(
+                    int(obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k])
+                    for k in range(nreg)
+                )
+                for i in range(m)
+            ]
         elif lay.belief == "joint":
-            bel = [tuple(int(any(obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k]
-                                 for i in range(m))) for k in range(nreg))]
+            bel = [
+                tuple(
+                    int(
+                        any(
+                            obs[i] == nv and lay.index[os_[i]] in lay.region_cells[k]
+                            for i in range(m)
+                        )
+                    )
+                    for k in range(nreg)
+                )
+            ]
         else:
             bel = []
         state = {"robot": lay.index[robot], "action": STOP, "heading": 0, "next_goal": 0}
@@ -228,8 +265,7 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
             cur = {(k, False): v for k, v in state.items()}
             new, new_obs = [], []
             for i, ob in enumerate(dom.obstacles):
-                cand = sorted(q for q in _moves(dom, ob, os_[i])
-                              if not (a == STOP and q == robot))
+                cand = sorted(q for q in _moves(dom, ob, os_[i]) if not (a == STOP and q == robot))
                 rnd.shuffle(cand)
                 ok = [q for q in cand if q != target and not (q == robot and os_[i] == target)]
                 new.append(ok[0] if ok else None)
@@ -243,15 +279,19 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
                     env = dict(cur)
                     for j in range(m):
                         env[(obs_names[j], True)] = enc(j, nobs[j])
-                    env[(obs_names[i], True)] = enc(i, lay.index[q] if visible(target, q, g,
-                                                                                sensor) else nv)
+                    env[(obs_names[i], True)] = enc(
+                        i, lay.index[q] if visible(target, q, g, sensor) else nv
+                    )
                     assert holds(game.env_safety, env), (t, i, q, failing(game.env_safety, env))
             for i, ob in enumerate(dom.obstacles):
                 nxt = set()
                 for x in poss[i]:
                     nxt |= {q for q in _moves(dom, ob, x) if not (a == STOP and q == robot)}
-                poss[i] = ({new[i]} if nobs[i] != nv
-                           else {q for q in nxt if not visible(target, q, g, sensor)})
+                poss[i] = (
+                    {new[i]}
+                    if nobs[i] != nv
+                    else {q for q in nxt if not visible(target, q, g, sensor)}
+                )
                 assert new[i] in poss[i]
             if lay.belief == "individual":
                 bel2 = [tracker.step(p, a, gobs, bel[i], nobs, [i]) for i in range(m)]
@@ -260,9 +300,12 @@ def test_true_plays_satisfy_assumptions_and_belief_guarantee(make):
             else:
                 bel2 = []
             gcells = lay.goals[state["next_goal"]][1]
-            nstate = {"robot": c, "action": rnd.choice(sorted(lay.moves[c])),
-                      "heading": a if a != STOP else state["heading"],
-                      "next_goal": (state["next_goal"] + (p in gcells)) % 2}
+            nstate = {
+                "robot": c,
+                "action": rnd.choice(sorted(lay.moves[c])),
+                "heading": a if a != STOP else state["heading"],
+                "next_goal": (state["next_goal"] + (p in gcells)) % 2,
+            }
             nstate.update({obs_names[i]: enc(i, nobs[i]) for i in range(m)})
             put(nstate, bel2)
             env = dict(cur)
@@ -295,9 +338,16 @@ def test_collision_and_swap_are_forbidden():
     game = navigation_game(dom, "t")
     p = lay.index[(1, 1)]
     east = lay.moves[p][1]
-    base = {("robot", False): p, ("action", False): 1, ("heading", False): 0,
-            ("next_goal", False): 0, ("robot", True): east, ("action", True): STOP,
-            ("heading", True): 1, ("next_goal", True): 0}
+    base = {
+        ("robot", False): p,
+        ("action", False): 1,
+        ("heading", False): 0,
+        ("next_goal", False): 0,
+        ("robot", True): east,
+        ("action", True): STOP,
+        ("heading", True): 1,
+        ("next_goal", True): 0,
+    }
     # obstacle ends in the robot's next cell: collision
     env = dict(base)
     env[("obs_bob", False)] = lay.index[(1, 3)]
@@ -320,9 +370,14 @@ def test_obstacle_never_enters_standing_robot_cell():
     lay = layout(dom)
     game = navigation_game(dom, "t")
     p = lay.index[(1, 1)]
-    env = {("robot", False): p, ("action", False): STOP, ("heading", False): 0,
-           ("next_goal", False): 0, ("obs_bob", False): lay.index[(1, 2)],
-           ("obs_bob", True): p}
+    env = {
+        ("robot", False): p,
+        ("action", False): STOP,
+        ("heading", False): 0,
+        ("next_goal", False): 0,
+        ("obs_bob", False): lay.index[(1, 2)],
+        ("obs_bob", True): p,
+    }
     assert not holds(game.env_safety, env)
     env[("obs_bob", True)] = lay.index[(0, 2)]
     assert holds(game.env_safety, env)
@@ -360,12 +415,14 @@ def test_scenarios_build_well_formed_games(name):
     lay = layout(SCENARIOS[name]())
     for i, ob in enumerate(meta["obstacles"]):
         # own numbering: exactly the obstacle's allowed cells, then "not visible"
-        assert [tuple(c) for c in ob["cells"]] == [lay.cells[x]
-                                                   for x in sorted(lay.obstacles[i].allowed)]
+        assert [tuple(c) for c in ob["cells"]] == [
+            lay.cells[x] for x in sorted(lay.obstacles[i].allowed)
+        ]
         v = next(v for v in game.variables if v.name == ob["variable"])
         assert list(v.domain) == list(range(ob["not_visible"] + 1))
         assert meta["value_labels"][v.name][-1] == "not visible"
     import json
+
     json.dumps(meta, sort_keys=True)  # serialisable provenance
 
 
@@ -374,12 +431,14 @@ def test_navigation_variables_are_the_games(name):
     """``specc check`` scopes the variables from ``navigation_variables`` without building the
     clauses: they must be the game's, in its order."""
     from specc.domain.navigation import navigation_variables
+
     dom = SCENARIOS[name]()
     assert navigation_variables(dom, name) == navigation_game(dom, name).variables
 
 
 def test_navigation_variables_diagnose_like_the_game():
     from specc.domain.navigation import navigation_variables
+
     g = grid_map("m", ["S..", ".#.", "..A"])
     dom = DomainSpec(g, None, (Obstacle("o"),), Sensor(1), Task(("Z",), "none"))
     with pytest.raises(SpeccError) as e:

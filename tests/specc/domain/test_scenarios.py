@@ -1,6 +1,7 @@
 """The paper's scenarios, solved by the engine: realizability, the belief against the no-belief
 baseline (Fig. 16), non-vacuity of the fairness assumption, and closed-loop soundness against
 true obstacles (random and greedy), 1,000 plays per scenario in the slow suite."""
+
 import random
 from dataclasses import replace
 
@@ -27,9 +28,9 @@ def solved(name, strategy="symbolic", domain=None):
 
 # ---- Fig. 16: belief tracking wins from more configurations than no belief ---------------------
 
+
 def _config_state(lay, game, robot, action, obs, bits):
-    st = {"robot": lay.index[robot], "action": action, "heading": 0, "next_goal": 0,
-          "obs_bob": obs}
+    st = {"robot": lay.index[robot], "action": action, "heading": 0, "next_goal": 0, "obs_bob": obs}
     for k, r in enumerate(lay.region_names):
         name = f"belief_bob_{r}"
         if any(v.name == name for v in game.variables):
@@ -49,8 +50,9 @@ def test_belief_is_less_conservative_than_no_belief():
     n_none = n_bel = 0
     for robot in [lay.cells[p] for p in sorted(lay.robot_allowed)]:
         p = lay.index[robot]
-        hidden_regions = [k for k in range(nreg)
-                          if lay.region_cells[k] & lay.obstacles[0].allowed - lay.vis[p]]
+        hidden_regions = [
+            k for k in range(nreg) if lay.region_cells[k] & lay.obstacles[0].allowed - lay.vis[p]
+        ]
         for action in sorted(lay.moves[p]):
             for obs in sorted(set(lay.obstacles[0].allowed) | {nv}):
                 if obs == p:
@@ -60,12 +62,18 @@ def test_belief_is_less_conservative_than_no_belief():
                 if obs != nv:
                     beliefs = [tuple([0] * nreg)]
                 else:
-                    beliefs = [tuple((m >> k) & 1 for k in range(nreg))
-                               for m in range(1, 1 << nreg)]
-                    beliefs = [b for b in beliefs
-                               if all(not b[k] or k in hidden_regions for k in range(nreg))]
-                wins = {b: res_b.is_winning(_config_state(lay, game_b, robot, action, obs, b))
-                        for b in beliefs}
+                    beliefs = [
+                        tuple((m >> k) & 1 for k in range(nreg)) for m in range(1, 1 << nreg)
+                    ]
+                    beliefs = [
+                        b
+                        for b in beliefs
+                        if all(not b[k] or k in hidden_regions for k in range(nreg))
+                    ]
+                wins = {
+                    b: res_b.is_winning(_config_state(lay, game_b, robot, action, obs, b))
+                    for b in beliefs
+                }
                 # monotone: whatever the baseline wins, the belief game wins with any belief
                 # at most as wide as "anywhere hidden" (the baseline's own knowledge)
                 if none_wins:
@@ -83,8 +91,9 @@ def test_belief_is_less_conservative_than_no_belief():
     # the north region" the move is safe and the state is winning.
     robot, action = (2, 2), 2  # action index 2 = S
     north = tuple(int(r == "north") for r in lay.region_names)
-    assert (robot, action, nv, [north]) in [(r, a, o, [b for b in bs if b == north])
-                                            for r, a, o, bs in only_belief]
+    assert (robot, action, nv, [north]) in [
+        (r, a, o, [b for b in bs if b == north]) for r, a, o, bs in only_belief
+    ]
     assert res_b.is_winning(_config_state(lay, game_b, robot, action, nv, north))
     assert not res_n.is_winning(_config_state(lay, game_n, robot, action, nv, ()))
     south = tuple(int(r == "south") for r in lay.region_names)
@@ -92,6 +101,7 @@ def test_belief_is_less_conservative_than_no_belief():
 
 
 # ---- fairness is not vacuous: the system cannot falsify it --------------------------------------
+
 
 @pytest.mark.parametrize("name", ["nav_pick_place"])
 def test_unreachable_goal_is_unrealizable(name):
@@ -101,8 +111,11 @@ def test_unreachable_goal_is_unrealizable(name):
     # forbidden cells: reachable by no path, so the system could only win by falsifying fairness
     goal_cell = (5, 5)
     walls = {(4, 5), (5, 4)}
-    g2 = replace(g, forbidden=g.forbidden | walls,
-                 goals=tuple((n, (frozenset({goal_cell}) if n == "D" else cs)) for n, cs in g.goals))
+    g2 = replace(
+        g,
+        forbidden=g.forbidden | walls,
+        goals=tuple((n, (frozenset({goal_cell}) if n == "D" else cs)) for n, cs in g.goals),
+    )
     dom2 = replace(dom, map=g2)
     game = navigation_game(dom2, name + "_unreachable")
     res = solve(game, SynthOptions(strategy="none", progress=False))
@@ -110,6 +123,7 @@ def test_unreachable_goal_is_unrealizable(name):
 
 
 # ---- closed-loop soundness ----------------------------------------------------------------------
+
 
 def _run_plays(name, n_plays, steps, seed=0):
     """Plays against true obstacles, a third each random, greedy toward the robot and mixed;
@@ -145,9 +159,18 @@ def test_plays_are_safe_and_visit_goals(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["nav_two_rooms", "nav_occlusion", "nav_occlusion_nobelief",
-                                  "nav_pick_place", "nav_hardware", "nav_two_rooms_2obs_joint",
-                                  "nav_two_rooms_2obs"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "nav_two_rooms",
+        "nav_occlusion",
+        "nav_occlusion_nobelief",
+        "nav_pick_place",
+        "nav_hardware",
+        "nav_two_rooms_2obs_joint",
+        "nav_two_rooms_2obs",
+    ],
+)
 def test_thousand_plays(name):
     try:
         _keeps_visiting(_run_plays(name, 1000, 100, seed=1))
@@ -159,10 +182,12 @@ def test_thousand_plays(name):
 
 # ---- the compact encoding (own numbering per obstacle, no constant belief bits) ---------------
 
+
 def test_compact_encoding_is_the_same_game():
     """Each obstacle numbered over its own cells, without belief bits for regions it cannot
     enter, wins exactly where the older encoding (all free cells, a bit per region) wins."""
     from specc.domain.navigation import build_game
+
     name = "nav_pick_place"  # its obstacle may not go upstairs: 22 values instead of 27, 5 bits
     dom = SCENARIOS[name]()
     lay = layout(dom)

@@ -1,5 +1,6 @@
 """specs/nav_*.spec describe the same worlds as specc.domain.scenarios (the Python mirrors the
 tests and benchmarks use), and each lowers to a well-formed navigation game."""
+
 from pathlib import Path
 
 import pytest
@@ -13,14 +14,25 @@ SPECS = sorted((ROOT / "specs").glob("nav_*.spec"))
 
 def _summary(dom):
     lay = layout(dom)
-    regions = {n: frozenset(lay.cells[x] for x in cs)
-               for n, cs in zip(lay.region_names, lay.region_cells)}
-    obstacles = [(o.name, o.speed, o.neighbourhood, frozenset(lay.cells[x] for x in o.allowed),
-                  o.start) for o in lay.obstacles]
-    return dict(cells=lay.cells, moves=lay.moves, vis=lay.vis, regions=regions,
-                obstacles=obstacles, goals=[(g, frozenset(cs)) for g, cs in lay.goals],
-                belief=lay.belief, start=lay.robot_start,
-                heights=dict(dom.map.heights), stairs=dict(dom.map.stairs))
+    regions = {
+        n: frozenset(lay.cells[x] for x in cs) for n, cs in zip(lay.region_names, lay.region_cells)
+    }
+    obstacles = [
+        (o.name, o.speed, o.neighbourhood, frozenset(lay.cells[x] for x in o.allowed), o.start)
+        for o in lay.obstacles
+    ]
+    return dict(
+        cells=lay.cells,
+        moves=lay.moves,
+        vis=lay.vis,
+        regions=regions,
+        obstacles=obstacles,
+        goals=[(g, frozenset(cs)) for g, cs in lay.goals],
+        belief=lay.belief,
+        start=lay.robot_start,
+        heights=dict(dom.map.heights),
+        stairs=dict(dom.map.stairs),
+    )
 
 
 def test_every_scenario_has_a_spec():

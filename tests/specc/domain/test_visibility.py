@@ -1,9 +1,15 @@
 """Visibility: the traversal implementation against an independent brute force on random maps."""
-from hypothesis import given, settings, strategies as st
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from specc.domain.model import GridMap, Sensor
 from specc.domain.visibility import (
-    in_range, line_of_sight, line_of_sight_brute, visible, visible_set,
+    in_range,
+    line_of_sight,
+    line_of_sight_brute,
+    visible,
+    visible_set,
 )
 
 
@@ -94,6 +100,7 @@ def test_metrics():
 
 def test_symmetric():
     import random
+
     rnd = random.Random(4)
     for _ in range(30):
         static = {(rnd.randrange(7), rnd.randrange(7)) for _ in range(12)}

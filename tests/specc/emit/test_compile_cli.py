@@ -1,6 +1,7 @@
 """``specc compile`` end to end: exit codes, byte-identical re-runs (also across processes),
 ``--check`` (current / stale / missing / obsolete), counterstrategies, and atomic writes
 (an interrupted or killed compile leaves the previous artifacts intact)."""
+
 import json
 import os
 import signal
@@ -48,6 +49,7 @@ UNREAL = CORRIDOR.replace("blocked -> ! blocked'", "")
 def specs(tmp_path):
     try:
         from specc.frontend import load_games
+
         p = tmp_path / "corridor.structuredslugs"
         p.write_text(CORRIDOR)
         load_games(str(p))
@@ -68,16 +70,26 @@ def test_compile_writes_artifacts_and_is_deterministic(specs, tmp_path, capsys):
     timings = tmp_path / "t.json"
     assert main(["compile", str(spec), "-o", str(out1), "--dot", "--timings", str(timings)]) == 0
     names = sorted(_tree(out1))
-    assert names == ["corridor/corridor.c", "corridor/corridor.dot", "corridor/corridor.h",
-                     "corridor/corridor.strategy.bin", "corridor/corridor.strategy.json",
-                     "corridor/report.json"]
+    assert names == [
+        "corridor/corridor.c",
+        "corridor/corridor.dot",
+        "corridor/corridor.h",
+        "corridor/corridor.strategy.bin",
+        "corridor/corridor.strategy.json",
+        "corridor/report.json",
+    ]
     assert "REALIZABLE" in capsys.readouterr().out
     t = json.loads(timings.read_text())
     assert t[str(spec)]["parse"] >= 0
     # another process, same bytes (no timestamps, no paths, deterministic engine statistics)
-    r = subprocess.run([sys.executable, "-m", "specc", "compile", str(spec), "-o", str(out2),
-                        "--dot"], cwd=ROOT, capture_output=True, text=True, timeout=120,
-                       env=dict(os.environ, PYTHONHASHSEED="12345"))
+    r = subprocess.run(
+        [sys.executable, "-m", "specc", "compile", str(spec), "-o", str(out2), "--dot"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=dict(os.environ, PYTHONHASHSEED="12345"),
+    )
     assert r.returncode == 0, r.stderr
     assert _tree(out1) == _tree(out2)
     report = json.loads((out1 / "corridor" / "report.json").read_text())
@@ -103,8 +115,7 @@ def test_measure_records_seconds_and_peak_nodes_and_check_ignores_them(specs, tm
     assert set(m["cpu_seconds"]) == {"build", "fixpoint", "strategy"}
     # the phases are CPU time of this process: together at most what the process spent
     spent = (c1.user + c1.system) - (c0.user + c0.system)
-    assert sum(m["cpu_seconds"].values()) + report["measured"]["parse_cpu_seconds"] \
-        <= spent + 0.05
+    assert sum(m["cpu_seconds"].values()) + report["measured"]["parse_cpu_seconds"] <= spent + 0.05
     # every relation BDD was alive at once with the iterates: the peak is at least the largest
     assert m["peak_nodes"] >= max(g["relation_nodes"]) > 0
     # the deterministic part is unchanged, and --check calls a measured report current...
@@ -160,6 +171,7 @@ def test_unrealizable_writes_counterstrategy(specs, tmp_path, capsys):
 
 
 # ---- atomic writes ------------------------------------------------------------------------
+
 
 def _old_and_new():
     old = {"a.c": b"old a\n" * 100, "b.h": b"old b\n", "report.json": b'{"old": 1}\n'}
@@ -279,13 +291,17 @@ def test_check_github_annotations(specs, tmp_path, capsys):
 
 def test_too_large_for_a_table_falls_back_to_the_bdd_form(specs, tmp_path, monkeypatch, capsys):
     import specc.cli.compile as comp
+
     spec, _ = specs
     monkeypatch.setattr(comp, "MAX_EXPLICIT_NODES", 5)  # corridor has 12 nodes
     out = tmp_path / "gen"
     assert main(["compile", str(spec), "-o", str(out)]) == 0
     assert "BDD form of the C code only" in capsys.readouterr().err
-    assert sorted(p.name for p in (out / "corridor").iterdir()) == \
-        ["corridor.c", "corridor.h", "report.json"]
+    assert sorted(p.name for p in (out / "corridor").iterdir()) == [
+        "corridor.c",
+        "corridor.h",
+        "report.json",
+    ]
     assert 'SPECC_CORRIDOR_FORM "bdd"' in (out / "corridor" / "corridor.h").read_text()
     assert main(["compile", "--check", str(spec), "-o", str(out)]) == 0
     # --strategy-form table refuses instead
@@ -298,15 +314,36 @@ def test_deterministic_across_processes_on_shared_benchmarks(tmp_path):
     bench = ROOT.parent / "shared" / "bench" / "specs"
     if not bench.is_dir():
         pytest.skip("../shared/bench not present")
-    specs = [str(bench / p) for p in ("slugs_examples/two_customer_waiter.txt",
-                                      "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
-                                      "slugs_generated/factory_assembly_3x3_1_1errors.slugsin")]
+    specs = [
+        str(bench / p)
+        for p in (
+            "slugs_examples/two_customer_waiter.txt",
+            "slugs_generated/moving_obstacle_8x8_0glitches.slugsin",
+            "slugs_generated/factory_assembly_3x3_1_1errors.slugsin",
+        )
+    ]
     trees = []
     for seed, form in (("0", "auto"), ("1", "auto"), ("2", "auto"), ("0", "bdd"), ("3", "bdd")):
         out = tmp_path / f"{seed}{form}"
-        r = subprocess.run([sys.executable, "-m", "specc", "compile", *specs, "-o", str(out),
-                            "--dot", "--strategy-form", form], cwd=ROOT, capture_output=True,
-                           text=True, timeout=600, env=dict(os.environ, PYTHONHASHSEED=seed))
+        r = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "specc",
+                "compile",
+                *specs,
+                "-o",
+                str(out),
+                "--dot",
+                "--strategy-form",
+                form,
+            ],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=600,
+            env=dict(os.environ, PYTHONHASHSEED=seed),
+        )
         assert r.returncode == 1, r.stderr  # one spec is unrealizable
         trees.append(_tree(out))
     assert trees[0] == trees[1] == trees[2] and trees[3] == trees[4]

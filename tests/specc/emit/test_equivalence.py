@@ -3,6 +3,7 @@ generated C code (ctypes) and the engine's symbolic strategy give the same outpu
 every step; rejected inputs are rejected by all, with the documented error and no state change.
 
 Specs: our own (written here) and the shared benchmarks (../shared/bench, skipped if absent)."""
+
 import random
 import shutil
 from pathlib import Path
@@ -10,9 +11,9 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip("specc.synth")
+from runtime.strategy import AssumptionViolation, InputDomainError, load  # noqa: E402
 from specc.emit import emit_file, write_artifacts  # noqa: E402
 from specc.ir import InitMode  # noqa: E402
-from runtime.strategy import AssumptionViolation, InputDomainError, load  # noqa: E402
 
 pytestmark = pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
 
@@ -27,6 +28,7 @@ def _bench_dir():
 def _load_games(path):
     try:
         from specc.frontend import load_games
+
         return load_games(str(path))
     except ImportError:
         pass
@@ -42,6 +44,7 @@ def _load_games(path):
 
 def _solve(game, init=InitMode.SLUGS):
     from specc.synth import SynthOptions, solve
+
     return solve(game, SynthOptions(init=init, strategy="explicit"))
 
 
@@ -117,11 +120,13 @@ def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10, bdd=True):
     write_artifacts(tmp_path, files)
     cname = [f for f in files if f.endswith(".c")][0][:-2]
     table = load(tmp_path / f"{cname}.strategy.json")
-    ctls = [table, load(tmp_path / f"{cname}.strategy.bin"),
-            load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build")]
+    ctls = [
+        table,
+        load(tmp_path / f"{cname}.strategy.bin"),
+        load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build"),
+    ]
     if bdd:
-        bfiles = emit_file([result], source_name="x", source_sha256="0" * 64,
-                           strategy_form="bdd")
+        bfiles = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form="bdd")
         assert b'SPECC_%s_FORM "bdd"' % cname.upper().encode() in bfiles[f"{cname}.h"]
         write_artifacts(tmp_path / "bdd", bfiles)
         ctls.append(load(tmp_path / "bdd" / f"{cname}.c", build_dir=tmp_path / "build"))
@@ -130,8 +135,12 @@ def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10, bdd=True):
     inits = sorted({tuple(table.table.node_inputs[i].tolist()) for i in table.table.initial})
 
     def rand_in(domain_only=True):
-        return tuple(rng.randint(v.lo, v.hi) if domain_only or rng.random() < 0.7
-                     else rng.choice((v.lo - 1, v.hi + 1)) for v in table.inputs)
+        return tuple(
+            rng.randint(v.lo, v.hi)
+            if domain_only or rng.random() < 0.7
+            else rng.choice((v.lo - 1, v.hi + 1))
+            for v in table.inputs
+        )
 
     def run(op, x):
         out = []
@@ -244,6 +253,7 @@ def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
     assumption-violating inputs under ASan+UBSan, checked against the explicit table."""
     import os
     import subprocess
+
     from specc.emit.cdriver import SANITIZE, STRICT, build, fuzz_driver
     from specc.emit.table import build_table
 
@@ -261,8 +271,13 @@ def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
     r = build([tmp_path / "fuzz.c", c], tmp_path / "fuzz", ("-std=c99", "-O1", "-g") + SANITIZE)
     assert r.returncode == 0, r.stderr
     env = dict(os.environ, UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
-    r = subprocess.run([str(tmp_path / "fuzz"), "1000000", "3"], capture_output=True, text=True,
-                       timeout=120, env=env)
+    r = subprocess.run(
+        [str(tmp_path / "fuzz"), "1000000", "3"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+    )
     assert r.returncode == 0 and not r.stderr, r.stdout + r.stderr
     fields = r.stdout.split()
     counts = dict(zip(fields[0::2], map(int, fields[1::2])))
@@ -274,6 +289,7 @@ def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
 def test_game_without_variables(tmp_path, form):
     from specc.emit.cdriver import STRICT, build
     from specc.ir import Game
+
     result = _solve(Game(name="nothing", variables=()))
     files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form=form)
     write_artifacts(tmp_path, files)

@@ -1,17 +1,18 @@
 """Strategy table formats: JSON and binary carry the same table, canonically and reproducibly."""
+
 import json
 import random
 
 import numpy as np
 import pytest
 
+from runtime.strategy import ArtifactError
+from runtime.strategy.table import load_json, parse_bin
 from specc.diagnostics import SpeccError
 from specc.emit import emit_file
 from specc.emit.synthetic import default_variables, fake_result, random_strategy
 from specc.emit.table import build_table, table_bin, table_json
 from specc.ir import ExplicitStrategy, Node
-from runtime.strategy import ArtifactError
-from runtime.strategy.table import load_json, parse_bin
 
 SHA = "0123456789abcdef" * 4
 KW = dict(source_sha256=SHA, semantics="sem", init_mode="slugs")
@@ -50,14 +51,22 @@ def test_json_header_and_nodes_roundtrip(tmp_path):
 def test_binary_equals_json():
     s = random_strategy(200, seed=9)
     t, js, bn = _tables(s)
-    import tempfile, pathlib
+    import pathlib
+    import tempfile
+
     with tempfile.TemporaryDirectory() as d:
         p = pathlib.Path(d) / "g.strategy.json"
         p.write_bytes(js)
         a = load_json(p)
     b = parse_bin(bn)
-    assert (a.game, a.kind, a.source_sha256, a.semantics, a.init_mode, a.n_goals) == \
-        (b.game, b.kind, b.source_sha256, b.semantics, b.init_mode, b.n_goals)
+    assert (a.game, a.kind, a.source_sha256, a.semantics, a.init_mode, a.n_goals) == (
+        b.game,
+        b.kind,
+        b.source_sha256,
+        b.semantics,
+        b.init_mode,
+        b.n_goals,
+    )
     assert a.inputs == b.inputs and a.outputs == b.outputs
     for f in ("goal", "rank", "node_inputs", "node_outputs", "succ_start", "succ", "initial"):
         assert np.array_equal(getattr(a, f), getattr(b, f)), f
@@ -67,9 +76,22 @@ def test_binary_equals_json():
 def test_canonical_and_deterministic():
     s = random_strategy(60, seed=2)
     rng = random.Random(0)
-    shuffled = ExplicitStrategy(s.kind, s.inputs, s.outputs, [
-        Node(n.id, n.goal, n.inputs, n.outputs, tuple(rng.sample(n.successors, len(n.successors))))
-        for n in s.nodes], s.initial)
+    shuffled = ExplicitStrategy(
+        s.kind,
+        s.inputs,
+        s.outputs,
+        [
+            Node(
+                n.id,
+                n.goal,
+                n.inputs,
+                n.outputs,
+                tuple(rng.sample(n.successors, len(n.successors))),
+            )
+            for n in s.nodes
+        ],
+        s.initial,
+    )
     a = emit_file([fake_result(s, "g")], source_name="g.spec", source_sha256=SHA, dot=True)
     b = emit_file([fake_result(shuffled, "g")], source_name="g.spec", source_sha256=SHA, dot=True)
     c = emit_file([fake_result(s, "g")], source_name="g.spec", source_sha256=SHA, dot=True)
@@ -90,8 +112,11 @@ def test_different_hash_changes_artifacts():
 @pytest.mark.parametrize("bad", ["id", "succ", "dup", "domain"])
 def test_malformed_strategy_is_a_diagnostic(bad):
     ins, outs = default_variables()
-    nodes = [Node(0, 0, (0, 0, 0), (0, 0, 0), (1,)), Node(1, 0, (0, 0, 1), (0, 0, 0), (0,)),
-             Node(2, 0, (0, 0, 1), (1, 0, 0), ())]
+    nodes = [
+        Node(0, 0, (0, 0, 0), (0, 0, 0), (1,)),
+        Node(1, 0, (0, 0, 1), (0, 0, 0), (0,)),
+        Node(2, 0, (0, 0, 1), (1, 0, 0), ()),
+    ]
     if bad == "id":
         nodes[1] = Node(7, 0, (0, 0, 1), (0, 0, 0), (0,))
     elif bad == "succ":
@@ -132,8 +157,10 @@ def test_bad_binary_is_rejected():
 def test_json_matches_its_schema():
     jsonschema = pytest.importorskip("jsonschema")
     from importlib import resources
-    schema = json.loads(resources.files("specc.emit").joinpath("strategy.schema.json")
-                        .read_text("utf-8"))
+
+    schema = json.loads(
+        resources.files("specc.emit").joinpath("strategy.schema.json").read_text("utf-8")
+    )
     jsonschema.Draft202012Validator.check_schema(schema)
     s = random_strategy(30, seed=4)
     cs = ExplicitStrategy("counterstrategy", s.inputs, s.outputs, s.nodes, s.initial)

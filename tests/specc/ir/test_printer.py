@@ -1,5 +1,6 @@
 """The printer's output re-parses to the same truth table (oracle: Python's own evaluation of
 the printed text after a mechanical token translation)."""
+
 import itertools
 import re
 
@@ -34,7 +35,9 @@ def _eval_ir(e, env):
         return bool(_eval_ir(e.lhs, env)) != bool(_eval_ir(e.rhs, env))
     if isinstance(e, Cmp):
         a, b = _eval_ir(e.lhs, env), _eval_ir(e.rhs, env)
-        return {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[e.op]
+        return {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[
+            e.op
+        ]
     if isinstance(e, Arith):
         a, b = _eval_ir(e.lhs, env), _eval_ir(e.rhs, env)
         return {"+": a + b, "-": a - b, "*": a * b}[e.op]
@@ -58,8 +61,9 @@ def test_precedence_is_preserved():
         # '->' has no Python operator: only test implication-free text through eval
         if "->" in text:
             continue
-        for va, vb, vc, vx, vy in itertools.product([False, True], [False, True], [False, True],
-                                                     range(3), range(3)):
+        for va, vb, vc, vx, vy in itertools.product(
+            [False, True], [False, True], [False, True], range(3), range(3)
+        ):
             env = dict(a=va, b=vb, c=vc, x=vx, y=vy)
             assert bool(eval(text, {}, env)) == bool(_eval_ir(f, env)), to_text(f)
 

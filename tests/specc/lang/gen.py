@@ -1,4 +1,5 @@
 """Generators of large .spec files for the scaling tests and the benchmark."""
+
 from __future__ import annotations
 
 
@@ -27,8 +28,10 @@ def big_spec(lines: int = 5000) -> str:
         elif r == 3:
             out.append(f"guarantee l{i}: always eventually x{k} == {i % 7} || mode == run;")
         elif r == 4:
-            out.append(f"guarantee m{i}: always (if b{j}' then x{j}' = x{j} else near(x{j}, x{j}'))"
-                       f" && inside(x{j}' + 0);")
+            out.append(
+                f"guarantee m{i}: always (if b{j}' then x{j}' = x{j} else near(x{j}, x{j}'))"
+                f" && inside(x{j}' + 0);"
+            )
         else:
             out.append("// a comment line")
         i += 1

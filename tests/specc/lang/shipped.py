@@ -1,4 +1,5 @@
 """The shipped specs (specs/ and examples/), for tests that run over all of them."""
+
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[3]

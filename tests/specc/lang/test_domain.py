@@ -1,5 +1,6 @@
 """Domain blocks to specc.domain.model (parse_domain), with the conventions of model.py:
 cells (row, col), row 0 the top line."""
+
 import pytest
 
 from specc.diagnostics import SpeccError
@@ -92,9 +93,11 @@ def test_parse_domain_raises_on_domain_errors(tmp_path):
 
 def test_domain_errors_are_collected(tmp_path):
     p = tmp_path / "e.spec"
-    p.write_text('map m { legend { \'A\' gaol A; } grid { "A.Z." "...." } }\n'
-                 "obstacle o { start (9, 9); spead 2; }\nsensor { range -1; }\n"
-                 "task { visit C; belief some; }\n")
+    p.write_text(
+        'map m { legend { \'A\' gaol A; } grid { "A.Z." "...." } }\n'
+        "obstacle o { start (9, 9); spead 2; }\nsensor { range -1; }\n"
+        "task { visit C; belief some; }\n"
+    )
     got = [(d.code, d.span.line) for d in check_files([str(p)])]
     # the map is broken, so the cells of the obstacle and the task's goals are not checked
     assert got == [("E1504", 1), ("E1502", 1), ("E1505", 2), ("E1506", 3), ("E1506", 4)]
@@ -115,6 +118,7 @@ task { visit A, B; belief none; }
 def test_user_clauses_see_the_navigation_variables(tmp_path):
     pytest.importorskip("specc.domain.navigation")
     from specc.lang import load_games
+
     p = tmp_path / "n.spec"
     p.write_text(SMALL)
     (base,) = load_games(str(p))
@@ -157,6 +161,7 @@ def test_a_crashing_navigation_stage_is_a_warning_in_check(tmp_path, monkeypatch
     assert [d.code for d in diags] == ["W1501"]
     assert "ZeroDivisionError" in diags[0].message and diags[0].span.line == 2
     from specc.lang import load_games
+
     with pytest.raises(ZeroDivisionError):
         load_games(str(p))
 

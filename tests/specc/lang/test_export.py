@@ -1,6 +1,7 @@
 """`specc export`: for every shipped spec, exporting to .slugsin (and, where expressible, to
 .structuredslugs) and solving that gives the same verdict as solving the .spec directly; the
 json dump rebuilds an equivalent game (checked by the explicit evaluator oracle)."""
+
 import contextlib
 import io
 import json
@@ -22,6 +23,7 @@ from specc.ir import expr as X  # noqa: E402
 from specc.ir.types import BoolType, EnumType, IntType, Owner  # noqa: E402
 from specc.lang import load_games  # noqa: E402
 
+
 def _param(p):
     """Specs with domain blocks build navigation/action games (seconds to minutes): slow."""
     text = p.read_text()
@@ -42,12 +44,14 @@ def export(fmt, path, out):
 
 def verdict(game):
     from specc.synth import SynthOptions, solve
+
     return solve(game, SynthOptions(strategy="none")).realizable
 
 
 @pytest.mark.parametrize("path", SPECS)
 def test_slugsin_export_same_verdict(path, tmp_path):
     from specc.slugs import read_slugsin, read_structuredslugs
+
     (game, *_rest) = load_games(str(path))
     want = verdict(game)
     out = tmp_path / f"{game.name}.slugsin"
@@ -63,11 +67,14 @@ def test_slugsin_export_same_verdict(path, tmp_path):
 
 def test_an_unrealizable_spec_stays_unrealizable(tmp_path):
     p = tmp_path / "u.spec"
-    p.write_text("env e: bool;\nsys x: bool;\nguarantee always x' <-> !e';\n"
-                 "guarantee always eventually x;\nguarantee always eventually e;\n")
+    p.write_text(
+        "env e: bool;\nsys x: bool;\nguarantee always x' <-> !e';\n"
+        "guarantee always eventually x;\nguarantee always eventually e;\n"
+    )
     (g,) = load_games(str(p))
     assert verdict(g) is False
     from specc.slugs import read_slugsin
+
     out = tmp_path / "u.slugsin"
     export("slugsin", p, out)
     assert verdict(read_slugsin(str(out))) is False
@@ -77,8 +84,13 @@ def from_json(data) -> Game:
     owners = {"env": Owner.ENV, "sys": Owner.SYS}
     variables = []
     for v in data["variables"]:
-        t = (BoolType() if v["type"] == "bool" else IntType(v["lo"], v["hi"])
-             if v["type"] == "int" else EnumType(tuple(v["values"])))
+        t = (
+            BoolType()
+            if v["type"] == "bool"
+            else IntType(v["lo"], v["hi"])
+            if v["type"] == "int"
+            else EnumType(tuple(v["values"]))
+        )
         variables.append(Variable(v["name"], t, owners[v["owner"]]))
     built = []
     kinds = {"not": X.Not, "implies": X.Implies, "iff": X.Iff, "xor": X.Xor, "ite": X.Ite}
@@ -97,8 +109,10 @@ def from_json(data) -> Game:
             else:
                 e = kinds[k](*args)
         built.append(e)
-    secs = {s: tuple(Clause(built[c["expr"]], label=c["label"]) for c in cl)
-            for s, cl in data["sections"].items()}
+    secs = {
+        s: tuple(Clause(built[c["expr"]], label=c["label"]) for c in cl)
+        for s, cl in data["sections"].items()
+    }
     return Game(data["name"], tuple(variables), **secs)
 
 

@@ -6,6 +6,7 @@
 2. Hand-written source formulas are compared with Python lambdas that state their meaning
    directly (macros, quantifiers, enums, if-then-else, next).
 """
+
 import random
 import sys
 from pathlib import Path
@@ -22,9 +23,14 @@ from specc.ir import expr as X  # noqa: E402
 from specc.ir.types import BoolType, EnumType  # noqa: E402
 from specc.lang import load_games  # noqa: E402
 
-KW = {"env_init": "assume initially", "sys_init": "guarantee initially",
-      "env_safety": "assume always", "sys_safety": "guarantee always",
-      "env_liveness": "assume always eventually", "sys_liveness": "guarantee always eventually"}
+KW = {
+    "env_init": "assume initially",
+    "sys_init": "guarantee initially",
+    "env_safety": "assume always",
+    "sys_safety": "guarantee always",
+    "env_liveness": "assume always eventually",
+    "sys_liveness": "guarantee always eventually",
+}
 
 
 def to_text(e) -> str:
@@ -67,8 +73,11 @@ def game_to_spec(g) -> str:
     lines = [f"spec {g.name};"]
     for v in g.variables:
         t = v.type
-        ty = "bool" if isinstance(t, BoolType) else (
-            "{" + ", ".join(t.values) + "}" if isinstance(t, EnumType) else f"{t.lo}..{t.hi}")
+        ty = (
+            "bool"
+            if isinstance(t, BoolType)
+            else ("{" + ", ".join(t.values) + "}" if isinstance(t, EnumType) else f"{t.lo}..{t.hi}")
+        )
         lines.append(f"{v.owner.value} {v.name}: {ty};")
     for s, clauses in g.sections():
         for c in clauses:
@@ -137,9 +146,11 @@ def test_source_formulas_mean_what_they_say(tmp_path):
 
 def test_sections_labels_spans_and_names(tmp_path):
     p = tmp_path / "corr.spec"
-    p.write_text("env d: bool;\nsys x: 0..2;\nassume initially d;\nassume fair: always "
-                 "eventually d;\nguarantee initially x == 0;\nguarantee step: always x' >= x "
-                 "|| d;\nguarantee always eventually x == 2;\n")
+    p.write_text(
+        "env d: bool;\nsys x: 0..2;\nassume initially d;\nassume fair: always "
+        "eventually d;\nguarantee initially x == 0;\nguarantee step: always x' >= x "
+        "|| d;\nguarantee always eventually x == 2;\n"
+    )
     (g,) = load_games(str(p))
     assert g.name == "corr"
     assert [len(getattr(g, s)) for s, _ in g.sections()] == [1, 1, 0, 1, 1, 1]
@@ -153,8 +164,9 @@ def test_sections_labels_spans_and_names(tmp_path):
 
 def test_spec_name_and_enum_types(tmp_path):
     p = tmp_path / "x.spec"
-    p.write_text("spec robot;\nsys h: {N, E, S, W};\nenv w: {N, E, S, W};\n"
-                 "guarantee always h' == w';\n")
+    p.write_text(
+        "spec robot;\nsys h: {N, E, S, W};\nenv w: {N, E, S, W};\nguarantee always h' == w';\n"
+    )
     (g,) = load_games(str(p))
     assert g.name == "robot"
     assert g.variable("h").type == EnumType(("N", "E", "S", "W"))
@@ -166,8 +178,9 @@ def test_imports_are_read_once_and_inlined(tmp_path):
     (tmp_path / "lib").mkdir()
     (tmp_path / "lib" / "a.spec").write_text("define f(z) := z + 1;\n")
     (tmp_path / "lib" / "b.spec").write_text('import "a.spec";\nconst K = 2;\n')
-    (tmp_path / "main.spec").write_text('import "lib/a.spec";\nimport "lib/b.spec";\n'
-                                        "sys x: 0..K;\nguarantee always x' == f(0);\n")
+    (tmp_path / "main.spec").write_text(
+        'import "lib/a.spec";\nimport "lib/b.spec";\nsys x: 0..K;\nguarantee always x\' == f(0);\n'
+    )
     (g,) = load_games(str(tmp_path / "main.spec"))
     assert [v.name for v in g.variables] == ["x"]
     assert evaluate(g.sys_safety[0].expr, {"x": 0, "x'": 1})
@@ -175,8 +188,10 @@ def test_imports_are_read_once_and_inlined(tmp_path):
 
 def test_errors_are_collected(tmp_path):
     p = tmp_path / "bad.spec"
-    p.write_text("sys x: 0..3;\nguarantee always y;\nguarantee always x == 9;\n"
-                 "guarantee always x x;\nguarantee eventually x == 1;\n")
+    p.write_text(
+        "sys x: 0..3;\nguarantee always y;\nguarantee always x == 9;\n"
+        "guarantee always x x;\nguarantee eventually x == 1;\n"
+    )
     with pytest.raises(SpeccError) as ei:
         load_games(str(p))
     assert ei.value.exit_code == 1

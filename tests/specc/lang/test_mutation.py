@@ -5,6 +5,7 @@ inserting stray characters); `specc check` must never crash: exit status 0 or 1,
 diagnostic line of the concise output starts with `path:line:col: CODE `. 2,000+ mutants per
 run (250 examples x 8 mutants each).
 """
+
 import contextlib
 import io
 import os
@@ -24,8 +25,11 @@ from specc.cli import main  # noqa: E402
 from specc.lang import compile as compile_mod  # noqa: E402
 
 SPECS = shipped_specs()
-TOKEN = re.compile(r"\s+|//[^\n]*|/\*.*?\*/|\"[^\"\n]*\"|'[^'\n]'|[A-Za-z_]\w*|\d+(?:\.\d+)?|"
-                   r"<->|->|&&|\|\||==|!=|<=|>=|:=|\.\.|.", re.S)
+TOKEN = re.compile(
+    r"\s+|//[^\n]*|/\*.*?\*/|\"[^\"\n]*\"|'[^'\n]'|[A-Za-z_]\w*|\d+(?:\.\d+)?|"
+    r"<->|->|&&|\|\||==|!=|<=|>=|:=|\.\.|.",
+    re.S,
+)
 LINE = re.compile(r"^[^\s:][^:]*:\d+:\d+: [EW]\d{4} \S")
 STRAY = "{}()[];:,.'\"!&|-<>=+*#@$%^~`\\/\n\t 0aZ_"
 
@@ -55,12 +59,12 @@ def mutate(text: str, kind: int, a: int, b: int, c: int) -> str:
         return STRAY[c % len(STRAY)]
     i = a % len(text)
     if kind == 4:
-        return text[:i] + text[i + 1:]
+        return text[:i] + text[i + 1 :]
     if kind == 5:
         return text[:i] + text[i] + text[i:]
     if kind == 6:
         j = min(i + 1, len(text) - 1)
-        return text[:i] + text[j] + text[i] + text[j + 1:] if j > i else text
+        return text[:i] + text[j] + text[i] + text[j + 1 :] if j > i else text
     return text[:i] + STRAY[c % len(STRAY)] + text[i:]
 
 
@@ -104,12 +108,26 @@ def test_shipped_specs_are_clean(tree, monkeypatch):
 
 
 @pytest.mark.skipif(not SPECS, reason="no shipped specs")
-@settings(max_examples=N_EXAMPLES, deadline=None, derandomize=True,
-          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
-@given(which=st.integers(0, 10**6),
-       muts=st.lists(st.tuples(st.integers(0, 7), st.integers(0, 10**6), st.integers(0, 10**6),
-                               st.integers(0, 10**6), st.integers(1, 3)),
-                     min_size=PER_EXAMPLE, max_size=PER_EXAMPLE))
+@settings(
+    max_examples=N_EXAMPLES,
+    deadline=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(
+    which=st.integers(0, 10**6),
+    muts=st.lists(
+        st.tuples(
+            st.integers(0, 7),
+            st.integers(0, 10**6),
+            st.integers(0, 10**6),
+            st.integers(0, 10**6),
+            st.integers(1, 3),
+        ),
+        min_size=PER_EXAMPLE,
+        max_size=PER_EXAMPLE,
+    ),
+)
 def test_check_never_crashes_on_mutants(tree, monkeypatch, which, muts):
     monkeypatch.chdir(tree)
     spec = SPECS[which % len(SPECS)]

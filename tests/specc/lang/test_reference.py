@@ -1,5 +1,6 @@
 """The syntax reference's examples (specc/lang/REFERENCE.md) are real: together they form a spec
 that checks without errors, and each block parses into the model."""
+
 import re
 from pathlib import Path
 
@@ -16,8 +17,9 @@ def test_reference_examples_check_clean(tmp_path):
     parts = snippets()
     assert len(parts) >= 8  # items, clauses, map, regions, obstacle, sensor, task, robot
     (tmp_path / "lib").mkdir()  # the reference imports "lib/grid.spec": use the shipped one
-    (tmp_path / "lib" / "grid.spec").write_text((REF.parents[2] / "specs" / "lib" /
-                                                 "grid.spec").read_text())
+    (tmp_path / "lib" / "grid.spec").write_text(
+        (REF.parents[2] / "specs" / "lib" / "grid.spec").read_text()
+    )
     p = tmp_path / "reference.spec"
     p.write_text("\n".join(parts))
     errors = [d for d in check_files([str(p)]) if d.code.startswith("E")]

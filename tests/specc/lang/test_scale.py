@@ -1,5 +1,6 @@
 """Scaling: linear-size, non-recursive front end (DESIGN.md sec. 5: omega fails at ~350
 conjuncts; a grid map needs O(cells) clauses)."""
+
 import sys
 from pathlib import Path
 

@@ -1,4 +1,5 @@
 """Syntax errors in words: what users of other tools type, and what specc answers."""
+
 import pytest
 
 from specc.lang.parser import parse_text
@@ -13,8 +14,8 @@ CASES = [
     ("guarante always x;\n", "E1101", "did you mean `guarantee`"),
     ("sys x: bool;\nguarantee alway x;\n", "E1101", "did you mean `always`"),
     ("sys x: bool\nguarantee always x;\n", "E1105", "ends with `;`"),
-    ("map m {\n  grid { \"..\" }\n", "E1103", "add `}`"),
-    ("map m {\n  grid { \"..\n  }\n}\n", "E1104", "before the end of the line"),
+    ('map m {\n  grid { ".." }\n', "E1103", "add `}`"),
+    ('map m {\n  grid { "..\n  }\n}\n', "E1104", "before the end of the line"),
     ("sys x: bool;\nguarantee always x -> ;\n", "E1101", "an operand is missing"),
 ]
 
@@ -34,4 +35,8 @@ def test_every_error_is_reported_not_only_the_first():
     text = "sys x: bool\nsys y: bool;\nguarantee always x y;\nguarantee always @;\nmap m {\n"
     _src, diags = parse_text(text, "t.spec")
     assert [(d.code, d.span.line) for d in diags] == [
-        ("E1105", 1), ("E1101", 3), ("E1102", 4), ("E1103", 5)]
+        ("E1105", 1),
+        ("E1101", 3),
+        ("E1102", 4),
+        ("E1103", 5),
+    ]

@@ -1,4 +1,5 @@
 """Shared fixtures: the paper's model (26 x 26) and a small one (13 x 13) for fast tests."""
+
 from __future__ import annotations
 
 import sys

@@ -1,10 +1,17 @@
 """A tiny independent evaluator of IR expressions on concrete values (test oracle)."""
+
 from __future__ import annotations
 
-from specc.ir import (And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor, postorder)
+from specc.ir import And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor, postorder
 
-OPS = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
-       "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+OPS = {
+    "==": lambda a, b: a == b,
+    "!=": lambda a, b: a != b,
+    "<": lambda a, b: a < b,
+    "<=": lambda a, b: a <= b,
+    ">": lambda a, b: a > b,
+    ">=": lambda a, b: a >= b,
+}
 
 
 _ORDER: dict = {}

@@ -1,4 +1,5 @@
 """Independent geometric oracles for the action-game tests (no specc.locomotion imports)."""
+
 from __future__ import annotations
 
 import math

@@ -1,4 +1,5 @@
 """The front-end contract: a spec with a robot block yields ``<name>_action_<k>`` games."""
+
 from __future__ import annotations
 
 import pytest
@@ -27,8 +28,8 @@ def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
 
 
 def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
-    from specc.locomotion import action_games
     from specc.domain.model import DomainSpec, GridMap, Locomotion
+    from specc.locomotion import action_games
 
     d = DomainSpec(map=GridMap("m", 2, 2, cell_size=1.0), locomotion=Locomotion())
     with pytest.raises(SpeccError) as e:
@@ -39,8 +40,8 @@ def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
 
 def test_a_map_whose_cells_cannot_hold_a_u_turn_is_a_diagnostic():
     """With a map, the navigation game may ask to leave through the entry side."""
-    from specc.locomotion import action_games
     from specc.domain.model import DomainSpec, GridMap, Locomotion
+    from specc.locomotion import action_games
 
     d = DomainSpec(map=GridMap("m", 2, 2, cell_size=2.7), locomotion=Locomotion(fine_cells=13))
     with pytest.raises(SpeccError) as e:
@@ -50,9 +51,9 @@ def test_a_map_whose_cells_cannot_hold_a_u_turn_is_a_diagnostic():
 
 
 def test_a_map_gets_a_u_turn_game_when_its_cells_hold_one():
+    from specc.domain.model import DomainSpec, GridMap, Locomotion
     from specc.locomotion import action_games
     from specc.locomotion.compose import select_game
-    from specc.domain.model import DomainSpec, GridMap, Locomotion
 
     d = DomainSpec(map=GridMap("m", 1, 2, cell_size=3.5), locomotion=Locomotion(fine_cells=16))
     games = action_games(d, "x")

@@ -1,4 +1,5 @@
 """Every locomotion code (L01xx) raised in specc.locomotion has a long help (`specc explain`)."""
+
 import re
 from pathlib import Path
 

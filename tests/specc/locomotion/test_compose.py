@@ -1,14 +1,18 @@
 """Composition with the navigation game: frames, hand-over, game keys, and game names."""
+
 from __future__ import annotations
 
-
 import pytest
+from loco_oracles import EXIT, SIDE
 
 from specc.domain.model import DomainSpec, GridMap, Locomotion
 from specc.locomotion.compose import (
-    from_canonical, game_keys, relative_turn, select_game, to_canonical,
+    from_canonical,
+    game_keys,
+    relative_turn,
+    select_game,
+    to_canonical,
 )
-from loco_oracles import EXIT, SIDE
 
 
 def test_relative_turns():
@@ -75,10 +79,8 @@ def test_game_keys_follow_the_map_heights():
 
     m = build_model(loco, 2.7)
     flat = DomainSpec(locomotion=loco)
-    assert game_keys(flat, m) == [("straight", 0.0), ("left", 0.0), ("right", 0.0),
-                                  ("back", 0.0)]
-    assert game_keys(flat, m, u_turn=False) == [("straight", 0.0), ("left", 0.0),
-                                                ("right", 0.0)]
+    assert game_keys(flat, m) == [("straight", 0.0), ("left", 0.0), ("right", 0.0), ("back", 0.0)]
+    assert game_keys(flat, m, u_turn=False) == [("straight", 0.0), ("left", 0.0), ("right", 0.0)]
     mp = GridMap("m", 1, 3, cell_size=2.7, heights=(((0, 1), 0.1), ((0, 2), 0.5)))
     keys = game_keys(DomainSpec(map=mp, locomotion=loco), m)
     dzs = sorted({dz for _, dz in keys})
@@ -122,8 +124,11 @@ def _reversals(path):
                 new = set(nodes[k][3]) - entered
                 entered |= new
                 grow = grow or bool(new)
-    return [k for k in entered
-            if nodes[k][2][ai] != stop and nodes[k][2][ai] == opposite[nodes[k][2][hi]]]
+    return [
+        k
+        for k in entered
+        if nodes[k][2][ai] != stop and nodes[k][2][ai] == opposite[nodes[k][2][hi]]
+    ]
 
 
 def test_navigation_strategies_do_request_u_turns():

@@ -1,15 +1,16 @@
 """The GR(1) clauses say what the step tables and the geometry say (independent oracles)."""
+
 from __future__ import annotations
 
 import math
 import random
 
 import pytest
+from loco_irval import evaluate, holds
+from loco_oracles import EXIT, clearance, coarse_of
 
 from specc.locomotion.discrete import LAT, TND
 from specc.locomotion.game import action_game
-from loco_irval import evaluate, holds
-from loco_oracles import EXIT, clearance, coarse_of
 
 
 def test_step_table_rounds_the_true_displacement(paper_model_raw):
@@ -53,15 +54,26 @@ def test_env_clauses_allow_exactly_the_modelled_outcomes(small_model, turn):
         for t in TND:
             for l in LAT:
                 dx, dy = m.displacement(h2, cur["d"], t, l)
-                nxt = dict(tnd=TND.index(t), lat=LAT.index(l), st=1 - cur["st"],
-                           last_d=cur["d"], last_turn=u, h=h2,
-                           fx=cur["fx"] + dx, fy=cur["fy"] + dy)
+                nxt = dict(
+                    tnd=TND.index(t),
+                    lat=LAT.index(l),
+                    st=1 - cur["st"],
+                    last_d=cur["d"],
+                    last_turn=u,
+                    h=h2,
+                    fx=cur["fx"] + dx,
+                    fy=cur["fy"] + dy,
+                )
                 ok = holds(g.env_safety, cur, nxt)
                 assert ok == (l == "none" or after_turn), (cur, nxt)
                 if ok:  # any other landing cell or heading is not an allowed outcome
-                    for bad in (dict(nxt, fx=nxt["fx"] + 1), dict(nxt, fy=nxt["fy"] - 1),
-                                dict(nxt, h=(h2 + 1) % m.H), dict(nxt, st=cur["st"]),
-                                dict(nxt, last_turn=units[(units.index(u) + 1) % len(units)])):
+                    for bad in (
+                        dict(nxt, fx=nxt["fx"] + 1),
+                        dict(nxt, fy=nxt["fy"] - 1),
+                        dict(nxt, h=(h2 + 1) % m.H),
+                        dict(nxt, st=cur["st"]),
+                        dict(nxt, last_turn=units[(units.index(u) + 1) % len(units)]),
+                    ):
                         assert not holds(g.env_safety, cur, bad)
 
 
@@ -78,7 +90,7 @@ def test_safety_guarantee_is_the_b_safety_geometry(small_model, turn):
     for fy in range(m.lo, m.hi + 1):
         for fx in range(m.lo, m.hi + 1):
             cell = coarse_of(fx, fy, m.N)
-            for h in (range(0, m.H, 2) if cell != (0, 0) else (0,)):
+            for h in range(0, m.H, 2) if cell != (0, 0) else (0,):
                 ok = evaluate(c.expr, {}, {"fx": fx, "fy": fy, "h": h})
                 safe = clearance(fx, fy, m.N, m.cell_size, ex) >= m.b_safety
                 if ok:

@@ -1,4 +1,5 @@
 """Must-show (4): `specc rom explain FILE` text for the shipped specs."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -15,13 +16,19 @@ def test_explain_paper_spec():
     assert str(ROOT) not in text  # no absolute paths
     lines = text.splitlines()
     assert lines[0] == "action_paper.spec: locomotion constraints from the reduced-order model"
-    assert "maximal heading change: 24.36 deg, decided by the sagittal bound of Theorem IV.2" in text
+    assert (
+        "maximal heading change: 24.36 deg, decided by the sagittal bound of Theorem IV.2" in text
+    )
     assert "steps per 90-degree turn: 4" in text
     assert "ruled out (2):" in text
-    assert ("  - turn right 22.5 deg on the left stance foot with step length 0.52 m: away from "
-            "stance (Corollary IV.3, d_+)") in text
+    assert (
+        "  - turn right 22.5 deg on the left stance foot with step length 0.52 m: away from "
+        "stance (Corollary IV.3, d_+)"
+    ) in text
     assert "16 headings of 22.5 deg" in text
-    assert "b_safety 0.52 m keeps the waypoint in columns 5..20 of a straight move (16 of 26)" in text
+    assert (
+        "b_safety 0.52 m keeps the waypoint in columns 5..20 of a straight move (16 of 26)" in text
+    )
 
 
 def test_explain_names_theorem_for_an_excessive_heading_change(tmp_path):

@@ -12,16 +12,17 @@ engine's strategy follows the attractor layers, so it needs at most that many st
 chained across cells with the hand-over of ``specc.locomotion.compose``: every final state maps
 to an initial state of the next game.
 """
+
 from __future__ import annotations
 
 import random
 
 import pytest
+from loco_oracles import EXIT, SIDE, clearance, coarse_of, step_cells
 
 from specc.locomotion.discrete import LAT, TND
 from specc.locomotion.explicit import ExplicitGame
 from specc.locomotion.game import action_game
-from loco_oracles import EXIT, SIDE, clearance, coarse_of, step_cells
 
 synth = pytest.importorskip("specc.synth")
 
@@ -64,8 +65,16 @@ class Runner:
             l = rng.choice(LAT) if after_turn else "none"
             stats[(t, l)] = stats.get((t, l), 0) + 1
             dx, dy = step_cells(m.step_lengths[d], h2 * m.g_deg, m.c, t, l)
-            x2 = dict(tnd=TND.index(t), lat=LAT.index(l), st=1 - x["st"], last_d=d,
-                      last_turn=u, h=h2, fx=x["fx"] + dx, fy=x["fy"] + dy)
+            x2 = dict(
+                tnd=TND.index(t),
+                lat=LAT.index(l),
+                st=1 - x["st"],
+                last_d=d,
+                last_turn=u,
+                h=h2,
+                fx=x["fx"] + dx,
+                fy=x["fy"] + dy,
+            )
             nxt = sym.step(mem, tuple(x[n] for n in names_in), y, tuple(x2[n] for n in names_in))
             assert nxt is not None, ("strategy has no answer", turn, x, ys, x2)
             y, mem = nxt
@@ -86,8 +95,16 @@ class Runner:
     def chain(self, turns, rng, stats):
         m = self.m
         fx, fy, h = rng.choice(sorted(m.entry_states()))
-        x = dict(tnd=0, lat=0, st=rng.randrange(2), last_d=rng.randrange(len(m.step_lengths)),
-                 last_turn=rng.choice(m.turn_units), h=h, fx=fx, fy=fy)
+        x = dict(
+            tnd=0,
+            lat=0,
+            st=rng.randrange(2),
+            last_d=rng.randrange(len(m.step_lengths)),
+            last_turn=rng.choice(m.turn_units),
+            h=h,
+            fx=fx,
+            fy=fy,
+        )
         for turn in turns:
             x = self.play(turn, x, rng, stats)
             fx, fy, h = m.hand_over(EXIT[turn], x["fx"], x["fy"], x["h"])
@@ -207,10 +224,24 @@ def test_random_plays_paper_26x26(paper_model):
     assert set(stats["moves"]) == set(turns)
     assert max(stats["steps"]) <= max(r.bound.values())
     assert stats["min_clearance"] >= paper_model.b_safety - 1e-9
-    for outcome in [("forward", "none"), ("backward", "none"), ("nominal", "left"),
-                    ("nominal", "right")]:
+    for outcome in [
+        ("forward", "none"),
+        ("backward", "none"),
+        ("nominal", "left"),
+        ("nominal", "right"),
+    ]:
         assert stats.get(outcome), outcome
-    print("plays:", len(stats["steps"]), "moves", stats["moves"], "steps max",
-          max(stats["steps"]), "min clearance", round(stats["min_clearance"], 3),
-          {f"{t}/{l}": v for (t, l), v in sorted(k for k in stats.items()
-                                                  if isinstance(k[0], tuple))})
+    print(
+        "plays:",
+        len(stats["steps"]),
+        "moves",
+        stats["moves"],
+        "steps max",
+        max(stats["steps"]),
+        "min clearance",
+        round(stats["min_clearance"], 3),
+        {
+            f"{t}/{l}": v
+            for (t, l), v in sorted(k for k in stats.items() if isinstance(k[0], tuple))
+        },
+    )

@@ -1,16 +1,17 @@
 """Must-show (1): the ROM decides the heading granularity and the turn length of the games."""
+
 from __future__ import annotations
 
 from collections import deque
 from pathlib import Path
 
 import pytest
+from loco_irval import evaluate
 
 from specc.diagnostics import SpeccError
 from specc.domain.model import Locomotion
 from specc.locomotion.game import action_game
 from specc.locomotion.model import build_model
-from loco_irval import evaluate
 
 ROOT = Path(__file__).resolve().parents[3]
 

@@ -6,6 +6,7 @@ current waypoint. A strategy relation restricted to the winning region Z(x, y) w
 every current bit as well; on the 26x26 games that product (bits interleaved with their primed
 copies) was 100x larger than the strategy itself (1.37M against 10.9k nodes) and took minutes.
 """
+
 from __future__ import annotations
 
 import pytest

@@ -5,6 +5,7 @@ sloped line), with the foot switch located by an *event* on the physical switchi
 ``xdot^2 - w_n^2 (x - X)^2 = v_apex,n^2`` (the orbital energy about the next foot equals the one
 of the next apex), never by the closed-form switch position.
 """
+
 import math
 
 import numpy as np
@@ -20,6 +21,7 @@ def rhs(xf, yf, w, a):
         x, xd, y, yd, z, zd = s
         ax = w * w * (x - xf)
         return [xd, ax, yd, w * w * (y - yf), zd, a * ax]
+
     return f
 
 
@@ -29,21 +31,25 @@ def integrate_step(x0, v0, y0, yd0, X, vn, wc, wn, a, y_foot_n, tmax=4.0):
 
     def guard(t, s):
         return s[1] ** 2 - wn * wn * (s[0] - X) ** 2 - vn * vn
+
     guard.terminal, guard.direction = True, 1
 
     def past(t, s):
         return s[0] - X
+
     past.terminal, past.direction = True, 1
 
     def stop(t, s):
         return s[1]
+
     stop.terminal, stop.direction = True, -1
 
     s0 = [x0, v0, y0, yd0, z0, a * v0]
     if guard(0, s0) > 0:
         return {"ok": False, "why": "guard already passed"}
-    r1 = solve_ivp(rhs(0.0, 0.0, wc, a), (0, tmax), s0, events=(guard, past, stop),
-                   dense_output=False, **TOL)
+    r1 = solve_ivp(
+        rhs(0.0, 0.0, wc, a), (0, tmax), s0, events=(guard, past, stop), dense_output=False, **TOL
+    )
     if not len(r1.t_events[0]):
         return {"ok": False, "why": "no switch"}
     t1 = r1.t_events[0][0]
@@ -52,18 +58,26 @@ def integrate_step(x0, v0, y0, yd0, X, vn, wc, wn, a, y_foot_n, tmax=4.0):
 
     def apex(t, s):
         return s[0] - X
+
     apex.terminal, apex.direction = True, 1
 
     def stop2(t, s):
         return s[1]
+
     stop2.terminal, stop2.direction = True, -1
     r2 = solve_ivp(rhs(X, y_foot_n, wn, a), (0, tmax), ss, events=(apex, stop2), **TOL)
     if not len(r2.t_events[0]):
         return {"ok": False, "why": "next apex not reached"}
     t2 = r2.t_events[0][0]
     sn = r2.y_events[0][0]
-    return {"ok": True, "t1": t1, "t2": t2, "switch": ss, "apex": sn,
-            "vmax": max(vmax_1, float(np.max(np.abs(r2.y[1]))), abs(ss[1]))}
+    return {
+        "ok": True,
+        "t1": t1,
+        "t2": t2,
+        "switch": ss,
+        "apex": sn,
+        "vmax": max(vmax_1, float(np.max(np.abs(r2.y[1]))), abs(ss[1])),
+    }
 
 
 def random_keyframes(n, seed):
@@ -88,11 +102,21 @@ def test_closed_form_matches_integration_1000_keyframes():
     g = 9.81
     worst = dict(xs=0.0, vs=0.0, t1=0.0, t2=0.0, vn=0.0, ydot=0.0, energy=0.0, z=0.0)
     for p in random_keyframes(1000, seed=1):
-        hn = g / p.omega_n ** 2
+        hn = g / p.omega_n**2
         zline = rom.com_height_line(p.x_foot_n, p.dz_foot, rom.H_APEX, hn)
         a = float(zline["slope"])
-        r = integrate_step(p.x0, p.xdot0, p.y0, p.ydot0, p.x_foot_n, p.v_apex_n, p.omega_c,
-                           p.omega_n, a, p.y_foot_n)
+        r = integrate_step(
+            p.x0,
+            p.xdot0,
+            p.y0,
+            p.ydot0,
+            p.x_foot_n,
+            p.v_apex_n,
+            p.omega_c,
+            p.omega_n,
+            a,
+            p.y_foot_n,
+        )
         assert r["ok"], r
         ss, sn = r["switch"], r["apex"]
         worst["xs"] = max(worst["xs"], abs(ss[0] - p.x_switch))
@@ -104,12 +128,12 @@ def test_closed_form_matches_integration_1000_keyframes():
         # orbital energy: first-half invariant (about foot c) and second-half invariant (about
         # foot n) both hold at the integrated switch state; velocity is continuous there
         e_c = rom.orbital_energy(p.x0, p.xdot0, 0.0, p.omega_c)
-        worst["energy"] = max(worst["energy"],
-                              abs(rom.orbital_energy(ss[0], ss[1], 0.0, p.omega_c) - e_c),
-                              abs(rom.orbital_energy(ss[0], ss[1], p.x_foot_n, p.omega_n)
-                                  - p.v_apex_n ** 2),
-                              abs(rom.orbital_energy(sn[0], sn[1], p.x_foot_n, p.omega_n)
-                                  - p.v_apex_n ** 2))
+        worst["energy"] = max(
+            worst["energy"],
+            abs(rom.orbital_energy(ss[0], ss[1], 0.0, p.omega_c) - e_c),
+            abs(rom.orbital_energy(ss[0], ss[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
+            abs(rom.orbital_energy(sn[0], sn[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
+        )
         # CoM on the sloped line: next apex at dz + h_apex,n above the current foot
         worst["z"] = max(worst["z"], abs(sn[4] - (p.dz_foot + hn)))
     assert worst["xs"] < 1e-6 and worst["t1"] < 1e-6 and worst["t2"] < 1e-6, worst
@@ -151,15 +175,19 @@ def _turn_experiment(vc, dy2, w, dth, stance, tmax=4.0):
     (when moving towards it)?"""
     x0, xd0, y0, yd0 = (float(v) for v in rom.turn_frame(vc, dy2, dth, stance))
     if x0 < 0:
+
         def over(t, s):
             return s[0]
+
         over.terminal, over.direction = True, 1
 
         def back(t, s):
             return s[1]
+
         back.terminal, back.direction = True, -1
-        r = solve_ivp(rhs(0, 0, w, 0), (0, tmax), [x0, xd0, y0, yd0, 0, 0], events=(over, back),
-                      **TOL)
+        r = solve_ivp(
+            rhs(0, 0, w, 0), (0, tmax), [x0, xd0, y0, yd0, 0, 0], events=(over, back), **TOL
+        )
         return len(r.t_events[0]) > 0
     # x0 >= 0: lateral velocity points at the foot; it must vanish before y crosses 0
 
@@ -168,10 +196,10 @@ def _turn_experiment(vc, dy2, w, dth, stance, tmax=4.0):
 
     def turn(t, s):
         return s[3]
+
     cross.terminal = True
     turn.terminal = True
-    r = solve_ivp(rhs(0, 0, w, 0), (0, tmax), [x0, xd0, y0, yd0, 0, 0], events=(cross, turn),
-                  **TOL)
+    r = solve_ivp(rhs(0, 0, w, 0), (0, tmax), [x0, xd0, y0, yd0, 0, 0], events=(cross, turn), **TOL)
     return len(r.t_events[1]) > 0 and not len(r.t_events[0])
 
 

@@ -1,14 +1,15 @@
 """Paper numbers and CLI contract of specc.rom (independent hand derivations as oracles)."""
+
 import json
 import math
 
 import numpy as np
 import pytest
 
+from specc import rom
 from specc.cli import main
 from specc.diagnostics import SpeccError
 from specc.domain.model import Locomotion
-from specc import rom
 
 
 def test_issue_step_numbers(capsys):
@@ -34,8 +35,19 @@ def test_step_numbers_hand_derivation():
 
 
 def test_limits_paper(capsys):
-    argv = ["rom", "limits", "--omega", "3.15", "--dy2", "0.14", "--v-min", "0.2",
-            "--v-max", "0.7", "--json"]
+    argv = [
+        "rom",
+        "limits",
+        "--omega",
+        "3.15",
+        "--dy2",
+        "0.14",
+        "--v-min",
+        "0.2",
+        "--v-max",
+        "0.7",
+        "--json",
+    ]
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
     assert abs(out["max_heading_change_deg"] - 24.40) < 0.006  # paper: 24.40 (24.395 exactly)
@@ -123,6 +135,7 @@ def test_explain_delegates_or_exits_2(capsys, tmp_path, monkeypatch):
 
     def explain(path):
         raise NotImplementedError
+
     fake.explain = explain
     monkeypatch.setitem(sys.modules, "specc.locomotion", fake)
     assert main(["rom", "explain", str(tmp_path / "x.spec")]) == 2
@@ -149,12 +162,21 @@ def test_turning_library_against_step_violations():
         st = 1 if r.stance == "left" else -1
         dth = math.radians(r.dtheta_deg)
         for d in model.step_lengths:
-            starts = [vc for vc in grid
-                      if not any("Theorem IV.2" in v for v in rom.step_violations(
-                          d, vc, vc, w, None, dth, model.dy2_d, st))]
+            starts = [
+                vc
+                for vc in grid
+                if not any(
+                    "Theorem IV.2" in v
+                    for v in rom.step_violations(d, vc, vc, w, None, dth, model.dy2_d, st)
+                )
+            ]
             ok = bool(starts) and all(
-                any(not rom.step_violations(d, vc, vn, w, model.v_max, dth, model.dy2_d, st)
-                    for vn in grid) for vc in starts)
+                any(
+                    not rom.step_violations(d, vc, vn, w, model.v_max, dth, model.dy2_d, st)
+                    for vn in grid
+                )
+                for vc in starts
+            )
             assert (float(d) in r.step_lengths) == ok, (r, d)
             some_excluded |= not ok
     assert some_excluded

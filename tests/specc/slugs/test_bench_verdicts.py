@@ -9,6 +9,7 @@ and uses the ``.cost`` file only to shape the strategy, which specc does not opt
 Unsupported (skipped, with the reason): see ``UNSUPPORTED``.
 Specs for which SLUGS needed 10 CPU-s or more run only with ``-m slow``.
 """
+
 import io
 import sys
 from contextlib import redirect_stderr, redirect_stdout
@@ -22,7 +23,7 @@ from oracles.checker import check  # noqa: E402
 
 UNSUPPORTED = {
     "--IROSfastslow": "SLUGS' fast/slow-output semantics ([OUTPUT_S]/[OUTPUT_F] sections, "
-                      "IROS 2015) is a different game, not GR(1) with one output group",
+    "IROS 2015) is a different game, not GR(1) with one output group",
 }
 VERDICT_ONLY = {"--twoDimensionalCost"}
 SLOW_CPU = 10.0
@@ -61,6 +62,7 @@ def _flags(spec):
 
 def _synth(path, robotics):
     from specc.cli import main
+
     out, err = io.StringIO(), io.StringIO()
     argv = ["synth", str(path)] + (["--robotics-init"] if robotics else [])
     with redirect_stdout(out), redirect_stderr(err):
@@ -77,14 +79,17 @@ def test_verdict_matches_slugs(spec):
     want = spec["verdict"].upper()
     assert first == want, (spec["file"], first, err[-500:])
     assert rc == (0 if want == "REALIZABLE" else 1)
-    small = spec.get("slugs_cpu_s_loaded_machine", 99) <= CHECK_CPU and \
-        spec.get("input_bits", 99) <= MAX_INPUT_BITS
+    small = (
+        spec.get("slugs_cpu_s_loaded_machine", 99) <= CHECK_CPU
+        and spec.get("input_bits", 99) <= MAX_INPUT_BITS
+    )
     if want == "REALIZABLE":  # SLUGS' explicit strategy size, when it printed one
         small = small and spec.get("slugs_explicit_nodes", 10**9) <= MAX_NODES
     if small:
         from specc.frontend import load_games
         from specc.ir import InitMode
         from specc.synth import SynthOptions, solve
+
         (game,) = load_games(str(path))
         mode = InitMode.ROBOTICS if robotics else InitMode.SLUGS
         res = solve(game, SynthOptions(init=mode, strategy="explicit", progress=False))
@@ -110,8 +115,10 @@ def test_every_expected_spec_is_classified():
 
 def teardown_module(module):
     if CHECKED:
-        print(f"\nchecker-verified {len(CHECKED)} engine strategies/counterstrategies: "
-              + ", ".join(f"{f.split('/')[-1]} ({k}, {n})" for f, k, n in CHECKED))
+        print(
+            f"\nchecker-verified {len(CHECKED)} engine strategies/counterstrategies: "
+            + ", ".join(f"{f.split('/')[-1]} ({k}, {n})" for f, k, n in CHECKED)
+        )
 
 
 def _sibling_params():
@@ -121,8 +128,7 @@ def _sibling_params():
         sib = f.with_suffix(".structuredslugs")
         if f.suffix == ".slugsin" and sib.is_file() and not s.get("slugs_flags"):
             marks = [pytest.mark.slow] if s.get("slugs_cpu_s_loaded_machine", 0) > 0.3 else []
-            out.append(pytest.param(s, sib, id=str(sib.relative_to(BENCH / "specs")),
-                                    marks=marks))
+            out.append(pytest.param(s, sib, id=str(sib.relative_to(BENCH / "specs")), marks=marks))
     return out or [pytest.param(None, None, marks=pytest.mark.skip(reason="no bench"))]
 
 

@@ -1,26 +1,73 @@
 """Malformed input never yields anything but a SpeccError: random mutations of the shared SLUGS
 files (and of the project's own example) through both readers and, when they still parse, the
 writers; and the CLI turns them into ``file:line:col`` diagnostics with exit 2."""
+
 import os
 import random
 import subprocess
 import sys
 from pathlib import Path
 
-
 sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bench import bench_dir  # noqa: E402
 
 from specc.diagnostics import SpeccError  # noqa: E402
 from specc.slugs import (  # noqa: E402
-    parse_slugsin, parse_structuredslugs, write_slugsin, write_structuredslugs,
+    parse_slugsin,
+    parse_structuredslugs,
+    write_slugsin,
+    write_structuredslugs,
 )
 
 ROOT = Path(__file__).resolve().parents[3]
-JUNK = ["$", "?", "? 0", "$ 2", "$ 0", "!", "&", "|", "^", "(", ")", "[", "]", "->", "<->",
-        "'", "x'", "1", "0", "-", "+", "*", "=", "!=", "<", ">=", "...", ":", "#", "[INPUT]",
-        "[SYS_TRANS]", "[OUTPUT_S]", "X", "next", "G", "U", "TRUE", "99999999999999999999",
-        "-5", "a:3...1", "\t", "é", "\x00", "@", "v@0.0.3", "? 99"]
+JUNK = [
+    "$",
+    "?",
+    "? 0",
+    "$ 2",
+    "$ 0",
+    "!",
+    "&",
+    "|",
+    "^",
+    "(",
+    ")",
+    "[",
+    "]",
+    "->",
+    "<->",
+    "'",
+    "x'",
+    "1",
+    "0",
+    "-",
+    "+",
+    "*",
+    "=",
+    "!=",
+    "<",
+    ">=",
+    "...",
+    ":",
+    "#",
+    "[INPUT]",
+    "[SYS_TRANS]",
+    "[OUTPUT_S]",
+    "X",
+    "next",
+    "G",
+    "U",
+    "TRUE",
+    "99999999999999999999",
+    "-5",
+    "a:3...1",
+    "\t",
+    "é",
+    "\x00",
+    "@",
+    "v@0.0.3",
+    "? 99",
+]
 
 
 def _mutate(text, rng):
@@ -51,7 +98,7 @@ def _mutate(text, rng):
             s = lines[k]
             if s:
                 i = rng.randrange(len(s))
-                lines[k] = s[:i] + rng.choice("!&|^$?()[]'-+=<>:.#@ 01xyz") + s[i + 1:]
+                lines[k] = s[:i] + rng.choice("!&|^$?()[]'-+=<>:.#@ 01xyz") + s[i + 1 :]
             continue
         lines[k] = " ".join(toks)
     return "\n".join(lines)
@@ -63,8 +110,11 @@ def _sources():
     bench = bench_dir(__file__)
     if bench is not None:
         for f in sorted((bench / "specs").rglob("*")):
-            if f.is_file() and f.stat().st_size < 6000 and f.suffix in (
-                    ".slugsin", ".txt", ".structuredslugs", ".structureslugs"):
+            if (
+                f.is_file()
+                and f.stat().st_size < 6000
+                and f.suffix in (".slugsin", ".txt", ".structuredslugs", ".structureslugs")
+            ):
                 out.append(f.read_text())
                 kinds.append("slugsin" if f.suffix in (".slugsin", ".txt") else "structured")
     return list(zip(kinds, out))
@@ -100,13 +150,25 @@ def test_cli_reports_malformed_file_with_position_and_exit_2(tmp_path):
     bad = tmp_path / "bad.slugsin"
     bad.write_text("[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\n& a zz\n")
     env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    r = subprocess.run([sys.executable, "-m", "specc", "synth", str(bad)], capture_output=True,
-                       text=True, env=env, cwd=tmp_path, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "specc", "synth", str(bad)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        timeout=120,
+    )
     assert r.returncode == 2, r
     assert f"{bad}:6:5:" in r.stderr and "E0102" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr + r.stdout
     bad2 = tmp_path / "bad.structuredslugs"
     bad2.write_text("[INPUT]\nx:0...3\n[SYS_TRANS]\nx' = x +\n")
-    r = subprocess.run([sys.executable, "-m", "specc", "synth", str(bad2)], capture_output=True,
-                       text=True, env=env, cwd=tmp_path, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "specc", "synth", str(bad2)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        timeout=120,
+    )
     assert r.returncode == 2 and f"{bad2}:4:" in r.stderr and "Traceback" not in r.stderr, r

@@ -1,4 +1,5 @@
 """The .slugsin reader: constructs, DAG sharing, spans and diagnostics."""
+
 import random
 import sys
 from pathlib import Path
@@ -17,8 +18,11 @@ HEAD = "[INPUT]\na\nb\n\n[OUTPUT]\nc\n"
 
 
 def test_sections_clauses_and_spans():
-    g = parse_slugsin(HEAD + "[ENV_INIT]\n! a\n# comment\n[SYS_TRANS]\n^ c' a'\n| a c\n"
-                             "[SYS_LIVENESS]\nc\n[ENV_LIVENESS]\n& a b\n", "f.slugsin")
+    g = parse_slugsin(
+        HEAD + "[ENV_INIT]\n! a\n# comment\n[SYS_TRANS]\n^ c' a'\n| a c\n"
+        "[SYS_LIVENESS]\nc\n[ENV_LIVENESS]\n& a b\n",
+        "f.slugsin",
+    )
     assert [v.name for v in g.inputs] == ["a", "b"] and [v.name for v in g.outputs] == ["c"]
     assert g.variables[0].owner is Owner.ENV
     assert len(g.env_init) == 1 and len(g.sys_safety) == 2
@@ -58,22 +62,25 @@ def test_deep_line_is_iterative():
     assert depth == n
 
 
-@pytest.mark.parametrize("text, code, line, col", [
-    ("[SYS_TRANS]\n& a\n", "E0101", 8, 4),
-    ("[SYS_TRANS]\na b\n", "E0101", 8, 3),
-    ("[SYS_TRANS]\n& a zz\n", "E0102", 8, 5),
-    ("[ENV_TRANS]\n| a c'\n", "E0103", 8, 5),
-    ("[ENV_INIT]\nc\n", "E0103", 8, 1),
-    ("[SYS_INIT]\na'\n", "E0103", 8, 1),
-    ("[FOO]\n", "E0104", 7, 1),
-    ("[OUTPUT_S]\nq\n", "E0104", 7, 1),
-    ("[INPUT]\na\n", "E0106", 8, 1),
-    ("[INPUT]\nx'\n", "E0106", 8, 1),
-    ("[SYS_TRANS]\n$ 2 a ? 1\n", "E0107", 8, 7),
-    ("[SYS_TRANS]\n? 0\n", "E0107", 8, 1),
-    ("[SYS_TRANS]\n$ 0\n", "E0107", 8, 3),
-    ("[SYS_TRANS]\n$ x a\n", "E0107", 8, 1),
-])
+@pytest.mark.parametrize(
+    "text, code, line, col",
+    [
+        ("[SYS_TRANS]\n& a\n", "E0101", 8, 4),
+        ("[SYS_TRANS]\na b\n", "E0101", 8, 3),
+        ("[SYS_TRANS]\n& a zz\n", "E0102", 8, 5),
+        ("[ENV_TRANS]\n| a c'\n", "E0103", 8, 5),
+        ("[ENV_INIT]\nc\n", "E0103", 8, 1),
+        ("[SYS_INIT]\na'\n", "E0103", 8, 1),
+        ("[FOO]\n", "E0104", 7, 1),
+        ("[OUTPUT_S]\nq\n", "E0104", 7, 1),
+        ("[INPUT]\na\n", "E0106", 8, 1),
+        ("[INPUT]\nx'\n", "E0106", 8, 1),
+        ("[SYS_TRANS]\n$ 2 a ? 1\n", "E0107", 8, 7),
+        ("[SYS_TRANS]\n? 0\n", "E0107", 8, 1),
+        ("[SYS_TRANS]\n$ 0\n", "E0107", 8, 3),
+        ("[SYS_TRANS]\n$ x a\n", "E0107", 8, 1),
+    ],
+)
 def test_diagnostics(text, code, line, col):
     with pytest.raises(SpeccError) as ei:
         parse_slugsin(HEAD + text, "bad.slugsin")
@@ -91,6 +98,7 @@ def test_line_outside_sections():
 
 def test_missing_file_and_binary_file(tmp_path):
     from specc.slugs import read_slugsin
+
     with pytest.raises(SpeccError) as ei:
         read_slugsin(tmp_path / "nope.slugsin")
     assert ei.value.diagnostics[0].code == "E0108"
@@ -109,8 +117,9 @@ def test_random_prefix_formulas_evaluate_like_python():
         for a in (0, 1):
             for b in (0, 1):
                 v = {"a": a, "b": b, "c": 1, "a'": 1 - a, "c'": b}
-                assert evaluate(g.sys_safety[0].expr, v) == int(eval(py, {}, dict(v, ap=1 - a,
-                                                                                  cp=b)))
+                assert evaluate(g.sys_safety[0].expr, v) == int(
+                    eval(py, {}, dict(v, ap=1 - a, cp=b))
+                )
 
 
 def _rand(rng, d):

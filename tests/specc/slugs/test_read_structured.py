@@ -1,5 +1,6 @@
 """The .structuredslugs reader: SLUGS' precedence and integer semantics, prefix lines, errors,
 and agreement with the .slugsin files SLUGS' own compiler produced from the shared specs."""
+
 import itertools
 import random
 import sys
@@ -29,35 +30,50 @@ def table(line):
     out = {}
     for a, b, c in itertools.product((0, 1), repeat=3):
         for x, y in itertools.product(range(4), range(-2, 3)):
-            v = {"a": a, "b": b, "c": c, "x": x, "y": y, "z": 1, "a'": b, "b'": a, "c'": a & b,
-                 "x'": (x + 1) % 4, "y'": -y, "z'": 1}
+            v = {
+                "a": a,
+                "b": b,
+                "c": c,
+                "x": x,
+                "y": y,
+                "z": 1,
+                "a'": b,
+                "b'": a,
+                "c'": a & b,
+                "x'": (x + 1) % 4,
+                "y'": -y,
+                "z'": 1,
+            }
             out[(a, b, c, x, y)] = evaluate(e, v)
     return out
 
 
-@pytest.mark.parametrize("line, py", [
-    ("a -> b -> c", lambda a, b, c, x, y: (not ((not a) or b)) or c),   # left-assoc, as SLUGS
-    ("a <-> b <-> c", lambda a, b, c, x, y: (a == b) == c),
-    ("a | b & c", lambda a, b, c, x, y: a or (b and c)),
-    ("a ^ b | c", lambda a, b, c, x, y: a != (b or c)),
-    ("a -> b ^ c", lambda a, b, c, x, y: (not a) or (b != c)),
-    ("! a & b", lambda a, b, c, x, y: (not a) and b),
-    ("! x = 3", lambda a, b, c, x, y: not (x == 3)),
-    ("a && b || !c", lambda a, b, c, x, y: (a and b) or not c),
-    ("a /\\ b \\/ c", lambda a, b, c, x, y: (a and b) or c),
-    ("a --> [b <--> c]", lambda a, b, c, x, y: (not a) or (b == c)),
-    ("x + y = 1", lambda a, b, c, x, y: x + y == 1),
-    ("x + 3 > 5", lambda a, b, c, x, y: x + 3 > 5),              # no wrap-around
-    ("x - y >= 2", lambda a, b, c, x, y: x - y >= 2),
-    ("x - 1 - 1 = 0", lambda a, b, c, x, y: x - 2 == 0),         # left-assoc subtraction
-    ("2 * x < y + 4", lambda a, b, c, x, y: 2 * x < y + 4),
-    ("y = -2", lambda a, b, c, x, y: y == -2),
-    ("y != -(1)", lambda a, b, c, x, y: y != -1),
-    ("x = 9", lambda a, b, c, x, y: False),                       # out of range: just false
-    ("x <= 3 & y < 3", lambda a, b, c, x, y: True),
-    ("TRUE -> FALSE", lambda a, b, c, x, y: False),
-    ("z = 1 & (y + z) * 1 = y + 1", lambda a, b, c, x, y: True),
-])
+@pytest.mark.parametrize(
+    "line, py",
+    [
+        ("a -> b -> c", lambda a, b, c, x, y: (not ((not a) or b)) or c),  # left-assoc, as SLUGS
+        ("a <-> b <-> c", lambda a, b, c, x, y: (a == b) == c),
+        ("a | b & c", lambda a, b, c, x, y: a or (b and c)),
+        ("a ^ b | c", lambda a, b, c, x, y: a != (b or c)),
+        ("a -> b ^ c", lambda a, b, c, x, y: (not a) or (b != c)),
+        ("! a & b", lambda a, b, c, x, y: (not a) and b),
+        ("! x = 3", lambda a, b, c, x, y: not (x == 3)),
+        ("a && b || !c", lambda a, b, c, x, y: (a and b) or not c),
+        ("a /\\ b \\/ c", lambda a, b, c, x, y: (a and b) or c),
+        ("a --> [b <--> c]", lambda a, b, c, x, y: (not a) or (b == c)),
+        ("x + y = 1", lambda a, b, c, x, y: x + y == 1),
+        ("x + 3 > 5", lambda a, b, c, x, y: x + 3 > 5),  # no wrap-around
+        ("x - y >= 2", lambda a, b, c, x, y: x - y >= 2),
+        ("x - 1 - 1 = 0", lambda a, b, c, x, y: x - 2 == 0),  # left-assoc subtraction
+        ("2 * x < y + 4", lambda a, b, c, x, y: 2 * x < y + 4),
+        ("y = -2", lambda a, b, c, x, y: y == -2),
+        ("y != -(1)", lambda a, b, c, x, y: y != -1),
+        ("x = 9", lambda a, b, c, x, y: False),  # out of range: just false
+        ("x <= 3 & y < 3", lambda a, b, c, x, y: True),
+        ("TRUE -> FALSE", lambda a, b, c, x, y: False),
+        ("z = 1 & (y + z) * 1 = y + 1", lambda a, b, c, x, y: True),
+    ],
+)
 def test_infix_semantics(line, py):
     for (a, b, c, x, y), got in table(line).items():
         assert bool(got) == bool(py(a, b, c, x, y)), (line, a, b, c, x, y)
@@ -89,23 +105,26 @@ def test_declarations():
     assert g.variables[0].type == IntType(-3, 4) and g.variables[1].type == IntType(5, 5)
 
 
-@pytest.mark.parametrize("line, code, col", [
-    ("a &", "E0101", 4),
-    ("a b", "E0101", 3),
-    ("(a | b", "E0101", 1),
-    ("a | b)", "E0101", 6),
-    ("a | zz", "E0102", 5),
-    ("x & a", "E0109", 1),
-    ("x", "E0109", 1),
-    ("a + 1 = 2", "E0109", 1),
-    ("x * x = 1", "E0109", 1),
-    ("G a", "E0110", 1),
-    ("a U b", "E0110", 3),
-    ("next(a')", "E0110", 1),
-    ("X X a", "E0110", 1),
-    ("1 < x < 3", "E0101", 7),
-    ("a $ b", "E0101", 3),
-])
+@pytest.mark.parametrize(
+    "line, code, col",
+    [
+        ("a &", "E0101", 4),
+        ("a b", "E0101", 3),
+        ("(a | b", "E0101", 1),
+        ("a | b)", "E0101", 6),
+        ("a | zz", "E0102", 5),
+        ("x & a", "E0109", 1),
+        ("x", "E0109", 1),
+        ("a + 1 = 2", "E0109", 1),
+        ("x * x = 1", "E0109", 1),
+        ("G a", "E0110", 1),
+        ("a U b", "E0110", 3),
+        ("next(a')", "E0110", 1),
+        ("X X a", "E0110", 1),
+        ("1 < x < 3", "E0101", 7),
+        ("a $ b", "E0101", 3),
+    ],
+)
 def test_infix_diagnostics(line, code, col):
     with pytest.raises(SpeccError) as ei:
         one(line)
@@ -114,18 +133,21 @@ def test_infix_diagnostics(line, code, col):
     assert (d.span.line, d.span.col) == (11, col), d
 
 
-@pytest.mark.parametrize("decl, code", [
-    ("[INPUT]\nx:3...1\n", "E0106"),
-    ("[INPUT]\nx:0..3\n", "E0106"),
-    ("[INPUT]\nx:a...3\n", "E0106"),
-    ("[INPUT]\nX\n", "E0106"),
-    ("[INPUT]\na@b\n", "E0106"),
-    ("[INPUT]\na\n[OUTPUT]\na\n", "E0106"),
-    ("[INPUT]\na\n[ENV_TRANS]\nc' & a\n[OUTPUT]\nc\n", "E0103"),
-    ("[INPUT]\na\n[ENV_INIT]\nc\n[OUTPUT]\nc\n", "E0103"),
-    ("[INPUT]\na\n[ENV_TRANS]\nX (c & a)\n[OUTPUT]\nc\n", "E0103"),
-    ("[INPUT]\na\n[SYS_INIT]\nnext(a)\n[OUTPUT]\nc\n", "E0103"),
-])
+@pytest.mark.parametrize(
+    "decl, code",
+    [
+        ("[INPUT]\nx:3...1\n", "E0106"),
+        ("[INPUT]\nx:0..3\n", "E0106"),
+        ("[INPUT]\nx:a...3\n", "E0106"),
+        ("[INPUT]\nX\n", "E0106"),
+        ("[INPUT]\na@b\n", "E0106"),
+        ("[INPUT]\na\n[OUTPUT]\na\n", "E0106"),
+        ("[INPUT]\na\n[ENV_TRANS]\nc' & a\n[OUTPUT]\nc\n", "E0103"),
+        ("[INPUT]\na\n[ENV_INIT]\nc\n[OUTPUT]\nc\n", "E0103"),
+        ("[INPUT]\na\n[ENV_TRANS]\nX (c & a)\n[OUTPUT]\nc\n", "E0103"),
+        ("[INPUT]\na\n[SYS_INIT]\nnext(a)\n[OUTPUT]\nc\n", "E0103"),
+    ],
+)
 def test_declaration_diagnostics(decl, code):
     with pytest.raises(SpeccError) as ei:
         parse_structuredslugs(decl)
@@ -134,8 +156,18 @@ def test_declaration_diagnostics(decl, code):
 
 def test_long_lines_are_iterative():
     n = 50_000
-    g = parse_structuredslugs(HEAD + "[SYS_TRANS]\n" + " & ".join(["a"] * n) + "\n"
-                              + "(" * 5000 + "a" + ")" * 5000 + "\n" + "!" * 20000 + "a\n")
+    g = parse_structuredslugs(
+        HEAD
+        + "[SYS_TRANS]\n"
+        + " & ".join(["a"] * n)
+        + "\n"
+        + "(" * 5000
+        + "a"
+        + ")" * 5000
+        + "\n"
+        + "!" * 20000
+        + "a\n"
+    )
     assert len(g.sys_safety) == 3
 
 

@@ -1,5 +1,6 @@
 """Writers: read -> write -> read gives an equivalent game (explicit evaluator on random
 assignments), sizes stay linear, verdicts survive the bit-level encoding, SLUGS JSON layout."""
+
 import json
 import random
 import sys
@@ -15,12 +16,26 @@ from oracles.randgames import random_game  # noqa: E402
 
 from specc.diagnostics import SpeccError  # noqa: E402
 from specc.ir import (  # noqa: E402
-    And, Clause, Cmp, Const, Game, InitMode, Ite, Or, Var, Variable,
+    And,
+    Clause,
+    Cmp,
+    Const,
+    Game,
+    InitMode,
+    Ite,
+    Or,
+    Var,
+    Variable,
 )
 from specc.ir.types import BoolType, EnumType, IntType, Owner  # noqa: E402
 from specc.slugs import (  # noqa: E402
-    parse_slugsin, parse_structuredslugs, read_slugsin, read_structuredslugs,
-    strategy_to_slugs_json, write_slugsin, write_structuredslugs,
+    parse_slugsin,
+    parse_structuredslugs,
+    read_slugsin,
+    read_structuredslugs,
+    strategy_to_slugs_json,
+    write_slugsin,
+    write_structuredslugs,
 )
 
 
@@ -34,8 +49,9 @@ def _bench_files(patterns, max_size):
     return out
 
 
-@pytest.mark.parametrize("max_size", [pytest.param(12_000),
-                                      pytest.param(10**9, marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "max_size", [pytest.param(12_000), pytest.param(10**9, marks=pytest.mark.slow)]
+)
 def test_slugsin_round_trip_on_shared_files(max_size):
     rng = random.Random(1)
     files = _bench_files(["*.slugsin", "*.txt"], max_size)
@@ -53,8 +69,9 @@ def test_slugsin_round_trip_on_shared_files(max_size):
     assert n >= 25
 
 
-@pytest.mark.parametrize("max_size", [pytest.param(5_000),
-                                      pytest.param(10**9, marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "max_size", [pytest.param(5_000), pytest.param(10**9, marks=pytest.mark.slow)]
+)
 def test_structured_round_trips_on_shared_files(max_size):
     rng = random.Random(2)
     for f in _bench_files(["*.structure*slugs"], max_size):
@@ -96,10 +113,21 @@ def test_enums_are_written_as_integers():
     E = EnumType(("red", "green", "blue"))
     v = Variable("light", E, Owner.ENV)
     w = Variable("go", BoolType(), Owner.SYS)
-    g = Game("enum", (v, w), sys_safety=(
-        Clause(Or((Cmp("!=", Var("light", True), Const(0, E)), Cmp("==", Var("go", True),
-                                                                   Const(False))))),),
-        sys_liveness=(Clause(Var("go")),))
+    g = Game(
+        "enum",
+        (v, w),
+        sys_safety=(
+            Clause(
+                Or(
+                    (
+                        Cmp("!=", Var("light", True), Const(0, E)),
+                        Cmp("==", Var("go", True), Const(False)),
+                    )
+                )
+            ),
+        ),
+        sys_liveness=(Clause(Var("go")),),
+    )
     text = write_structuredslugs(g)
     assert "# light: enum 0=red, 1=green, 2=blue" in text and "light:0...2" in text
     gs = parse_structuredslugs(text)
@@ -140,8 +168,13 @@ def test_integer_arithmetic_is_exact_in_slugsin():
     x = Variable("x", IntType(-3, 4), Owner.ENV)
     y = Variable("y", IntType(0, 5), Owner.SYS)
     from specc.ir import Arith
-    e = And((Cmp("==", Arith("-", Var("x"), Var("y", True)), Const(-8)),
-             Cmp("<", Arith("*", Const(-3), Var("x", True)), Arith("+", Var("y"), Const(1)))))
+
+    e = And(
+        (
+            Cmp("==", Arith("-", Var("x"), Var("y", True)), Const(-8)),
+            Cmp("<", Arith("*", Const(-3), Var("x", True)), Arith("+", Var("y"), Const(1))),
+        )
+    )
     ite = Cmp(">=", Ite(Var("x", True), Arith("-", Var("y"), Const(2)), Const(-7)), Var("x"))
     g = Game("arith", (x, y), sys_safety=(Clause(e), Clause(ite)))
     gb = parse_slugsin(write_slugsin(g))
@@ -154,8 +187,9 @@ def test_unwritable_names_are_refused():
         write_slugsin(g)
     with pytest.raises(SpeccError):
         write_structuredslugs(g)
-    g = Game("clash", (Variable("x", IntType(0, 3), Owner.ENV),
-                       Variable("x@1", BoolType(), Owner.SYS)))
+    g = Game(
+        "clash", (Variable("x", IntType(0, 3), Owner.ENV), Variable("x@1", BoolType(), Owner.SYS))
+    )
     with pytest.raises(SpeccError):
         write_slugsin(g)
 
@@ -167,8 +201,10 @@ def test_slugs_json_layout_and_bits():
     g = read_structuredslugs(bench / "specs" / "corridor.structuredslugs")
     st = BruteForce(g).strategy()
     text = strategy_to_slugs_json(st, g)
-    assert text.startswith('{"version": 0,\n "slugs": "0.0.1",\n\n "variables": ["blocked", '
-                           '"pos@0.0.3", "pos@1"],\n\n "nodes": {\n"0": {\n\t"rank": ')
+    assert text.startswith(
+        '{"version": 0,\n "slugs": "0.0.1",\n\n "variables": ["blocked", '
+        '"pos@0.0.3", "pos@1"],\n\n "nodes": {\n"0": {\n\t"rank": '
+    )
     assert text.endswith("}}\n")
     d = json.loads(text)
     assert sorted(d) == ["nodes", "slugs", "variables", "version"]

@@ -4,6 +4,7 @@ Specs needing a SLUGS option specc does not offer are listed in UNSUPPORTED with
 Small specs also get their explicit strategy or counterstrategy checked by the independent
 checker (tests/oracles/checker.py). The others run under ``-m slow`` (SLUGS >= 0.1 s).
 """
+
 import json
 import subprocess
 import sys
@@ -32,7 +33,7 @@ SPECS = json.loads((BENCH / "expected.json").read_text())["specs"] if HAVE else 
 
 UNSUPPORTED = {
     "--IROSfastslow": "SLUGS' fast/slow output semantics ([OUTPUT_S]) is not part of specc's "
-                      "GR(1) semantics",
+    "GR(1) semantics",
 }
 # --twoDimensionalCost only changes which strategy SLUGS extracts (cost-optimal), not the
 # verdict; --sysInitRoboticsSemantics is InitMode.ROBOTICS.
@@ -59,8 +60,7 @@ def _run(e, strategy):
     if path.suffix == ".structureslugs":
         pytest.skip("file extension .structureslugs (sic) is not a SLUGS format name")
     games = load_games(str(path))
-    results = [solve(g, SynthOptions(init=mode, strategy=strategy, progress=False))
-               for g in games]
+    results = [solve(g, SynthOptions(init=mode, strategy=strategy, progress=False)) for g in games]
     verdict = "realizable" if all(r.realizable for r in results) else "unrealizable"
     assert verdict == e["verdict"]
     return games, results, mode
@@ -98,7 +98,6 @@ def test_gridgame_strategy_and_counterstrategy(tmp_path, home):
         assert check(g, r.strategy) == []
 
 
-
 @pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
 def test_auto_policy_orders_word_level_games_by_their_comparisons(tmp_path):
     """The automatic static order (specc.synth._resolve_auto): moving_obstacle's word-level
@@ -108,11 +107,18 @@ def test_auto_policy_orders_word_level_games_by_their_comparisons(tmp_path):
     blocked order; both with reordering off."""
     from specc.synth import _resolve_auto
 
-    (mo,) = load_games(str(BENCH / "specs" / "slugs_generated"
-                           / "moving_obstacle_24x24_7glitches.structuredslugs"))
+    (mo,) = load_games(
+        str(BENCH / "specs" / "slugs_generated" / "moving_obstacle_24x24_7glitches.structuredslugs")
+    )
     f = tmp_path / "grid.structuredslugs"
-    f.write_text(subprocess.run([sys.executable, str(BENCH / "gridgame.py"), "--size", "8"],
-                                check=True, capture_output=True, text=True).stdout)
+    f.write_text(
+        subprocess.run(
+            [sys.executable, str(BENCH / "gridgame.py"), "--size", "8"],
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
+    )
     (gg,) = load_games(str(f))
     a, b = _resolve_auto(mo, SynthOptions()), _resolve_auto(gg, SynthOptions())
     assert (a.order, a.reorder) == ("interleave", "off")

@@ -1,4 +1,5 @@
 """``specc synth`` and ``specc bench``: output contract and exit codes."""
+
 import json
 
 import pytest
@@ -57,8 +58,21 @@ def test_explicit_strategy_json_is_deterministic(tmp_path, capsys):
     f = write(tmp_path, REAL)
     a, b = tmp_path / "a.json", tmp_path / "b.json"
     assert main(["synth", f, "-o", str(a), "--json-strategy", "--bias-for-action"]) == 0
-    assert main(["synth", f, "-o", str(b), "--json-strategy", "--bias-for-action",
-                 "--backend", "autoref"]) == 0
+    assert (
+        main(
+            [
+                "synth",
+                f,
+                "-o",
+                str(b),
+                "--json-strategy",
+                "--bias-for-action",
+                "--backend",
+                "autoref",
+            ]
+        )
+        == 0
+    )
     assert a.read_bytes() == b.read_bytes()
     d = json.loads(a.read_text())
     assert d["kind"] == "strategy" and len(d["nodes"]) >= 4
@@ -67,6 +81,7 @@ def test_explicit_strategy_json_is_deterministic(tmp_path, capsys):
 def test_slugs_json_output(tmp_path, capsys):
     pytest.importorskip("specc.slugs")
     from specc import slugs
+
     if not hasattr(slugs, "strategy_to_slugs_json"):
         pytest.skip("specc.slugs.strategy_to_slugs_json not available yet")
     f = write(tmp_path, REAL)
@@ -113,8 +128,9 @@ def test_order_option_keeps_the_verdict(tmp_path, capsys, order):
     for text, code in ((REAL, 0), (UNREAL, 1)):
         f = write(tmp_path, text)
         assert main(["synth", f, "--order", order, "--strategy", "explicit"]) == code
-        assert capsys.readouterr().out.splitlines()[0] == ("REALIZABLE" if code == 0
-                                                           else "UNREALIZABLE")
+        assert capsys.readouterr().out.splitlines()[0] == (
+            "REALIZABLE" if code == 0 else "UNREALIZABLE"
+        )
 
 
 def test_synth_prints_a_specs_warnings_on_stderr(tmp_path, capsys):

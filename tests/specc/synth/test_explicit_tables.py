@@ -4,6 +4,7 @@ numpy walk), both walks of ``build_explicit`` (joint x'/y' enumeration for wide-
 per-move enumeration otherwise) give the same table, and the table passes the independent
 checker. Counterstrategies under the robotics reading start from every losing initial state
 (compared with the brute-force solver)."""
+
 import sys
 from pathlib import Path
 
@@ -40,8 +41,7 @@ def assert_edges_follow_symbolic(res, mode):
         assert xs == sorted(xs) and len(set(xs)) == len(xs), n  # sorted by x', one node each
         for c in n.successors:
             m = nodes[c]
-            assert sym.step(n.goal, n.inputs, n.outputs, m.inputs) == (m.outputs, m.goal), \
-                (n, m)
+            assert sym.step(n.goal, n.inputs, n.outputs, m.inputs) == (m.outputs, m.goal), (n, m)
 
 
 def solve_both_walks(game, mode, monkeypatch):
@@ -52,8 +52,13 @@ def solve_both_walks(game, mode, monkeypatch):
     return out
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, database=None,
-          suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=150,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=list(HealthCheck),
+)
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_random_tables_follow_symbolic_strategy(seed):
     game = random_game(seed ^ 0x7AB1E)
@@ -70,6 +75,7 @@ def test_random_tables_follow_symbolic_strategy(seed):
 def test_amba_table_follows_symbolic_strategy(monkeypatch):
     """A wide-input spec (7 environment bits, ~74 moves per node) takes the joint walk."""
     from specc.slugs import read_slugsin
+
     path = Path("/work/shared/bench/specs/amba_gr1/amba_gr1_2.slugsin")
     if not path.exists():
         pytest.skip("shared AMBA benchmark not available")
@@ -86,8 +92,13 @@ def test_amba_table_follows_symbolic_strategy(monkeypatch):
             assert sym.step(n.goal, n.inputs, n.outputs, m.inputs) == (m.outputs, m.goal)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, database=None,
-          suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=150,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=list(HealthCheck),
+)
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_robotics_counterstrategy_starts_from_every_losing_initial_state(seed):
     game = random_game(seed ^ 0xC0DE)

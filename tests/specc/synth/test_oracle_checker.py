@@ -2,10 +2,10 @@
 passing check means something), accepts the brute-force solver's strategies, and its cycle test
 is the exact GR(1) one (a sub-cycle that misses a goal is caught even when its SCC visits every
 goal somewhere)."""
+
 import dataclasses
 import sys
 from pathlib import Path
-
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bruteforce import BruteForce  # noqa: E402
@@ -13,7 +13,16 @@ from oracles.checker import check  # noqa: E402
 from oracles.randgames import random_game  # noqa: E402
 
 from specc.ir import (  # noqa: E402
-    Clause, ExplicitStrategy, Game, Iff, Implies, InitMode, Node, Not, Var, Variable,
+    Clause,
+    ExplicitStrategy,
+    Game,
+    Iff,
+    Implies,
+    InitMode,
+    Node,
+    Not,
+    Var,
+    Variable,
 )
 from specc.ir.types import BoolType, Owner  # noqa: E402
 
@@ -26,9 +35,13 @@ def game(**sections):
 
 
 def strat(kind, nodes, initial):
-    return ExplicitStrategy(kind, (E,), (S,), [Node(k, 0, (a,), (b,), tuple(succ))
-                                               for k, (a, b, succ) in enumerate(nodes)],
-                            tuple(initial))
+    return ExplicitStrategy(
+        kind,
+        (E,),
+        (S,),
+        [Node(k, 0, (a,), (b,), tuple(succ)) for k, (a, b, succ) in enumerate(nodes)],
+        tuple(initial),
+    )
 
 
 def test_brute_force_strategies_pass_and_mutants_fail():
@@ -74,16 +87,18 @@ def test_sub_cycle_missing_a_goal_is_caught():
 
 
 def test_transition_and_initial_problems_are_caught():
-    g = game(sys_safety=[Iff(Var("s", True), Var("e", True))], sys_liveness=[Var("s")],
-             env_liveness=[Var("e")])
+    g = game(
+        sys_safety=[Iff(Var("s", True), Var("e", True))],
+        sys_liveness=[Var("s")],
+        env_liveness=[Var("e")],
+    )
     good = strat("strategy", [(0, 0, [0, 1]), (1, 1, [0, 1])], [0, 1])
     assert check(g, good) == []
     bad_answer = strat("strategy", [(0, 0, [0, 1]), (1, 0, [0, 1])], [0, 1])
     assert any("SYS_TRANS" in p for p in check(g, bad_answer))
     missing_move = strat("strategy", [(0, 0, [0]), (1, 1, [0, 1])], [0, 1])
     assert any("0 successors" in p for p in check(g, missing_move))
-    assert any("no initial node" in p for p in check(g, dataclasses.replace(good,
-                                                                           initial=(0,))))
+    assert any("no initial node" in p for p in check(g, dataclasses.replace(good, initial=(0,))))
     # robotics reading: every allowed initial state needs a node: (e=0, s=1) has none
     assert any("allowed initial state" in p for p in check(g, good, InitMode.ROBOTICS))
 
@@ -96,14 +111,19 @@ def test_counterstrategy_checks():
     assert check(g, cs) == []
     assert BruteForce(g).realizable() is False
     # an env liveness GF e makes the same counterstrategy violate the assumptions
-    g2 = game(sys_safety=[Implies(Var("s", True), Var("e", True))], sys_liveness=[Var("s")],
-              env_liveness=[Var("e")])
+    g2 = game(
+        sys_safety=[Implies(Var("s", True), Var("e", True))],
+        sys_liveness=[Var("s")],
+        env_liveness=[Var("e")],
+    )
     assert any("never satisfies environment liveness" in p for p in check(g2, cs))
     # a missing initial system choice, and an env move that ENV_TRANS forbids
     assert any("has no node" in p for p in check(g, dataclasses.replace(cs, initial=(0,))))
-    g3 = game(env_safety=[Var("e", True)], sys_safety=[Implies(Var("s", True),
-                                                               Var("e", True))],
-              sys_liveness=[Not(Var("s"))])
+    g3 = game(
+        env_safety=[Var("e", True)],
+        sys_safety=[Implies(Var("s", True), Var("e", True))],
+        sys_liveness=[Not(Var("s"))],
+    )
     assert any("violates ENV_TRANS" in p for p in check(g3, cs))
     # a counterstrategy whose cycle lets the system visit every goal
     g4 = game(sys_liveness=[Not(Var("s"))])
@@ -117,7 +137,10 @@ def test_brute_force_dead_ends():
     g2 = game(env_safety=[Not(Var("e", True))], sys_safety=[Not(Var("e", True))])
     assert BruteForce(g2).realizable() is True
     # an environment without legal moves loses everywhere
-    g3 = game(env_safety=[Var("e", True), Not(Var("e", True))], sys_liveness=[Var("s")],
-              sys_safety=[Not(Var("s", True))])
+    g3 = game(
+        env_safety=[Var("e", True), Not(Var("e", True))],
+        sys_liveness=[Var("s")],
+        sys_safety=[Not(Var("s", True))],
+    )
     bf = BruteForce(g3)
     assert bf.realizable() and len(bf.winning) == 4

@@ -2,6 +2,7 @@
 (specc.synth.solve) and the explicit brute-force solver (tests/oracles/bruteforce.py, no shared
 code) agree on the verdict and on the whole winning region, in both init readings, and every
 explicit strategy or counterstrategy the engine produces passes the independent checker."""
+
 import sys
 import time
 from pathlib import Path
@@ -28,13 +29,19 @@ def run_one(game):
         res = solve(game, SynthOptions(init=mode, strategy="explicit", progress=False))
         want = bf.realizable()
         assert res.realizable == want, (game.name, mode)
-        for (x, y) in bf.states:
-            assert res.is_winning(dict(zip(names, x + y))) == bf.is_winning(x, y), \
-                (game.name, mode, x, y)
+        for x, y in bf.states:
+            assert res.is_winning(dict(zip(names, x + y))) == bf.is_winning(x, y), (
+                game.name,
+                mode,
+                x,
+                y,
+            )
         assert res.count_winning() == len(bf.winning), (game.name, mode)
         for ex in res.winning_examples(3):
-            assert bf.is_winning(tuple(ex[n] for n in names[:len(game.inputs)]),
-                                 tuple(ex[n] for n in names[len(game.inputs):]))
+            assert bf.is_winning(
+                tuple(ex[n] for n in names[: len(game.inputs)]),
+                tuple(ex[n] for n in names[len(game.inputs) :]),
+            )
         assert res.strategy is not None, (game.name, mode)
         assert res.strategy.kind == ("strategy" if want else "counterstrategy")
         problems = check(game, res.strategy, mode)
@@ -44,8 +51,13 @@ def run_one(game):
     SEEN["games"] += 1
 
 
-@settings(max_examples=N_GAMES, deadline=None, derandomize=True, database=None,
-          suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=N_GAMES,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=list(HealthCheck),
+)
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_engine_agrees_with_brute_force(seed):
     if SEEN["t0"] is None:
@@ -66,26 +78,35 @@ def test_random_games_cover_both_verdicts():
 
 def teardown_module(module):
     if SEEN["games"]:
-        print(f"\noracle property test: {SEEN['games']} games, {SEEN['strategies']} strategies "
-              f"and {SEEN['counterstrategies']} counterstrategies checked, "
-              f"{time.perf_counter() - SEEN['t0']:.1f} s")
+        print(
+            f"\noracle property test: {SEEN['games']} games, {SEEN['strategies']} strategies "
+            f"and {SEEN['counterstrategies']} counterstrategies checked, "
+            f"{time.perf_counter() - SEEN['t0']:.1f} s"
+        )
 
 
-@settings(max_examples=120, deadline=None, derandomize=True, database=None,
-          suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=120,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=list(HealthCheck),
+)
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_options_keep_strategies_correct(seed):
     """--bias-for-action, the autoref backend, the interleaved static order and the symbolic
     strategy (unrolled by the oracle and checked) on random games; verdicts equal the brute
     force's."""
     from oracles.checker import unroll_symbolic
+
     game = random_game(seed ^ 0x5EED)
     bf = BruteForce(game, InitMode.SLUGS)
     want = bf.realizable()
-    for opts in (SynthOptions(strategy="explicit", bias_for_action=True, progress=False),
-                 SynthOptions(strategy="explicit", backend="autoref", progress=False),
-                 SynthOptions(strategy="explicit", order="interleave", reorder="off",
-                              progress=False)):
+    for opts in (
+        SynthOptions(strategy="explicit", bias_for_action=True, progress=False),
+        SynthOptions(strategy="explicit", backend="autoref", progress=False),
+        SynthOptions(strategy="explicit", order="interleave", reorder="off", progress=False),
+    ):
         res = solve(game, opts)
         assert res.realizable == want, (game.name, opts)
         assert check(game, res.strategy, InitMode.SLUGS) == [], (game.name, opts)

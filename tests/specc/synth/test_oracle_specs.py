@@ -1,6 +1,7 @@
 """The shipped specs (specs/*.spec, specs/*.structuredslugs) whose games are small enough for
 explicit enumeration: the engine agrees with the brute-force solver on the verdict and the
 winning region in both init readings, and its strategies pass the checker."""
+
 import math
 import sys
 from pathlib import Path
@@ -16,16 +17,17 @@ from specc.ir import InitMode  # noqa: E402
 ROOT = Path(__file__).resolve().parents[3]
 MAX_STATES = 1000
 QUICK = {"corridor.spec", "patrol.spec", "warehouse.spec", "corridor.structuredslugs"}
-FILES = sorted((ROOT / "specs").glob("*.spec")) + sorted((ROOT / "specs").glob(
-    "*.structuredslugs"))
-PARAMS = [pytest.param(p, id=p.name, marks=[] if p.name in QUICK else [pytest.mark.slow])
-          for p in FILES]  # the others take long to lower (action games, belief maps)
+FILES = sorted((ROOT / "specs").glob("*.spec")) + sorted((ROOT / "specs").glob("*.structuredslugs"))
+PARAMS = [
+    pytest.param(p, id=p.name, marks=[] if p.name in QUICK else [pytest.mark.slow]) for p in FILES
+]  # the others take long to lower (action games, belief maps)
 
 
 @pytest.mark.parametrize("path", PARAMS)
 def test_small_shipped_games(path):
     from specc.frontend import load_games
     from specc.synth import SynthOptions, solve
+
     try:
         games = load_games(str(path))
     except ImportError as e:  # a stage that is not built yet

@@ -1,6 +1,7 @@
 """The settling reordering policy (specc.synth.solver._Settle) against a scripted manager: it
 freezes exactly when a reordering moves the order by less than the threshold, and thaws when
 the live nodes grow past ``regrow`` times their number at freezing."""
+
 import sys
 from pathlib import Path
 

@@ -1,5 +1,6 @@
 """The GR(1) engine on hand-made games with closed-form answers, both backends, both init
 readings; strategies checked by the independent checker in tests/oracles."""
+
 import sys
 from pathlib import Path
 
@@ -7,8 +8,23 @@ import pytest
 
 from specc.diagnostics import SpeccError
 from specc.ir import (
-    And, Arith, BoolType, Clause, Cmp, Const, FALSE, Game, Iff, Implies, InitMode, IntType, Not,
-    Or, Owner, Var, Variable,
+    FALSE,
+    And,
+    Arith,
+    BoolType,
+    Clause,
+    Cmp,
+    Const,
+    Game,
+    Iff,
+    Implies,
+    InitMode,
+    IntType,
+    Not,
+    Or,
+    Owner,
+    Var,
+    Variable,
 )
 from specc.synth import SynthOptions, solve
 
@@ -30,11 +46,24 @@ def eq(a, b):
 def counter_game(n, lo=0):
     """The system counts y = lo..lo+n-1 cyclically; goal: y at its maximum."""
     y = Variable("y", IntType(lo, lo + n - 1), SYS)
-    nxt = Or((And((eq(Var("y"), lo + n - 1), eq(Var("y", True), lo))),
-              And((Cmp("<", Var("y"), Const(lo + n - 1)),
-                   eq(Var("y", True), Arith("+", Var("y"), Const(1)))))))
-    return Game("counter", (y,), sys_init=(C(eq(Var("y"), lo)),), sys_safety=(C(nxt),),
-                sys_liveness=(C(eq(Var("y"), lo + n - 1)),))
+    nxt = Or(
+        (
+            And((eq(Var("y"), lo + n - 1), eq(Var("y", True), lo))),
+            And(
+                (
+                    Cmp("<", Var("y"), Const(lo + n - 1)),
+                    eq(Var("y", True), Arith("+", Var("y"), Const(1))),
+                )
+            ),
+        )
+    )
+    return Game(
+        "counter",
+        (y,),
+        sys_init=(C(eq(Var("y"), lo)),),
+        sys_safety=(C(nxt),),
+        sys_liveness=(C(eq(Var("y"), lo + n - 1)),),
+    )
 
 
 def follow_game(env_live: bool, goal_primed=False):
@@ -42,10 +71,13 @@ def follow_game(env_live: bool, goal_primed=False):
     environment must set x infinitely often."""
     x = Variable("x", BoolType(), ENV)
     y = Variable("y", BoolType(), SYS)
-    return Game("follow", (x, y),
-                sys_safety=(C(Iff(Var("y", True), Var("x", True))),),
-                env_liveness=(C(Var("x")),) if env_live else (),
-                sys_liveness=(C(Var("y", True) if goal_primed else Var("y")),))
+    return Game(
+        "follow",
+        (x, y),
+        sys_safety=(C(Iff(Var("y", True), Var("x", True))),),
+        env_liveness=(C(Var("x")),) if env_live else (),
+        sys_liveness=(C(Var("y", True) if goal_primed else Var("y")),),
+    )
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -75,7 +107,7 @@ def test_follow(backend, mode, primed):
     assert r.strategy.kind == "counterstrategy"
     assert check(g, r.strategy, mode) == []
     # the environment keeps x false forever
-    assert all(nd.inputs == (0,) for nd in r.strategy.nodes[len(r.strategy.initial):])
+    assert all(nd.inputs == (0,) for nd in r.strategy.nodes[len(r.strategy.initial) :])
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -88,8 +120,9 @@ def test_dead_ends(backend):
     assert not r.realizable and r.count_winning() == 0
     assert check(g, r.strategy) == []
     # the environment has no legal move: it loses
-    g = Game("envdead", (x, y), env_safety=(C(FALSE),), sys_safety=(C(FALSE),),
-             sys_liveness=(C(FALSE),))
+    g = Game(
+        "envdead", (x, y), env_safety=(C(FALSE),), sys_safety=(C(FALSE),), sys_liveness=(C(FALSE),)
+    )
     r = solve(g, SynthOptions(backend=backend))
     assert r.realizable and r.count_winning() == 4
     assert check(g, r.strategy) == []
@@ -97,8 +130,12 @@ def test_dead_ends(backend):
     g = Game("late", (x, y), sys_safety=(C(Implies(Var("x", True), FALSE)),))
     r = solve(g, SynthOptions(backend=backend))
     assert not r.realizable and check(g, r.strategy) == []
-    g2 = Game("late2", (x, y), env_safety=(C(Not(Var("x", True))),),
-              sys_safety=(C(Implies(Var("x", True), FALSE)),))
+    g2 = Game(
+        "late2",
+        (x, y),
+        env_safety=(C(Not(Var("x", True))),),
+        sys_safety=(C(Implies(Var("x", True), FALSE)),),
+    )
     assert solve(g2, SynthOptions(backend=backend)).realizable
 
 
@@ -107,8 +144,12 @@ def test_init_readings_differ():
     lets the system choose y = 0, the robotics reading requires both initial states to win."""
     y = Variable("y", BoolType(), SYS)
     x = Variable("x", BoolType(), ENV)
-    g = Game("init", (x, y), sys_safety=(C(Implies(Var("y"), Var("y", True))),),
-             sys_liveness=(C(Not(Var("y"))),))
+    g = Game(
+        "init",
+        (x, y),
+        sys_safety=(C(Implies(Var("y"), Var("y", True))),),
+        sys_liveness=(C(Not(Var("y"))),),
+    )
     r = solve(g, SynthOptions(init=InitMode.SLUGS))
     assert r.realizable and check(g, r.strategy, InitMode.SLUGS) == []
     assert [nd.outputs for nd in r.strategy.nodes if nd.id in r.strategy.initial] == [(0,), (0,)]
@@ -118,8 +159,13 @@ def test_init_readings_differ():
     assert r.losing_initial_examples(5) == [{"x": 0, "y": 1}, {"x": 1, "y": 1}]
     assert r.winning_examples(2) == [{"x": 0, "y": 0}, {"x": 1, "y": 0}]
     # SLUGS reading fails when for some x no y wins
-    g = Game("init2", (x, y), sys_init=(C(Iff(Var("y"), Var("x"))),),
-             sys_safety=(C(Implies(Var("y"), Var("y", True))),), sys_liveness=(C(Not(Var("y"))),))
+    g = Game(
+        "init2",
+        (x, y),
+        sys_init=(C(Iff(Var("y"), Var("x"))),),
+        sys_safety=(C(Implies(Var("y"), Var("y", True))),),
+        sys_liveness=(C(Not(Var("y"))),),
+    )
     r = solve(g, SynthOptions())
     assert not r.realizable and r.losing_initial_examples(3) == [{"x": 1}]
     assert check(g, r.strategy, InitMode.SLUGS) == []
@@ -130,13 +176,30 @@ def two_goal_game(bias):
     moving, but must unblock infinitely often."""
     b = Variable("b", BoolType(), ENV)
     p = Variable("p", IntType(0, 4), SYS)
-    move = Or((eq(Var("p", True), Var("p")),
-               And((Not(Var("b", True)), Or((eq(Var("p", True), Arith("+", Var("p"), Const(1))),
-                                            eq(Var("p", True), Arith("-", Var("p"), Const(1)))
-                                            ))))))
-    return Game("line", (b, p), sys_init=(C(eq(Var("p"), 2)),), sys_safety=(C(move),),
-                env_liveness=(C(Not(Var("b"))),),
-                sys_liveness=(C(eq(Var("p"), 0)), C(eq(Var("p"), 4))))
+    move = Or(
+        (
+            eq(Var("p", True), Var("p")),
+            And(
+                (
+                    Not(Var("b", True)),
+                    Or(
+                        (
+                            eq(Var("p", True), Arith("+", Var("p"), Const(1))),
+                            eq(Var("p", True), Arith("-", Var("p"), Const(1))),
+                        )
+                    ),
+                )
+            ),
+        )
+    )
+    return Game(
+        "line",
+        (b, p),
+        sys_init=(C(eq(Var("p"), 2)),),
+        sys_safety=(C(move),),
+        env_liveness=(C(Not(Var("b"))),),
+        sys_liveness=(C(eq(Var("p"), 0)), C(eq(Var("p"), 4))),
+    )
 
 
 @pytest.mark.parametrize("bias", [False, True])

@@ -4,9 +4,9 @@ Oracles: the expected direction of each change follows from the game's semantics
 guarantee or a weaker assumption can only shrink the winning region, a wider sensor can only
 help), and the counts are checked against an explicit enumeration where the game is small.
 """
+
 import json
 import subprocess
-
 
 from specc.cli import main
 
@@ -56,8 +56,9 @@ def test_identical_specs_change_nothing(tmp_path, capsys):
 def test_tightening_a_guarantee_until_unrealizable(tmp_path, capsys):
     a = _write(tmp_path, "a.spec", CORRIDOR)
     # the robot may never stand in the doorway: the right end becomes unreachable
-    b = _write(tmp_path, "b.spec", CORRIDOR.replace("always !door_open' -> pos' != 2",
-                                                    "always pos' != 2"))
+    b = _write(
+        tmp_path, "b.spec", CORRIDOR.replace("always !door_open' -> pos' != 2", "always pos' != 2")
+    )
     code, doc = _json(capsys, a, b)
     assert code == 1
     g = doc["games"][0]
@@ -75,8 +76,9 @@ def test_tightening_a_guarantee_until_unrealizable(tmp_path, capsys):
 def test_weakening_an_assumption_loses_states(tmp_path, capsys):
     a = _write(tmp_path, "a.spec", CORRIDOR)
     # drop the fairness of the door: the environment may keep it shut forever
-    b = _write(tmp_path, "b.spec", CORRIDOR.replace(
-        "assume fair_door: always eventually door_open;", ""))
+    b = _write(
+        tmp_path, "b.spec", CORRIDOR.replace("assume fair_door: always eventually door_open;", "")
+    )
     code, doc = _json(capsys, a, b)
     assert code == 1
     g = doc["games"][0]
@@ -95,8 +97,11 @@ def test_weakening_an_assumption_loses_states(tmp_path, capsys):
 
 def test_weakening_a_guarantee_is_not_worse(tmp_path, capsys):
     a = _write(tmp_path, "a.spec", CORRIDOR)
-    b = _write(tmp_path, "b.spec", CORRIDOR.replace(
-        "guarantee right_end: always eventually pos == N - 1;", ""))
+    b = _write(
+        tmp_path,
+        "b.spec",
+        CORRIDOR.replace("guarantee right_end: always eventually pos == N - 1;", ""),
+    )
     code, doc = _json(capsys, a, b)
     g = doc["games"][0]
     assert code == 0, doc["worse"]
@@ -123,7 +128,10 @@ def test_diff_against_a_git_revision(tmp_path, capsys):
     (repo / "specs").mkdir(parents=True)
     spec = repo / "specs" / "c.spec"
     spec.write_text(CORRIDOR)
-    git = lambda *a: subprocess.run(["git", *a], cwd=repo, check=True, capture_output=True)
+
+    def git(*a):
+        return subprocess.run(["git", *a], cwd=repo, check=True, capture_output=True)
+
     git("init", "-q")
     git("-c", "user.email=t@t", "-c", "user.name=t", "add", ".")
     git("-c", "user.email=t@t", "-c", "user.name=t", "commit", "-qm", "v1")
@@ -155,8 +163,9 @@ task { visit A, B; belief none; }
 def test_adding_an_obstacle_cell(tmp_path, capsys):
     """The free cells are renumbered; states are still compared cell by cell (labels)."""
     a = _write(tmp_path, "a.spec", ROOM)
-    b = _write(tmp_path, "b.spec", ROOM.replace('    "....."\n    "....B"',
-                                                '    "..#.."\n    "....B"'))
+    b = _write(
+        tmp_path, "b.spec", ROOM.replace('    "....."\n    "....B"', '    "..#.."\n    "....B"')
+    )
     code, doc = _json(capsys, a, b)
     g = doc["games"][0]
     ws = g["winning_states"]
@@ -165,8 +174,7 @@ def test_adding_an_obstacle_cell(tmp_path, capsys):
     assert all("(2, 2)" in (row["robot"], row["obs_bob"]) for row in g["examples"]["removed"])
     # a robot at (1, 2) committed to move south would now walk into the obstacle: lost
     assert ws["lost"] > 0
-    assert all(row["robot"] == "(1, 2)" and row["action"] == "S"
-               for row in g["examples"]["lost"])
+    assert all(row["robot"] == "(1, 2)" and row["action"] == "S" for row in g["examples"]["lost"])
     assert code == 1 and "winning" in g["worse"]
     assert {c["label"] for c in g["clauses"]["removed"]} >= {"bob moves from (2, 2)"}
     # with removed states only as the policy, it is also worse; with realizability only not

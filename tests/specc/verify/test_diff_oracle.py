@@ -7,6 +7,7 @@ variables only in one version, values with no counterpart. The oracle enumerates
 winning sets (tests/oracles/bruteforce.py) and maps old states value by value, as
 ``specc.verify.diff`` documents, in plain Python.
 """
+
 import itertools
 import random
 import sys
@@ -28,15 +29,26 @@ ALPHABET = "pqrstuvw"
 
 def _relabel(game: Game, rng: random.Random, names: dict[str, str]) -> Game:
     """``game`` with variables renamed by ``names`` and random labels on some int variables."""
-    ren = lambda cs: tuple(Clause(rename_vars(c.expr, names), c.span, c.label) for c in cs)
+
+    def ren(cs):
+        return tuple(Clause(rename_vars(c.expr, names), c.span, c.label) for c in cs)
+
     variables = tuple(Variable(names.get(v.name, v.name), v.type, v.owner) for v in game.variables)
     labels = {}
     for v in variables:
         if isinstance(v.type, IntType) and rng.random() < 0.6:
             labels[v.name] = rng.sample(ALPHABET, len(v.domain))
-    return Game(game.name, variables, ren(game.env_init), ren(game.sys_init),
-                ren(game.env_safety), ren(game.sys_safety), ren(game.env_liveness),
-                ren(game.sys_liveness), {"value_labels": labels} if labels else {})
+    return Game(
+        game.name,
+        variables,
+        ren(game.env_init),
+        ren(game.sys_init),
+        ren(game.env_safety),
+        ren(game.sys_safety),
+        ren(game.env_liveness),
+        ren(game.sys_liveness),
+        {"value_labels": labels} if labels else {},
+    )
 
 
 def _pair(seed: int) -> tuple[Game, Game]:
@@ -60,11 +72,20 @@ def _pair(seed: int) -> tuple[Game, Game]:
     new = _relabel(new_src, rng, names)
     if rng.random() < 0.3:  # sometimes the old labels where they fit: the identity path
         size = {v.name: len(v.domain) for v in new.variables}
-        labels = {n: ls for n, ls in old.meta.get("value_labels", {}).items()
-                  if size.get(n) == len(ls)}
-        new = Game(new.name, new.variables, new.env_init, new.sys_init, new.env_safety,
-                   new.sys_safety, new.env_liveness, new.sys_liveness,
-                   {"value_labels": labels} if labels else {})
+        labels = {
+            n: ls for n, ls in old.meta.get("value_labels", {}).items() if size.get(n) == len(ls)
+        }
+        new = Game(
+            new.name,
+            new.variables,
+            new.env_init,
+            new.sys_init,
+            new.env_safety,
+            new.sys_safety,
+            new.env_liveness,
+            new.sys_liveness,
+            {"value_labels": labels} if labels else {},
+        )
     return old, new
 
 
@@ -106,11 +127,18 @@ def _oracle(old: Game, new: Game, init: InitMode) -> dict:
             continue
         removed += 1
     space = itertools.product(*[tuple(v.domain) for v in newvars])
-    old_mapped = {t for t in space if any(all(t[i] == val for i, val in c.items())
-                                          for c in constraints)}
+    old_mapped = {
+        t for t in space if any(all(t[i] == val for i, val in c.items()) for c in constraints)
+    }
     lost = old_mapped - W_new
-    return {"old": len(old_mapped), "new": len(W_new), "gained": len(W_new - old_mapped),
-            "lost": len(lost), "removed": removed, "initial_lost": len(lost & init_new)}
+    return {
+        "old": len(old_mapped),
+        "new": len(W_new),
+        "gained": len(W_new - old_mapped),
+        "lost": len(lost),
+        "removed": removed,
+        "initial_lost": len(lost & init_new),
+    }
 
 
 @pytest.mark.parametrize("init", [InitMode.SLUGS, InitMode.ROBOTICS])
@@ -119,11 +147,18 @@ def test_diff_counts_agree_with_explicit_mapping(init):
     for seed in range(60):
         old, new = _pair(seed)
         d = diff_games(old, new, init=init, check_strategy=False)
-        got = {"old": d.winning[0], "new": d.winning[1], "gained": d.gained, "lost": d.lost,
-               "removed": d.removed_states, "initial_lost": d.lost_initial}
+        got = {
+            "old": d.winning[0],
+            "new": d.winning[1],
+            "gained": d.gained,
+            "lost": d.lost,
+            "removed": d.removed_states,
+            "initial_lost": d.lost_initial,
+        }
         assert got == _oracle(old, new, init), f"seed {seed}"
-        if {v.name: (v.type, v.owner) for v in old.variables} == \
-                {v.name: (v.type, v.owner) for v in new.variables} and old.meta == new.meta:
+        if {v.name: (v.type, v.owner) for v in old.variables} == {
+            v.name: (v.type, v.owner) for v in new.variables
+        } and old.meta == new.meta:
             seen_identity += 1
         else:
             seen_general += 1

@@ -1,5 +1,6 @@
 """The committed generated/ matches specs/ (the project's own stale-artifact check), and the
 check really fails when a spec changes without recompiling (shown in a temporary clone)."""
+
 import shutil
 import subprocess
 import sys
@@ -13,8 +14,12 @@ SOURCES = [ln.strip() for ln in (GEN / "SOURCES").read_text().splitlines() if ln
 
 
 def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "specc", "compile", "--check", *specs,
-                           "-o", "generated"], cwd=cwd, capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "specc", "compile", "--check", *specs, "-o", "generated"],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+    )
 
 
 def test_generated_is_current():
@@ -22,7 +27,9 @@ def test_generated_is_current():
     proc = _check(ROOT, SOURCES)
     assert proc.returncode == 0, (
         "generated/ is stale; run: specc compile $(cat generated/SOURCES) -o generated\n"
-        + proc.stdout + proc.stderr)
+        + proc.stdout
+        + proc.stderr
+    )
 
 
 def test_every_generated_folder_has_its_spec():
@@ -33,8 +40,11 @@ def test_every_generated_folder_has_its_spec():
 def test_every_other_spec_says_why_it_is_not_compiled_here():
     listed = {Path(s).name for s in SOURCES}
     readme = (GEN / "README.md").read_text()
-    missing = [p.name for p in sorted((ROOT / "specs").glob("*.spec"))
-               if p.name not in listed and f"`{p.name}`" not in readme]
+    missing = [
+        p.name
+        for p in sorted((ROOT / "specs").glob("*.spec"))
+        if p.name not in listed and f"`{p.name}`" not in readme
+    ]
     assert missing == []
 
 
