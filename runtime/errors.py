@@ -1,0 +1,58 @@
+"""The runtime's own error type and codes.
+
+The runtime reads artifacts and robot models that users bring, so bad input is expected and
+must end in a clear message and a non-zero exit, never a traceback. The compiler's
+diagnostics (``specc.diagnostics``) are not imported here: the runtime depends on the compiler
+only through the artifacts and the ROM library ``specc.rom``.
+
+Codes are ``R`` plus four digits, grouped by what was wrong:
+
+- ``R01xx`` robot models (MJCF, joint maps, per-robot parameter files)
+- ``R02xx`` compiled artifacts (missing, malformed, from another spec)
+- ``R03xx`` scenario and loop inputs (maps, obstacle scripts, options)
+- ``R09xx`` internal failures of the runtime itself
+
+Each code is registered once in ``CODES`` with a one-line title; ``tests/runtime`` checks that
+every code raised in the runtime's sources is registered.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+
+CODES: dict[str, str] = {
+    "R0101": "the robot model cannot be loaded",
+    "R0102": "the joint map does not fit the robot model",
+    "R0103": "the robot model lacks an element the runtime needs",
+    "R0301": "unknown scenario",
+    "R0901": "internal runtime error",
+}
+
+
+class RuntimeFault(Exception):
+    """Bad input to the runtime: a code from ``CODES``, a message naming the element at fault,
+    and a hint saying what to do."""
+
+    def __init__(self, code: str, message: str, hint: str = ""):
+        if code not in CODES:
+            raise ValueError(f"unregistered runtime code {code!r}")
+        self.code = code
+        self.message = message
+        self.hint = hint
+        super().__init__(f"{code} {message}")
+
+    def render(self) -> str:
+        text = f"error[{self.code}]: {self.message}"
+        if self.hint:
+            text += f"\n  = help: {self.hint}"
+        return text
+
+
+def run_cli(main: Callable[[], int]) -> int:
+    """Run a runtime command line: a ``RuntimeFault`` is printed on stderr with exit 2."""
+    try:
+        return main()
+    except RuntimeFault as e:
+        print(e.render(), file=sys.stderr)
+        return 2
