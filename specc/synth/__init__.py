@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from specc.bdd import REORDER_METHODS, Manager
+from specc.bdd import REORDER_METHODS, new_manager
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, Game, InitMode
 from specc.synth.solver import (
@@ -178,7 +178,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     t0 = time.perf_counter()
     c0 = time.process_time()
     try:
-        mgr = Manager(opts.backend)
+        mgr = new_manager(opts.backend)
     except ImportError as e:  # pragma: no cover - depends on the installation
         raise SpeccError(
             Diagnostic(

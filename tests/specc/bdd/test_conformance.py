@@ -4,12 +4,12 @@ import itertools
 
 import pytest
 
-from specc.bdd import BACKENDS, Manager
+from specc.bdd import BACKENDS, Manager, new_manager
 
 
 @pytest.fixture(params=BACKENDS)
 def mgr(request):
-    m = Manager(request.param)
+    m = new_manager(request.param)
     m.declare("a", "b", "c", "d")
     return m
 
@@ -126,17 +126,13 @@ def test_export_matches_function(mgr):
 
 def test_unknown_backend():
     with pytest.raises(ValueError):
-        Manager("nope")
+        new_manager("nope")
 
 
 @pytest.mark.parametrize("backend", ["cudd", "autoref"])
 def test_copy_to_another_manager_keeps_the_function(backend):
     """Oracle: the truth table over every assignment, before and after the copy."""
-    import itertools
-
-    from specc.bdd import Manager
-
-    a, b = Manager(backend), Manager(backend)
+    a, b = new_manager(backend), new_manager(backend)
     a.declare("x", "y", "z")
     b.declare("z", "w")  # different order, a variable a lacks
     u = (a.var("x") & ~a.var("y")) | a.var("z")
@@ -152,9 +148,9 @@ def test_reordering_methods_keep_functions(method):
     status CUDD reports is the one asked for, and sifting under it keeps every function."""
     import ctypes
 
-    from specc.bdd import _CUDD_C, REORDER_METHODS
+    from specc.bdd import REORDER_METHODS, cudd_capi
 
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     names = [f"v{i}" for i in range(8)]
     mgr.declare(*names)
     xs = [mgr.var(n) for n in names]
@@ -162,7 +158,7 @@ def test_reordering_methods_keep_functions(method):
     before = mgr.count(f, names)
     assert mgr.set_reordering(True, method)
     if method != "group-sift":
-        lib = _CUDD_C["lib"]
+        lib = cudd_capi.library()
         lib.Cudd_ReorderingStatus.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int)]
         word = ctypes.sizeof(ctypes.c_void_p)
         ptr = ctypes.c_void_p.from_address(id(mgr.raw) + 3 * word).value
@@ -192,3 +188,13 @@ def test_live_nodes_and_reorderings(mgr):
 def test_cheap_polls_only_through_cudds_counters(mgr):
     # on dd.cudd the manager pointer is read (its layout checked) and the counters are direct
     assert mgr.cheap_polls() == (mgr.backend == "cudd")
+
+
+def test_every_backend_implements_the_protocol(mgr):
+    """Each backend module's manager has every operation of ``specc.bdd.protocol.Manager``
+    (a method missing from one backend would fail here, not deep in the solver)."""
+    assert isinstance(mgr, Manager)
+    members = [m for m in vars(Manager) if not m.startswith("_")]
+    assert {"and_exists", "set_reordering", "export", "copy_to"} <= set(members)
+    for m in members:
+        assert hasattr(mgr, m), m

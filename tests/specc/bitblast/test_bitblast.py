@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from specc.bdd import BACKENDS, Manager
+from specc.bdd import BACKENDS, new_manager
 from specc.bitblast import ORDERS, BitBlaster
 from specc.diagnostics import SpeccError
 from specc.ir import (
@@ -124,7 +124,7 @@ def bdd_value(bb, u, env):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_random_formulas_match_reference(backend):
     rng = random.Random(7 if backend == "cudd" else 8)
-    mgr = Manager(backend)
+    mgr = new_manager(backend)
     bb = BitBlaster(mgr, VARS)
     envs = rng.sample(ENVS, 300)
     for _ in range(60 if backend == "cudd" else 25):
@@ -136,7 +136,7 @@ def test_random_formulas_match_reference(backend):
 
 @pytest.mark.parametrize("order", ORDERS)
 def test_orders_and_layout(order):
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, VARS, order)
     assert bb.bits["y"] == ["y#0", "y#1", "y#2"] and bb.pbits["y"] == ["y#0'", "y#1'", "y#2'"]
     lv = {n: mgr.level_of(n) for n in mgr.vars}
@@ -150,7 +150,7 @@ def test_orders_and_layout(order):
 
 
 def test_domain_constraints_and_cubes():
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, VARS)
     y = VARS[2]
     assert mgr.count(bb.domain(y), bb.bits["y"]) == 5
@@ -168,7 +168,7 @@ def test_domain_constraints_and_cubes():
 
 
 def test_variable_equality_and_arith_are_exact():
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, VARS)
     # x + y never wraps: x + y == 7 is unsatisfiable (max 2 + 4), x + y == -3 has one model
     dom = bb.domain(VARS[1]) & bb.domain(VARS[2])
@@ -192,7 +192,7 @@ def test_variable_equality_and_arith_are_exact():
 
 
 def test_errors_are_diagnostics():
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, VARS)
     with pytest.raises(SpeccError):
         bb.lower(Arith("*", Var("x"), Var("y")))
@@ -204,7 +204,7 @@ def test_errors_are_diagnostics():
 
 def test_100k_conjuncts_and_deep_chains_do_not_recurse():
     vs = tuple(Variable(f"v{k}", BoolType(), Owner.SYS) for k in range(20)) + VARS
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, vs)
     n = 100_000
     lits = [Var(f"v{k % 20}", k % 3 == 0) if k % 7 else Not(Var(f"v{k % 20}")) for k in range(n)]
@@ -233,7 +233,7 @@ def test_100k_conjuncts_and_deep_chains_do_not_recurse():
 
 
 def test_shared_dag_lowered_once():
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, VARS)
     e = Cmp("<", Var("x"), Var("y"))
     for _ in range(200):  # tree size 2^200, DAG size 200

@@ -1,7 +1,7 @@
 """The support-based interleaving order (specc.bitblast.order): which words it pairs, the
 resulting level layout, and that lowering is order-independent."""
 
-from specc.bdd import Manager
+from specc.bdd import new_manager
 from specc.bitblast import BitBlaster
 from specc.bitblast.order import interleaved_words, paired_share, word_groups
 from specc.ir import And, Arith, BoolType, Cmp, Const, IntType, Or, Owner, Var, Variable
@@ -45,7 +45,7 @@ def test_compared_words_are_paired_and_interleaved_msb_first():
     assert units == [["flag"], ["obsx@", "robx@"], ["movx@"]]
     assert sorted(paired) == ["obsx@", "robx@"]
     assert paired_share(vs, [f1, f2, f3]) == 8 / 11
-    mgr = Manager("cudd")
+    mgr = new_manager("cudd")
     bb = BitBlaster(mgr, vs, "interleave", [f1, f2, f3])
     assert mgr.order()[:8] == [
         "flag#0",
@@ -59,7 +59,7 @@ def test_compared_words_are_paired_and_interleaved_msb_first():
     ]
     assert bb.paired_bits == 8
     # the same formulas mean the same under the declaration order
-    other = BitBlaster(Manager("cudd"), vs, "blocked")
+    other = BitBlaster(new_manager("cudd"), vs, "blocked")
     for f in (f1, f2, f3):
         assert mgr.count(bb.lower(f), bb.all_bits(False)) == other.mgr.count(
             other.lower(f), other.all_bits(False)
