@@ -21,10 +21,14 @@ import re
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 
+from specc.bitblast.encoding import var_bits
 from specc.ir.expr import Cmp, Expr, Var
 from specc.ir.types import BoolType, Variable
 
-__all__ = ["word_groups", "relations", "interleaved_words"]
+__all__ = ["ORDERS", "word_groups", "relations", "interleaved_words"]
+
+# the static orders the engine can start from (specc.bitblast.blaster documents each)
+ORDERS = ("blocked", "blocked_msb", "interleave", "env_first", "split")
 
 _MANY = frozenset((" 1", " 2", " 3"))  # stands for any support of 3+ words
 _ORDER_OPS = frozenset(("<", "<=", ">", ">="))
@@ -129,7 +133,6 @@ def interleaved_words(
 
 def paired_share(variables: Sequence[Variable], formulas: Sequence[Expr]) -> float:
     """Share of the state bits that ``interleaved_words`` pairs with a partner."""
-    from specc.bitblast import var_bits
 
     groups = word_groups(variables)
 
