@@ -7,7 +7,7 @@ from specc.bitblast import ORDERS
 
 # specc.synth.REORDER, spelled out here so that building the parser does not import the engine
 # (numpy, CUDD); tests/specc/synth/test_cli_synth.py checks that the two agree
-REORDER = ("auto", "managed", "sift-once-then-freeze", "dynamic", "off")
+REORDER = ("auto", "sift-once-then-freeze", "dynamic", "off")
 
 
 def add_engine_arguments(parser) -> None:

@@ -5,7 +5,6 @@ Small specs also get their explicit strategy or counterstrategy checked by the i
 checker (tests/oracles/checker.py). The others run under ``-m slow`` (SLUGS >= 0.1 s).
 """
 
-import json
 import subprocess
 import sys
 from pathlib import Path
@@ -17,19 +16,8 @@ from specc.ir import InitMode
 from specc.synth import SynthOptions, solve
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+from oracles.bench import BENCH, SPECS, needs_bench  # noqa: E402
 from oracles.checker import check  # noqa: E402
-
-
-def _bench():
-    for parent in Path(__file__).resolve().parents:
-        if (parent / "pyproject.toml").is_file():
-            return parent.parent / "shared" / "bench"
-    return None
-
-
-BENCH = _bench()
-HAVE = BENCH is not None and (BENCH / "expected.json").is_file()
-SPECS = json.loads((BENCH / "expected.json").read_text())["specs"] if HAVE else []
 
 UNSUPPORTED = {
     "--IROSfastslow": "SLUGS' fast/slow output semantics ([OUTPUT_S]) is not part of specc's "
@@ -66,7 +54,7 @@ def _run(e, strategy):
     return games, results, mode
 
 
-@pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
+@needs_bench
 @pytest.mark.parametrize("entry", _params(fast=True))
 def test_small_specs_verdict_and_strategy(entry):
     small = entry["input_bits"] + entry["output_bits"] <= 12
@@ -76,13 +64,13 @@ def test_small_specs_verdict_and_strategy(entry):
             assert check(g, r.strategy, mode) == []
 
 
-@pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
+@needs_bench
 @pytest.mark.parametrize("entry", _params(fast=False))
 def test_large_specs_verdict(entry):
     _run(entry, "none")
 
 
-@pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
+@needs_bench
 @pytest.mark.parametrize("home", [True, False])
 def test_gridgame_strategy_and_counterstrategy(tmp_path, home):
     args = [sys.executable, str(BENCH / "gridgame.py"), "--format", "slugs", "--size", "5"]
@@ -98,14 +86,14 @@ def test_gridgame_strategy_and_counterstrategy(tmp_path, home):
         assert check(g, r.strategy) == []
 
 
-@pytest.mark.skipif(not HAVE, reason="../shared/bench is not present")
+@needs_bench
 def test_auto_policy_orders_word_level_games_by_their_comparisons(tmp_path):
-    """The automatic static order (specc.synth._resolve_auto): moving_obstacle's word-level
+    """The automatic static order (specc.synth.options.resolve_auto): moving_obstacle's word-level
     source compares robot and obstacle coordinates by order (robx < obsx + 2) and gets them
     interleaved (> 120 s blocked at 24x24, 0.4 s interleaved; its verdict is checked against
     SLUGS' in tests/specc/slugs); gridgame only compares positions for equality and keeps the
     blocked order; both with reordering off."""
-    from specc.synth import _resolve_auto
+    from specc.synth.options import resolve_auto
 
     (mo,) = load_games(
         str(BENCH / "specs" / "slugs_generated" / "moving_obstacle_24x24_7glitches.structuredslugs")
@@ -120,6 +108,6 @@ def test_auto_policy_orders_word_level_games_by_their_comparisons(tmp_path):
         ).stdout
     )
     (gg,) = load_games(str(f))
-    a, b = _resolve_auto(mo, SynthOptions()), _resolve_auto(gg, SynthOptions())
+    a, b = resolve_auto(mo, SynthOptions()), resolve_auto(gg, SynthOptions())
     assert (a.order, a.reorder) == ("interleave", "off")
     assert (b.order, b.reorder) == ("blocked_msb", "off")

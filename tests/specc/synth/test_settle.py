@@ -1,22 +1,20 @@
-"""The settling reordering policy (specc.synth.solver._Settle) against a scripted manager: it
+"""The settling reordering policy (specc.synth.limits.Settle) against a scripted manager: it
 freezes exactly when a reordering moves the order by less than the threshold, and thaws when
 the live nodes grow past ``regrow`` times their number at freezing."""
 
 import sys
 from pathlib import Path
 
-import pytest
-
 from specc.frontend import load_games
 from specc.synth import SynthOptions, solve
-from specc.synth.solver import _Settle
+from specc.synth.limits import Settle
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from oracles.bench import bench_dir  # noqa: E402
 
 
 class Scripted:
-    """What _Settle reads from a manager, set by the test."""
+    """What Settle reads from a manager, set by the test."""
 
     def __init__(self, order):
         self.order, self.count, self.live, self.on = list(order), 0, 100, True
@@ -40,7 +38,7 @@ NAMES = [f"v{k}" for k in range(10)]
 
 def test_freezes_only_when_the_order_stops_moving():
     m = Scripted(NAMES)
-    s = _Settle(m, NAMES, "sift", 0.05, 8.0)
+    s = Settle(m, NAMES, "sift", 0.05, 8.0)
     s.poll()
     assert m.on  # no reordering yet
     m.order = NAMES[::-1]  # a reversal moves every variable: footrule 50 of max 50
@@ -56,7 +54,7 @@ def test_freezes_only_when_the_order_stops_moving():
 
 def test_thaws_on_growth_and_can_settle_again():
     m = Scripted(NAMES)
-    s = _Settle(m, NAMES, "sift", 0.05, 8.0)
+    s = Settle(m, NAMES, "sift", 0.05, 8.0)
     m.count += 1
     s.poll()  # unchanged order: freeze
     assert not m.on
@@ -77,9 +75,7 @@ def test_settled_and_sifting_runs_agree_on_amba():
     fixpoint steps as sifting throughout. ``reorder_settle=1`` freezes at the first reordering
     of the fixpoint (when CUDD reorders depends on when Python frees nodes, so whether the 5%
     rule fires on a given run is not asserted; the scripted tests above pin the rule)."""
-    bench = bench_dir(__file__)
-    if bench is None:
-        pytest.skip("../shared/bench is not present")
+    bench = bench_dir()
     (g,) = load_games(str(bench / "specs" / "amba_gr1" / "amba_gr1_3.slugsin"))
     frozen = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=1.0))
     sifting = solve(g, SynthOptions(strategy="none", progress=False, reorder_settle=0))

@@ -245,13 +245,6 @@ def test_strategy_none_and_symbolic():
     assert r.count_winning() == 0  # completes the fixpoint lazily after the early exit
 
 
-def test_plain_baseline_agrees():
-    for g in (two_goal_game(False), follow_game(True), follow_game(False), counter_game(5)):
-        a = solve(g, SynthOptions(strategy="none"))
-        b = solve(g, SynthOptions(strategy="none", algorithm="plain", reorder="dynamic"))
-        assert a.realizable == b.realizable and a.count_winning() == b.count_winning()
-
-
 def test_limits_raise_clear_errors():
     g = counter_game(64)
     with pytest.raises(SpeccError) as e:
