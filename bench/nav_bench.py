@@ -5,8 +5,13 @@ Prints one JSON line per run: CPU seconds per engine phase, peak BDD nodes, rela
 BDD sizes, explicit strategy nodes, winning states, state bits.
 
     python bench/nav_bench.py nav_two_rooms_2obs nav_two_rooms_2obs_joint
-    python bench/nav_bench.py nav_two_rooms_2obs --old            # the pre-compact encoding
     python bench/nav_bench.py nav_hardware --order interleaved --reorder sift-once-then-freeze
+
+``--order`` re-sorts the variables of the game's own encoding (``navigation.encoding``):
+``robot_first`` (the game's), ``obstacles_first``, ``beliefs_first``, or ``interleaved`` (each
+obstacle beside its own belief bits). The encoding before the compact one (every obstacle over
+all free cells, a bit per region) is ``tests/oracles/nav_full.py``; its measurements are in
+``bench/NOTES.md``.
     python bench/nav_bench.py --roaming                           # joint vs individual, below
 
 ``--roaming``: the two-obstacle 10x5 map with both obstacles free to go anywhere (stairs
@@ -41,11 +46,36 @@ def roaming(belief: str):
     return replace(dom, obstacles=tuple(replace(o, forbidden=frozenset()) for o in dom.obstacles))
 
 
+VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved")
+
+
+def reordered(enc: nav.Encoding, var_order: str) -> nav.Encoding:
+    """``enc`` with its variables sorted by ``var_order``'s groups (stable inside a group)."""
+
+    def kind(v):
+        return 1 if v.name.startswith("obs_") else 2 if v.name.startswith("belief_") else 0
+
+    if var_order == "interleaved":  # each obstacle directly followed by its own belief bits
+        by_name = {v.name: v for v in enc.variables}
+        own = {n: b.values() for n, b in zip(enc.obs_names, enc.beliefs)}
+        out = [v for v in enc.variables if kind(v) == 0]
+        for v in enc.variables:
+            if kind(v) == 1:
+                out += [v] + [by_name[b] for b in own[v.name] if b in by_name]
+        out += [v for v in enc.variables if v not in out]  # joint belief bits
+        return replace(enc, variables=tuple(out), order=var_order)
+    rank = {"robot_first": (0, 1, 2), "obstacles_first": (1, 0, 2), "beliefs_first": (2, 1, 0)}
+    key = rank[var_order]
+    return replace(
+        enc, variables=tuple(sorted(enc.variables, key=lambda v: key[kind(v)])), order=var_order
+    )
+
+
 def run(name: str, dom, args) -> dict:
     c0 = time.process_time()
     lay = nav.layout(dom)
-    order = "legacy" if args.old else args.order
-    game = nav.build_game(lay, name, dom, var_order=order, compact=not args.old)
+    order = args.order
+    game = nav.build_game(lay, name, dom, reordered(nav.encoding(lay), order))
     c1 = time.process_time()
     opts = SynthOptions(strategy=args.strategy, progress=False, reorder=args.reorder)
     res = solve(game, opts)
@@ -54,7 +84,6 @@ def run(name: str, dom, args) -> dict:
     bits = sum(var_bits(v) for v in game.variables)
     return {
         "game": name,
-        "encoding": "old" if args.old else "compact",
         "order": order,
         "reorder": args.reorder,
         "bits": bits,
@@ -74,12 +103,7 @@ def run(name: str, dom, args) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("names", nargs="*", help="scenario names (specs/nav_*.spec stems)")
-    ap.add_argument(
-        "--old",
-        action="store_true",
-        help="the encoding and variable order before issue 4's second session",
-    )
-    ap.add_argument("--order", default="robot_first", choices=nav.VAR_ORDERS)
+    ap.add_argument("--order", default="robot_first", choices=VAR_ORDERS)
     ap.add_argument("--reorder", default="auto", choices=REORDER)
     ap.add_argument("--strategy", default="explicit", choices=("none", "symbolic", "explicit"))
     ap.add_argument(

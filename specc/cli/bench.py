@@ -1,6 +1,6 @@
 """``specc bench [SPEC...] [--suite shared] [--json]``: CPU seconds per phase, peak BDD nodes,
-strategy size, and ratios to a same-run baseline (plain fused-product loop with CUDD sifting) and
-to SLUGS (``../shared/bench/expected.json``). See ``specc.bench``."""
+strategy size, and ratios to a same-run plain baseline and to SLUGS. A thin command line over
+``bench.harness`` (the repository's ``bench/`` package)."""
 
 from __future__ import annotations
 
@@ -46,14 +46,8 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from specc.bench import (
-        GRIDGAME_SIZES,
-        file_cases,
-        format_table,
-        shared_suite,
-        tempdir,
-    )
-    from specc.bench import run as run_cases
+    from bench.harness import GRIDGAME_SIZES, file_cases, format_table, shared_suite, tempdir
+    from bench.harness import run as run_cases
     from specc.diagnostics import Diagnostic, SpeccError
 
     if not args.specs and not args.suite:

@@ -479,14 +479,28 @@ def navigation_variables(domain: DomainSpec, name: str) -> tuple:
     """The variables of ``navigation_game(domain, name)``, in its order, without building its
     clauses (``specc check`` only needs the names and types in scope; on big maps the clauses
     are most of the lowering time). Raises the same diagnostics as ``layout``."""
-    return tuple(_declare(layout(domain), "robot_first", True)[0])
+    return encoding(layout(domain)).variables
 
 
-def _declare(lay: Layout, var_order: str, compact: bool):
-    """(variables in the game's order, obstacle variable names, per obstacle its cell codes and
-    its NV value, per obstacle its belief bits {region index: name})."""
-    if var_order not in VAR_ORDERS:
-        raise ValueError(f"unknown var_order {var_order!r}")
+@dataclass(frozen=True)
+class Encoding:
+    """How the game's state is spelled in variables: the variables in the game's order, and
+    per obstacle its variable, its cell codes ({cell index: code}, the NV value included), its
+    NV code and its belief bits ({region index: name}). ``order`` names the variable order (the
+    game's ``meta["var_order"]``)."""
+
+    variables: tuple
+    obs_names: tuple
+    codes: tuple
+    nvs: tuple
+    beliefs: tuple
+    order: str = "robot_first"
+
+
+def encoding(lay: Layout) -> Encoding:
+    """The compact encoding: each obstacle numbered over its own allowed cells
+    (``obstacle_codes``), belief bits only for regions it may enter (``belief_regions``);
+    the goal memory, the robot, the obstacles (most cells first), the beliefs."""
     n = len(lay.cells)
     nv = lay.nv
     R, A, H, G = ROBOT, ACTION, HEADING, NEXT_GOAL
@@ -494,7 +508,6 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     # nav_occlusion, 30.0 -> 16.6 s on the two-obstacle map, 70.8 -> 51.1 s on the hardware map):
     # every fixpoint iterate is split by the goal being pursued, and below it each half is a
     # function of the cells alone.
-    # ("legacy": the order before these measurements, for bench/nav_bench.py --old)
     variables = [
         Variable(R, IntType(0, n - 1), Owner.SYS),
         Variable(A, EnumType(ACTIONS), Owner.SYS),
@@ -502,35 +515,24 @@ def _declare(lay: Layout, var_order: str, compact: bool):
     ]
     ngoals = len(lay.goals)
     if ngoals >= 2:
-        goal = Variable(G, IntType(0, ngoals - 1), Owner.SYS)
-        variables = variables + [goal] if var_order == "legacy" else [goal] + variables
+        variables = [Variable(G, IntType(0, ngoals - 1), Owner.SYS)] + variables
     obs_names = [obs_var(o.name) for o in lay.obstacles]
-    if compact:
-        codes = [obstacle_codes(lay, i) for i in range(len(lay.obstacles))]
-    else:
-        codes = [{c: c for c in range(n + 1)} for _ in lay.obstacles]
+    codes = [obstacle_codes(lay, i) for i in range(len(lay.obstacles))]
     nvs = [codes[i][nv] for i in range(len(lay.obstacles))]
 
-    def breg(i):
-        if lay.belief == "none" or not lay.obstacles:
-            return []
-        if not compact:
-            return list(range(len(lay.region_names)))
-        return belief_regions(lay, None if lay.belief == "joint" else i)
-
     def bnames(i):
+        if lay.belief == "none":
+            return {}
         ob = lay.obstacles[i]
+        regions = belief_regions(lay, None if lay.belief == "joint" else i)
         if lay.belief == "joint":
-            return {k: f"belief_{lay.region_names[k]}" for k in breg(i)}
-        return {k: f"belief_{ob.name}_{lay.region_names[k]}" for k in breg(i)}
+            return {k: f"belief_{lay.region_names[k]}" for k in regions}
+        return {k: f"belief_{ob.name}_{lay.region_names[k]}" for k in regions}
 
-    bnames_per = [bnames(i) if lay.belief != "none" else {} for i in range(len(lay.obstacles))]
+    bnames_per = [bnames(i) for i in range(len(lay.obstacles))]
     # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
     # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
-    obs_order = sorted(
-        range(len(lay.obstacles)),
-        key=lambda i: -len(lay.obstacles[i].allowed) if var_order != "legacy" else 0,
-    )
+    obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed))
     for i in obs_order:
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))
         if lay.belief == "individual":
@@ -546,39 +548,30 @@ def _declare(lay: Layout, var_order: str, compact: bool):
         for k in sorted(bnames_per[0], key=lambda k: (first(k), k)):
             variables.append(Variable(bnames_per[0][k], BoolType(), Owner.SYS))
 
-    def group(v):
-        if var_order == "interleaved":  # robot, then each obstacle with its own belief
-            return 0
-        if var_order == "legacy":
-            return 0 if v.name in (R, A, H, G) else 1 if v.name.startswith("obs_") else 2
-        if v.name.startswith("obs_"):
-            return {"robot_first": 1, "obstacles_first": 0, "beliefs_first": 1}[var_order]
-        if v.name.startswith("belief_"):
-            return {"robot_first": 2, "obstacles_first": 2, "beliefs_first": 0}[var_order]
-        return {"robot_first": 0, "obstacles_first": 1, "beliefs_first": 2}[var_order]
+    def group(v):  # the robot's variables, then the obstacles, then the beliefs
+        return 1 if v.name.startswith("obs_") else 2 if v.name.startswith("belief_") else 0
 
     variables = sorted(variables, key=group)  # stable: declaration order inside a group
-    return variables, obs_names, codes, nvs, bnames_per
-
-
-VAR_ORDERS = ("robot_first", "obstacles_first", "beliefs_first", "interleaved", "legacy")
+    return Encoding(tuple(variables), tuple(obs_names), tuple(codes), tuple(nvs), tuple(bnames_per))
 
 
 def build_game(
-    lay: Layout,
-    name: str,
-    domain: DomainSpec | None = None,
-    var_order: str = "robot_first",
-    compact: bool = True,
+    lay: Layout, name: str, domain: DomainSpec | None = None, enc: Encoding | None = None
 ) -> Game:
-    """``compact`` (default): each obstacle numbered over its own allowed cells
-    (``obstacle_codes``) and belief bits only for regions it may enter (``belief_regions``);
-    ``compact=False`` is the older encoding (every obstacle over all free cells, a bit per
-    region), kept for benchmarks. Both describe the same game."""
+    """The navigation game of ``lay`` in the encoding ``enc`` (default: ``encoding(lay)``; any
+    encoding of the same state describes the same game)."""
+    if enc is None:
+        enc = encoding(lay)
     n = len(lay.cells)
     nv = lay.nv
     R, A, H, G = ROBOT, ACTION, HEADING, NEXT_GOAL
-    variables, obs_names, codes, nvs, bnames_per = _declare(lay, var_order, compact)
+    variables, obs_names, codes, nvs, bnames_per = (
+        enc.variables,
+        enc.obs_names,
+        enc.codes,
+        enc.nvs,
+        enc.beliefs,
+    )
     ngoals = len(lay.goals)
 
     def oin(i, cells, primed=False):
@@ -801,7 +794,7 @@ def build_game(
 
     meta = {
         "generator": "specc.domain.navigation",
-        "var_order": var_order,
+        "var_order": enc.order,
         "belief": lay.belief,
         "cells": [list(c) for c in lay.cells],
         "actions": list(ACTIONS),

@@ -1,18 +1,21 @@
-"""Locating the shared benchmark folder (../shared/bench beside the repository)."""
+"""The shared benchmark folder for tests: located by ``bench.shared`` (the one locator), and
+skipped with the reason when it is absent."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+import pytest
 
-def bench_dir(start: str) -> Path | None:
-    for p in Path(start).resolve().parents:
-        if (p / "pyproject.toml").is_file():
-            b = p.parent / "shared" / "bench"
-            return b if (b / "expected.json").is_file() else None
-    return None
+from bench.shared import ABSENT, expected, shared_bench_dir
+
+BENCH: Path | None = shared_bench_dir()  # None when absent
+SPECS: list[dict] = expected(BENCH) if BENCH is not None else []
+needs_bench = pytest.mark.skipif(BENCH is None, reason=ABSENT)
 
 
-def expected(bench: Path) -> list[dict]:
-    return json.loads((bench / "expected.json").read_text())["specs"]
+def bench_dir() -> Path:
+    """The folder; skips the calling test when it is absent."""
+    if BENCH is None:
+        pytest.skip(ABSENT)
+    return BENCH

@@ -3,16 +3,19 @@ baseline (Fig. 16), non-vacuity of the fairness assumption, and closed-loop soun
 true obstacles (random and greedy), 1,000 plays per scenario in the slow suite."""
 
 import random
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
-from specc.domain.navigation import STOP, layout, navigation_game
+from specc.domain.navigation import STOP, build_game, layout, navigation_game
 from specc.domain.scenarios import SCENARIOS
 from specc.domain.simulate import Simulator
+from specc.synth import SynthOptions, solve
 
-synth = pytest.importorskip("specc.synth")
-solve, SynthOptions = synth.solve, synth.SynthOptions
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # tests/ (for oracles)
+from oracles.nav_full import full_encoding  # noqa: E402
 
 _cache = {}
 
@@ -185,14 +188,12 @@ def test_thousand_plays(name):
 
 def test_compact_encoding_is_the_same_game():
     """Each obstacle numbered over its own cells, without belief bits for regions it cannot
-    enter, wins exactly where the older encoding (all free cells, a bit per region) wins."""
-    from specc.domain.navigation import build_game
-
+    enter, wins exactly where the full encoding (all free cells, a bit per region) wins."""
     name = "nav_pick_place"  # its obstacle may not go upstairs: 22 values instead of 27, 5 bits
     dom = SCENARIOS[name]()
     lay = layout(dom)
     new = build_game(lay, name, dom)
-    old = build_game(lay, name, dom, compact=False)
+    old = build_game(lay, name, dom, full_encoding(lay))
     assert len(new.variables) < len(old.variables)
     rn = solve(new, SynthOptions(strategy="none", progress=False))
     ro = solve(old, SynthOptions(strategy="none", progress=False))

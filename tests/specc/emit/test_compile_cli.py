@@ -11,11 +11,12 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("specc.synth")
-from specc.cli import main  # noqa: E402
-from specc.emit import check_artifacts, write_artifacts  # noqa: E402
+from specc.cli import main
+from specc.emit import check_artifacts, write_artifacts
 
 ROOT = Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(ROOT / "tests"))
+from oracles.bench import bench_dir  # noqa: E402
 
 CORRIDOR = """# 4-cell corridor; a door between cells 1 and 2 may be blocked (never twice in a row)
 [INPUT]
@@ -311,9 +312,7 @@ def test_too_large_for_a_table_falls_back_to_the_bdd_form(specs, tmp_path, monke
 @pytest.mark.slow
 def test_deterministic_across_processes_on_shared_benchmarks(tmp_path):
     """Three processes with different hash seeds, both C forms, byte-identical trees."""
-    bench = ROOT.parent / "shared" / "bench" / "specs"
-    if not bench.is_dir():
-        pytest.skip("../shared/bench not present")
+    bench = bench_dir() / "specs"
     specs = [
         str(bench / p)
         for p in (

@@ -6,45 +6,24 @@ Specs: our own (written here) and the shared benchmarks (../shared/bench, skippe
 
 import random
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
 
-pytest.importorskip("specc.synth")
-from runtime.strategy import AssumptionViolation, InputDomainError, load  # noqa: E402
-from specc.emit import emit_file, write_artifacts  # noqa: E402
-from specc.ir import InitMode  # noqa: E402
+from runtime.strategy import AssumptionViolation, InputDomainError, load
+from specc.emit import emit_file, write_artifacts
+from specc.frontend import load_games
+from specc.ir import InitMode
+from specc.synth import SynthOptions, solve
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # tests/ (for oracles)
+from oracles.bench import bench_dir  # noqa: E402
 
 pytestmark = pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
 
 
-def _bench_dir():
-    for p in Path(__file__).resolve().parents:
-        if (p / ".git").exists() or (p / "pyproject.toml").exists():
-            return p.parent / "shared" / "bench"
-    return None
-
-
-def _load_games(path):
-    try:
-        from specc.frontend import load_games
-
-        return load_games(str(path))
-    except ImportError:
-        pass
-    try:  # the SLUGS readers before specc.slugs exports them
-        if str(path).endswith(".structuredslugs"):
-            from specc.slugs.structured import read_structuredslugs as read
-        else:
-            from specc.slugs.slugsin import read_slugsin as read
-    except ImportError:
-        pytest.skip("front end for this format not available yet")
-    return [read(str(path))]
-
-
 def _solve(game, init=InitMode.SLUGS):
-    from specc.synth import SynthOptions, solve
-
     return solve(game, SynthOptions(init=init, strategy="explicit"))
 
 
@@ -189,7 +168,7 @@ def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10, bdd=True):
 def test_own_specs(tmp_path, name, init):
     p = tmp_path / name
     p.write_text(OWN_SPECS[name])
-    (game,) = _load_games(p)
+    (game,) = load_games(str(p))
     result = _solve(game, init)
     assert result.realizable
     check_equivalence(result, tmp_path / "out", n_traces=2000, seed=1)
@@ -201,7 +180,7 @@ def test_own_specs(tmp_path, name, init):
 def test_own_specs_10k(tmp_path, name, init):
     p = tmp_path / name
     p.write_text(OWN_SPECS[name])
-    (game,) = _load_games(p)
+    (game,) = load_games(str(p))
     check_equivalence(_solve(game, init), tmp_path / "out", n_traces=10_000, seed=11)
 
 
@@ -224,13 +203,10 @@ SLOW_BENCH = [
 
 
 def _bench_case(tmp_path, rel, n_traces):
-    d = _bench_dir()
-    if d is None or not (d / "specs").is_dir():
-        pytest.skip("../shared/bench not present")
-    path = d / "specs" / rel
+    path = bench_dir() / "specs" / rel
     if not path.exists():
         pytest.skip(f"{rel} not in ../shared/bench")
-    (game,) = _load_games(path)
+    (game,) = load_games(str(path))
     result = _solve(game)
     assert result.realizable
     check_equivalence(result, tmp_path, n_traces=n_traces, seed=2)
@@ -259,7 +235,7 @@ def test_sanitized_fuzz_on_a_real_strategy(tmp_path, form):
 
     p = tmp_path / "ring.structuredslugs"
     p.write_text(OWN_SPECS["ring.structuredslugs"])
-    (game,) = _load_games(p)
+    (game,) = load_games(str(p))
     result = _solve(game)
     files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form=form)
     write_artifacts(tmp_path, files)

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
-from oracles.bench import bench_dir, expected  # noqa: E402
+from oracles.bench import ABSENT, BENCH, SPECS  # noqa: E402
 from oracles.checker import check  # noqa: E402
 
 UNSUPPORTED = {
@@ -33,13 +33,11 @@ MAX_NODES = 2500
 MAX_MOVES = 80_000  # nodes x moves enumerated by the checker
 
 CHECKED = []
-BENCH = bench_dir(__file__)
-SPECS = expected(BENCH) if BENCH else []
 
 
 def _params():
     if not SPECS:
-        return [pytest.param(None, marks=pytest.mark.skip(reason="../shared/bench is absent"))]
+        return [pytest.param(None, marks=pytest.mark.skip(reason=ABSENT))]
     out = []
     for s in SPECS:
         marks = []
@@ -105,7 +103,7 @@ def test_verdict_matches_slugs(spec):
 
 def test_every_expected_spec_is_classified():
     if not SPECS:
-        pytest.skip("../shared/bench is absent")
+        pytest.skip(ABSENT)
     assert len(SPECS) >= 50
     for s in SPECS:
         assert (BENCH / "specs" / s["file"]).is_file(), s["file"]

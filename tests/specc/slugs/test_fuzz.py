@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
-from oracles.bench import bench_dir  # noqa: E402
+from oracles.bench import BENCH  # noqa: E402
 
 from specc.diagnostics import SpeccError  # noqa: E402
 from specc.slugs import (  # noqa: E402
@@ -107,7 +107,7 @@ def _mutate(text, rng):
 def _sources():
     out = [(ROOT / "specs" / "corridor.structuredslugs").read_text()]
     kinds = ["structured"]
-    bench = bench_dir(__file__)
+    bench = BENCH
     if bench is not None:
         for f in sorted((bench / "specs").rglob("*")):
             if (

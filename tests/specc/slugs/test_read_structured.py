@@ -182,9 +182,7 @@ def _pairs(bench):
 
 
 def _check_pairs(max_size):
-    bench = bench_dir(__file__)
-    if bench is None:
-        pytest.skip("../shared/bench is absent")
+    bench = bench_dir()
     rng = random.Random(3)
     n = 0
     for f, c in _pairs(bench):

@@ -40,9 +40,7 @@ from specc.slugs import (  # noqa: E402
 
 
 def _bench_files(patterns, max_size):
-    bench = bench_dir(__file__)
-    if bench is None:
-        pytest.skip("../shared/bench is absent")
+    bench = bench_dir()
     out = []
     for pat in patterns:
         out += [f for f in sorted((bench / "specs").rglob(pat)) if f.stat().st_size <= max_size]
@@ -195,9 +193,7 @@ def test_unwritable_names_are_refused():
 
 
 def test_slugs_json_layout_and_bits():
-    bench = bench_dir(__file__)
-    if bench is None:
-        pytest.skip("../shared/bench is absent")
+    bench = bench_dir()
     g = read_structuredslugs(bench / "specs" / "corridor.structuredslugs")
     st = BruteForce(g).strategy()
     text = strategy_to_slugs_json(st, g)

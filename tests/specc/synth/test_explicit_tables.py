@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
+from oracles.bench import bench_dir  # noqa: E402
 from oracles.bruteforce import BruteForce  # noqa: E402
 from oracles.checker import check  # noqa: E402
 from oracles.randgames import random_game  # noqa: E402
@@ -76,9 +77,7 @@ def test_amba_table_follows_symbolic_strategy(monkeypatch):
     """A wide-input spec (7 environment bits, ~74 moves per node) takes the joint walk."""
     from specc.slugs import read_slugsin
 
-    path = Path("/work/shared/bench/specs/amba_gr1/amba_gr1_2.slugsin")
-    if not path.exists():
-        pytest.skip("shared AMBA benchmark not available")
+    path = bench_dir() / "specs" / "amba_gr1" / "amba_gr1_2.slugsin"
     game = read_slugsin(str(path))
     a, b = solve_both_walks(game, InitMode.SLUGS, monkeypatch)
     assert a.realizable and len(a.strategy) == 35569
