@@ -21,7 +21,7 @@ def main() -> None:
     ap.add_argument("spec", nargs="?", default=str(ROOT / "specs" / "action_paper.spec"))
     ap.add_argument("--strategy", default="explicit", choices=("explicit", "symbolic", "none"))
     a = ap.parse_args()
-    from specc.lang import load_games
+    from specc.pipeline import load_games
     from specc.synth import SynthOptions, solve
 
     print(f"load average {os.getloadavg()[0]:.2f}")

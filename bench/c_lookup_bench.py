@@ -34,16 +34,9 @@ from specc.emit.table import build_table, sha256_hex  # noqa: E402
 
 
 def _load(path: str):
-    try:
-        from specc.frontend import load_games
+    from specc.pipeline import load_games
 
-        return load_games(path)
-    except ImportError:
-        if path.endswith(".structuredslugs"):
-            from specc.slugs.structured import read_structuredslugs as read
-        else:
-            from specc.slugs.slugsin import read_slugsin as read
-        return [read(path)]
+    return load_games(path)
 
 
 def _strategy_from_json(path: Path):

@@ -24,7 +24,7 @@ import dd.cudd  # noqa: F401
 from bench.baseline import solve_plain
 from bench.shared import expected, shared_bench_dir
 from specc.diagnostics import Diagnostic, SpeccError
-from specc.frontend import load_games
+from specc.pipeline import load_games
 from specc.synth import SynthOptions, solve
 
 SHARED_FILES = [

@@ -34,7 +34,7 @@ def add_arguments(parser) -> None:
 def check_paths(paths) -> tuple[list, bool]:
     """All diagnostics of ``paths`` and whether a tool failure occurred."""
     from specc.diagnostics import Diagnostic, SpeccError
-    from specc.lang import check_files
+    from specc.pipeline import check_files
 
     diags = []
     failure = False
@@ -53,7 +53,7 @@ def check_paths(paths) -> tuple[list, bool]:
         if suffix == ".spec":
             ds = check_files([p])
         elif suffix in (".structuredslugs", ".slugsin", ".txt"):
-            from specc.frontend import load_games
+            from specc.pipeline import load_games
 
             try:
                 load_games(p)

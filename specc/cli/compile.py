@@ -127,8 +127,8 @@ def compile_file(path: str, args) -> tuple[dict, list, dict]:
     """(files, results, timings) of one input file, in memory."""
     from specc.diagnostics import Diagnostic, SpeccError
     from specc.emit import emit_file
-    from specc.frontend import load_games
     from specc.ir import InitMode
+    from specc.pipeline import load_games
 
     timings: dict = {}
     try:

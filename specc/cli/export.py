@@ -133,7 +133,7 @@ def export_text(game, fmt: str, base: str = ".") -> str:
 
 def run(args) -> int:
     from specc.diagnostics import Diagnostic, SpeccError
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
 
     try:
         games = load_games(args.file)

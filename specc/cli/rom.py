@@ -187,23 +187,11 @@ def _step(args) -> int:
 
 
 def _explain(args) -> int:
-    try:
-        from specc.locomotion import explain
-    except ImportError as e:
-        print(
-            f"specc rom explain: the locomotion stage is not available "
-            f"(specc.locomotion.explain): {e}",
-            file=sys.stderr,
-        )
-        return 2
-    try:
-        text = explain(args.file)
-    except NotImplementedError:
-        print(
-            "specc rom explain: the locomotion stage (specc.locomotion.explain) is not "
-            "implemented yet",
-            file=sys.stderr,
-        )
-        return 2
+    from pathlib import Path
+
+    from specc.locomotion import explain
+    from specc.pipeline import parse_domain
+
+    text = explain(parse_domain(args.file), Path(args.file).name)
     sys.stdout.write(text if text.endswith("\n") else text + "\n")
     return 0

@@ -103,7 +103,7 @@ def strategy_json(strategy, game) -> str:
 
 def _load(path):
     from specc.diagnostics import SpeccError
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
 
     t = time.process_time()
     warnings: list = []

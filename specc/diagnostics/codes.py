@@ -14,8 +14,6 @@ tables other stages keep next to their code (``specc.slugs._common.CODES_HELP``,
 
 from __future__ import annotations
 
-import importlib
-
 # code -> (title, long help)
 CODES: dict[str, tuple[str, str]] = {
     "E0001": (
@@ -447,23 +445,13 @@ Each setting appears once per block (except `forbidden`, `rect` and `cells`, whi
 
 
 def _other_tables():
-    """Help tables kept by other stages next to their codes (code -> text)."""
-    for mod, attr in (
-        ("specc.slugs._common", "CODES_HELP"),
-        ("specc.rom.limits", "CODES"),
-        ("specc.locomotion", "CODES"),
-        ("specc.domain.navigation", "CODES"),
-        ("specc.synth", "CODES"),
-        ("specc.emit", "CODES"),
-        ("specc.bitblast", "CODES"),
-        ("specc.diagnostics.stage_codes", "CODES"),
-    ):
-        try:
-            table = getattr(importlib.import_module(mod), attr, None)
-        except Exception:  # noqa: BLE001 - a broken stage must not break `explain`
-            continue
-        if isinstance(table, dict):
-            yield table
+    """Help tables kept by other stages next to their codes (code -> text or (title, text))."""
+    from specc.diagnostics.stage_codes import CODES as stage_codes
+    from specc.locomotion.codes import CODES as locomotion_codes
+    from specc.rom.limits import CODES as rom_codes
+    from specc.slugs._common import CODES_HELP as slugs_codes
+
+    return (slugs_codes, rom_codes, locomotion_codes, stage_codes)
 
 
 def lookup(code: str) -> tuple[str, str] | None:

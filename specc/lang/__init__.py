@@ -1,38 +1,19 @@
-"""The .spec language front end: grammar (``spec.lark``), parser, AST with spans, checks and
-lowering to the GR(1) IR. Syntax reference: ``specc/lang/REFERENCE.md``.
+"""The .spec language: parse, check and lower plain GR(1). Syntax: ``specc/lang/REFERENCE.md``.
 
-Public interface (``specc/CONTRACTS.md``)::
+- ``spec.lark``, ``parser``, ``ast``: the grammar, the parser (diagnostics with spans), the AST.
+- ``files``: a root file and its imports, each read and parsed once, inlined in order.
+- ``declarations``: the declarations pass (constants, variables, definitions).
+- ``checker`` (with ``values``): the expression checker, which lowers to the IR.
+- ``clauses``: the clauses pass, into the six GR(1) sections.
+- ``domain``: the domain blocks (map, regions, obstacles, sensor, task, robot) to a checked
+  ``specc.domain.model.DomainSpec``.
+- ``unit``: ``Unit``, one root file through those passes.
 
-    load_games(path, warnings=None) -> list[Game]  # SpeccError(diagnostics, exit_code=1) on
-                                                   # errors; warnings appended to the list
-    check_files(paths) -> list[Diagnostic]
-    parse_domain(path) -> DomainSpec
+The language calls no domain stage; ``specc.pipeline`` runs the stages and offers
+``load_games``, ``check_files`` and ``parse_domain``.
 """
 
-from __future__ import annotations
+from specc.lang.parser import parse_text
+from specc.lang.unit import Unit
 
-__all__ = ["load_games", "check_files", "parse_domain", "parse_text"]
-
-
-def parse_text(text: str, path: str = "<input>"):
-    from specc.lang.parser import parse_text as _p
-
-    return _p(text, path)
-
-
-def load_games(path: str, warnings: list | None = None):
-    from specc.lang.compile import load_games as _l
-
-    return _l(path, warnings)
-
-
-def check_files(paths):
-    from specc.lang.compile import check_files as _c
-
-    return _c(paths)
-
-
-def parse_domain(path: str):
-    from specc.lang.compile import parse_domain as _d
-
-    return _d(path)
+__all__ = ["Unit", "parse_text"]

@@ -1,66 +1,19 @@
 """specc.locomotion: the action-planner games (Sec. VI-B, VI-C of the paper).
 
-``action_games(domain, name) -> list[Game]`` (called by the language front end for specs with a
-locomotion block) and ``explain(path) -> str`` (``specc rom explain FILE``). See
+``action_games(domain, name) -> list[Game]`` (called by ``specc.pipeline`` for specs with a
+robot block) and ``explain(domain, name) -> str`` (``specc rom explain FILE``); both take the
+checked ``DomainSpec``. Diagnostic codes: ``specc.locomotion.codes``. See
 ``specc.locomotion.discrete`` (abstraction), ``.game`` (GR(1) encoding), ``.compose``
 (composition with the navigation game) and ``.explicit`` (an explicit model of the same game
 for tests and random plays).
 """
 
-from __future__ import annotations
-
+from specc.locomotion.codes import CODES
 from specc.locomotion.compose import action_games, game_keys
 from specc.locomotion.discrete import TURNS, FineModel
 from specc.locomotion.explain import explain
 from specc.locomotion.game import action_game
 from specc.locomotion.model import build_model, rom_analysis
-
-CODES = {  # code -> (title, long help), shown by `specc explain CODE`
-    "L0101": (
-        "too few fine cells",
-        """\
-The robot block's fine_cells (fine grid cells per coarse cell side) must be at least 2.""",
-    ),
-    "L0102": (
-        "no step lengths",
-        """\
-The robot block needs at least one step length (metres).""",
-    ),
-    "L0103": (
-        "heading changes do not divide 90 degrees",
-        """\
-The action games rotate between the four entry sides exactly, so the granularity of the
-admissible heading changes (their gcd) must divide 90 degrees, e.g. 22.5 (16 headings) or 18
-(20).""",
-    ),
-    "L0104": (
-        "step heights without flat ground",
-        """\
-step_heights must include 0: every coarse move on flat ground uses it.""",
-    ),
-    "L0105": (
-        "b_safety leaves no room in a coarse cell",
-        """\
-No fine cell of a coarse cell is b_safety from both side neighbours, so the waypoint has nowhere
-to walk. Use larger cells (the map's cell_size), or a smaller b_safety.""",
-    ),
-    "L0106": (
-        "no common entry state",
-        """\
-The action games are composed: the state in which one coarse move ends must be a start of every
-next one (the entry contract, a greatest fixpoint over the entry band). None survives: some move
-cannot be completed safely from any entry. Use larger cells, a smaller b_safety, shorter steps,
-or more fine cells (a fine cell is also the size of a perturbation).""",
-    ),
-    "L0107": (
-        "the robot cannot turn back within a cell",
-        """\
-The navigation game may ask the robot to leave a cell through the side it came in (it has no
-rule against reversing). That needs a 180-degree turn between the b_safety bands, with every
-perturbation; no entry state allows it together with the other moves. Use larger cells, more
-fine cells, a smaller b_safety or shorter steps.""",
-    ),
-}
 
 __all__ = [
     "CODES",

@@ -1,5 +1,7 @@
 """``specc rom explain FILE``: every action the ROM constraints rule out for a spec, and why.
 
+Takes the checked domain description (``DomainSpec``, from ``specc.pipeline.parse_domain``).
+
 The text is deterministic (no timestamps, no absolute paths: the file is named as given). It
 lists the model's derived limits, then every ruled-out action with the theorem that decides it,
 then the fine abstraction the action games use. An infeasible model is explained, not rejected
@@ -8,17 +10,13 @@ then the fine abstraction the action games use. An infeasible model is explained
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from specc.diagnostics import SpeccError
+from specc.domain.model import DomainSpec
 
 
-def explain(path: str) -> str:
-    from specc.lang import parse_domain
-
-    domain = parse_domain(path)
+def explain(domain: DomainSpec, name: str) -> str:
+    """The explanation of ``domain``'s robot block; ``name`` names the spec (its file name)."""
     loco = domain.locomotion
-    name = Path(path).name
     if loco is None:
         return f"{name}: no robot/locomotion block: no locomotion constraints apply.\n"
     return explain_model(loco, domain.map.cell_size if domain.map is not None else None, name)

@@ -349,7 +349,7 @@ def diff_files(
     backend: str = "cudd",
     check_strategy: bool = True,
 ) -> SpecDiff:
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
 
     old_games = {g.name: g for g in load_games(old_path)}
     new_games = {g.name: g for g in load_games(new_path)}

@@ -7,6 +7,7 @@ import pytest
 
 from specc.domain.navigation import layout, navigation_game
 from specc.domain.scenarios import SCENARIOS
+from specc.pipeline import load_games, parse_domain
 
 ROOT = Path(__file__).resolve().parents[3]
 SPECS = sorted((ROOT / "specs").glob("nav_*.spec"))
@@ -41,11 +42,7 @@ def test_every_scenario_has_a_spec():
 
 @pytest.mark.parametrize("path", SPECS, ids=[p.stem for p in SPECS])
 def test_spec_matches_python_scenario(path):
-    lang = pytest.importorskip("specc.lang")
-    try:
-        dom = lang.parse_domain(str(path))
-    except (ImportError, ModuleNotFoundError) as e:  # front end not there yet
-        pytest.skip(f"specc.lang.parse_domain unavailable: {e}")
+    dom = parse_domain(str(path))
     a, b = _summary(dom), _summary(SCENARIOS[path.stem]())
     for k in a:
         if k == "regions" and a["belief"] == "none":
@@ -56,12 +53,8 @@ def test_spec_matches_python_scenario(path):
 
 
 def test_load_games_uses_the_navigation_stage():
-    lang = pytest.importorskip("specc.lang")
     path = ROOT / "specs" / "nav_pick_place.spec"
-    try:
-        games = lang.load_games(str(path))
-    except (ImportError, ModuleNotFoundError) as e:
-        pytest.skip(f"specc.lang.load_games unavailable: {e}")
+    games = load_games(str(path))
     nav = [g for g in games if g.meta.get("generator") == "specc.domain.navigation"]
     assert len(nav) == 1 and nav[0].name == "nav_pick_place"
     ref = navigation_game(SCENARIOS["nav_pick_place"](), "nav_pick_place")

@@ -48,14 +48,8 @@ UNREAL = CORRIDOR.replace("blocked -> ! blocked'", "")
 
 @pytest.fixture()
 def specs(tmp_path):
-    try:
-        from specc.frontend import load_games
-
-        p = tmp_path / "corridor.structuredslugs"
-        p.write_text(CORRIDOR)
-        load_games(str(p))
-    except ImportError as e:
-        pytest.skip(f"front end not available yet: {e}")
+    p = tmp_path / "corridor.structuredslugs"
+    p.write_text(CORRIDOR)
     u = tmp_path / "blocked.structuredslugs"
     u.write_text(UNREAL)
     return p, u

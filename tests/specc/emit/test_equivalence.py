@@ -13,8 +13,8 @@ import pytest
 
 from runtime.strategy import AssumptionViolation, InputDomainError, load
 from specc.emit import emit_file, write_artifacts
-from specc.frontend import load_games
 from specc.ir import InitMode
+from specc.pipeline import load_games
 from specc.synth import SynthOptions, solve
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # tests/ (for oracles)

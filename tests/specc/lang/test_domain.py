@@ -5,7 +5,8 @@ import pytest
 
 from specc.diagnostics import SpeccError
 from specc.domain import model as M
-from specc.lang import check_files, parse_domain
+from specc.domain import navigation
+from specc.pipeline import check_files, parse_domain
 
 SPEC = """
 const R = 2;
@@ -116,8 +117,7 @@ task { visit A, B; belief none; }
 
 
 def test_user_clauses_see_the_navigation_variables(tmp_path):
-    pytest.importorskip("specc.domain.navigation")
-    from specc.lang import load_games
+    from specc.pipeline import load_games
 
     p = tmp_path / "n.spec"
     p.write_text(SMALL)
@@ -132,7 +132,6 @@ def test_user_clauses_see_the_navigation_variables(tmp_path):
 
 
 def test_a_user_variable_may_not_shadow_a_navigation_variable(tmp_path):
-    pytest.importorskip("specc.domain.navigation")
     p = tmp_path / "n.spec"
     p.write_text(SMALL + "sys robot: bool;\nguarantee always robot;\n")
     codes = [d.code for d in check_files([str(p)])]
@@ -140,7 +139,6 @@ def test_a_user_variable_may_not_shadow_a_navigation_variable(tmp_path):
 
 
 def test_domain_stage_errors_get_a_location(tmp_path):
-    pytest.importorskip("specc.domain.navigation")
     p = tmp_path / "n.spec"
     p.write_text(SMALL + "obstacle bob { start (0, 3); }\n")  # obstacles need a sensor
     diags = check_files([str(p)])
@@ -148,19 +146,17 @@ def test_domain_stage_errors_get_a_location(tmp_path):
 
 
 def test_a_crashing_navigation_stage_is_a_warning_in_check(tmp_path, monkeypatch):
-    nav = pytest.importorskip("specc.domain.navigation")
-
     def boom(domain, name):
         raise ZeroDivisionError("division by zero")
 
-    monkeypatch.setattr(nav, "navigation_game", boom)
-    monkeypatch.delattr(nav, "navigation_variables", raising=False)
+    monkeypatch.setattr(navigation, "navigation_game", boom)
+    monkeypatch.setattr(navigation, "navigation_variables", boom)
     p = tmp_path / "crash.spec"
     p.write_text(SMALL.replace('"A..."', '"A.#."'))
     diags = check_files([str(p)])
     assert [d.code for d in diags] == ["W1501"]
     assert "ZeroDivisionError" in diags[0].message and diags[0].span.line == 2
-    from specc.lang import load_games
+    from specc.pipeline import load_games
 
     with pytest.raises(ZeroDivisionError):
         load_games(str(p))

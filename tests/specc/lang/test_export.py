@@ -21,7 +21,7 @@ from specc.cli import main  # noqa: E402
 from specc.ir import Clause, Game, Variable  # noqa: E402
 from specc.ir import expr as X  # noqa: E402
 from specc.ir.types import BoolType, EnumType, IntType, Owner  # noqa: E402
-from specc.lang import load_games  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 
 
 def _param(p):

@@ -21,7 +21,7 @@ from oracles.randgames import random_game  # noqa: E402
 from specc.diagnostics import SpeccError  # noqa: E402
 from specc.ir import expr as X  # noqa: E402
 from specc.ir.types import BoolType, EnumType  # noqa: E402
-from specc.lang import load_games  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 
 KW = {
     "env_init": "assume initially",

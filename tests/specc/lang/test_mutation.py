@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from shipped import ROOT, shipped_specs  # noqa: E402
 
 from specc.cli import main  # noqa: E402
-from specc.lang import compile as compile_mod  # noqa: E402
+from specc.lang import files as files_mod  # noqa: E402
 
 SPECS = shipped_specs()
 TOKEN = re.compile(
@@ -136,14 +136,14 @@ def test_check_never_crashes_on_mutants(tree, monkeypatch, which, muts):
     # The mutant is served in memory by the front end's file reader (a shared machine's disk
     # is slow); everything else is the real `specc check` on the copied tree.
     current = {"text": original}
-    real_read = compile_mod._read
+    real_read = files_mod._read
 
     def read(path):
         if os.path.normpath(path) == os.path.normpath(rel):
             return current["text"]
         return real_read(path)
 
-    monkeypatch.setattr(compile_mod, "_read", read)
+    monkeypatch.setattr(files_mod, "_read", read)
     for kind, a, b, c, times in muts:
         text = original
         for t in range(times):  # 1-3 stacked mutations per mutant

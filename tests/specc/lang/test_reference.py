@@ -4,7 +4,7 @@ that checks without errors, and each block parses into the model."""
 import re
 from pathlib import Path
 
-from specc.lang import check_files, parse_domain
+from specc.pipeline import check_files, parse_domain
 
 REF = Path(__file__).resolve().parents[3] / "specc" / "lang" / "REFERENCE.md"
 

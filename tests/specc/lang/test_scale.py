@@ -10,7 +10,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from gen import big_spec, deep_nesting, wide_conjunction  # noqa: E402
 
 from specc.ir import expr as X  # noqa: E402
-from specc.lang import check_files, load_games  # noqa: E402
+from specc.pipeline import check_files, load_games  # noqa: E402
 
 
 def _load(tmp_path, name, text):

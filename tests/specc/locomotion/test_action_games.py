@@ -8,7 +8,7 @@ from specc.diagnostics import SpeccError
 
 
 def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
-    from specc.lang import load_games
+    from specc.pipeline import load_games
 
     p = tmp_path / "walker.spec"
     p.write_text("spec walker;\nrobot { fine_cells 13; }\n")

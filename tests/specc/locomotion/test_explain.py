@@ -4,10 +4,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from specc.locomotion import explain
+from specc.locomotion import explain as explain_domain
+from specc.pipeline import parse_domain
 
 ROOT = Path(__file__).resolve().parents[3]
 PAPER = ROOT / "specs" / "action_paper.spec"
+
+
+def explain(path: str) -> str:
+    return explain_domain(parse_domain(path), Path(path).name)
 
 
 def test_explain_paper_spec():

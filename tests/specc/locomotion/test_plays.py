@@ -20,11 +20,10 @@ import random
 import pytest
 from loco_oracles import EXIT, SIDE, clearance, coarse_of, step_cells
 
+from specc import synth  # noqa: E402
 from specc.locomotion.discrete import LAT, TND
 from specc.locomotion.explicit import ExplicitGame
 from specc.locomotion.game import action_game
-
-synth = pytest.importorskip("specc.synth")
 
 
 def solve_symbolic(game):

@@ -50,7 +50,7 @@ def test_paper_choice_22_5_degrees_gives_16_headings_and_4_steps(paper_model_raw
 
 
 def test_hardware_choice_18_degrees_gives_20_headings_and_5_steps():
-    from specc.lang import parse_domain
+    from specc.pipeline import parse_domain
 
     d = parse_domain(str(ROOT / "specs" / "action_hardware.spec"))
     m = build_model(d.locomotion)

@@ -9,11 +9,8 @@ copies) was 100x larger than the strategy itself (1.37M against 10.9k nodes) and
 
 from __future__ import annotations
 
-import pytest
-
+from specc import synth
 from specc.locomotion.game import action_game
-
-synth = pytest.importorskip("specc.synth")
 
 
 def test_strategy_depends_on_the_current_state_only_through_the_goal(small_model):

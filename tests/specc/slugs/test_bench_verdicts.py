@@ -84,8 +84,8 @@ def test_verdict_matches_slugs(spec):
     if want == "REALIZABLE":  # SLUGS' explicit strategy size, when it printed one
         small = small and spec.get("slugs_explicit_nodes", 10**9) <= MAX_NODES
     if small:
-        from specc.frontend import load_games
         from specc.ir import InitMode
+        from specc.pipeline import load_games
         from specc.synth import SynthOptions, solve
 
         (game,) = load_games(str(path))

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from specc.frontend import load_games
 from specc.ir import InitMode
+from specc.pipeline import load_games
 from specc.synth import SynthOptions, solve
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))

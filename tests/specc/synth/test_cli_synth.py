@@ -79,11 +79,6 @@ def test_explicit_strategy_json_is_deterministic(tmp_path, capsys):
 
 
 def test_slugs_json_output(tmp_path, capsys):
-    pytest.importorskip("specc.slugs")
-    from specc import slugs
-
-    if not hasattr(slugs, "strategy_to_slugs_json"):
-        pytest.skip("specc.slugs.strategy_to_slugs_json not available yet")
     f = write(tmp_path, REAL)
     o = tmp_path / "s.json"
     assert main(["synth", f, "-o", str(o), "--robotics-init"]) == 0

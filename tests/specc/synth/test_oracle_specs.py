@@ -25,13 +25,10 @@ PARAMS = [
 
 @pytest.mark.parametrize("path", PARAMS)
 def test_small_shipped_games(path):
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
     from specc.synth import SynthOptions, solve
 
-    try:
-        games = load_games(str(path))
-    except ImportError as e:  # a stage that is not built yet
-        pytest.skip(f"cannot load {path.name}: {e}")
+    games = load_games(str(path))
     small = [g for g in games if math.prod(len(v.domain) for v in g.variables) <= MAX_STATES]
     if not small:
         pytest.skip(f"every game of {path.name} has more than {MAX_STATES} states")

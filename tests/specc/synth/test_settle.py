@@ -5,7 +5,7 @@ the live nodes grow past ``regrow`` times their number at freezing."""
 import sys
 from pathlib import Path
 
-from specc.frontend import load_games
+from specc.pipeline import load_games
 from specc.synth import SynthOptions, solve
 from specc.synth.limits import Settle
 

@@ -1,138 +1,44 @@
-"""Checks and lowering: .spec files (with imports) to diagnostics, a ``DomainSpec`` and GR(1)
-games (``specc.ir.Game``).
+"""The expression checker: types, scopes and modes of ``.spec`` expressions, lowered to the IR.
 
-Every expression pass is iterative: ``_Checker.run`` drives generator frames on an explicit stack
+Every expression pass is iterative: ``Checker.run`` drives generator frames on an explicit stack
 (a frame yields the sub-expressions it needs), so a formula with 100,000 conjuncts or a deep
 chain of operators never meets Python's recursion limit.
 
 Definitions are macros with call-by-name parameters: an argument is evaluated where the
 parameter is used, in the mode of that use (so ``next(adjacent(a, b))`` primes the arguments).
-Quantifiers are expanded. Constant sub-formulas are folded.
+Quantifiers are expanded. Constant sub-formulas are folded (``specc.lang.values``).
 """
 
 from __future__ import annotations
 
 import difflib
-import importlib
 import os
-from pathlib import Path
 
-from specc.diagnostics import Diagnostic, Severity, Span, SpeccError
-from specc.domain import model as M
+from specc.diagnostics import Diagnostic, Severity, Span
 from specc.ir import expr as X
-from specc.ir.game import Clause, Game
-from specc.ir.types import BoolType, EnumType, IntType, Owner, Variable
+from specc.ir.types import BoolType, EnumType, IntType, Owner
 from specc.lang import ast as A
-from specc.lang.parser import parse_text
+from specc.lang.values import (
+    CMP,
+    ERR,
+    QUANT_LIMIT,
+    STEP_LIMIT,
+    V,
+    const_bool,
+    const_int,
+    mk_iff,
+    mk_impl,
+    mk_nary,
+    mk_not,
+    tname,
+)
 
 WARN = Severity.WARNING
 
 
-# ----------------------------------------------------------------------------- values
+class Var:
+    """A variable in scope: declared in a file, or added by a domain stage (``nav``)."""
 
-QUANT_LIMIT = 1_000_000  # copies of a quantifier body (nested quantifiers multiply)
-STEP_LIMIT = 50_000_000  # evaluation steps of one formula
-
-
-class V:
-    """The value of a checked expression: its type, its IR (None for unresolved enum literals),
-    its constant value (or None) and, for integers, the interval of its values."""
-
-    __slots__ = ("t", "ir", "c", "lo", "hi", "et", "name", "bound", "sp")
-
-    def __init__(self, t, ir=None, c=None, lo=0, hi=0, et=None, name="", bound=False, sp=None):
-        self.t = t  # bool | int | enum | lit | err
-        self.ir = ir
-        self.c = c
-        self.lo = lo
-        self.hi = hi
-        self.et = et
-        self.name = name
-        self.bound = bound  # constant that came from a quantifier (no range warnings)
-        self.sp = sp
-
-
-ERR = V("err")
-
-
-def _const_bool(b: bool) -> V:
-    return V("bool", X.TRUE if b else X.FALSE, c=bool(b))
-
-
-def _const_int(i: int, bound=False) -> V:
-    return V("int", X.Const(int(i)), c=int(i), lo=int(i), hi=int(i), bound=bound)
-
-
-def _tname(v: V) -> str:
-    if v.t == "int":
-        return "an integer"
-    if v.t == "bool":
-        return "a Boolean"
-    if v.t == "enum":
-        return f"an enum value of {v.et}"
-    if v.t == "lit":
-        return f"the enum value `{v.name}`"
-    return "an invalid value"
-
-
-# ----------------------------------------------------------------------------- IR builders with folding
-
-
-def mk_not(a: V) -> V:
-    if a.c is not None:
-        return _const_bool(not a.c)
-    if isinstance(a.ir, X.Not):
-        return V("bool", a.ir.arg)
-    return V("bool", X.Not(a.ir))
-
-
-def mk_nary(kind: str, vals: list) -> V:
-    is_and = kind == "and"
-    args = []
-    for v in vals:
-        if v.c is not None:
-            if bool(v.c) != is_and:  # False in and, True in or
-                return _const_bool(not is_and)
-            continue
-        args.append(v.ir)
-    if not args:
-        return _const_bool(is_and)
-    if len(args) == 1:
-        return V("bool", args[0])
-    return V("bool", X.And(tuple(args)) if is_and else X.Or(tuple(args)))
-
-
-def mk_impl(a: V, b: V) -> V:
-    if a.c is not None:
-        return b if a.c else _const_bool(True)
-    if b.c is not None:
-        return _const_bool(True) if b.c else mk_not(a)
-    return V("bool", X.Implies(a.ir, b.ir))
-
-
-def mk_iff(a: V, b: V, neg=False) -> V:
-    if a.c is not None and b.c is not None:
-        return _const_bool((bool(a.c) == bool(b.c)) != neg)
-    for p, q in ((a, b), (b, a)):
-        if p.c is not None:
-            return q if bool(p.c) != neg else mk_not(q)
-    return V("bool", X.Xor(a.ir, b.ir) if neg else X.Iff(a.ir, b.ir))
-
-
-_CMP = {
-    "==": lambda x, y: x == y,
-    "!=": lambda x, y: x != y,
-    "<": lambda x, y: x < y,
-    "<=": lambda x, y: x <= y,
-    ">": lambda x, y: x > y,
-    ">=": lambda x, y: x >= y,
-}
-
-
-# ----------------------------------------------------------------------------- the checker
-
-
-class _Var:
     __slots__ = ("name", "owner", "type", "sp", "file", "used", "nav")
 
     def __init__(self, name, owner, type_, sp, file, nav=False):
@@ -145,12 +51,14 @@ class _Var:
         self.nav = nav
 
 
-class _Checker:
+class Checker:
+    """The state of one root file's checks: scopes, diagnostics, the expression evaluator."""
+
     def __init__(self):
         self.diags: list[Diagnostic] = []
         self.files: list[A.SourceFile] = []
         self.consts: dict = {}  # name -> (V, sp, file)
-        self.vars: dict = {}  # name -> _Var
+        self.vars: dict = {}  # name -> Var
         self.defines: dict = {}  # name -> (A.Define, file)
         self.enum_lits: dict = {}  # value name -> [EnumType, ...]
         self.declared: dict = {}  # name -> (kind, Span)
@@ -168,6 +76,9 @@ class _Checker:
         self.steps = 0  # evaluation steps of the current clause (expansion budget)
 
     # --- diagnostics
+    def has_errors(self) -> bool:
+        return any(d.severity is Severity.ERROR for d in self.diags)
+
     def span(self, sp, file=None) -> Span | None:
         f = file or self.file
         if sp is None or f is None:
@@ -263,9 +174,9 @@ class _Checker:
     def ev(self, n: A.Ex, env: dict, primed: bool, hint):
         k = n.k
         if k == "num":
-            return _const_int(n.v)
+            return const_int(n.v)
         if k == "bool":
-            return _const_bool(n.v)
+            return const_bool(n.v)
         if k == "name":
             return (yield from self.ev_name(n, env, primed, hint))
         if k == "and" or k == "or":
@@ -300,7 +211,7 @@ class _Checker:
             if not self.want_int(v, n.a[0], "`-`"):
                 return ERR
             if v.c is not None:
-                return _const_int(-v.c, v.bound)
+                return const_int(-v.c, v.bound)
             return V("int", X.Arith("-", X.Const(0), v.ir), lo=-v.hi, hi=-v.lo)
         if k == "prime" or k == "next":
             if self.ctx == "const":
@@ -406,7 +317,7 @@ class _Checker:
             return False
         self.err(
             "E1301",
-            f"{op} needs a Boolean operand, found {_tname(v)}",
+            f"{op} needs a Boolean operand, found {tname(v)}",
             n.sp,
             help="compare integers and enums to get a Boolean, e.g. `pos == 3` or `mode != stop`",
         )
@@ -422,7 +333,7 @@ class _Checker:
             return False
         self.err(
             "E1301",
-            f"{op} needs an integer operand, found {_tname(v)}",
+            f"{op} needs an integer operand, found {tname(v)}",
             n.sp,
             help="arithmetic works on integer variables (`sys pos: 0..9;`) and constants",
         )
@@ -538,7 +449,7 @@ class _Checker:
         )
         return ERR
 
-    def check_use(self, var: _Var, primed: bool, sp):
+    def check_use(self, var: Var, primed: bool, sp):
         sec = self.section
         if sec == "env_init" and var.owner is Owner.SYS:
             self.err(
@@ -626,14 +537,14 @@ class _Checker:
         if a.t == "lit" or b.t == "lit":
             if a.t == "lit" and b.t == "lit":
                 if a.name == b.name and op in ("==", "!="):
-                    return _const_bool(op == "==")
+                    return const_bool(op == "==")
                 self.lit_unresolved(a, n.a[0])
                 return ERR
             other = b if a.t == "lit" else a
             lit = a if a.t == "lit" else b
             self.err(
                 "E1302",
-                f"cannot compare {_tname(other)} with the enum value `{lit.name}`",
+                f"cannot compare {tname(other)} with the enum value `{lit.name}`",
                 n.sp,
                 help="enum values compare only with variables of their own enum type",
             )
@@ -641,7 +552,7 @@ class _Checker:
         if a.t != b.t or (a.t == "enum" and a.et != b.et):
             self.err(
                 "E1302",
-                f"cannot compare {_tname(a)} with {_tname(b)}",
+                f"cannot compare {tname(a)} with {tname(b)}",
                 n.sp,
                 help="both sides of a comparison need the same type (Booleans with "
                 "Booleans, integers with integers, values of one enum)",
@@ -667,7 +578,7 @@ class _Checker:
             )
             return ERR
         if a.c is not None and b.c is not None:
-            return _const_bool(_CMP[op](a.c, b.c))
+            return const_bool(CMP[op](a.c, b.c))
         if a.t == "int":
             self.range_check(op, a, b, n)
         return V("bool", X.Cmp(op, a.ir, b.ir))
@@ -692,7 +603,7 @@ class _Checker:
                 o = op
                 if flip:
                     o = {"<": ">", "<=": ">=", ">": "<", ">=": "<="}[op]
-                f = _CMP[o]
+                f = CMP[o]
                 vals = (f(v.lo, k), f(v.hi, k))
                 if vals[0] == vals[1] and not (v.lo < k < v.hi):
                     self.warn(
@@ -722,7 +633,7 @@ class _Checker:
             bound = acc.bound or v.bound
             if acc.c is not None and v.c is not None:
                 r = acc.c + v.c if op == "+" else acc.c - v.c if op == "-" else acc.c * v.c
-                acc = _const_int(r, bound)
+                acc = const_int(r, bound)
                 continue
             if op == "+":
                 acc = V("int", X.Arith("+", acc.ir, v.ir), lo=acc.lo + v.lo, hi=acc.hi + v.hi)
@@ -740,7 +651,7 @@ class _Checker:
                     return ERR
                 k, e = (acc.c, v) if acc.c is not None else (v.c, acc)
                 if k == 0:
-                    acc = _const_int(0, bound)
+                    acc = const_int(0, bound)
                     continue
                 lo, hi = sorted((e.lo * k, e.hi * k))
                 acc = V("int", X.Arith("*", e.ir, X.Const(k)), lo=lo, hi=hi)
@@ -755,7 +666,7 @@ class _Checker:
         if t.t != e.t or (t.t == "enum" and t.et != e.et):
             self.err(
                 "E1302",
-                f"the branches of `if` differ: {_tname(t)} and {_tname(e)}",
+                f"the branches of `if` differ: {tname(t)} and {tname(e)}",
                 n.sp,
                 help="`then` and `else` must have the same type",
             )
@@ -797,7 +708,7 @@ class _Checker:
                     help="quantifiers are expanded; keep ranges below 100,000 values",
                 )
                 return ERR
-            values = [_const_int(i, True) for i in range(lo.c, hi.c + 1)]
+            values = [const_int(i, True) for i in range(lo.c, hi.c + 1)]
         else:
             for item in dom.a:
                 self.ctx = "const" if item.k != "name" else saved
@@ -851,597 +762,3 @@ class _Checker:
         return mk_nary("and" if q == "forall" else "or", parts)
 
     # ------------------------------------------------------------------ clauses
-    def peel(self, node: A.Ex, env):
-        """Temporal prefix of a clause body, looking through definitions: (ops, body, env)."""
-        ops = []
-        seen = 0
-        file = self.file
-        while True:
-            if node.k == "temporal":
-                ops.append((node.v, node.sp))
-                node = node.a[0]
-                continue
-            if node.k in ("name", "call") and seen < 64:
-                name = node.v if node.k == "name" else node.v[0]
-                if name not in env and name not in self.vars and name in self.defines:
-                    d, _f = self.defines[name]
-                    params = d.params or ()
-                    if d.body.k in ("temporal", "name", "call") and (
-                        (node.k == "name" and not params)
-                        or (node.k == "call" and len(params) == len(node.a))
-                    ):
-                        probe = d.body
-                        if probe.k == "temporal" or (probe.k in ("name", "call")):
-                            # only look through if a temporal operator is found inside
-                            inner_ops, _, _ = self._peek(probe)
-                            if inner_ops:
-                                args = node.a if node.k == "call" else ()
-                                env = {
-                                    p: ("arg", a, env, False, self.file)
-                                    for (p, _), a in zip(params, args)
-                                }
-                                node = d.body
-                                file = _f
-                                seen += 1
-                                continue
-            return ops, node, env, file
-
-    def _peek(self, node):
-        depth = 0
-        while depth < 64:
-            if node.k == "temporal":
-                return True, None, None
-            if node.k in ("name", "call"):
-                name = node.v if node.k == "name" else node.v[0]
-                d = self.defines.get(name)
-                if d is None:
-                    return False, None, None
-                node = d[0].body
-                depth += 1
-                continue
-            return False, None, None
-        return False, None, None
-
-    def clause(self, cl: A.ClauseDecl):
-        ops, body, env, bfile = self.peel(cl.body, {})
-        kinds = [o for o, _ in ops]
-        env_side = cl.kind == "assume"
-        where = ops[0][1] if ops else cl.body.sp
-        section = None
-        if kinds == ["initially"]:
-            section, ctx = ("env_init" if env_side else "sys_init"), "init"
-        elif kinds == ["always"]:
-            section, ctx = ("env_safety" if env_side else "sys_safety"), "safety"
-        elif kinds == ["always", "eventually"]:
-            section, ctx = ("env_liveness" if env_side else "sys_liveness"), "liveness"
-        elif not kinds:
-            self.err(
-                "E1406",
-                f"this {cl.kind} has no temporal keyword",
-                cl.body.sp,
-                help=f"write `{cl.kind} initially F;` (first state), `{cl.kind} always F;` "
-                f"(every step) or `{cl.kind} always eventually F;` (infinitely often)",
-            )
-        elif kinds == ["eventually"]:
-            self.err(
-                "E1404",
-                "`eventually F` on its own (reachability) is outside GR(1)",
-                where,
-                help="write `always eventually F` (F infinitely often, which implies "
-                "eventually F); to reach F once, add a flag: `sys done: bool; guarantee "
-                "initially !done; guarantee always done' <-> (done || F'); guarantee "
-                "always eventually done;`",
-            )
-        elif kinds[:2] == ["eventually", "always"]:
-            self.err(
-                "E1408",
-                "`eventually always F` (persistence) is outside GR(1)",
-                where,
-                help="GR(1) cannot say `from some point on, F forever`; use `always "
-                "eventually F` (infinitely often) or `always F` (from the start)",
-            )
-        elif kinds[0] == "initially":
-            self.err(
-                "E1405",
-                f"`initially` followed by `{kinds[1]}` is outside GR(1)",
-                ops[1][1],
-                help="`initially F` needs a formula F without temporal operators; make the "
-                "rest a separate `always` clause",
-            )
-        elif kinds[:2] == ["always", "always"]:
-            self.err(
-                "E1405",
-                "`always always` is redundant and not accepted",
-                ops[1][1],
-                help="write a single `always`",
-            )
-        elif kinds[:3] == ["always", "eventually", "eventually"]:
-            self.err(
-                "E1405",
-                "nested `eventually` is not accepted",
-                ops[2][1],
-                help="write `always eventually F`: `eventually eventually F` means `eventually F`",
-            )
-        elif kinds[:3] == ["always", "eventually", "always"]:
-            self.err(
-                "E1408",
-                "`always eventually always F` (persistence) is outside GR(1)",
-                ops[2][1],
-                help="use `always eventually F` or `always F`",
-            )
-        else:
-            self.err(
-                "E1405",
-                "this combination of temporal operators is outside GR(1)",
-                where,
-                help="use `initially F`, `always F` or `always eventually F`",
-            )
-        if section is None:
-            return None
-        self.section = section
-        self.ctx = ctx
-        cfile = self.file
-        self.file = bfile
-        try:
-            v = self.run(body, env)
-        finally:
-            self.ctx = "expr"
-            self.section = ""
-            self.file = cfile
-        if v.t == "err":
-            return None
-        if v.t != "bool":
-            if v.t == "lit":
-                self.lit_unresolved(v, body)
-            else:
-                self.err(
-                    "E1306",
-                    f"a clause must be a Boolean formula, found {_tname(v)}",
-                    body.sp,
-                    help="compare the value with something, e.g. `pos == 3`",
-                )
-            return None
-        label = (
-            f"{cl.kind} '{cl.label}'"
-            if cl.label
-            else f"{cl.kind} at {self.relpath(self.file.path)}:{cl.sp[0]}"
-        )
-        return section, Clause(v.ir, self.span(cl.sp), label)
-
-
-# ----------------------------------------------------------------------------- loading files
-
-
-def _read(path: str) -> str | None:
-    try:
-        with open(path, encoding="utf-8-sig") as f:  # a leading BOM is not part of the text
-            return f.read()
-    except (OSError, UnicodeDecodeError):
-        return None
-
-
-def _register(path, text):
-    try:
-        from specc.diagnostics.emit import register_source
-    except ImportError:
-        return
-    register_source(path, text)
-
-
-def _load_files(root: str, ck: _Checker):
-    """Parse ``root`` and its imports (each once); files in dependency order (imports first)."""
-    order: list[A.SourceFile] = []
-    done: dict[str, A.SourceFile] = {}
-    text = _read(root)
-    if text is None:
-        ck.diags.append(
-            Diagnostic(
-                "E0001",
-                f"cannot read {root}: "
-                + (
-                    "no such file" if not os.path.exists(root) else "not a readable UTF-8 text file"
-                ),
-                help="check the path; specc reads .spec, .structuredslugs and .slugsin files",
-            )
-        )
-        return order
-
-    seq: list = []  # (item, file) in inlined order: an import's items at the import
-
-    def visit(path: str, text: str, chain: list[str]):
-        _register(path, text)
-        src, diags = parse_text(text, path)
-        ck.diags.extend(diags)
-        done[os.path.normpath(path)] = src
-        for it in src.items:
-            if not isinstance(it, A.Import):
-                seq.append((it, src))
-                continue
-            target = os.path.normpath(os.path.join(os.path.dirname(path), it.path))
-            if target in chain:
-                cyc = " -> ".join(chain[chain.index(target) :] + [target])
-                ck.err(
-                    "E1208",
-                    f"import cycle: {cyc}",
-                    it.path_sp,
-                    file=src,
-                    help="a file may not import itself, directly or through other files; "
-                    "move the shared items into a library both import",
-                )
-                continue
-            if target in done:
-                continue
-            t2 = _read(target)
-            if t2 is None:
-                ck.err(
-                    "E1207",
-                    f'cannot import "{it.path}": {target} '
-                    + ("does not exist" if not os.path.exists(target) else "is not readable"),
-                    it.path_sp,
-                    file=src,
-                    help="import paths are relative to the importing file",
-                )
-                continue
-            if len(chain) > 200:
-                continue
-            visit(target, t2, chain + [target])
-        order.append(src)
-
-    visit(root, text, [os.path.normpath(root)])
-    ck.root = order[-1] if order else None
-    ck.seq = seq
-    return order
-
-
-def _analyse(path: str, with_games: bool, domain_only: bool = False):
-    """Run every check on one root file. Returns (checker, domain, game or None)."""
-    ck = _Checker()
-    ck.root_dir = os.path.dirname(path) or "."
-    files = _load_files(path, ck)
-    if not files:
-        return ck, None, None
-    ck.files = files
-    clauses = []
-    blocks = []
-    # pass 0: names declared anywhere (for "used before declared")
-    for it, f in ck.seq:
-        if isinstance(it, (A.ConstDecl, A.Define)):
-            ck.later.setdefault(it.name, Span(f.path, *it.name_sp))
-        elif isinstance(it, A.VarDecl):
-            for nm, sp in it.names:
-                ck.later.setdefault(nm, Span(f.path, *sp))
-    # pass 1: declarations, in order (an import's items where the import is)
-    for it, f in ck.seq:
-        ck.file = f
-        if isinstance(it, A.SpecDecl):
-            if f is ck.root:
-                if ck.spec_name:
-                    ck.err(
-                        "E1202", "the spec name is given twice", it.sp, help="keep one `spec NAME;`"
-                    )
-                ck.spec_name = it.name
-        elif isinstance(it, A.ConstDecl):
-            v = ck.const_value(it.expr, f"the value of `{it.name}`")
-            if ck.declare(it.name, "constant", it.name_sp):
-                if v is not None:
-                    ck.consts[it.name] = (
-                        V(v.t, v.ir, c=v.c, lo=v.lo, hi=v.hi, et=v.et),
-                        it.name_sp,
-                        f,
-                    )
-                else:
-                    ck.broken.add(it.name)
-            ck.later.pop(it.name, None)
-        elif isinstance(it, A.VarDecl):
-            _declare_vars(ck, it, f)
-        elif isinstance(it, A.Define):
-            if ck.declare(it.name, "definition", it.name_sp):
-                seen = set()
-                for p, psp in it.params or ():
-                    if p in seen:
-                        ck.err(
-                            "E1202",
-                            f"parameter `{p}` appears twice",
-                            psp,
-                            help="give each parameter its own name",
-                        )
-                    seen.add(p)
-                ck.defines[it.name] = (it, f)
-            ck.later.pop(it.name, None)
-        elif isinstance(it, A.ClauseDecl):
-            clauses.append((it, f))
-        elif isinstance(it, A.Block):
-            blocks.append((it, f))
-    # domain blocks
-    domain = _domain(ck, blocks)
-    if domain_only:
-        return ck, domain, None
-    # variables the domain stages add
-    name = ck.spec_name or Path(path).stem
-    nav_game = None
-    if domain is not None and domain.map is not None and not _has_errors(ck):
-        nav_game = _navigation(ck, domain, name, with_games)
-    # pass 2: clauses
-    sections = {
-        s: []
-        for s in (
-            "env_init",
-            "sys_init",
-            "env_safety",
-            "sys_safety",
-            "env_liveness",
-            "sys_liveness",
-        )
-    }
-    labels = {}
-    for cl, f in clauses:
-        ck.file = f
-        if cl.label:
-            if cl.label in labels:
-                ck.err(
-                    "E1212",
-                    f"the label `{cl.label}` is used twice (first at {labels[cl.label]})",
-                    cl.label_sp,
-                    help="labels name clauses in reports and cores; make them unique",
-                )
-            else:
-                labels[cl.label] = ck.span(cl.label_sp)
-        r = ck.clause(cl)
-        if r is not None:
-            sections[r[0]].append(r[1])
-    # unused variables (only in a spec without errors: a broken clause uses nothing)
-    for v in ck.vars.values() if not _has_errors(ck) else ():
-        if not v.used and not v.nav:
-            ck.warn(
-                "W1201",
-                f"the variable `{v.name}` is never used",
-                v.sp,
-                file=v.file,
-                help="remove it, or use it in an assumption or guarantee (unused variables "
-                "still double the state space)",
-            )
-    if not with_games or _has_errors(ck):
-        return ck, domain, None
-    user_vars = tuple(
-        Variable(v.name, v.type, v.owner, Span(v.file.path, *v.sp))
-        for v in ck.vars.values()
-        if not v.nav
-    )
-    meta = {"source": Path(path).name}
-    if nav_game is not None:
-        g = nav_game
-        game = Game(
-            g.name,
-            tuple(g.variables) + user_vars,
-            **{s: tuple(getattr(g, s)) + tuple(sections[s]) for s in sections},
-            meta=dict(g.meta, **meta),
-        )
-    else:
-        game = Game(name, user_vars, **{s: tuple(sections[s]) for s in sections}, meta=meta)
-    return ck, domain, game
-
-
-def _has_errors(ck: _Checker) -> bool:
-    return any(d.severity is Severity.ERROR for d in ck.diags)
-
-
-def _declare_vars(ck: _Checker, it: A.VarDecl, f: A.SourceFile):
-    tn = it.type
-    owner = Owner.ENV if it.owner == "env" else Owner.SYS
-    typ = None
-    if tn.kind == "bool":
-        typ = BoolType()
-    elif tn.kind == "range":
-        lo = ck.const_value(tn.lo, "a range bound")
-        hi = ck.const_value(tn.hi, "a range bound")
-        if lo is not None and hi is not None:
-            if lo.t != "int" or hi.t != "int":
-                ck.err(
-                    "E1211",
-                    "range bounds must be integers",
-                    tn.sp,
-                    help="write e.g. `sys pos: 0..9;`",
-                )
-            elif lo.c > hi.c:
-                ck.err(
-                    "E1203",
-                    f"empty range {lo.c}..{hi.c}",
-                    tn.sp,
-                    help=f"the lower bound comes first: `{hi.c}..{lo.c}`",
-                )
-            else:
-                typ = IntType(lo.c, hi.c)
-    else:
-        vals = []
-        for vn, vsp in tn.values:
-            if vn in vals:
-                ck.err(
-                    "E1204",
-                    f"the enum value `{vn}` appears twice",
-                    vsp,
-                    help="list each value once",
-                )
-                continue
-            if vn in ck.vars or vn in ck.consts or vn in ck.defines:
-                ck.err(
-                    "E1202",
-                    f"the enum value `{vn}` has the name of a "
-                    f"{ck.declared[vn][0]} (at {ck.declared[vn][1]})",
-                    vsp,
-                    help="enum values and other names share one namespace; rename one",
-                )
-                continue
-            vals.append(vn)
-        if vals:
-            typ = EnumType(tuple(vals))
-    for nm, sp in it.names:
-        ck.later.pop(nm, None)
-        if nm in ck.enum_lits:
-            ck.err(
-                "E1202",
-                f"`{nm}` is already an enum value",
-                sp,
-                help="enum values and variables share one namespace; rename one",
-            )
-            continue
-        if not ck.declare(nm, "variable", sp):
-            continue
-        if typ is not None:
-            ck.vars[nm] = _Var(nm, owner, typ, sp, f)
-        else:
-            ck.broken.add(nm)  # its type has an error: uses are not errors of their own
-    if isinstance(typ, EnumType):
-        for vn in typ.values:
-            lst = ck.enum_lits.setdefault(vn, [])
-            if typ not in lst:
-                lst.append(typ)
-
-
-_NAV_VARS: dict = {}  # (repr(domain), name) -> navigation variables, for repeated checks
-
-
-def _navigation(ck: _Checker, domain, name, with_games):
-    """Add the navigation stage's variables to the scope; return its game when lowering."""
-    try:
-        nav = importlib.import_module("specc.domain.navigation")
-    except ModuleNotFoundError as e:
-        if e.name and e.name.startswith("specc.domain"):
-            return None
-        raise
-    key = (repr(domain), name)
-    try:
-        if not with_games and key in _NAV_VARS:
-            variables, game = _NAV_VARS[key], None
-        elif not with_games and hasattr(nav, "navigation_variables"):
-            variables = nav.navigation_variables(domain, name)
-            game = None
-        else:
-            game = nav.navigation_game(domain, name)
-            variables = game.variables
-    except SpeccError as e:
-        ck.diags.extend(_located(e.diagnostics, domain))
-        return None
-    except Exception as e:  # noqa: BLE001 - a bug in the domain stage, see below
-        if with_games:
-            raise  # compile/synth: an internal error (exit 2), as the CLI contract says
-        # check: say so, and go on checking the rest of the spec without the map's variables
-        m = domain.map.span
-        ck.diags.append(
-            Diagnostic(
-                "W1501",
-                f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
-                "its variables are not in scope",
-                Span(m.path, m.line, m.col, m.line, m.col + 3),
-                help="this is a bug in specc (specc.domain.navigation); please report it with this "
-                "spec",
-                severity=WARN,
-            )
-        )
-        return None
-    _NAV_VARS[key] = tuple(variables)
-    while len(_NAV_VARS) > 16:
-        _NAV_VARS.pop(next(iter(_NAV_VARS)))
-    for v in variables:
-        if v.name in ck.vars:
-            uv = ck.vars[v.name]
-            ck.err(
-                "E1202",
-                f"`{v.name}` is a variable of the navigation game (from the map); "
-                "choose another name",
-                uv.sp,
-                file=uv.file,
-                help="the map adds its own variables (robot cell, action, obstacles, "
-                "belief); see specc/lang/REFERENCE.md",
-            )
-            continue
-        ck.vars[v.name] = _Var(v.name, v.owner, v.type, None, None, nav=True)
-        ck.declared.setdefault(v.name, ("navigation variable", None))
-        if isinstance(v.type, EnumType):
-            for vn in v.type.values:
-                lst = ck.enum_lits.setdefault(vn, [])
-                if v.type not in lst:
-                    lst.append(v.type)
-    return game
-
-
-def _located(diags, domain):
-    """Give a domain stage's diagnostics without a location the map's (its `map` keyword):
-    every diagnostic line of `specc check` starts with path:line:col."""
-    import dataclasses
-
-    sp = domain.map.span if domain.map is not None else None
-    out = []
-    for d in diags:
-        if d.span is None and sp is not None:
-            d = dataclasses.replace(d, span=Span(sp.path, sp.line, sp.col, sp.line, sp.col + 3))
-        out.append(d)
-    return out
-
-
-def _domain(ck: _Checker, blocks):
-    from specc.lang.domain import build_domain
-
-    if not blocks:
-        return None
-    return build_domain(ck, blocks)
-
-
-# ----------------------------------------------------------------------------- public API
-
-
-def check_files(paths) -> list:
-    """All diagnostics (errors and warnings) for each file, in file order."""
-    out = []
-    for p in paths:
-        ck, _d, _g = _analyse(str(p), with_games=False)
-        out.extend(_dedupe(ck.diags))
-    return out
-
-
-def _dedupe(diags):
-    seen = set()
-    out = []
-    for d in diags:
-        key = (d.code, d.message, d.span)
-        if key in seen:
-            continue
-        seen.add(key)
-        out.append(d)
-    return out
-
-
-def load_games(path: str, warnings: list | None = None) -> list:
-    """The games of ``path``; its warnings are appended to ``warnings`` when given."""
-    ck, domain, game = _analyse(str(path), with_games=True)
-    diags = _dedupe(ck.diags)
-    errors = [d for d in diags if d.severity is Severity.ERROR]
-    if warnings is not None:
-        warnings.extend(d for d in diags if d.severity is not Severity.ERROR)
-    if errors or game is None:
-        raise SpeccError(errors or diags, exit_code=1)
-    games = [game]
-    if domain is not None and domain.locomotion is not None:
-        try:
-            loco = importlib.import_module("specc.locomotion")
-        except ModuleNotFoundError as e:
-            if not (e.name and e.name.startswith("specc.locomotion")):
-                raise
-            loco = None
-        fn = getattr(loco, "action_games", None) if loco is not None else None
-        if fn is None and loco is not None:
-            try:
-                fn = importlib.import_module("specc.locomotion.compose").action_games
-            except (ModuleNotFoundError, AttributeError):
-                fn = None
-        if fn is not None:
-            games.extend(fn(domain, game.name))
-    return games
-
-
-def parse_domain(path: str):
-    """The domain blocks of ``path`` (and its imports) as a ``DomainSpec``."""
-    ck, domain, _g = _analyse(str(path), with_games=False, domain_only=True)
-    errors = [d for d in _dedupe(ck.diags) if d.severity is Severity.ERROR]
-    if errors:
-        raise SpeccError(errors, exit_code=1)
-    return domain if domain is not None else M.DomainSpec()

@@ -1,0 +1,175 @@
+"""Source to games: the one place that runs the stages in order.
+
+For a ``.spec`` file: the language parses and checks it (``specc.lang.Unit``), giving the user's
+declarations and the checked domain description (``DomainSpec``); with a map, the navigation
+stage (``specc.domain.navigation``) adds its variables to the scope of the user's clauses and
+its game, into which the user's clauses are merged; with a robot block, the locomotion stage
+(``specc.locomotion``) adds the action-planner games. A spec without a map is one plain GR(1)
+game from the user's sections. ``.structuredslugs`` and ``.slugsin`` (and SLUGS' ``.txt``
+examples) are read by ``specc.slugs``. Game names: the spec's name (file stem by default) for the
+core/navigation game, ``<name>_action_<k>`` for the action games.
+
+Public interface (specc/CONTRACTS.md)::
+
+    load_games(path, warnings=None) -> list[Game]   # SpeccError(diagnostics) on errors;
+                                                    # a .spec's warnings appended to warnings
+    check_files(paths) -> list[Diagnostic]          # every diagnostic of .spec files
+    parse_domain(path) -> DomainSpec                # the domain blocks of a .spec file
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from specc.diagnostics import Diagnostic, Severity, Span, SpeccError
+from specc.domain import model as M
+from specc.domain import navigation
+from specc.ir import SECTIONS, Game
+from specc.lang import Unit
+from specc.locomotion import action_games
+from specc.slugs import read_slugsin, read_structuredslugs
+
+SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt")
+
+__all__ = ["SUFFIXES", "check_files", "load_games", "parse_domain"]
+
+
+def load_games(path: str, warnings: list | None = None) -> list[Game]:
+    """The games of ``path``; a ``.spec``'s warnings are appended to ``warnings`` when given
+    (the SLUGS formats have none)."""
+    p = Path(path)
+    if not p.is_file():
+        raise SpeccError(
+            Diagnostic(
+                "E0001",
+                f"cannot read {path}: no such file",
+                help="check the path; specc reads .spec, .structuredslugs and .slugsin files",
+            )
+        )
+    suffix = p.suffix.lower()
+    if suffix == ".spec":
+        return _spec_games(str(path), warnings)
+    if suffix in (".structuredslugs", ".structureslugs"):  # the latter: SLUGS' examples' typo
+        return [read_structuredslugs(path)]
+    if suffix in (".slugsin", ".txt"):
+        return [read_slugsin(path)]
+    raise SpeccError(
+        Diagnostic(
+            "E0002",
+            f"{path}: unknown input format {suffix or '(none)'}",
+            help="use a .spec, .structuredslugs or .slugsin file",
+        )
+    )
+
+
+def check_files(paths) -> list:
+    """All diagnostics (errors and warnings) of each ``.spec`` file, in file order."""
+    out = []
+    for p in paths:
+        unit, _game = _analyse(str(p), with_games=False)
+        out.extend(unit.diagnostics())
+    return out
+
+
+def parse_domain(path: str) -> M.DomainSpec:
+    """The domain blocks of ``path`` (and its imports) as a ``DomainSpec``."""
+    unit = Unit(str(path))
+    errors = unit.errors()
+    if errors:
+        raise SpeccError(errors, exit_code=1)
+    return unit.domain if unit.domain is not None else M.DomainSpec()
+
+
+def _spec_games(path: str, warnings: list | None) -> list[Game]:
+    unit, game = _analyse(path, with_games=True)
+    diags = unit.diagnostics()
+    errors = [d for d in diags if d.severity is Severity.ERROR]
+    if warnings is not None:
+        warnings.extend(d for d in diags if d.severity is not Severity.ERROR)
+    if errors or game is None:
+        raise SpeccError(errors or diags, exit_code=1)
+    games = [game]
+    if unit.domain is not None and unit.domain.locomotion is not None:
+        games.extend(action_games(unit.domain, game.name))
+    return games
+
+
+def _analyse(path: str, with_games: bool) -> tuple[Unit, Game | None]:
+    """Every check of one root file; its core (navigation) game when ``with_games`` and the
+    file has no errors."""
+    unit = Unit(path)
+    if not unit.loaded:
+        return unit, None
+    domain = unit.domain
+    nav_game = None
+    if domain is not None and domain.map is not None and not unit.has_errors():
+        nav_game = _navigation(unit, domain, with_games)
+    sections = unit.clauses()
+    if not with_games or unit.has_errors():
+        return unit, None
+    if nav_game is None:
+        return unit, unit.user_game()
+    g = nav_game
+    game = Game(
+        g.name,
+        tuple(g.variables) + unit.user_variables(),
+        **{s: tuple(getattr(g, s)) + tuple(sections[s]) for s in SECTIONS},
+        meta=dict(g.meta, source=Path(path).name),
+    )
+    return unit, game
+
+
+_NAV_VARS: dict = {}  # (repr(domain), name) -> navigation variables, for repeated checks
+
+
+def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | None:
+    """Put the navigation stage's variables in the unit's scope; its game when lowering."""
+    name = unit.name
+    key = (repr(domain), name)
+    try:
+        if with_games:
+            game = navigation.navigation_game(domain, name)
+            variables = game.variables
+        else:
+            game = None
+            variables = _NAV_VARS.get(key) or navigation.navigation_variables(domain, name)
+    except SpeccError as e:
+        unit.add_diagnostics(_located(e.diagnostics, domain))
+        return None
+    except Exception as e:  # noqa: BLE001 - a bug in the domain stage, see below
+        if with_games:
+            raise  # compile/synth: an internal error (exit 2), as the CLI contract says
+        # check: say so, and go on checking the rest of the spec without the map's variables
+        m = domain.map.span
+        unit.add_diagnostics(
+            [
+                Diagnostic(
+                    "W1501",
+                    f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
+                    "its variables are not in scope",
+                    Span(m.path, m.line, m.col, m.line, m.col + 3),
+                    help="this is a bug in specc (specc.domain.navigation); please report it "
+                    "with this spec",
+                    severity=Severity.WARNING,
+                )
+            ]
+        )
+        return None
+    _NAV_VARS[key] = tuple(variables)
+    while len(_NAV_VARS) > 16:
+        _NAV_VARS.pop(next(iter(_NAV_VARS)))
+    unit.add_variables(variables, "navigation")
+    return game
+
+
+def _located(diags, domain: M.DomainSpec) -> list:
+    """Give a domain stage's diagnostics without a location the map's (its `map` keyword):
+    every diagnostic line of `specc check` starts with path:line:col."""
+    sp = domain.map.span if domain.map is not None else None
+    out = []
+    for d in diags:
+        if d.span is None and sp is not None:
+            d = dataclasses.replace(d, span=Span(sp.path, sp.line, sp.col, sp.line, sp.col + 3))
+        out.append(d)
+    return out
