@@ -69,13 +69,16 @@ def _finite(**kw):
 
 
 def run(args) -> int:
+    from specc.diagnostics.rom import rom_errors_as_diagnostics
+
     cmd = getattr(args, "rom_cmd", None)
-    if cmd == "limits":
-        return _limits(args)
-    if cmd == "step":
-        return _step(args)
-    if cmd == "explain":
-        return _explain(args)
+    with rom_errors_as_diagnostics():
+        if cmd == "limits":
+            return _limits(args)
+        if cmd == "step":
+            return _step(args)
+        if cmd == "explain":
+            return _explain(args)
     print("usage: specc rom {limits,step,explain} ...", file=sys.stderr)
     return 2
 

@@ -1,8 +1,8 @@
 """Model-level limits derived from the theorems, for the compiler (action-planner game).
 
 Inputs are plain numbers or a :class:`specc.domain.model.Locomotion` (read by attribute, so this
-module does not import the domain package). Infeasible models raise ``SpeccError`` with a
-``Diagnostic`` naming the theorem and the numbers (codes ``R0101``-``R0106``).
+module does not import the domain package). Infeasible models raise ``RomError`` (``specc.rom.errors``)
+naming the theorem and the numbers (codes ``R0101``-``R0106``).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from specc.diagnostics import Diagnostic, SpeccError
+from specc.rom.errors import RomError
 from specc.rom.pendulum import G, omega_from_h, switch_state, turn_frame
 from specc.rom.theorems import corollary_bounds, theorem_iv2_bounds, turn_case
 
@@ -63,7 +63,7 @@ change.""",
 
 
 def _err(code, message, help_="", span=None):
-    return SpeccError(Diagnostic(code=code, message=message, span=span, help=help_))
+    return RomError(code, message, help_, span)
 
 
 def _omega(omega=None, h_apex=None, g=G):
@@ -300,7 +300,7 @@ def turning_library(model) -> list:
 def analyze(model) -> dict:
     """Everything the compiler needs from a locomotion model, as plain data (sorted, JSON-ready).
 
-    Raises ``SpeccError`` for infeasible models (see :func:`check_model`).
+    Raises ``RomError`` for infeasible models (see :func:`check_model`).
     """
     check_model(model)
     lim = max_heading_change(

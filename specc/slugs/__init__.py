@@ -22,8 +22,11 @@ Not supported (E0104/E0110 with the reason): ``[OUTPUT_S] [OUTPUT_F]`` (``--IROS
 strategy; its verdict is plain GR(1), which specc computes).
 """
 
+from specc.slugs.jsonout import strategy_to_slugs_json
 from specc.slugs.slugsin import parse_slugsin, read_slugsin
 from specc.slugs.structured import parse_structuredslugs, read_structuredslugs
+from specc.slugs.writer_slugsin import slugs_bit_names, write_slugsin
+from specc.slugs.writer_structured import write_structuredslugs
 
 __all__ = [
     "parse_slugsin",
@@ -35,19 +38,3 @@ __all__ = [
     "strategy_to_slugs_json",
     "slugs_bit_names",
 ]
-
-
-def __getattr__(name):  # writers are loaded lazily (keeps `specc check` start-up cheap)
-    if name in ("write_slugsin", "slugs_bit_names"):
-        from specc.slugs import writer_slugsin
-
-        return getattr(writer_slugsin, name)
-    if name == "write_structuredslugs":
-        from specc.slugs.writer_structured import write_structuredslugs
-
-        return write_structuredslugs
-    if name == "strategy_to_slugs_json":
-        from specc.slugs.jsonout import strategy_to_slugs_json
-
-        return strategy_to_slugs_json
-    raise AttributeError(name)

@@ -34,9 +34,10 @@ from dataclasses import dataclass, field
 
 from specc.bitblast import bits_cube
 from specc.diagnostics import Diagnostic, SpeccError
-from specc.ir import Clause, Game, InitMode, Variable
+from specc.ir import Clause, Game, InitMode
 from specc.ir.printer import to_text
-from specc.ir.types import BoolType, EnumType
+from specc.verify.strategy_check import check_strategy_against
+from specc.verify.values import render_value, value_labels, value_map
 
 EXAMPLES = 3
 
@@ -124,38 +125,6 @@ def _clause_row(section: str, text: str, c: Clause) -> dict:
         "label": c.label,
         "where": str(c.span) if c.span else "",
     }
-
-
-# ---- value mapping between versions ----------------------------------------------------------
-def _labels(game: Game, v: Variable) -> list[str] | None:
-    labels = game.meta.get("value_labels", {}).get(v.name)
-    if labels is not None:
-        return [str(x) for x in labels]
-    if isinstance(v.type, EnumType):
-        return list(v.type.values)
-    return None
-
-
-def value_map(old: Game, new: Game, name: str) -> dict[int, int]:
-    """Old value -> new value of variable ``name``: by label where both versions label it,
-    by integer value otherwise; values with no counterpart are left out."""
-    ov, nv = old.variable(name), new.variable(name)
-    lo, ln = _labels(old, ov), _labels(new, nv)
-    if lo is not None and ln is not None:
-        where = {lab: i for i, lab in enumerate(ln)}
-        nd = list(nv.domain)
-        return {x: nd[where[lab]] for x, lab in zip(ov.domain, lo) if lab in where}
-    dom = set(nv.domain)
-    return {x: x for x in ov.domain if x in dom}
-
-
-def render_value(game: Game, v: Variable, x: int):
-    """A value as users read it: bools as bools, labelled values by their label."""
-    if isinstance(v.type, BoolType):
-        return bool(x)
-    labels = _labels(game, v)
-    i = x - v.domain.start
-    return labels[i] if labels is not None and 0 <= i < len(labels) else x
 
 
 def _examples(bb, u, variables, game: Game, k=EXAMPLES) -> list[dict]:
@@ -253,7 +222,7 @@ def _same_encoding(old: Game, new: Game) -> bool:
     return all(
         ov[v.name].type == v.type
         and ov[v.name].owner is v.owner
-        and _labels(old, ov[v.name]) == _labels(new, v)
+        and value_labels(old, ov[v.name]) == value_labels(new, v)
         for v in new.variables
     )
 
@@ -319,8 +288,6 @@ def _strategy_part(d, check_strategy, res_old, old, res_new, init):
     elif res_old.strategy is None or res_old.strategy.kind != "strategy":
         d.strategy = {"checked": False, "reason": "the old spec has no winning strategy"}
     else:
-        from specc.verify.strategy_check import check_strategy_against
-
         ok, reason = check_strategy_against(res_old.strategy, old, res_new, init)
         d.strategy = {"checked": True, "ok": ok, "reason": reason, "nodes": len(res_old.strategy)}
 

@@ -17,7 +17,7 @@ mapped from the old variables to the new ones as ``specc.verify.diff`` describes
 from __future__ import annotations
 
 from specc.ir import ExplicitStrategy, Game, InitMode
-from specc.verify.diff import render_value, value_map
+from specc.verify.values import render_value, value_map
 
 
 def _sccs(n: int, succ: list[list[int]]) -> list[list[int]]:

@@ -8,7 +8,6 @@ import pytest
 
 from specc import rom
 from specc.cli import main
-from specc.diagnostics import SpeccError
 from specc.domain.model import Locomotion
 
 
@@ -61,10 +60,10 @@ def test_steps_for_turn_and_limit():
     assert rom.steps_for_turn(22.5, limit=lim) == 4
     assert rom.steps_for_turn(18.0, limit=lim) == 5
     assert rom.steps_for_turn(30.0) == 3
-    with pytest.raises(SpeccError) as e:
+    with pytest.raises(rom.RomError) as e:
         rom.steps_for_turn(25.0, limit=lim)
-    assert e.value.diagnostics[0].code == "R0101"
-    assert "Theorem IV.2" in e.value.diagnostics[0].message
+    assert e.value.code == "R0101"
+    assert "Theorem IV.2" in e.value.message
 
 
 def test_lateral_bound_decides_when_vmax_large():
@@ -90,16 +89,16 @@ def test_model_analysis_default():
 
 
 def test_infeasible_model_heading():
-    with pytest.raises(SpeccError) as e:
+    with pytest.raises(rom.RomError) as e:
         rom.check_model(Locomotion(heading_changes=(-30.0, 0.0, 30.0)))
-    d = e.value.diagnostics[0]
+    d = e.value
     assert d.code == "R0101" and "Theorem IV.2" in d.message and "30" in d.message
 
 
 def test_infeasible_model_step_length():
-    with pytest.raises(SpeccError) as e:
+    with pytest.raises(rom.RomError) as e:
         rom.check_model(Locomotion(step_lengths=(0.3, 0.9), v_max=1.0))
-    d = e.value.diagnostics[0]
+    d = e.value
     assert d.code == "R0103" and "0.9" in d.message and "v_switch" in d.message
 
 
@@ -127,24 +126,18 @@ def test_cli_bad_input_is_diagnostic(capsys):
     assert main(["rom", "step", "--d", "-0.1", "--v-c", "0.4", "--v-n", "0.4"]) == 2
 
 
-def test_explain_delegates_or_exits_2(capsys, tmp_path, monkeypatch):
-    import sys
-    import types
-
-    fake = types.ModuleType("specc.locomotion")
-
-    def explain(path):
-        raise NotImplementedError
-
-    fake.explain = explain
-    monkeypatch.setitem(sys.modules, "specc.locomotion", fake)
-    assert main(["rom", "explain", str(tmp_path / "x.spec")]) == 2
-    assert "not implemented" in capsys.readouterr().err
-    fake.explain = lambda path: f"ruled out in {path}: nothing"
-    assert main(["rom", "explain", "a.spec"]) == 0
-    assert capsys.readouterr().out == "ruled out in a.spec: nothing\n"
-    monkeypatch.setitem(sys.modules, "specc.locomotion", types.ModuleType("specc.locomotion"))
-    assert main(["rom", "explain", "a.spec"]) == 2
+def test_explain_verb(capsys, tmp_path):
+    """`specc rom explain FILE` prints the locomotion stage's explanation of the spec's robot
+    block; a spec that does not check is a diagnostic and exit 1, never a traceback."""
+    p = tmp_path / "wide.spec"
+    p.write_text("spec wide;\nrobot { heading_changes [-30, 0, 30]; }\n")
+    assert main(["rom", "explain", str(p)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("wide.spec: locomotion constraints from the reduced-order model\n")
+    assert "heading change +30 deg: exceeds the Theorem IV.2 limit 24.36 deg" in out
+    p.write_text("spec bad;\nrobot { heading_changes; }\n")
+    assert main(["rom", "explain", str(p)]) == 1
+    assert "error" in capsys.readouterr().err
 
 
 def test_turning_library_against_step_violations():
