@@ -121,10 +121,13 @@ def main(argv=None) -> int:
         from specc.synth import solve
 
         if args.grid:
-            gen = ROOT.parent / "shared" / "bench" / "gridgame.py"
-            if not gen.exists():
-                print("../shared/bench/gridgame.py not found; use --synthetic", file=sys.stderr)
+            from bench.shared import ABSENT, shared_bench_dir
+
+            root = shared_bench_dir()
+            if root is None:
+                print(f"{ABSENT}; use --synthetic", file=sys.stderr)
                 return 2
+            gen = root / "gridgame.py"
             text = subprocess.run(
                 [sys.executable, str(gen), "--format", "slugs", "--size", str(args.grid)],
                 capture_output=True,

@@ -24,11 +24,11 @@ from pathlib import Path
 
 from specc.diagnostics import Diagnostic, Severity, Span, SpeccError
 from specc.domain import model as M
-from specc.domain import navigation
 from specc.ir import SECTIONS, Game
 from specc.lang import Unit
-from specc.locomotion import action_games
-from specc.slugs import read_slugsin, read_structuredslugs
+
+# The stages below the language are imported where they are used: `specc check` of a spec
+# without a map or a robot block does not pay for them (the locomotion stage pulls in numpy).
 
 SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt")
 
@@ -51,8 +51,12 @@ def load_games(path: str, warnings: list | None = None) -> list[Game]:
     if suffix == ".spec":
         return _spec_games(str(path), warnings)
     if suffix in (".structuredslugs", ".structureslugs"):  # the latter: SLUGS' examples' typo
+        from specc.slugs import read_structuredslugs
+
         return [read_structuredslugs(path)]
     if suffix in (".slugsin", ".txt"):
+        from specc.slugs import read_slugsin
+
         return [read_slugsin(path)]
     raise SpeccError(
         Diagnostic(
@@ -91,6 +95,8 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
         raise SpeccError(errors or diags, exit_code=1)
     games = [game]
     if unit.domain is not None and unit.domain.locomotion is not None:
+        from specc.locomotion import action_games
+
         games.extend(action_games(unit.domain, game.name))
     return games
 
@@ -125,6 +131,8 @@ _NAV_VARS: dict = {}  # (repr(domain), name) -> navigation variables, for repeat
 
 def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | None:
     """Put the navigation stage's variables in the unit's scope; its game when lowering."""
+    from specc.domain import navigation
+
     name = unit.name
     key = (repr(domain), name)
     try:

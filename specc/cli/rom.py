@@ -15,6 +15,9 @@ import json
 import math
 import sys
 
+from specc.domain.model import Locomotion
+
+ROBOT = Locomotion()  # the robot block's defaults (Table III) are the options' defaults
 HELP = "reduced-order locomotion model: heading limits, one-step plans, spec explanations"
 
 
@@ -24,10 +27,16 @@ def add_arguments(parser) -> None:
     g = lim.add_mutually_exclusive_group(required=True)
     g.add_argument("--omega", type=float, help="asymptote slope omega (rad/s)")
     g.add_argument("--h-apex", type=float, help="apex CoM height (m); omega = sqrt(g/h)")
-    lim.add_argument("--dy2", type=float, default=0.14, help="lateral CoM-to-foot distance (m)")
-    lim.add_argument("--v-min", type=float, default=0.2, help="minimal apex velocity (m/s)")
-    lim.add_argument("--v-max", type=float, default=0.7, help="maximal apex velocity (m/s)")
-    lim.add_argument("--g", type=float, default=9.81)
+    lim.add_argument(
+        "--dy2", type=float, default=ROBOT.dy2_d, help="lateral CoM-to-foot distance (m)"
+    )
+    lim.add_argument(
+        "--v-min", type=float, default=ROBOT.v_apex_min, help="minimal apex velocity (m/s)"
+    )
+    lim.add_argument(
+        "--v-max", type=float, default=ROBOT.v_apex_max, help="maximal apex velocity (m/s)"
+    )
+    lim.add_argument("--g", type=float, default=ROBOT.g)
     lim.add_argument(
         "--turn",
         type=float,
@@ -44,12 +53,16 @@ def add_arguments(parser) -> None:
     st.add_argument("--v-n", type=float, required=True, help="next apex velocity (m/s)")
     st.add_argument("--dtheta", type=float, default=0.0, help="heading change (deg, + = left)")
     st.add_argument("--dz", type=float, default=0.0, help="foot height change (m)")
-    st.add_argument("--h-apex", type=float, default=0.985, help="apex height (m)")
+    st.add_argument("--h-apex", type=float, default=ROBOT.h_apex, help="apex height (m)")
     st.add_argument("--h-apex-n", type=float, default=None, help="next apex height (m)")
-    st.add_argument("--dy2", type=float, default=0.14, help="lateral CoM-to-foot distance (m)")
+    st.add_argument(
+        "--dy2", type=float, default=ROBOT.dy2_d, help="lateral CoM-to-foot distance (m)"
+    )
     st.add_argument("--stance", choices=("left", "right"), default="left")
-    st.add_argument("--v-max", type=float, default=1.0, help="switching-velocity limit (m/s)")
-    st.add_argument("--g", type=float, default=9.81)
+    st.add_argument(
+        "--v-max", type=float, default=ROBOT.v_max, help="switching-velocity limit (m/s)"
+    )
+    st.add_argument("--g", type=float, default=ROBOT.g)
     st.add_argument("--json", action="store_true")
 
     ex = sub.add_parser("explain", help="list the actions a spec's ROM constraints rule out")

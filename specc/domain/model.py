@@ -19,6 +19,9 @@ from dataclasses import dataclass, field
 from specc.diagnostics.span import Span
 
 Cell = tuple[int, int]
+# The side of a map cell (m) when the spec does not give one, and the cell the locomotion stage
+# assumes without a map: the paper's 2.7 m cells (Sec. IX-A, a 10 x 5 grid).
+CELL_SIZE = 2.7
 DIRECTIONS = ("N", "E", "S", "W")
 DELTAS = {"N": (-1, 0), "E": (0, 1), "S": (1, 0), "W": (0, -1)}
 
@@ -31,7 +34,7 @@ class GridMap:
     name: str
     rows: int
     cols: int
-    cell_size: float = 1.0
+    cell_size: float = CELL_SIZE
     static: frozenset = frozenset()  # of Cell
     goals: tuple = ()  # ((goal name, frozenset of Cell), ...) in declaration order
     heights: tuple = ()  # ((Cell, height in m), ...) for cells whose height is not 0

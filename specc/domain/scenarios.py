@@ -8,13 +8,13 @@ layouts are ours.
 
 from __future__ import annotations
 
-from specc.domain.model import DomainSpec, GridMap, Obstacle, Regions, Sensor, Task
+from specc.domain.model import CELL_SIZE, DomainSpec, GridMap, Obstacle, Regions, Sensor, Task
 
 
 def grid_map(
     name: str,
     rows: list,
-    cell_size: float = 1.0,
+    cell_size: float = CELL_SIZE,
     stairs: dict | None = None,
     heights: dict | None = None,
     obstacle_chars: str = "#",

@@ -263,7 +263,7 @@ def _check_cell(ck, f, c, sp, gmap, what) -> bool:
 
 def _map(ck, vals, b: A.Block, f):
     st = _settings(ck, vals, b, f, "map")
-    cell_size = 1.0
+    cell_size = M.CELL_SIZE
     if "cell_size" in st:
         s = st["cell_size"][0]
         try:
@@ -272,7 +272,7 @@ def _map(ck, vals, b: A.Block, f):
                 raise _Bad(s.sp, "a positive number")
         except _Bad as e:
             _bad_value(ck, f, s, "map", e, "cell_size")
-            cell_size = 1.0
+            cell_size = M.CELL_SIZE
     # legend
     legend = {".": ("free", None, []), "#": ("obstacle", None, [])}
     builtin = set(legend)

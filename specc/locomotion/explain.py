@@ -11,7 +11,8 @@ then the fine abstraction the action games use. An infeasible model is explained
 from __future__ import annotations
 
 from specc.diagnostics import SpeccError
-from specc.domain.model import DomainSpec
+from specc.domain.model import CELL_SIZE, DomainSpec
+from specc.locomotion.model import build_model, rom_analysis
 
 
 def explain(domain: DomainSpec, name: str) -> str:
@@ -23,8 +24,6 @@ def explain(domain: DomainSpec, name: str) -> str:
 
 
 def explain_model(loco, cell_size=None, name="spec") -> str:
-    from specc.locomotion.model import PAPER_CELL_SIZE, build_model, rom_analysis
-
     info = rom_analysis(loco, strict=False)
     lim = info["limit"]
     out = [f"{name}: locomotion constraints from the reduced-order model"]
@@ -70,7 +69,7 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
         )
         return "\n".join(out) + "\n"
     L = m.cell_size
-    src = "map" if cell_size is not None else f"no map: the paper's {PAPER_CELL_SIZE:g} m"
+    src = "map" if cell_size is not None else f"no map: the paper's {CELL_SIZE:g} m"
     out.append(
         f"fine abstraction: {m.N} x {m.N} fine cells of {m.c:.4f} m per {L:g} m coarse cell "
         f"({src}); {m.H} headings of {m.g_deg:g} deg; waypoint domain "

@@ -16,6 +16,7 @@ from dataclasses import replace
 from specc import rom
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.diagnostics.rom import rom_errors_as_diagnostics
+from specc.domain.model import CELL_SIZE
 from specc.locomotion.discrete import (
     LAT,
     TND,
@@ -27,8 +28,6 @@ from specc.locomotion.discrete import (
     step_name,
 )
 from specc.rom.errors import RomError
-
-PAPER_CELL_SIZE = 2.7  # m, Sec. IX-A (10 x 5 grid of 2.7 m cells)
 
 
 def _err(code, msg, span=None, help=""):
@@ -104,10 +103,10 @@ def rom_analysis(loco, strict: bool = True) -> dict:
 def build_model(
     loco, cell_size: float | None = None, strict: bool = True, cross_units: int | None = None
 ) -> FineModel:
-    """The fine model of ``loco`` for coarse cells of ``cell_size`` metres (the map's; the
-    paper's 2.7 m when the spec has no map)."""
+    """The fine model of ``loco`` for coarse cells of ``cell_size`` metres (the map's;
+    ``specc.domain.model.CELL_SIZE`` when the spec has no map)."""
     span = getattr(loco, "span", None)
-    L = float(cell_size if cell_size is not None else PAPER_CELL_SIZE)
+    L = float(cell_size if cell_size is not None else CELL_SIZE)
     N = int(loco.fine_cells)
     if N < 2:
         raise _err("L0101", f"fine_cells must be at least 2, got {N}", span)

@@ -17,6 +17,7 @@ of the IR DAG. Everything is iterative.
 from __future__ import annotations
 
 from specc.ir import (
+    SECTIONS,
     And,
     Arith,
     Cmp,
@@ -505,7 +506,7 @@ def write_slugsin(game) -> str:
             note = f"## Variable limits: {lo}<={v.name}{chr(39) if primed else ''}<={hi}"
             lit = bl.blast(Cmp("<=", Var(v.name, primed), Const(hi)))
             limits[sec].append((note, bl.emit(lit)))
-    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness"):
+    for sec in SECTIONS:
         clauses = getattr(game, sec)
         extra = limits.get(sec, [])
         if not clauses and not extra:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 
-from specc.ir import And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor
+from specc.ir import SECTIONS, And, Arith, Cmp, Const, Iff, Implies, Ite, Not, Or, Var, Xor
 from specc.ir.types import BoolType, IntType, Owner
 from specc.slugs._common import HEADER_OF_SECTION, error
 
@@ -54,7 +54,7 @@ def write_structuredslugs(game) -> str:
             )
             decl[head].append(f"{v.name}:0...{len(t.values) - 1}")
     body = []
-    for sec in ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness"):
+    for sec in SECTIONS:
         clauses = getattr(game, sec)
         if not clauses:
             continue

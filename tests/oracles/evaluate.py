@@ -60,10 +60,22 @@ _CMP = {
 }
 
 
+_ORDERS: dict = {}  # id(expr) -> (expr, its nodes children first), the last few evaluated
+
+
+def _cached_order(expr):
+    hit = _ORDERS.get(id(expr))
+    if hit is None or hit[0] is not expr:
+        if len(_ORDERS) >= 256:
+            _ORDERS.pop(next(iter(_ORDERS)))
+        hit = _ORDERS[id(expr)] = (expr, _order(expr))
+    return hit[1]
+
+
 def evaluate(expr, values: dict) -> int:
     """The integer value of ``expr`` (truth values as 0/1) under ``values``."""
     val: dict[int, int] = {}
-    for n in _order(expr):
+    for n in _cached_order(expr):
         if isinstance(n, Const):
             r = int(n.value)
         elif isinstance(n, Var):
@@ -153,3 +165,21 @@ def compile_conj(clauses):
         return 1
 
     return f
+
+
+def state_values(cur: dict, nxt: dict | None = None) -> dict:
+    """The ``values`` of a transition: ``cur`` as ``x``, ``nxt`` as ``x'``."""
+    out = dict(cur)
+    out.update({k + "'": v for k, v in (nxt or {}).items()})
+    return out
+
+
+_CONJ: dict = {}
+
+
+def clauses_hold(clauses, values: dict) -> bool:
+    """Whether every clause of ``clauses`` holds (compiled once per tuple of clauses)."""
+    hit = _CONJ.get(id(clauses))
+    if hit is None or hit[0] is not clauses:
+        hit = _CONJ[id(clauses)] = (clauses, compile_conj(clauses))
+    return bool(hit[1](values))

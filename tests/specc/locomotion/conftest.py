@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))  # loco_irval, loco_oracles
+sys.path.insert(0, str(Path(__file__).parent))  # loco_oracles
 
 from specc.domain.model import Locomotion
 

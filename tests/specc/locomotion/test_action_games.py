@@ -62,3 +62,46 @@ def test_a_map_gets_a_u_turn_game_when_its_cells_hold_one():
     back = games[select_game(keys, "W", "W")]
     assert back.meta["exit"] == "S" and back.meta["u_turn"]
     assert back.meta["entry_states"] > 0
+
+
+MAP_WITHOUT_CELL_SIZE = """spec walk;
+map m {
+  legend { 'A' goal A; 'B' goal B; }
+  grid {
+    "A.."
+    "..B"
+  }
+}
+task { visit A, B; belief none; }
+robot {}
+"""
+
+
+def test_the_map_and_the_robot_have_one_default_each(tmp_path):
+    """A map without `cell_size` has the cell side the locomotion stage assumes without a map
+    (specc.domain.model.CELL_SIZE, the paper's 2.7 m), so `robot {}` on it builds its fine
+    model (it used to be 1 m, and L0105); the ROM library's constants are the robot block's."""
+    from specc import rom
+    from specc.domain.model import CELL_SIZE, Locomotion
+    from specc.locomotion.model import build_model
+    from specc.pipeline import parse_domain
+
+    p = tmp_path / "walk.spec"
+    p.write_text(MAP_WITHOUT_CELL_SIZE)
+    dom = parse_domain(str(p))
+    assert dom.map.cell_size == CELL_SIZE == 2.7
+    assert dom.locomotion == Locomotion(span=dom.locomotion.span)
+    on_map = build_model(dom.locomotion, dom.map.cell_size)
+    without_map = build_model(dom.locomotion, None)
+    assert on_map.cell_size == without_map.cell_size == CELL_SIZE
+    assert (Locomotion().h_apex, Locomotion().g) == (rom.H_APEX, rom.G)
+
+
+@pytest.mark.slow
+def test_a_map_without_cell_size_and_robot_defaults_compiles(tmp_path):
+    from specc.cli import main
+
+    p = tmp_path / "walk.spec"
+    p.write_text(MAP_WITHOUT_CELL_SIZE)
+    assert main(["compile", str(p), "-o", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "walk" / "walk_action_3.strategy.json").is_file()

@@ -4,13 +4,21 @@ from __future__ import annotations
 
 import math
 import random
+import sys
+from pathlib import Path
 
 import pytest
-from loco_irval import evaluate, holds
 from loco_oracles import EXIT, clearance, coarse_of
 
 from specc.locomotion.discrete import LAT, TND
 from specc.locomotion.game import action_game
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # tests/ (for oracles)
+from oracles.evaluate import clauses_hold, evaluate, state_values  # noqa: E402
+
+
+def holds(clauses, cur, nxt=None) -> bool:
+    return clauses_hold(clauses, state_values(cur, nxt))
 
 
 def test_step_table_rounds_the_true_displacement(paper_model_raw):
@@ -91,7 +99,7 @@ def test_safety_guarantee_is_the_b_safety_geometry(small_model, turn):
         for fx in range(m.lo, m.hi + 1):
             cell = coarse_of(fx, fy, m.N)
             for h in range(0, m.H, 2) if cell != (0, 0) else (0,):
-                ok = evaluate(c.expr, {}, {"fx": fx, "fy": fy, "h": h})
+                ok = evaluate(c.expr, state_values({}, {"fx": fx, "fy": fy, "h": h}))
                 safe = clearance(fx, fy, m.N, m.cell_size, ex) >= m.b_safety
                 if ok:
                     n_ok += 1

@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import sys
 from collections import deque
 from pathlib import Path
 
 import pytest
-from loco_irval import evaluate
 
 from specc.diagnostics import SpeccError
 from specc.domain.model import Locomotion
 from specc.locomotion.game import action_game
 from specc.locomotion.model import build_model
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # tests/ (for oracles)
+from oracles.evaluate import evaluate, state_values  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]
 
@@ -33,7 +36,10 @@ def min_steps_for_90(game) -> int:
         h = q.popleft()
         for u in dth:
             for h2 in range(H):
-                if evaluate(clause, dict(cur, h=h, dth=u), {"h": h2}) and h2 not in seen:
+                if (
+                    evaluate(clause, state_values(dict(cur, h=h, dth=u), {"h": h2}))
+                    and h2 not in seen
+                ):
                     seen[h2] = seen[h] + 1
                     q.append(h2)
     return seen[H // 4]
