@@ -17,9 +17,8 @@ Encoding (chosen for BDD size; documented in the game's ``meta``)
 - Obstacle ``o``: env int ``obs_o`` over **its own** allowed cells (numbered in the order of the
   free cells), then one more value "NV", not visible (``obstacle_codes``; ``meta.obstacles[i]``
   lists the cells and the NV value). An obstacle confined to one room needs fewer bits and no
-  domain constraint for cells it can never be in: on the two-obstacle 10x5 map 28 state bits
-  instead of 36, compile 162 -> 39 CPU s (fixpoint 118 -> 28 s, peak 4.1M -> 1.1M nodes), same
-  explicit strategy (1,519 nodes). In the text below, ``obs = x`` means "the code of cell x".
+  domain constraint for cells it can never be in (``encoding``; bench/NOTES.md has the
+  measurement). In the text below, ``obs = x`` means "the code of cell x".
 - Belief (``individual``): sys Booleans ``belief_o_R`` per obstacle and region R ("o may be in
   R"); ``joint``: one set ``belief_R`` for all hidden obstacles; ``none``: no belief variables.
   Only regions the obstacle (joint: some obstacle) may enter get a bit; the others' bits would
