@@ -42,62 +42,66 @@ def rom_analysis(loco, strict: bool = True) -> dict:
     everything (explain).
     """
     with rom_errors_as_diagnostics():
+        return _rom_analysis(loco, strict)
+
+
+def _rom_analysis(loco, strict: bool) -> dict:
+    if strict:
+        rom.check_model(loco)
+    lim = rom.max_heading_change(
+        loco.dy2_d, loco.v_apex_min, loco.v_apex_max, h_apex=loco.h_apex, g=loco.g
+    )
+    ruled = []
+    ok_turns = []
+    for h in loco.heading_changes:
+        if abs(h) > lim.degrees + 1e-9:
+            ruled.append(
+                {
+                    "action": f"heading change {h:+g} deg",
+                    "reason": f"exceeds the Theorem IV.2 limit {lim.degrees:.2f} deg "
+                    f"({lim.explanation()})",
+                }
+            )
+        else:
+            ok_turns.append(float(h))
+    loco_ok = replace(loco, heading_changes=tuple(ok_turns))
+    trans = rom.viable_step_transitions(loco_ok)
+    for (dc, dn), ok in sorted(trans.items()):
+        if not ok:
+            ruled.append(
+                {
+                    "action": f"step length {dc:g} m -> {dn:g} m",
+                    "reason": "some apex velocity a straight step of "
+                    f"{dc:g} m can end with admits no next step of {dn:g} m "
+                    "(Theorem IV.1 / v_switch <= v_max)",
+                }
+            )
+    lib = rom.turning_library(loco_ok) if any(h != 0 for h in ok_turns) else []
+    for r in lib:
+        bad = [d for d in loco.step_lengths if float(d) not in r.step_lengths]
+        for d in bad:
+            ruled.append(
+                {
+                    "action": f"turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} "
+                    f"stance foot with step length {d:g} m",
+                    "reason": f"{r.case}: some apex velocity allowed by the directional "
+                    "Theorem IV.2 has no viable next apex velocity",
+                }
+            )
+    try:
+        steps90 = rom.min_steps_for_turn(loco.heading_changes, 90.0, lim)
+    except RomError:
         if strict:
-            rom.check_model(loco)
-        lim = rom.max_heading_change(
-            loco.dy2_d, loco.v_apex_min, loco.v_apex_max, h_apex=loco.h_apex, g=loco.g
-        )
-        ruled = []
-        ok_turns = []
-        for h in loco.heading_changes:
-            if abs(h) > lim.degrees + 1e-9:
-                ruled.append(
-                    {
-                        "action": f"heading change {h:+g} deg",
-                        "reason": f"exceeds the Theorem IV.2 limit {lim.degrees:.2f} deg "
-                        f"({lim.explanation()})",
-                    }
-                )
-            else:
-                ok_turns.append(float(h))
-        loco_ok = replace(loco, heading_changes=tuple(ok_turns))
-        trans = rom.viable_step_transitions(loco_ok)
-        for (dc, dn), ok in sorted(trans.items()):
-            if not ok:
-                ruled.append(
-                    {
-                        "action": f"step length {dc:g} m -> {dn:g} m",
-                        "reason": "some apex velocity a straight step of "
-                        f"{dc:g} m can end with admits no next step of {dn:g} m "
-                        "(Theorem IV.1 / v_switch <= v_max)",
-                    }
-                )
-        lib = rom.turning_library(loco_ok) if any(h != 0 for h in ok_turns) else []
-        for r in lib:
-            bad = [d for d in loco.step_lengths if float(d) not in r.step_lengths]
-            for d in bad:
-                ruled.append(
-                    {
-                        "action": f"turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} "
-                        f"stance foot with step length {d:g} m",
-                        "reason": f"{r.case}: some apex velocity allowed by the directional "
-                        "Theorem IV.2 has no viable next apex velocity",
-                    }
-                )
-        try:
-            steps90 = rom.min_steps_for_turn(loco.heading_changes, 90.0, lim)
-        except RomError:
-            if strict:
-                raise
-            steps90 = None
-        return {
-            "limit": lim,
-            "turns": ok_turns,
-            "transitions": trans,
-            "library": lib,
-            "steps_per_90": steps90,
-            "ruled_out": ruled,
-        }
+            raise
+        steps90 = None
+    return {
+        "limit": lim,
+        "turns": ok_turns,
+        "transitions": trans,
+        "library": lib,
+        "steps_per_90": steps90,
+        "ruled_out": ruled,
+    }
 
 
 def build_model(
