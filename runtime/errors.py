@@ -5,12 +5,13 @@ must end in a clear message and a non-zero exit, never a traceback. The compiler
 diagnostics (``specc.diagnostics``) are not imported here: the runtime depends on the compiler
 only through the artifacts and the ROM library ``specc.rom``.
 
-Codes are ``R`` plus four digits, grouped by what was wrong:
+Codes are ``RT`` plus four digits (``R`` alone is the ROM library's), grouped by what was
+wrong:
 
-- ``R01xx`` robot models (MJCF, joint maps, per-robot parameter files)
-- ``R02xx`` compiled artifacts (missing, malformed, from another spec)
-- ``R03xx`` scenario and loop inputs (maps, obstacle scripts, options)
-- ``R09xx`` internal failures of the runtime itself
+- ``RT01xx`` robot models (MJCF, joint maps, per-robot parameter files)
+- ``RT02xx`` compiled artifacts (missing, malformed, from another spec)
+- ``RT03xx`` scenario and loop inputs (maps, obstacle scripts, options)
+- ``RT09xx`` internal failures of the runtime itself
 
 Each code is registered once in ``CODES`` with a one-line title; ``tests/runtime`` checks that
 every code raised in the runtime's sources is registered.
@@ -22,11 +23,11 @@ import sys
 from collections.abc import Callable
 
 CODES: dict[str, str] = {
-    "R0101": "the robot model cannot be loaded",
-    "R0102": "the joint map does not fit the robot model",
-    "R0103": "the robot model lacks an element the runtime needs",
-    "R0301": "unknown scenario",
-    "R0901": "internal runtime error",
+    "RT0101": "the robot model cannot be loaded",
+    "RT0102": "the joint map does not fit the robot model",
+    "RT0103": "the robot model lacks an element the runtime needs",
+    "RT0301": "unknown scenario",
+    "RT0901": "internal runtime error",
 }
 
 
