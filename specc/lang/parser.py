@@ -8,7 +8,12 @@ flat n-ary node.
 Error recovery: the file is first split into top-level items (an item ends at ``;``, at the
 ``}`` that closes a block, or just before a keyword that can only start a new item, such as
 ``guarantee``). Each item is parsed on its own, so every syntax error is reported, not only the
-first, and a missing ``;`` does not swallow the next statement.
+first, and a missing ``;`` does not swallow the next statement. An item that fails for want of
+a ``;`` is parsed again with the ``;`` in place, so that its declaration still declares (no
+false "undeclared name" after it). A file with more ``{`` than ``}`` is judged by indentation
+(``unclosed_braces``): the unclosed ``{`` is blamed and the file parsed as if its ``}`` were
+where the indentation says the block ends, so the items after it are read as items. Syntax
+diagnostics come in source order.
 """
 
 from __future__ import annotations
@@ -552,10 +557,24 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
     _BUILD.l0, _BUILD.c0 = 1, 1
     try:
         src.items.extend(lk.parse(text))
-        return src, []
+        return src, _run_on_settings(src.items, path)
     except (UnexpectedInput, RecursionError):
         pass
     diags: list[Diagnostic] = []
+    unclosed = unclosed_braces(text)
+    if unclosed:
+        # blame each brace, then parse the text as if its `}` were there (the items after the
+        # block are then parsed as items, not as the block's settings)
+        for brace, insert in unclosed:
+            diags.append(_unclosed_diagnostic(text, brace, insert, path))
+        for _brace, insert in sorted(unclosed, key=lambda u: -u[1]):
+            text = text[:insert] + "}" + text[insert:]
+        _BUILD.l0, _BUILD.c0 = 1, 1
+        try:
+            src.items.extend(lk.parse(text))
+            return src, diags + _run_on_settings(src.items, path)
+        except (UnexpectedInput, RecursionError):
+            pass
     line = 1
     last = 0
     for start, end in split_items(text):
@@ -567,7 +586,9 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
         try:
             items = lk.parse(chunk)
         except UnexpectedInput as e:
-            diags.append(_syntax_diagnostic(e, text, start, chunk, path))
+            items, ds = _recover_item(lk, text, start, chunk, e, path)
+            src.items.extend(items)
+            diags.extend(ds)
             continue
         except RecursionError:
             l, c = _pos_to_linecol(text, start)
@@ -581,7 +602,247 @@ def parse_text(text: str, path: str) -> tuple[A.SourceFile, list[Diagnostic]]:
             )
             continue
         src.items.extend(items)
+    diags.extend(_run_on_settings(src.items, path))
+    diags.sort(key=lambda d: (d.span.line, d.span.col) if d.span is not None else (0, 0))
     return src, diags
+
+
+def _run_on_settings(items: list, path: str) -> list[Diagnostic]:
+    """Split block settings and legend entries that run on over a missing `;` (E1105), in
+    place.
+
+    A setting is ``key value...;``, so ``b_safety 0.52`` followed on the next line by
+    ``fine_cells 26;`` parses as one setting with three values; a legend entry is ``'c' attr
+    value...;``, so ``'A' goal A`` followed by ``'B' goal B;`` is one entry. A name (in a
+    setting) or a symbol (in a legend) that starts a new line among the values, not after a
+    comma, is read as the start of the next one."""
+    out: list[Diagnostic] = []
+
+    def missing(end: tuple, what: str):
+        l, c = end[2], end[3] - 1
+        out.append(
+            Diagnostic(
+                "E1105",
+                f"missing `;` at the end of the {what}",
+                Span(path, l, c, l, c + 1),
+                help=f"every {what} in a block ends with `;` (a new line does not end it)",
+            )
+        )
+
+    for it in items:
+        if not isinstance(it, A.Block):
+            continue
+        settings: list[A.Setting] = []
+        for st in it.settings:
+            heads = (st.key_sp,) + (None,) * (len(st.groups) - 1)
+            while (cut := _run_on(st.groups, "name", heads)) is not None:
+                g, k, before = cut
+                key = st.groups[g][k]
+                tail = st.groups[g][k + 1 :]
+                head = st.groups[:g] + ((st.groups[g][:k],) if k else ())
+                settings.append(A.Setting(st.key, st.key_sp, head, st.sp[:2] + before[2:]))
+                missing(before, "setting")
+                rest = ((tail,) if tail else ()) + st.groups[g + 1 :]
+                st = A.Setting(key.v, key.sp, rest, key.sp[:2] + st.sp[2:])
+                heads = (st.key_sp,) + (None,) * (len(st.groups) - 1)
+            settings.append(st)
+        it.settings[:] = settings
+        for legend in it.legends:
+            entries: list[A.LegendEntry] = []
+            for en in legend:
+                while (
+                    cut := _run_on(
+                        tuple(a.values for a in en.attrs),
+                        "char",
+                        tuple(a.name_sp for a in en.attrs),
+                    )
+                ) is not None:
+                    g, k, before = cut
+                    a = en.attrs[g]
+                    sym, tail = a.values[k], a.values[k + 1 :]
+                    cut_attr = A.LegendAttr(a.name, a.name_sp, a.values[:k], a.sp[:2] + before[2:])
+                    entries.append(
+                        A.LegendEntry(
+                            en.char, en.char_sp, en.attrs[:g] + (cut_attr,), en.sp[:2] + before[2:]
+                        )
+                    )
+                    missing(before, "legend entry")
+                    attrs = en.attrs[g + 1 :]
+                    if tail and tail[0].kind == "name":
+                        t0 = tail[0]
+                        attrs = (A.LegendAttr(t0.v, t0.sp, tail[1:], t0.sp[:2] + a.sp[2:]),) + attrs
+                    en = A.LegendEntry(sym.v, sym.sp, attrs, sym.sp[:2] + en.sp[2:])
+                entries.append(en)
+            legend[:] = entries
+    return out
+
+
+def _run_on(groups: tuple, kind: str, heads: tuple) -> tuple[int, int, tuple] | None:
+    """(group, index, span of what comes before it) of the first value of ``kind`` that starts
+    a new line after the value before it in its group (a group's first value: after the
+    group's head ``heads[g]``, a span, or None when the group follows a comma)."""
+    for g, group in enumerate(groups):
+        for k, v in enumerate(group):
+            prev = group[k - 1].sp if k else heads[g]
+            if prev is not None and v.kind == kind and v.sp[0] > prev[2]:
+                return g, k, prev
+    return None
+
+
+def _recover_item(lk, text, base, chunk, e, path) -> tuple[list, list[Diagnostic]]:
+    """Items and diagnostics of an item that failed to parse with ``e``.
+
+    A missing `;` (E1105) is parsed again with the `;` in place, so that what the item declares
+    is declared (no false "undeclared name" later) and what follows it is still read. A syntax
+    error on a later line of the item than its first is tried the same way with a `;` at the end
+    of the line before: if that parses, the `;` was what was missing (``cell_size 1.0`` before
+    ``legend {``, where `legend` could be one more value)."""
+    from lark.exceptions import UnexpectedToken
+
+    d = _syntax_diagnostic(e, text, base, chunk, path)
+    if d.code == "E1105":
+        at = _linecol_to_pos(text, d.span.line, d.span.col) + 1 - base
+        items, rest = _parse_with_semicolon(lk, text, base, chunk, at, path)
+        return (items or []), [d, *rest]
+    if d.code == "E1101" and isinstance(e, UnexpectedToken) and e.token.type != "$END":
+        line = _line_start(chunk, e.token.start_pos)
+        first = re.search(r"\S", chunk[line:])
+        at = _prev_token_end(chunk, line + first.start()) if first else None
+        if at is not None and "\n" in chunk[at : line + 1]:
+            items, rest = _parse_with_semicolon(lk, text, base, chunk, at, path)
+            if items is not None and not rest:
+                l, c = _pos_to_linecol(text, base + at - 1)
+                return items, [
+                    Diagnostic(
+                        "E1105",
+                        "missing `;` at the end of the statement",
+                        Span(path, l, c, l, c + 1),
+                        help="every declaration, clause and setting ends with `;` (a new line "
+                        "does not end it)",
+                    )
+                ]
+    return [], [d]
+
+
+def _parse_with_semicolon(lk, text, base, chunk, at, path) -> tuple[list | None, list]:
+    """The items of ``chunk`` with a `;` inserted at offset ``at``, or None and the first
+    syntax error after it (none when that error says nothing new)."""
+    from lark.exceptions import UnexpectedInput
+
+    fixed = chunk[:at] + ";" + chunk[at:]
+    try:
+        return lk.parse(fixed), []
+    except UnexpectedInput as e:
+        d2 = _syntax_diagnostic(e, text[: base + at] + ";" + text[base + at :], base, fixed, path)
+        l, c = _pos_to_linecol(text, base + at)
+        if d2.code == "E1105" or (d2.span.line, d2.span.col) <= (l, c + 1):
+            return None, []
+        return None, [d2]
+    except RecursionError:
+        return None, []
+
+
+def _linecol_to_pos(text: str, line: int, col: int) -> int:
+    pos = 0
+    for _ in range(line - 1):
+        pos = text.index("\n", pos) + 1
+    return pos + col - 1
+
+
+def _line_start(text: str, pos: int) -> int:
+    return text.rfind("\n", 0, pos) + 1
+
+
+def _indent(text: str, pos: int) -> str:
+    """The leading white space of the line holding ``pos``."""
+    s = _line_start(text, pos)
+    m = re.match(r"[ \t]*", text[s:])
+    return m.group() if m else ""
+
+
+def unclosed_braces(text: str) -> list[tuple[int, int]]:
+    """``[(offset of an unclosed `{`, offset where its `}` belongs)]``, judged by indentation
+    (the offside rule, as rustc and Swift guess), and only when the file has more `{` than `}`.
+
+    A `{` that ends its line and whose next line is indented deeper opens an indented block; the
+    block ends at the first later line indented no deeper than the `{`'s own line. If that line
+    holds the `}` the braces pair up with, at the `{`'s indentation (or the pair closes sooner),
+    the block is closed; otherwise the `{` is unclosed and its `}` belongs after the last token
+    before that line. Blocks written on one line, or without indentation, get no guess. The
+    innermost guess is taken first and the rest judged again with its `}` in place (the `}`
+    it took from an outer block is then that block's again)."""
+    out: list[tuple[int, int]] = []
+    while True:
+        found = _unclosed_once(text)
+        if not found:
+            return sorted(out)
+        p, at = max(found, key=lambda f: (len(_indent(text, f[0])), f[0]))
+        text = text[:at] + "}" + text[at:]
+        shift = sum(1 for _, a in out if a < p)  # earlier insertions, to offsets in the input
+        out.append((p - shift, at - shift))
+
+
+def _unclosed_once(text: str) -> list[tuple[int, int]]:
+    braces = [m.start() for m in _SCAN.finditer(text) if m.group() in ("{", "}")]
+    opens = [p for p in braces if text[p] == "{"]
+    if 2 * len(opens) <= len(braces):
+        return []
+    match: dict[int, int] = {}  # `{` -> the `}` a plain stack pairs it with
+    stack: list[int] = []
+    for p in braces:
+        if text[p] == "{":
+            stack.append(p)
+        elif stack:
+            match[stack.pop()] = p
+    out = []
+    for p in opens:
+        end = _offside_line(text, p)
+        if end is None:
+            continue
+        closer = match.get(p)
+        if closer is not None and (
+            closer < end
+            or (_line_start(text, closer) == end and _indent(text, closer) == _indent(text, p))
+        ):
+            continue
+        out.append((p, _prev_token_end(text, end) or p + 1))
+    return out
+
+
+def _offside_line(text: str, brace: int) -> int | None:
+    """The start of the first line after the `{` at ``brace`` indented no deeper than the
+    `{`'s own line; None when the `{` does not end its line, the next line is not indented
+    deeper, or the block runs to the end of the file."""
+    eol = text.find("\n", brace)
+    eol = len(text) if eol == -1 else eol
+    if _prev_token_end(text, eol) != brace + 1:
+        return None  # something follows the `{` on its line
+    width = len(_indent(text, brace))
+    first = True
+    for m in re.finditer(r"^([ \t]*)(\S)", text[eol:], re.M):
+        if text.startswith("//", eol + m.start(2)):
+            continue
+        w = len(m.group(1))
+        if first and w <= width:
+            return None
+        first = False
+        if w <= width:
+            return eol + m.start()
+    return None
+
+
+def _unclosed_diagnostic(text: str, brace: int, insert: int, path: str) -> Diagnostic:
+    m = re.search(r"([A-Za-z_]\w*)\s*(?:[A-Za-z_]\w*\s*)?$", text[_line_start(text, brace) : brace])
+    what = f"the `{m.group(1)}` block" if m else "this block"
+    l, c = _pos_to_linecol(text, brace)
+    last = text.count("\n", 0, insert) + 1
+    return Diagnostic(
+        "E1103",
+        f"unclosed `{{`: {what} is not closed",
+        Span(path, l, c, l, c + 1),
+        help=f"add `}}` after line {last}, where the block ends by its indentation; every "
+        "`{` needs a `}`",
+    )
 
 
 def _abs_span(text: str, base: int, rel: int, width: int, path: str) -> Span:
