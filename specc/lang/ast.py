@@ -26,6 +26,7 @@ temporal   (body,)                                      "always" | "eventually" 
 quant      (domain, body)                               ("forall"|"exists", var, var span)
 range      (lo, hi)                                     None    (quantifier domain)
 set        items                                        None    (quantifier domain)
+cell       (row, col)                                   None    (a map cell ``(r, c)``)
 =========  ===========================================  ==========================
 """
 

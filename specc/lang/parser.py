@@ -243,6 +243,9 @@ class _Build:
     def next(self, c):
         return A.Ex("next", (c[2],), None, self.join(c[0], c[3]))
 
+    def cell_lit(self, c):
+        return A.Ex("cell", (c[1], c[2]), None, self.join(c[0], c[3]))
+
     def paren(self, c):
         inner = c[1]
         inner.sp = self.join(c[0], c[2])
