@@ -8,6 +8,41 @@ stage's next to their code.
 """
 
 CODES = {
+    "E0010": (
+        "configuration file unreadable",
+        "specc reads `[tool.specc]` from the nearest pyproject.toml (or the top level of a "
+        "specc.toml) at or above the current directory. Fix the TOML syntax the message names.",
+    ),
+    "E0011": (
+        "bad configuration",
+        "Keys of `[tool.specc]`: specs and artifacts (lists of paths or globs, relative to the "
+        "file), output (a folder), init (slugs, robotics), backend (cudd, autoref), "
+        "output-format (full, concise, json, github, sarif), jobs (a positive integer).",
+    ),
+    "E0150": (
+        "TLSF syntax error",
+        "specc reads basic TLSF: INFO { TITLE DESCRIPTION SEMANTICS TARGET }, an optional GLOBAL "
+        "{ DEFINITIONS { name = formula; } }, and MAIN with INPUTS, OUTPUTS and formula "
+        "sections; formulas use ! && || -> <-> X G F, true, false and parentheses.",
+    ),
+    "E0151": (
+        "unknown TLSF signal",
+        "A formula names a signal that INPUTS and OUTPUTS do not declare (and no definition "
+        "has that name).",
+    ),
+    "E0152": (
+        "TLSF construct outside basic TLSF",
+        "Parameters, functions, buses, enumerations and Moore or finite-trace semantics are not "
+        "read. Convert the file to basic TLSF first (`syfco -f basic FILE`).",
+    ),
+    "E0153": (
+        "TLSF formula outside GR(1)",
+        "GR(1) needs: INITIALLY and PRESET without temporal operators; REQUIRE and ASSERT with "
+        "`X` on atoms only; in ASSUMPTIONS and GUARANTEES conjuncts `G F f`, `G f` or state "
+        "formulas, with no temporal operator inside f (`X` of atoms allowed). Responses "
+        "`G (a -> F b)` and `U`, `W`, `R` need auxiliary variables (see `specc explain "
+        "E1405`).",
+    ),
     "E0401": (
         "integer where a condition is expected",
         "An integer-valued expression (a variable of an int or enum type, arithmetic) stands "
@@ -33,6 +68,11 @@ CODES = {
         "The file has no game of that name. `specc synth FILE` lists the games it "
         "contains (a spec with a map and a robot block has a navigation game and action "
         "games `<name>_action_<k>`).",
+    ),
+    "E0603": (
+        "game cannot be written as TLSF",
+        "TLSF signals are letters, digits, `_` and `@`, and may not be TLSF's own words (X, G, "
+        "F, U, W, R, true, false, section names...). Rename the variable.",
     ),
     "E0701": (
         "two games map to the same artifact name",
