@@ -6,7 +6,7 @@ stage (``specc.domain.navigation``) adds its variables to the scope of the user'
 its game, into which the user's clauses are merged; with a robot block, the locomotion stage
 (``specc.locomotion``) adds the action-planner games. A spec without a map is one plain GR(1)
 game from the user's sections. ``.structuredslugs`` and ``.slugsin`` (and SLUGS' ``.txt``
-examples) are read by ``specc.slugs``. Game names: the spec's name (file stem by default) for the
+examples) are read by ``specc.slugs``, ``.tlsf`` (its GR(1) fragment) by ``specc.tlsf``. Game names: the spec's name (file stem by default) for the
 core/navigation game, ``<name>_action_<k>`` for the action games.
 
 Public interface (specc/CONTRACTS.md)::
@@ -30,7 +30,7 @@ from specc.lang import Unit
 # The stages below the language are imported where they are used: `specc check` of a spec
 # without a map or a robot block does not pay for them (the locomotion stage pulls in numpy).
 
-SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt")
+SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt", ".tlsf")
 
 __all__ = ["SUFFIXES", "check_files", "load_games", "parse_domain"]
 
@@ -58,11 +58,15 @@ def load_games(path: str, warnings: list | None = None) -> list[Game]:
         from specc.slugs import read_slugsin
 
         return [read_slugsin(path)]
+    if suffix == ".tlsf":
+        from specc.tlsf import read_tlsf
+
+        return [read_tlsf(path)]
     raise SpeccError(
         Diagnostic(
             "E0002",
             f"{path}: unknown input format {suffix or '(none)'}",
-            help="use a .spec, .structuredslugs or .slugsin file",
+            help="use a .spec, .structuredslugs, .slugsin or .tlsf file",
         )
     )
 
@@ -121,7 +125,7 @@ def _analyse(path: str, with_games: bool) -> tuple[Unit, Game | None]:
         g.name,
         tuple(g.variables) + unit.user_variables(),
         **{s: tuple(getattr(g, s)) + tuple(sections[s]) for s in SECTIONS},
-        meta=dict(g.meta, source=Path(path).name),
+        meta=dict(g.meta, source=Path(path).name, expect=unit.expect),
     )
     return unit, game
 

@@ -1,10 +1,26 @@
-"""``specc compile FILE... -o DIR``: synthesize and write the artifacts of each FILE into
-``DIR/<file stem>/`` (strategy table JSON + binary, C code and header, optional DOT, report.json).
+"""``specc compile [FILE...] [-o DIR]``: synthesize and write the artifacts of each FILE into
+``DIR/<file stem>/`` (strategy table JSON + binary, C code and header, optional DOT,
+report.json).
+
+FILE may be a folder (searched for spec files) or ``-`` (standard input, written to
+``DIR/stdin/``). With ``[tool.specc] artifacts`` declared, those are the files compiled when
+none is given, and only they are compiled when files or folders are given (the others, such as
+``specs/lib/*.spec``, are skipped: they are not artifacts); without it, every given spec that no
+other given spec imports. ``-o`` defaults to ``[tool.specc] output``.
 
 ``--check``: recompile in memory and compare with ``DIR`` instead of writing; list stale files.
 
-Exit status: compile 0 all realizable, 1 some game unrealizable (its counterstrategy table is
-written), 2 error; ``--check`` 0 current, 1 stale, 2 error.
+Verdicts: a spec is expected to be realizable unless it says ``expect unrealizable;``. A file
+whose verdict is not the expected one fails (exit 1) in both modes; with ``--check`` it is
+reported even when its artifacts are current (a committed counterstrategy is no excuse).
+
+``-j N``: the games (a spec's action games, several specs) are solved and emitted in N
+processes; the artifacts are the same bytes as with ``-j 1``. The per-game lines on stdout
+come in input order, each file's once all its games are done; on a terminal, stderr shows
+``[done/total] FILE: game NAME (seconds)`` as each game finishes.
+
+Exit status: 0 every verdict as expected (and, with ``--check``, nothing stale), 1 an unexpected
+verdict (the counterstrategy table is written) or stale files, 2 error.
 
 report.json is byte-identical across runs by default. ``--measure`` fills its "measured"
 entries (CPU seconds per phase, wall seconds, peak BDD nodes, per game and for parsing), which
@@ -20,19 +36,15 @@ import sys
 import time
 from pathlib import Path
 
+from specc.cli import flags
+
 HELP = "synthesize and write strategy artifacts (tables, C code, report), or check them"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument(
-        "files", nargs="+", metavar="FILE", help=".spec, .structuredslugs or .slugsin file(s)"
-    )
-    parser.add_argument(
-        "-o",
-        "--output",
-        required=True,
-        metavar="DIR",
-        help="artifact folder; each FILE goes to DIR/<file stem>/",
+    flags.add_files(parser, required=False)
+    flags.add_output(
+        parser, "artifact folder: each FILE goes to DIR/<file stem>/ (default [tool.specc] output)"
     )
     parser.add_argument(
         "--check", action="store_true", help="recompile in memory and fail (exit 1) if DIR differs"
@@ -45,28 +57,11 @@ def add_arguments(parser) -> None:
         help="C code from the explicit table, from the strategy BDD, or table "
         "unless it is too large (default auto)",
     )
-    parser.add_argument(
-        "--init",
-        choices=("slugs", "robotics"),
-        default="slugs",
-        help="initial-condition semantics (default slugs: for every initial "
-        "environment state there is a winning initial system state)",
-    )
-    parser.add_argument("--backend", choices=("cudd", "autoref"), default="cudd")
-    parser.add_argument(
-        "--timeout",
-        type=float,
-        default=None,
-        metavar="SECONDS",
-        help="per game synthesis time limit (exit 2 when exceeded)",
-    )
-    parser.add_argument(
-        "--node-limit",
-        type=int,
-        default=None,
-        metavar="N",
-        help="live BDD node limit (exit 2 when exceeded)",
-    )
+    flags.add_init(parser)
+    flags.add_backend(parser)
+    flags.add_limits(parser)
+    flags.add_jobs(parser)
+    flags.add_skip_foreign(parser)
     parser.add_argument(
         "--timings",
         metavar="FILE",
@@ -79,12 +74,7 @@ def add_arguments(parser) -> None:
         "(its 'measured' entries; nondeterministic, ignored by --check)",
     )
     parser.add_argument("-v", "--verbose", action="store_true", help="print timings to stderr")
-    parser.add_argument(
-        "--output-format",
-        default="full",
-        choices=("full", "concise", "json", "github", "sarif"),
-        help="diagnostics format",
-    )
+    flags.add_output_format(parser)
 
 
 # explicit strategies larger than this many nodes are not tabled: with --strategy-form auto or
@@ -123,67 +113,178 @@ def _solve(game, args):
         return solve(game, opts("symbolic"))
 
 
-def compile_file(path: str, args) -> tuple[dict, list, dict]:
-    """(files, results, timings) of one input file, in memory."""
-    from specc.diagnostics import Diagnostic, SpeccError
-    from specc.emit import emit_file
+class _Job:
+    """What a worker process needs: the games of every file, and the options."""
+
+    games: list = []
+    args = None
+
+
+def _init_worker(games, args) -> None:
+    _Job.games, _Job.args = games, args
+
+
+def _emit_one(key: tuple) -> tuple:
+    """Solve and emit game ``g`` of file ``k``: ``(key, (files, entry), verdict line data,
+    timings)``. Runs in a worker process with ``-j``, in this one without."""
+    from specc.emit import emit_game
     from specc.ir import InitMode
+
+    k, g = key
+    path, sha, games, names = _Job.games[k]
+    game = games[g]
+    args = _Job.args
+    timings: dict = {}
+    t = time.perf_counter()
+    r = _solve(game, args)
+    timings[f"synth:{game.name}"] = time.perf_counter() - t
+    stats = getattr(r, "stats", None) or {}
+    if isinstance(stats.get("seconds"), dict):
+        timings[f"engine:{game.name}"] = stats["seconds"]
+    for s in ("peak_nodes", "wall_seconds"):  # nondeterministic: not in report.json
+        if s in stats:
+            timings[f"{s}:{game.name}"] = stats[s]
+    t = time.perf_counter()
+    part = emit_game(
+        r,
+        names[game.name],
+        source_sha256=sha,
+        init_mode=InitMode(args.init),
+        dot=args.dot,
+        strategy_form=args.strategy_form,
+        measured=bool(getattr(args, "measure", False)),
+    )
+    timings[f"emit:{game.name}"] = time.perf_counter() - t
+    n = len(r.strategy) if r.strategy is not None else 0
+    kind = r.strategy.kind if r.strategy is not None else "no strategy"
+    return key, part, (game.name, bool(r.realizable), kind, n), timings
+
+
+def _load(path: str, args):
+    """(path, input SHA-256, games, artifact names, parse timings) of one file."""
+    from specc.diagnostics import Diagnostic, SpeccError
+    from specc.emit import artifact_names
     from specc.pipeline import load_games
 
-    timings: dict = {}
     try:
         data = Path(path).read_bytes()
     except OSError as e:
         raise SpeccError(
             Diagnostic("E0001", f"cannot read {path}: {e.strerror}", help="check the path")
         ) from None
-    sha = hashlib.sha256(data).hexdigest()
     t0, c0 = time.perf_counter(), time.process_time()
     warnings: list = []
     games = load_games(path, warnings)
     if warnings:
         from specc.cli.output import print_diagnostics
 
-        print_diagnostics(warnings, getattr(args, "output_format", "full"))
-    timings["parse"] = time.perf_counter() - t0
-    parse_cpu = time.process_time() - c0
-    results = []
-    for g in games:
-        t = time.perf_counter()
-        r = _solve(g, args)
-        timings[f"synth:{g.name}"] = time.perf_counter() - t
-        stats = getattr(r, "stats", None) or {}
-        if isinstance(stats.get("seconds"), dict):
-            timings[f"engine:{g.name}"] = stats["seconds"]
-        for k in ("peak_nodes", "wall_seconds"):  # nondeterministic: not in report.json
-            if k in stats:
-                timings[f"{k}:{g.name}"] = stats[k]
-        results.append(r)
-    t = time.perf_counter()
-    files = emit_file(
-        results,
+        print_diagnostics(warnings, args.output_format)
+    timings = {"parse": time.perf_counter() - t0, "parse_cpu": time.process_time() - c0}
+    sha = hashlib.sha256(data).hexdigest()
+    return (path, sha, games, artifact_names(games)), timings
+
+
+def _run_jobs(keys: list, jobs: int, on_done):
+    """Every key through ``_emit_one``, in ``jobs`` processes (1: here); ``on_done(result)`` as
+    each finishes. Worker processes are forked where the platform can (the games are then not
+    copied), else spawned."""
+    if jobs <= 1 or len(keys) <= 1:
+        for key in keys:
+            on_done(_emit_one(key))
+        return
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    methods = mp.get_all_start_methods()
+    ctx = mp.get_context("fork" if "fork" in methods else "spawn")
+    with ProcessPoolExecutor(
+        max_workers=min(jobs, len(keys)),
+        mp_context=ctx,
+        initializer=_init_worker,
+        initargs=(_Job.games, _Job.args),
+    ) as pool:
+        futures = [pool.submit(_emit_one, key) for key in keys]
+        for fut in as_completed(futures):
+            on_done(fut.result())
+
+
+def compile_file(path: str, args) -> tuple[dict, list, dict]:
+    """(files, verdicts, timings) of one input file, in memory (the tests' entry point)."""
+    flags.resolve(args)
+    loaded, timings = _load(path, args)
+    _Job.games, _Job.args = [loaded], args
+    parts: dict = {}
+    verdicts: dict = {}
+
+    def done(res):
+        key, part, verdict, t = res
+        parts[key], verdicts[key] = part, verdict
+        timings.update(t)
+
+    _run_jobs([(0, g) for g in range(len(loaded[2]))], getattr(args, "jobs", 1) or 1, done)
+    files = _assemble(loaded, [parts[(0, g)] for g in range(len(loaded[2]))], timings, args)
+    return files, [verdicts[(0, g)] for g in range(len(loaded[2]))], timings
+
+
+def _assemble(loaded, parts, timings, args) -> dict:
+    from specc.emit import assemble_file
+    from specc.ir import InitMode
+
+    path, sha, _games, _names = loaded
+    return assemble_file(
+        parts,
         source_name=Path(path).name,
         source_sha256=sha,
         init_mode=InitMode(args.init),
-        dot=args.dot,
-        strategy_form=args.strategy_form,
-        measured={"parse_cpu_seconds": round(parse_cpu, 3)}
+        measured={"parse_cpu_seconds": round(timings["parse_cpu"], 3)}
         if getattr(args, "measure", False)
         else None,
     )
-    timings["emit"] = time.perf_counter() - t
-    return files, results, timings
+
+
+def _expected(loaded) -> str:
+    return loaded[2][0].meta.get("expect", "realizable") if loaded[2] else "realizable"
 
 
 def run(args) -> int:
+    from specc.cli.inputs import files_of, stdin_as_file
     from specc.cli.output import print_diagnostics
     from specc.diagnostics import Diagnostic, SpeccError
     from specc.emit import check_artifacts, write_artifacts
+    from specc.project import artifact_specs, find_config
 
-    out_root = Path(args.output)
+    config = find_config()
+    flags.resolve(args, config)
+    output = args.output or config.get("output")
+    if output is None:
+        raise SpeccError(
+            Diagnostic(
+                "E0003",
+                "no artifact folder",
+                help='give -o DIR, or set it in pyproject.toml: [tool.specc] output = "generated"',
+            )
+        )
+    out_root = Path(output)
+    files = files_of(args, config, key="artifacts")
+    if not files:
+        raise SpeccError(
+            Diagnostic(
+                "E0003",
+                "no spec to compile",
+                help="give files or folders, or declare the artifacts in pyproject.toml: "
+                '[tool.specc] artifacts = ["specs/x.spec"]',
+            )
+        )
+    files, skipped = artifact_specs(files, config)
+    if skipped and args.verbose:
+        for f in skipped:
+            print(
+                f"{f}: not an artifact (a library, or not in [tool.specc] artifacts)",
+                file=sys.stderr,
+            )
     stems: dict[str, str] = {}
-    for f in args.files:
-        stem = Path(f).stem
+    for f in files:
+        stem = "stdin" if f == "-" else Path(f).stem
         if stem in stems and stems[stem] != f:
             raise SpeccError(
                 Diagnostic(
@@ -196,13 +297,58 @@ def run(args) -> int:
     status = 0
     all_timings: dict = {}
     stale_total = 0
-    for f, stem in ((f, Path(f).stem) for f in args.files):
-        target = out_root / stem
+    with stdin_as_file(files) as (paths, tmp):
+        loaded: list = []  # (given name, stem, loaded file) of the files that parsed
+        for f, p in zip(files, paths):
+            try:
+                lf, t = _load(p, args)
+                loaded.append((f, "stdin" if f == "-" else Path(f).stem, lf))
+                all_timings[f] = t
+            except SpeccError as e:
+                from specc.cli.inputs import relabel
+
+                print_diagnostics(relabel(e.diagnostics, tmp), args.output_format)
+                status = 2
+        _Job.games, _Job.args = [lf for _, _, lf in loaded], args
+        keys = [(k, g) for k, (_, _, lf) in enumerate(loaded) for g in range(len(lf[2]))]
+        parts: dict = {}
+        verdicts: dict = {}
+        progress = args.jobs > 1 and sys.stderr.isatty()
+        count = [0]
+        t_start = time.perf_counter()
+
+        def done(res):
+            key, part, verdict, t = res
+            parts[key], verdicts[key] = part, verdict
+            all_timings[loaded[key[0]][0]].update(t)
+            count[0] += 1
+            if progress:
+                print(
+                    f"[{count[0]}/{len(keys)}] {loaded[key[0]][0]}: game {verdict[0]} "
+                    f"({time.perf_counter() - t_start:.1f} s)",
+                    file=sys.stderr,
+                )
+
         try:
-            t = time.perf_counter()
-            files, results, timings = compile_file(f, args)
+            _run_jobs(keys, args.jobs, done)
+        except SpeccError as e:
+            print_diagnostics(e.diagnostics, args.output_format)
+            return 2
+        for k, (f, stem, lf) in enumerate(loaded):
+            target = out_root / stem
+            n = len(lf[2])
+            try:
+                t = time.perf_counter()
+                artifacts = _assemble(lf, [parts[(k, g)] for g in range(n)], all_timings[f], args)
+            except SpeccError as e:
+                print_diagnostics(e.diagnostics, args.output_format)
+                status = 2
+                continue
+            ok = all(verdicts[(k, g)][1] for g in range(n))
+            expect = _expected(lf)
+            surprise = ok != (expect == "realizable")
             if args.check:
-                problems = check_artifacts(target, files)
+                problems = check_artifacts(target, artifacts)
                 for name, reason in problems:
                     if args.output_format == "github":
                         print(
@@ -213,39 +359,42 @@ def run(args) -> int:
                         print(f"{target / name}: {reason}")
                 stale_total += len(problems)
             else:
-                tw = time.perf_counter()
-                write_artifacts(target, files)
-                timings["write"] = time.perf_counter() - tw
-                for r in results:
-                    verdict = "REALIZABLE" if r.realizable else "UNREALIZABLE"
-                    n = len(r.strategy) if r.strategy is not None else 0
-                    kind = r.strategy.kind if r.strategy is not None else "no strategy"
-                    print(f"{f}: game {r.game.name}: {verdict} ({kind}, {n} nodes) -> {target}/")
-                    if not r.realizable:
-                        status = max(status, 1)
-            timings["total"] = time.perf_counter() - t
-            all_timings[f] = timings
+                write_artifacts(target, artifacts)
+                all_timings[f]["write"] = time.perf_counter() - t
+                for name, real, kind, nodes in (verdicts[(k, g)] for g in range(n)):
+                    verdict = "REALIZABLE" if real else "UNREALIZABLE"
+                    print(f"{f}: game {name}: {verdict} ({kind}, {nodes} nodes) -> {target}/")
+            if surprise:
+                bad = [
+                    name for name, real, _, _ in (verdicts[(k, g)] for g in range(n)) if not real
+                ]
+                what = (
+                    f"unrealizable (game {', '.join(bad)})"
+                    if not ok
+                    else "realizable, but the spec says `expect unrealizable;`"
+                )
+                msg = f"{f}: {what}"
+                if args.output_format == "github":
+                    print(f"::error file={f},title=specc::{what}")
+                print(msg, file=sys.stderr)
+                status = max(status, 1)
             if args.verbose:
                 print(
                     f"{f}: "
                     + ", ".join(
-                        f"{k} {v:.3f}s" for k, v in timings.items() if isinstance(v, float)
+                        f"{key} {v:.3f}s"
+                        for key, v in all_timings[f].items()
+                        if isinstance(v, float)
                     ),
                     file=sys.stderr,
                 )
-        except SpeccError as e:
-            print_diagnostics(e.diagnostics, args.output_format)
-            status = 2
-    if args.check and status != 2:
-        if stale_total:
-            print(
-                f"{stale_total} stale artifact file(s) under {out_root}/; run: specc compile "
-                f"{' '.join(args.files)} -o {args.output}",
-                file=sys.stderr,
-            )
-            status = 1
-        else:
-            status = 0
+    if args.check and status != 2 and stale_total:
+        print(
+            f"{stale_total} stale artifact file(s) under {out_root}/; run: specc compile "
+            f"{' '.join(files)} -o {output}",
+            file=sys.stderr,
+        )
+        status = max(status, 1)
     if args.timings:
         Path(args.timings).write_text(json.dumps(all_timings, indent=1, sort_keys=True) + "\n")
     return status

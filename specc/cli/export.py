@@ -1,10 +1,14 @@
-"""``specc export --format slugsin|structuredslugs|json|dot FILE [-o OUT]``: translate a spec.
+"""``specc export --format slugsin|structuredslugs|tlsf|json|aiger FILE [-o OUT]``: translate a
+spec.
 
 ``slugsin`` and ``structuredslugs`` use the SLUGS writers (``specc.slugs``) so any spec can be
-cross-checked with SLUGS; ``json`` is specc's own dump of the game (``game_to_json``); ``dot``
-draws the synthesized strategy (it solves the game). A spec with several games (navigation and
-action games) exports the one named by ``--game`` (default: the first). Exit 0, or 2 on any
-error (the input's own errors included: export is not a checker)."""
+cross-checked with SLUGS; ``tlsf`` is SYNTCOMP's format (``specc.tlsf``: GR(1) as LTL, integers
+bit-encoded) for Strix, ltlsynt and the other LTL synthesis tools; ``json`` is specc's own dump
+of the game (``game_to_json``); ``aiger`` solves the game and writes the strategy as an AIGER
+circuit (``specc.emit.aiger``, as ltlsynt writes controllers); ``dot`` points to ``compile
+--dot``. A spec with several games (navigation and action games) exports the one named by
+``--game`` (default: the first). ``-o`` is a file, or a folder that gets ``<game>.<format>``.
+Exit 0, or 2 on any error (the input's own errors included: export is not a checker)."""
 
 from __future__ import annotations
 
@@ -12,22 +16,23 @@ import json
 import os
 import sys
 
-HELP = "translate a spec to slugsin, structuredslugs, json (the game) or dot (its strategy)"
+from specc.cli import flags
+
+HELP = "translate a spec to slugsin, structuredslugs, tlsf, json (the game) or aiger (its strategy)"
+FORMATS = ("slugsin", "structuredslugs", "tlsf", "json", "aiger", "dot")
+EXTENSIONS = {"aiger": "aag", "structuredslugs": "structuredslugs"}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", metavar="FILE", help=".spec, .structuredslugs or .slugsin file")
-    parser.add_argument(
-        "--format", required=True, choices=("slugsin", "structuredslugs", "json", "dot")
+    flags.add_files(parser, one=True)
+    parser.add_argument("--format", required=True, choices=FORMATS, help="what to write")
+    flags.add_output(
+        parser, "output file, or a folder that gets <game>.<format> (default: standard output)"
     )
-    parser.add_argument("-o", "--output", metavar="OUT", help="output file (default stdout)")
     parser.add_argument("--game", metavar="NAME", help="which game, when the spec has several")
-    parser.add_argument(
-        "--output-format",
-        default="full",
-        choices=("full", "concise", "json", "github", "sarif"),
-        help="diagnostics format",
-    )
+    flags.add_init(parser)
+    flags.add_backend(parser)
+    flags.add_output_format(parser)
 
 
 def game_to_json(game, base: str = ".") -> dict:
@@ -108,6 +113,10 @@ def export_text(game, fmt: str, base: str = ".") -> str:
 
     if fmt == "json":
         return json.dumps(game_to_json(game, base), indent=1, sort_keys=True) + "\n"
+    if fmt == "tlsf":
+        from specc.tlsf import write_tlsf
+
+        return write_tlsf(game)
     if fmt in ("slugsin", "structuredslugs"):
         try:
             import specc.slugs as slugs
@@ -131,14 +140,40 @@ def export_text(game, fmt: str, base: str = ".") -> str:
     )
 
 
+def aiger_text(game, args) -> str:
+    """Solve ``game`` and give its strategy as AIGER (E0604 when it is unrealizable)."""
+    from specc.diagnostics import Diagnostic, SpeccError
+    from specc.emit.aiger import strategy_aiger
+    from specc.emit.table import build_table
+    from specc.ir import InitMode
+    from specc.synth import SynthOptions, solve
+
+    r = solve(
+        game, SynthOptions(init=InitMode(args.init), strategy="explicit", backend=args.backend)
+    )
+    if not r.realizable or r.strategy is None:
+        raise SpeccError(
+            Diagnostic(
+                "E0604",
+                f"game {game.name} is unrealizable: there is no strategy to write as a circuit",
+                help="`specc compile` writes the counterstrategy table",
+            )
+        )
+    table = build_table(r.strategy, game.name, max(1, len(game.sys_liveness)))
+    return strategy_aiger(table).decode("utf-8")
+
+
 def run(args) -> int:
+    from specc.cli.inputs import stdin_as_file
     from specc.diagnostics import Diagnostic, SpeccError
     from specc.pipeline import load_games
 
-    try:
-        games = load_games(args.file)
-    except SpeccError as e:
-        raise SpeccError(e.diagnostics, exit_code=2) from None
+    flags.resolve(args)
+    with stdin_as_file([args.file]) as (paths, _tmp):
+        try:
+            games = load_games(paths[0])
+        except SpeccError as e:
+            raise SpeccError(e.diagnostics, exit_code=2) from None
     game = games[0]
     if args.game:
         named = [g for g in games if g.name == args.game]
@@ -151,11 +186,19 @@ def run(args) -> int:
                 )
             )
         game = named[0]
-    text = export_text(game, args.format, os.path.dirname(args.file) or ".")
+    if args.format == "aiger":
+        text = aiger_text(game, args)
+    else:
+        text = export_text(game, args.format, os.path.dirname(args.file) or ".")
     if args.output:
+        from pathlib import Path
+
         from specc.atomic import write_atomic
 
-        write_atomic(args.output, text)
+        out = Path(args.output)
+        if out.is_dir() or not out.suffix:
+            out = out / f"{game.name}.{EXTENSIONS.get(args.format, args.format)}"
+        write_atomic(str(out), text)
     else:
         sys.stdout.write(text)
     return 0

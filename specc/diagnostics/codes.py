@@ -188,6 +188,14 @@ makes a million copies of F, and a definition that uses a parameter twice, neste
 makes a million copies of its argument. specc stops at a million quantifier copies (or 50 million
 evaluation steps per formula). Use smaller ranges, or introduce variables for shared parts.""",
     ),
+    "E1214": (
+        "bad expectation",
+        """\
+`expect unrealizable;` says that the spec is meant to be unrealizable (a counterexample kept on
+purpose, a regression test): `specc compile` and its `--check` then pass when it is
+unrealizable and fail when it becomes realizable. `expect realizable;` is the default. Only the
+root file's expectation counts (an imported file's is ignored).""",
+    ),
     "W1201": (
         "unused variable",
         """\

@@ -8,6 +8,13 @@ stage's next to their code.
 """
 
 CODES = {
+    "E0003": (
+        "no input",
+        "The verb was given no FILE and the project declares none. Give files or folders "
+        "(folders are searched for *.spec), `-` for standard input, or declare them in "
+        'pyproject.toml: `[tool.specc] specs = ["specs"]` (check) and `artifacts = [...]` '
+        "(compile).",
+    ),
     "E0010": (
         "configuration file unreadable",
         "specc reads `[tool.specc]` from the nearest pyproject.toml (or the top level of a "
@@ -73,6 +80,11 @@ CODES = {
         "game cannot be written as TLSF",
         "TLSF signals are letters, digits, `_` and `@`, and may not be TLSF's own words (X, G, "
         "F, U, W, R, true, false, section names...). Rename the variable.",
+    ),
+    "E0604": (
+        "no strategy to write",
+        "`specc export --format aiger` writes the winning strategy as a circuit; an "
+        "unrealizable game has none. `specc compile` writes its counterstrategy table.",
     ),
     "E0701": (
         "two games map to the same artifact name",

@@ -8,7 +8,13 @@
 - ``table``, ``c``, ``bddc``, ``dot``, ``names``: the formats themselves.
 """
 
-from specc.emit.artifacts import STRATEGY_FORMS, emit_file, emit_game
+from specc.emit.artifacts import (
+    STRATEGY_FORMS,
+    artifact_names,
+    assemble_file,
+    emit_file,
+    emit_game,
+)
 from specc.emit.c import ERROR_CODES
 from specc.emit.names import c_name
 from specc.emit.report import REPORT, read_report
@@ -18,6 +24,8 @@ from specc.emit.write import check_artifacts, write_artifacts
 __all__ = [
     "emit_file",
     "emit_game",
+    "assemble_file",
+    "artifact_names",
     "write_artifacts",
     "check_artifacts",
     "read_report",

@@ -121,11 +121,9 @@ def emit_file(
     e.g. parse CPU seconds) turns on the nondeterministic "measured" entries of the report;
     without it the report is byte-identical across runs."""
     results = list(results)
-    names = check_unique([r.game.name for r in results])
-    files: dict[str, bytes] = {}
-    games = []
-    for r in results:
-        f, entry = emit_game(
+    names = artifact_names(r.game for r in results)
+    parts = [
+        emit_game(
             r,
             names[r.game.name],
             source_sha256=source_sha256,
@@ -134,6 +132,37 @@ def emit_file(
             strategy_form=strategy_form,
             measured=measured is not None,
         )
+        for r in results
+    ]
+    return assemble_file(
+        parts,
+        source_name=source_name,
+        source_sha256=source_sha256,
+        init_mode=init_mode,
+        measured=measured,
+    )
+
+
+def artifact_names(games) -> dict[str, str]:
+    """Game name -> artifact (C) name of the games of one file (E0701 on a clash)."""
+    return check_unique([g.name for g in games])
+
+
+def assemble_file(
+    parts: list,
+    *,
+    source_name: str,
+    source_sha256: str,
+    init_mode: InitMode = InitMode.SLUGS,
+    measured: Mapping | None = None,
+) -> dict[str, bytes]:
+    """The files of one input file from ``emit_game``'s ``(files, entry)`` of each of its games,
+    in game order (``specc compile -j`` emits the games in other processes), with
+    ``report.json``."""
+    files: dict[str, bytes] = {}
+    games = []
+    for f, entry in parts:
+        entry = dict(entry)
         entry["files"] = {
             n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(f.items())
         }

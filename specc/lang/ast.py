@@ -58,6 +58,15 @@ class SpecDecl:
 
 
 @dataclass
+class Expect:
+    """``expect unrealizable;`` (or ``realizable``): the verdict CI should expect."""
+
+    value: str
+    value_sp: SpanT
+    sp: SpanT
+
+
+@dataclass
 class Import:
     path: str
     path_sp: SpanT

@@ -68,6 +68,7 @@ class Checker:
         self.ctx = "expr"  # const | init | safety | liveness | expr
         self.section = ""
         self.spec_name = ""
+        self.expect = "realizable"  # `expect unrealizable;` in the root file
         self.root: A.SourceFile | None = None
         self.seq: list = []
         self.root_dir = "."

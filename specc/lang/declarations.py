@@ -33,6 +33,17 @@ def declare_items(ck: Checker) -> tuple[list, list]:
                         "E1202", "the spec name is given twice", it.sp, help="keep one `spec NAME;`"
                     )
                 ck.spec_name = it.name
+        elif isinstance(it, A.Expect):
+            if it.value not in ("realizable", "unrealizable"):
+                ck.err(
+                    "E1214",
+                    f"`expect {it.value};`: expected `realizable` or `unrealizable`",
+                    it.value_sp,
+                    help="write `expect unrealizable;` for a spec that is meant to be "
+                    "unrealizable (CI then fails if it becomes realizable)",
+                )
+            elif f is ck.root:
+                ck.expect = it.value
         elif isinstance(it, A.ConstDecl):
             v = ck.const_value(it.expr, f"the value of `{it.name}`")
             if ck.declare(it.name, "constant", it.name_sp):

@@ -127,6 +127,9 @@ class _Build:
     def spec_decl(self, c):
         return A.SpecDecl(str(c[1]), self.tsp(c[1]), self.join(c[0], c[2]))
 
+    def expect_decl(self, c):
+        return A.Expect(str(c[1]), self.tsp(c[1]), self.join(c[0], c[2]))
+
     def import_decl(self, c):
         return A.Import(str(c[1])[1:-1], self.tsp(c[1]), self.join(c[0], c[2]))
 

@@ -45,6 +45,11 @@ class Unit:
         """The spec's name: ``spec NAME;`` or the file stem."""
         return self.ck.spec_name or Path(self.path).stem
 
+    @property
+    def expect(self) -> str:
+        """The verdict the root file expects: ``realizable`` unless ``expect unrealizable;``."""
+        return self.ck.expect
+
     def has_errors(self) -> bool:
         return self.ck.has_errors()
 
@@ -76,7 +81,7 @@ class Unit:
             name or self.name,
             self.user_variables(),
             **{s: tuple(sections[s]) for s in SECTIONS},
-            meta={"source": Path(self.path).name},
+            meta={"source": Path(self.path).name, "expect": self.expect},
         )
 
     def diagnostics(self) -> list:

@@ -12,7 +12,7 @@ import pytest
 
 from specc.emit.aiger import strategy_aiger
 from specc.emit.table import build_table
-from specc.frontend import load_games
+from specc.pipeline import load_games
 from specc.synth import SynthOptions, solve
 
 ROOT = Path(__file__).resolve().parents[3]

@@ -10,7 +10,7 @@ import pytest
 
 from specc.emit.value_text import NOT_VISIBLE, entries, macro_suffixes, source_value
 from specc.emit.values import value_table
-from specc.frontend import load_games
+from specc.pipeline import load_games
 
 ROOT = Path(__file__).resolve().parents[3]
 

@@ -8,14 +8,19 @@ from pathlib import Path
 
 import pytest
 
+from specc.project import find_config
+
 ROOT = Path(__file__).resolve().parents[3]
 GEN = ROOT / "generated"
-SOURCES = [ln.strip() for ln in (GEN / "SOURCES").read_text().splitlines() if ln.strip()]
+SOURCES = [
+    str(Path(p).resolve().relative_to(ROOT))
+    for p in find_config(ROOT).paths("artifacts") or []
+]
 
 
 def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "specc", "compile", "--check", *specs, "-o", "generated"],
+        [sys.executable, "-m", "specc", "compile", "--check", *specs],
         cwd=cwd,
         capture_output=True,
         text=True,
@@ -23,10 +28,10 @@ def _check(cwd: Path, specs) -> subprocess.CompletedProcess:
 
 
 def test_generated_is_current():
-    assert SOURCES, "generated/SOURCES lists no spec"
-    proc = _check(ROOT, SOURCES)
+    assert SOURCES, "pyproject.toml [tool.specc] artifacts lists no spec"
+    proc = _check(ROOT, [])  # the declared artifacts, into the declared folder
     assert proc.returncode == 0, (
-        "generated/ is stale; run: specc compile $(cat generated/SOURCES) -o generated\n"
+        "generated/ is stale; run: specc compile\n"
         + proc.stdout
         + proc.stderr
     )
