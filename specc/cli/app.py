@@ -14,7 +14,7 @@ import sys
 
 from specc import __version__
 
-VERBS = ("check", "compile", "synth", "export", "explain", "diff", "rom", "bench")
+VERBS = ("check", "compile", "synth", "export", "explain", "diff", "ls", "rom", "bench")
 
 
 def _load(verb: str):
@@ -32,6 +32,8 @@ def _load(verb: str):
         from specc.cli import explain as mod
     elif verb == "diff":
         from specc.cli import diff as mod
+    elif verb == "ls":
+        from specc.cli import ls as mod
     elif verb == "rom":
         from specc.cli import rom as mod
     elif verb == "bench":

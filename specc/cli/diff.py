@@ -6,6 +6,8 @@ import json
 import sys
 from contextlib import ExitStack
 
+from specc.cli import flags
+
 HELP = (
     "semantic diff of two versions of a spec: realizability, winning states gained and "
     "lost, clauses added/removed, whether the old strategy still holds"
@@ -16,14 +18,9 @@ def add_arguments(p) -> None:
     p.add_argument("old", metavar="OLD", help="old version (or the file, with --rev)")
     p.add_argument("new", metavar="NEW", nargs="?", help="new version")
     p.add_argument("--rev", help="compare FILE in the working tree with FILE at this git revision")
-    # --output-format like check and compile; --format kept as the first name it had
-    p.add_argument(
-        "--output-format",
-        "--format",
-        choices=("human", "json", "github"),
-        default="human",
-        dest="fmt",
-        help="output format (default: human)",
+    # one spelling with check and compile; --format (its first name) and `human` kept
+    flags.add_output_format(
+        p, ("full", "json", "github"), aliases=("--format",), what="report format (full: text)"
     )
     p.add_argument(
         "--fail-on",
@@ -33,15 +30,13 @@ def add_arguments(p) -> None:
         "realizability, initial, winning, removed, strategy, clauses; or 'none' "
         "(default: realizability,initial,winning)",
     )
-    p.add_argument(
-        "--robotics-init", action="store_true", help="robotics reading of the initial condition"
-    )
+    flags.add_init(p)
     p.add_argument(
         "--no-strategy-check",
         action="store_true",
         help="skip checking the old strategy against the new spec",
     )
-    p.add_argument("--backend", choices=("cudd", "autoref"), default="cudd")
+    flags.add_backend(p)
 
 
 def run(args) -> int:
@@ -50,6 +45,7 @@ def run(args) -> int:
     from specc.verify.diff import DEFAULT_FAIL_ON, diff_files, parse_fail_on
     from specc.verify.revision import file_at_revision
 
+    flags.resolve(args)
     fail_on = parse_fail_on(args.fail_on) if args.fail_on is not None else DEFAULT_FAIL_ON
     if (args.rev is None) == (args.new is None):
         raise SpeccError(
@@ -60,7 +56,7 @@ def run(args) -> int:
             ),
             exit_code=2,
         )
-    init = InitMode.ROBOTICS if args.robotics_init else InitMode.SLUGS
+    init = InitMode(args.init)
     with ExitStack() as stack:
         if args.rev is not None:
             old_path = stack.enter_context(file_at_revision(args.old, args.rev))
@@ -79,7 +75,7 @@ def run(args) -> int:
     d.old = old_name
     worse = d.worse(fail_on)
     out = sys.stdout
-    if args.fmt == "json":
+    if args.output_format == "json":
         doc = {
             "old": d.old,
             "new": d.new,
@@ -92,7 +88,7 @@ def run(args) -> int:
         out.write(json.dumps(doc, indent=2, sort_keys=True) + "\n")
     else:
         out.write(_human(d, fail_on))
-        if args.fmt == "github":
+        if args.output_format == "github":
             for w in worse:
                 out.write(f"::error file={new_path},title=specc diff::{w}\n")
     return 1 if worse else 0

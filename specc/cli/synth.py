@@ -18,51 +18,34 @@ import json
 import sys
 import time
 
+from specc.cli import flags
 from specc.cli.engine import add_engine_arguments, engine_options
 
 HELP = "solve a GR(1) game; first line REALIZABLE/UNREALIZABLE; exit 0 / 1 / 2 (error)"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", metavar="FILE", help=".spec, .structuredslugs or .slugsin file")
+    flags.add_files(parser, one=True)
     parser.add_argument(
         "--strategy",
         choices=("none", "symbolic", "explicit"),
         default=None,
         help="strategy to build (default: explicit with -o, else none)",
     )
-    parser.add_argument(
-        "-o",
-        "--output",
-        metavar="OUT",
-        default=None,
-        help="write the explicit strategy (SLUGS JSON) to OUT",
+    flags.add_output(
+        parser,
+        "write the explicit strategy (SLUGS JSON): to PATH if it has a file extension, else "
+        "to PATH/<game>.json",
     )
-    parser.add_argument(
-        "--robotics-init",
-        action="store_true",
-        help="initial condition: every state allowed by both initial "
-        "conditions must be winning (default: SLUGS' forall-exists)",
-    )
+    flags.add_init(parser)
     parser.add_argument(
         "--bias-for-action",
         action="store_true",
         help="prefer moves that progress towards the goal over waiting on the "
         "environment's liveness (SLUGS --biasForAction)",
     )
-    parser.add_argument(
-        "--backend", choices=("cudd", "autoref"), default="cudd", help="BDD backend (default cudd)"
-    )
-    parser.add_argument(
-        "--timeout", type=float, default=None, metavar="S", help="stop with exit 2 after S seconds"
-    )
-    parser.add_argument(
-        "--node-limit",
-        type=int,
-        default=None,
-        metavar="N",
-        help="stop with exit 2 when the BDD manager holds more than N nodes",
-    )
+    flags.add_backend(parser)
+    flags.add_limits(parser)
     parser.add_argument(
         "--json-strategy",
         action="store_true",
@@ -74,6 +57,7 @@ def add_arguments(parser) -> None:
         action="store_true",
         help="print the statistics as one JSON object per game after the summary",
     )
+    flags.add_output_format(parser)
 
 
 def strategy_json(strategy, game) -> str:
@@ -123,10 +107,13 @@ def _load(path):
 
 def run(args) -> int:
     from specc.atomic import write_atomic
+    from specc.cli.inputs import stdin_as_file
     from specc.ir import InitMode, semantics_text
     from specc.synth import SynthOptions, solve
 
-    games = _load(args.file)
+    flags.resolve(args)
+    with stdin_as_file([args.file]) as (paths, _tmp):
+        games = _load(paths[0])
     strategy = args.strategy or ("explicit" if args.output else "none")
     if args.output and strategy != "explicit":
         from specc.diagnostics import Diagnostic, SpeccError
@@ -138,7 +125,7 @@ def run(args) -> int:
                 help="drop --strategy, or use --strategy explicit",
             )
         )
-    mode = InitMode.ROBOTICS if args.robotics_init else InitMode.SLUGS
+    mode = InitMode(args.init)
     kw = engine_options(args)
     opts = SynthOptions(
         init=mode,
@@ -199,7 +186,7 @@ def run(args) -> int:
 
             return strategy_to_slugs_json(r.strategy, r.game)
 
-        if len(results) == 1:
+        if len(results) == 1 and Path(args.output).suffix and not Path(args.output).is_dir():
             write_atomic(args.output, text(results[0]))
         else:
             for r in results:
