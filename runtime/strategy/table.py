@@ -28,17 +28,23 @@ class VarInfo:
     lo: int
     hi: int
     values: tuple[str, ...] | None = None  # enum value names
+    # what each value means, from strategy.json's "values" table (map cells [row, col], None for
+    # "not visible", goal names); None where the value is its own meaning
+    meanings: tuple | None = None
 
     @classmethod
-    def from_json(cls, d: dict) -> VarInfo:
+    def from_json(cls, d: dict, table: dict | None = None) -> VarInfo:
         t = d["type"]
+        m = None
+        if table and table.get("meaning") not in (None, "value") and "values" in table:
+            m = tuple(tuple(x) if isinstance(x, list) else x for x in table["values"])
         if t == "bool":
             return cls(d["name"], "bool", 0, 1)
         if t == "int":
-            return cls(d["name"], "int", int(d["lo"]), int(d["hi"]))
+            return cls(d["name"], "int", int(d["lo"]), int(d["hi"]), meanings=m)
         if t == "enum":
             vals = tuple(d["values"])
-            return cls(d["name"], "enum", 0, len(vals) - 1, vals)
+            return cls(d["name"], "enum", 0, len(vals) - 1, vals, meanings=m)
         raise ArtifactError(f"unknown variable type {t!r}")
 
     @property
@@ -61,6 +67,13 @@ class VarInfo:
         raise TypeError(f"{self.name}: expected an integer value, got {type(value).__name__}")
 
     def decode(self, value: int):
+        """The value as the spec and ``specc diff`` spell it: a map cell ``(row, col)``, ``not
+        visible``, a goal or enum name, a bool, else the integer."""
+        if self.meanings is not None and 0 <= value - self.lo < len(self.meanings):
+            m = self.meanings[value - self.lo]
+            if m is None:
+                return "not visible"
+            return "(" + ", ".join(str(x) for x in m) + ")" if isinstance(m, tuple) else m
         if self.type == "enum":
             return self.values[value]
         if self.type == "bool":
@@ -131,8 +144,9 @@ def load_json(path) -> StrategyTable:
         fields = doc["node_fields"]
         ig, ii, io, isu = (fields.index(f) for f in ("goal", "inputs", "outputs", "successors"))
         ir = fields.index("rank") if "rank" in fields else None
-        inputs = tuple(VarInfo.from_json(v) for v in doc["inputs"])
-        outputs = tuple(VarInfo.from_json(v) for v in doc["outputs"])
+        tables = doc.get("values") or {}
+        inputs = tuple(VarInfo.from_json(v, tables.get(v["name"])) for v in doc["inputs"])
+        outputs = tuple(VarInfo.from_json(v, tables.get(v["name"])) for v in doc["outputs"])
         nodes = doc["nodes"]
         n = len(nodes)
         goal = np.fromiter((nd[ig] for nd in nodes), dtype=np.int32, count=n)

@@ -4,9 +4,10 @@ report.json).
 
 FILE may be a folder (searched for spec files) or ``-`` (standard input, written to
 ``DIR/stdin/``). With ``[tool.specc] artifacts`` declared, those are the files compiled when
-none is given, and only they are compiled when files or folders are given (the others, such as
-``specs/lib/*.spec``, are skipped: they are not artifacts); without it, every given spec that no
-other given spec imports. ``-o`` defaults to ``[tool.specc] output``.
+none is given; given folders, and every file with ``--check``, are narrowed to them (the others,
+such as ``specs/lib/*.spec``, are skipped: they are not artifacts); without it, to the specs no
+other given spec imports. A file named to be written is compiled. ``-o`` defaults to
+``[tool.specc] output``.
 
 ``--check``: recompile in memory and compare with ``DIR`` instead of writing; list stale files.
 
@@ -32,6 +33,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -275,11 +277,17 @@ def run(args) -> int:
                 '[tool.specc] artifacts = ["specs/x.spec"]',
             )
         )
-    files, skipped = artifact_specs(files, config)
-    if skipped and args.verbose:
-        for f in skipped:
+    if args.check or not args.files or any(os.path.isdir(a) for a in args.files):
+        # the stale check and folders: only the artifacts (a file named to be written is)
+        files, skipped = artifact_specs(files, config)
+        for f in skipped if args.verbose else ():
             print(
                 f"{f}: not an artifact (a library, or not in [tool.specc] artifacts)",
+                file=sys.stderr,
+            )
+        if skipped and not args.verbose:
+            print(
+                f"specc: {len(skipped)} spec(s) that are not artifacts skipped (-v lists them)",
                 file=sys.stderr,
             )
     stems: dict[str, str] = {}

@@ -22,6 +22,8 @@ from specc.emit.report import (
     measured_entry,
 )
 from specc.emit.table import VERSION, build_table, compiler_id, sha256_hex, table_bin, table_json
+from specc.emit.value_text import entries
+from specc.emit.values import value_table
 from specc.ir import InitMode, semantics_text
 
 STRATEGY_FORMS = ("table", "bdd", "auto")
@@ -81,6 +83,7 @@ def emit_game(
             entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         return files, entry
     table = build_table(strategy, game.name, _n_goals(game))
+    table.values = entries(value_table(game))
     entry.update(
         kind=table.kind,
         table_nodes=table.n_nodes,

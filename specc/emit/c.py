@@ -18,6 +18,7 @@ import numpy as np
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.emit.table import INT32_MAX, INT32_MIN, VERSION, Table, compiler_id
+from specc.emit.value_text import macro_suffixes
 from specc.ir import BoolType, EnumType, Variable
 
 ERROR_CODES = {
@@ -155,6 +156,14 @@ def _index_macros(cname: str, t: Table) -> str:
                 continue
             seen.add(m)
             lines.append(f"#define {m} {i}")
+    values = getattr(t, "values", None) or {}
+    for v in t.inputs + t.outputs:  # what the integers mean: SPECC_<GAME>_<VAR>_<VALUE>
+        var = re.sub(r"[^0-9A-Za-z_]", "_", v.name).upper()
+        for suffix, x in macro_suffixes(values[v.name]) if v.name in values else ():
+            m = f"SPECC_{up}_{var}_{suffix}"
+            if m not in seen:
+                seen.add(m)
+                lines.append(f"#define {m} {c_int(x)}")
     return ("\n".join(lines) + "\n") if lines else ""
 
 

@@ -12,6 +12,7 @@ JSON (one top-level key per line, keys sorted, one node per line, UTF-8, final n
      "n_goals": K, "n_nodes": N, "n_edges": E,
      "node_fields": ["goal", "inputs", "outputs", "successors", "rank"],
      "initial": [node ids],
+     "values": {name: value-table entry (specc.emit.values): what each integer means}
      "nodes": [[goal, [input values], [output values], [successor ids], rank], ...]}
 
 Node ``i`` is ``nodes[i]``. Successors are sorted by their input tuple (lexicographic), then by
@@ -99,6 +100,8 @@ class Table:
     succ_start: np.ndarray  # uint32[n+1]
     succ: np.ndarray  # uint32[e]
     initial: np.ndarray  # uint32[i]
+    # the value table entries of the inputs and outputs (specc.emit.values), by name
+    values: dict | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -215,6 +218,10 @@ def table_json(t: Table, *, source_sha256: str, semantics: str, init_mode: str) 
         "node_fields": fields,
         "initial": [int(x) for x in t.initial],
     }
+    if t.values:
+        head["values"] = {
+            v.name: t.values[v.name] for v in t.inputs + t.outputs if v.name in t.values
+        }
     goal, rank = t.goal.tolist(), t.rank.tolist()
     ins, outs = t.node_inputs.tolist(), t.node_outputs.tolist()
     starts, succ = t.succ_start.tolist(), t.succ.tolist()

@@ -3,18 +3,19 @@ where both versions label their values, by integer value otherwise) and how user
 
 from __future__ import annotations
 
+from specc.emit.value_text import show
+from specc.emit.values import value_table
 from specc.ir import Game, Variable
 from specc.ir.types import BoolType, EnumType
 
 
 def value_labels(game: Game, v: Variable) -> list[str] | None:
-    """The labels of ``v``'s values (the game's ``meta["value_labels"]``, enum names), or None."""
-    labels = game.meta.get("value_labels", {}).get(v.name)
-    if labels is not None:
-        return [str(x) for x in labels]
-    if isinstance(v.type, EnumType):
-        return list(v.type.values)
-    return None
+    """How users read each of ``v``'s values (the value table of ``specc.emit.values``: cells
+    ``(row, col)``, ``not visible``, enum and goal names), or None for plain numbers."""
+    entry = next((e for e in value_table(game)["variables"] if e["name"] == v.name), None)
+    if entry is None or isinstance(v.type, BoolType) or entry.get("meaning") == "value":
+        return list(v.type.values) if isinstance(v.type, EnumType) else None
+    return [str(show(x)) for x in entry["values"]]
 
 
 def value_map(old: Game, new: Game, name: str) -> dict[int, int]:
