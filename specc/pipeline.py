@@ -171,8 +171,30 @@ def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | No
     _NAV_VARS[key] = tuple(variables)
     while len(_NAV_VARS) > 16:
         _NAV_VARS.pop(next(iter(_NAV_VARS)))
-    unit.add_variables(variables, "navigation")
+    unit.add_variables(variables, "navigation", _cell_tables(domain, key))
     return game
+
+
+_CELLS: dict = {}  # (repr(domain), name) -> cell tables, for repeated checks
+
+
+def _cell_tables(domain: M.DomainSpec, key) -> dict:
+    """``{variable: {(row, col): value}}`` of the navigation variables whose values are cells:
+    the robot's (the free cells) and each obstacle's (its own cells; "not visible" has none)."""
+    from specc.domain import navigation as N
+
+    if key not in _CELLS:
+        lay = N.layout(domain)
+        tables = {N.ROBOT: {tuple(c): k for k, c in enumerate(lay.cells)}}
+        for i, ob in enumerate(lay.obstacles):
+            codes = N.obstacle_codes(lay, i)
+            tables[N.obs_var(ob.name)] = {
+                tuple(lay.cells[x]): k for x, k in codes.items() if x != lay.nv
+            }
+        _CELLS[key] = tables
+        while len(_CELLS) > 16:
+            _CELLS.pop(next(iter(_CELLS)))
+    return _CELLS[key]
 
 
 def _located(diags, domain: M.DomainSpec) -> list:

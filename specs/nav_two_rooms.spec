@@ -59,3 +59,7 @@ task {
   visit A, B;
   belief individual;
 }
+
+// A user clause over the map's own variables, with a cell literal (row, col): the robot keeps
+// off the right room's dead-end corner (3, 9), a patch of floor marked as closed.
+guarantee corner_closed: always robot' != (3, 9);

@@ -253,6 +253,14 @@ products of two variables make them explode; rewrite with a case split if you ne
 The body of an assumption or guarantee must be Boolean. An integer or enum expression on its own
 (`always pos + 1`) means nothing; compare it: `always pos + 1 <= 9`.""",
     ),
+    "E1307": (
+        "not a cell of this variable",
+        """\
+A cell literal `(row, col)` compared with a map variable must be one of its cells: for `robot`
+a free cell of the map (not outside it, not a static obstacle `#`); for `obs_<name>` a free
+cell the obstacle may enter. Rows count from 0 at the top line of the grid, columns from 0 at
+its first character.""",
+    ),
     "W1301": (
         "comparison always true or always false",
         """\

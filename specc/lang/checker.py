@@ -61,6 +61,7 @@ class Checker:
         self.vars: dict = {}  # name -> Var
         self.defines: dict = {}  # name -> (A.Define, file)
         self.enum_lits: dict = {}  # value name -> [EnumType, ...]
+        self.cell_tables: dict = {}  # map variable -> {(row, col): value} (cell literals)
         self.declared: dict = {}  # name -> (kind, Span)
         self.later: dict = {}  # name -> Span of a declaration later in the files
         self.expanding: list = []
@@ -263,6 +264,8 @@ class Checker:
         if k == "temporal":
             self.temporal_misplaced(n)
             return ERR
+        if k == "cell":
+            return (yield from self.ev_cell(n, env))
         if k in ("range", "set"):  # not reachable from the grammar
             self.err("E1101", "a range or set is only allowed after `in`", n.sp)
             return ERR
@@ -525,10 +528,77 @@ class Checker:
         benv = {p: ("arg", a, env, primed, self.file) for (p, _), a in zip(params, n.a)}
         return (yield from self.expand(define, dfile, benv, n, False, hint))
 
+    def ev_cell(self, n: A.Ex, env):
+        """A cell literal ``(r, c)``: constant row and column, compared with a map variable."""
+        saved = self.ctx
+        self.ctx = "const"
+        try:
+            r = yield (n.a[0], env, False, None)
+            c = yield (n.a[1], env, False, None)
+        finally:
+            self.ctx = saved
+        for v, part in ((r, n.a[0]), (c, n.a[1])):
+            if v.t == "err":
+                return ERR
+            if v.t != "int" or v.c is None:
+                self.err(
+                    "E1211",
+                    "a cell's row and column must be constant integers",
+                    part.sp,
+                    help="write the cell as `(row, col)` with numbers or `const` names",
+                )
+                return ERR
+        return V("cell", c=(r.c, c.c), sp=n.sp)
+
+    def cell_value(self, cell: V, other: V, n: A.Ex) -> V:
+        """The value of a cell literal for the map variable it is compared with."""
+        name = other.ir.name if isinstance(other.ir, X.Var) else None
+        table = self.cell_tables.get(name) if name is not None else None
+        if table is None:
+            self.err(
+                "E1302",
+                f"cannot compare {tname(other)} with the map cell {cell.c}",
+                n.sp,
+                help="cells compare with the map's cell variables: `robot`, `obs_<name>` "
+                "(e.g. `robot' != (2, 3)`)",
+            )
+            return ERR
+        if cell.c not in table:
+            self.err(
+                "E1307",
+                f"{cell.c} is not a cell `{name}` can be in",
+                cell.sp,
+                help="the cell is outside the map, a static obstacle, or forbidden to it; "
+                f"`{name}`'s cells are the map's free cells"
+                + (" it may enter" if name != "robot" else ""),
+            )
+            return ERR
+        return const_int(table[cell.c])
+
     def ev_cmp(self, n: A.Ex, env, primed):
         op = n.v
         a = yield (n.a[0], env, primed, None)
         b = yield (n.a[1], env, primed, a.et if a.t == "enum" else None)
+        if a.t == "cell" or b.t == "cell":
+            if a.t == "err" or b.t == "err":
+                return ERR
+            if a.t == "cell" and b.t == "cell":
+                if op in ("==", "!="):
+                    return const_bool((a.c == b.c) == (op == "=="))
+            elif op not in ("==", "!="):
+                self.err(
+                    "E1302",
+                    f"`{op}` does not order map cells",
+                    n.sp,
+                    help="cells compare with `==` and `!=` only",
+                )
+                return ERR
+            if a.t == "cell":
+                a = self.cell_value(a, b, n)
+            else:
+                b = self.cell_value(b, a, n)
+            if a.t == "err" or b.t == "err":
+                return ERR
         if a.t == "lit" and b.t == "enum":
             a = self.resolve_lit(a, b.et, n.a[0].sp)
         elif b.t == "lit" and a.t == "enum":

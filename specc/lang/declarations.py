@@ -79,10 +79,12 @@ def declare_items(ck: Checker) -> tuple[list, list]:
     return clauses, blocks
 
 
-def add_variables(ck: Checker, variables, stage: str = "navigation") -> None:
+def add_variables(ck: Checker, variables, stage: str = "navigation", cells=None) -> None:
     """Put a domain stage's variables in the scope of the user's clauses (so users can write
     extra assumptions and guarantees over, e.g., the robot's cell); a user variable of the same
-    name is an error."""
+    name is an error. ``cells``: ``{variable: {(row, col): value}}`` of the variables whose
+    values are map cells, for the cell literals ``(r, c)`` of user clauses."""
+    ck.cell_tables.update(cells or {})
     for v in variables:
         if v.name in ck.vars:
             uv = ck.vars[v.name]

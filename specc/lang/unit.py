@@ -56,9 +56,10 @@ class Unit:
     def add_diagnostics(self, diags) -> None:
         self.ck.diags.extend(diags)
 
-    def add_variables(self, variables, stage: str = "navigation") -> None:
-        """A domain stage's variables, in scope for the user's clauses."""
-        declarations.add_variables(self.ck, variables, stage)
+    def add_variables(self, variables, stage: str = "navigation", cells=None) -> None:
+        """A domain stage's variables, in scope for the user's clauses (``cells``: which
+        values are which map cells, for cell literals)."""
+        declarations.add_variables(self.ck, variables, stage, cells)
 
     def clauses(self) -> dict:
         """Check the clauses (after the domain stages' variables are in scope):

@@ -46,6 +46,8 @@ def tname(v: V) -> str:
         return f"an enum value of {v.et}"
     if v.t == "lit":
         return f"the enum value `{v.name}`"
+    if v.t == "cell":
+        return f"the map cell {v.c}"
     return "an invalid value"
 
 
