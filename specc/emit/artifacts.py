@@ -83,7 +83,12 @@ def emit_game(
             entry["bdd_nodes"] = _bdd_nodes(files[f"{cname}.h"])
         return files, entry
     table = build_table(strategy, game.name, _n_goals(game))
-    table.values = entries(value_table(game))
+    # what the integers mean, where it is not the integer itself (plain ints carry no table)
+    table.values = {
+        k: e
+        for k, e in entries(value_table(game)).items()
+        if e.get("meaning") != "value" or e["type"] == "enum"
+    }
     entry.update(
         kind=table.kind,
         table_nodes=table.n_nodes,

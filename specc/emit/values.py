@@ -25,6 +25,7 @@ from __future__ import annotations
 from specc.ir import BoolType, EnumType, IntType
 
 FORMAT_NOTE = "values[i] is the meaning of the integer value lo + i"
+PLAIN_VALUES_MAX = 4096  # plain integers with more values have no "values" list
 
 # meaning -> what a value of such a variable is
 MEANINGS = {
@@ -66,8 +67,10 @@ def _plain(entry: dict, v) -> dict:
         entry.update(meaning="value", values=list(t.values), labels=list(t.values))
     elif isinstance(t, BoolType):
         entry.update(meaning="value", values=[False, True], labels=["false", "true"])
-    else:
+    elif entry["hi"] - entry["lo"] < PLAIN_VALUES_MAX:
         entry.update(meaning="value", values=list(range(entry["lo"], entry["hi"] + 1)))
+    else:  # a wide plain integer (up to int32): its values are themselves, not listed
+        entry.update(meaning="value")
     return entry
 
 
