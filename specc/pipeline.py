@@ -113,8 +113,11 @@ def _analyse(path: str, with_games: bool) -> tuple[Unit, Game | None]:
         return unit, None
     domain = unit.domain
     nav_game = None
-    if domain is not None and domain.map is not None and not unit.has_errors():
-        nav_game = _navigation(unit, domain, with_games)
+    if domain is not None and domain.map is not None:
+        if not unit.has_errors():
+            nav_game = _navigation(unit, domain, with_games)
+        else:  # the map's variables exist, only unlowered: their uses are not errors too
+            unit.silence(_navigation_names(domain))
     sections = unit.clauses()
     if not with_games or unit.has_errors():
         return unit, None
@@ -173,6 +176,19 @@ def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | No
         _NAV_VARS.pop(next(iter(_NAV_VARS)))
     unit.add_variables(variables, "navigation", _cell_tables(domain, key))
     return game
+
+
+def _navigation_names(domain: M.DomainSpec) -> set[str]:
+    """The names of the navigation variables a map would add (without lowering it)."""
+    from specc.domain import navigation as N
+
+    names = {N.ROBOT, N.ACTION, N.HEADING, N.NEXT_GOAL}
+    regions = domain.regions.names if domain.regions is not None else ()
+    for ob in domain.obstacles:
+        names.add(N.obs_var(ob.name))
+        names.update(f"belief_{ob.name}_{r}" for r in regions)
+    names.update(f"belief_{r}" for r in regions)
+    return names
 
 
 _CELLS: dict = {}  # (repr(domain), name) -> cell tables, for repeated checks

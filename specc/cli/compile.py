@@ -4,7 +4,8 @@ report.json).
 
 FILE may be a folder (searched for spec files) or ``-`` (standard input, written to
 ``DIR/stdin/``). With ``[tool.specc] artifacts`` declared, those are the files compiled when
-none is given; given folders, and every file with ``--check``, are narrowed to them (the others,
+none is given; given folders, and files checked against the configured folder, are narrowed to
+them (the others,
 such as ``specs/lib/*.spec``, are skipped: they are not artifacts); without it, to the specs no
 other given spec imports. A file named to be written is compiled. ``-o`` defaults to
 ``[tool.specc] output``.
@@ -277,7 +278,15 @@ def run(args) -> int:
                 '[tool.specc] artifacts = ["specs/x.spec"]',
             )
         )
-    if args.check or not args.files or any(os.path.isdir(a) for a in args.files):
+    configured = config.get("output")
+    into_configured = configured is not None and os.path.abspath(output) == os.path.abspath(
+        config.root / configured
+    )
+    if (
+        not args.files
+        or any(os.path.isdir(a) for a in args.files)
+        or (args.check and into_configured)
+    ):
         # the stale check and folders: only the artifacts (a file named to be written is)
         files, skipped = artifact_specs(files, config)
         for f in skipped if args.verbose else ():

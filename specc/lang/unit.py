@@ -61,6 +61,11 @@ class Unit:
         values are which map cells, for cell literals)."""
         declarations.add_variables(self.ck, variables, stage, cells)
 
+    def silence(self, names) -> None:
+        """Names that exist but could not be given a type (a stage did not run because of
+        earlier errors): their uses are not reported as undeclared."""
+        self.ck.broken.update(names)
+
     def clauses(self) -> dict:
         """Check the clauses (after the domain stages' variables are in scope):
         ``{section: [Clause, ...]}``."""

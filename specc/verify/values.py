@@ -10,8 +10,12 @@ from specc.ir.types import BoolType, EnumType
 
 
 def value_labels(game: Game, v: Variable) -> list[str] | None:
-    """How users read each of ``v``'s values (the value table of ``specc.emit.values``: cells
-    ``(row, col)``, ``not visible``, enum and goal names), or None for plain numbers."""
+    """How users read each of ``v``'s values: the game's ``meta["value_labels"]`` where it has
+    them, else the value table of ``specc.emit.values`` (cells ``(row, col)``, ``not visible``,
+    enum and goal names, as the runtime's ``named()`` prints them), None for plain numbers."""
+    labels = game.meta.get("value_labels", {}).get(v.name)  # a game's own, e.g. SLUGS tools'
+    if labels is not None:
+        return [str(x) for x in labels]
     entry = next((e for e in value_table(game)["variables"] if e["name"] == v.name), None)
     if entry is None or isinstance(v.type, BoolType) or entry.get("meaning") == "value":
         return list(v.type.values) if isinstance(v.type, EnumType) else None

@@ -162,7 +162,24 @@ def test_unrealizable_writes_counterstrategy(specs, tmp_path, capsys):
     assert names == ["blocked.strategy.bin", "blocked.strategy.json", "report.json"]
     doc = json.loads((out / "blocked" / "blocked.strategy.json").read_text())
     assert doc["kind"] == "counterstrategy" and doc["n_nodes"] > 0
-    assert main(["compile", "--check", str(unreal), "-o", str(out)]) == 0
+    # current artifacts, but an unexpected verdict: the stale check fails all the same
+    capsys.readouterr()
+    assert main(["compile", "--check", str(unreal), "-o", str(out)]) == 1
+    assert "unrealizable (game blocked)" in capsys.readouterr().err
+
+
+def test_a_spec_may_expect_to_be_unrealizable(tmp_path, capsys):
+    spec = tmp_path / "blocked.spec"
+    body = "sys x: bool;\nguarantee always x;\nguarantee always !x';\n"
+    spec.write_text("spec blocked;\nexpect unrealizable;\n" + body)
+    out = tmp_path / "gen"
+    assert main(["compile", str(spec), "-o", str(out)]) == 0
+    assert main(["compile", "--check", str(spec), "-o", str(out)]) == 0
+    spec.write_text("spec blocked;\nexpect unrealizable;\nsys x: bool;\nguarantee always x;\n")
+    capsys.readouterr()
+    assert main(["compile", str(spec), "-o", str(out)]) == 1  # realizable after all
+    assert "expect unrealizable" in capsys.readouterr().err
+    assert main(["compile", "--check", str(spec), "-o", str(out)]) == 1
 
 
 # ---- atomic writes ------------------------------------------------------------------------
