@@ -5,10 +5,9 @@ report.json).
 FILE may be a folder (searched for spec files) or ``-`` (standard input, written to
 ``DIR/stdin/``). With ``[tool.specc] artifacts`` declared, those are the files compiled when
 none is given; given folders, and files checked against the configured folder, are narrowed to
-them (the others,
-such as ``specs/lib/*.spec``, are skipped: they are not artifacts); without it, to the specs no
-other given spec imports. A file named to be written is compiled. ``-o`` defaults to
-``[tool.specc] output``.
+them (the others, such as ``specs/lib/*.spec``, are skipped: they are not artifacts); without
+it, to the specs no other given spec imports. A file named to be written is compiled. ``-o``
+defaults to ``[tool.specc] output``.
 
 ``--check``: recompile in memory and compare with ``DIR`` instead of writing; list stale files.
 

@@ -20,9 +20,9 @@ from oracles.equiv import compare  # noqa: E402
 from oracles.randgames import random_game  # noqa: E402
 
 from specc.diagnostics import SpeccError  # noqa: E402
-from specc.pipeline import load_games  # noqa: E402
 from specc.ir import InitMode  # noqa: E402
 from specc.ir.types import BoolType, EnumType  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 from specc.synth import SynthOptions, solve  # noqa: E402
 from specc.tlsf import parse_tlsf, write_tlsf  # noqa: E402
 

@@ -13,8 +13,7 @@ from specc.project import find_config
 ROOT = Path(__file__).resolve().parents[3]
 GEN = ROOT / "generated"
 SOURCES = [
-    str(Path(p).resolve().relative_to(ROOT))
-    for p in find_config(ROOT).paths("artifacts") or []
+    str(Path(p).resolve().relative_to(ROOT)) for p in find_config(ROOT).paths("artifacts") or []
 ]
 
 
@@ -31,9 +30,7 @@ def test_generated_is_current():
     assert SOURCES, "pyproject.toml [tool.specc] artifacts lists no spec"
     proc = _check(ROOT, [])  # the declared artifacts, into the declared folder
     assert proc.returncode == 0, (
-        "generated/ is stale; run: specc compile\n"
-        + proc.stdout
-        + proc.stderr
+        "generated/ is stale; run: specc compile\n" + proc.stdout + proc.stderr
     )
 
 
