@@ -48,6 +48,8 @@ CASES = {
         "case.spec": "sys x: 0..3;\nguarantee always forall i in 0..999: "
         "forall j in 0..1000: x != i - j;\n"
     },
+    "E1214": {"case.spec": "expect maybe;\nsys x: bool;\nguarantee always x;\n"},
+    "E1307": {"case.spec": MAP + "guarantee always robot' != (1, 2);\n"},
     "W1201": {"case.spec": "env door: bool;\nsys pos: 0..3;\nguarantee always pos' != pos;\n"},
     "W1202": {
         "case.spec": "sys i: 0..3;\nguarantee always forall i in 0..2: i >= 0;\n"
