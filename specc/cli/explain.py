@@ -1,8 +1,9 @@
 """``specc explain CODE``: print the long help of a diagnostic code (exit 0), or say that the code
-is unknown (exit 2). ``specc explain --list`` lists the language's codes."""
+is unknown (exit 2). ``specc explain --list`` lists every registered code with its title."""
 
 from __future__ import annotations
 
+import difflib
 import sys
 
 HELP = "print the long help of a diagnostic code (e.g. specc explain E1201)"
@@ -14,20 +15,18 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from specc.diagnostics.codes import CODES, lookup
+    from specc.diagnostics.registry import REGISTRY, lookup
 
     if args.list:
-        for code in sorted(CODES):
-            print(f"{code}  {CODES[code][0]}")
+        for info in REGISTRY.values():
+            print(f"{info.code}  {info.title}")
         return 0
     if not args.code:
         print("specc explain: give a code, e.g. `specc explain E1201`, or --list", file=sys.stderr)
         return 2
     info = lookup(args.code)
     if info is None:
-        import difflib
-
-        near = difflib.get_close_matches(args.code.upper(), sorted(CODES), n=3, cutoff=0.6)
+        near = difflib.get_close_matches(args.code.strip().upper(), list(REGISTRY), n=3, cutoff=0.6)
         print(
             f"specc explain: unknown code {args.code!r}"
             + (f"; did you mean {', '.join(near)}?" if near else "")
@@ -35,6 +34,5 @@ def run(args) -> int:
             file=sys.stderr,
         )
         return 2
-    title, text = info
-    print(f"{args.code.upper()}: {title}\n\n{text.rstrip()}")
+    print(f"{info.code}: {info.title}\n\n{info.help.rstrip()}")
     return 0

@@ -1,15 +1,8 @@
-"""Stable diagnostic codes and their long help (``specc explain CODE``).
+"""The language's diagnostic codes: code -> (title, long help).
 
-Numbering: ``E0xxx`` input and tool failures shared by every stage (E0001-E0002 reading files;
-E01xx the SLUGS readers; E04xx bit-blasting; E07xx artifacts; E08xx verification and the
-navigation stage; E09xx synthesis), ``E1xxx`` the .spec language (E11xx syntax, E12xx names and
-declarations, E13xx types, E14xx the GR(1) fragment, E15xx domain blocks), ``W1xxx`` its
-warnings, ``L01xx`` locomotion, ``R01xx`` the reduced-order model. A code never changes meaning;
-retired codes stay reserved.
-
-``lookup(code)`` returns the long help for any code: the language's own table below, then the
-tables other stages keep next to their code (``specc.slugs._common.CODES_HELP``,
-``specc.rom.limits.CODES``, ...).
+``E0001``-``E0002`` reading input files; the .spec language: ``E11xx`` syntax, ``E12xx`` names
+and declarations, ``E13xx`` types, ``E14xx`` the GR(1) fragment, ``E15xx`` domain blocks,
+``W1xxx`` its warnings. Plain data: ``specc.diagnostics.registry`` holds every stage's codes.
 """
 
 from __future__ import annotations
@@ -458,33 +451,3 @@ at all: then any free cell may be initial).""",
 Each setting appears once per block (except `forbidden`, `rect` and `cells`, which add up).""",
     ),
 }
-
-
-def _other_tables():
-    """Help tables kept by other stages next to their codes (code -> text or (title, text))."""
-    from specc.diagnostics.stage_codes import CODES as stage_codes
-    from specc.locomotion.codes import CODES as locomotion_codes
-    from specc.rom.limits import CODES as rom_codes
-    from specc.slugs._common import CODES_HELP as slugs_codes
-
-    return (slugs_codes, rom_codes, locomotion_codes, stage_codes)
-
-
-def lookup(code: str) -> tuple[str, str] | None:
-    """(title, long help) for ``code``, or None if no stage documents it."""
-    code = code.strip().upper()
-    if code in CODES:
-        return CODES[code]
-    for table in _other_tables():
-        if code in table:
-            v = table[code]
-            if isinstance(v, tuple):
-                return v[0], v[1]
-            text = str(v)
-            return text.split("\n")[0].rstrip("."), text
-    return None
-
-
-def title(code: str) -> str:
-    t = CODES.get(code)
-    return t[0] if t else ""

@@ -57,12 +57,12 @@ def _help_of(d: Diagnostic) -> str:
     that raised a code without advice still tells the user something to act on)."""
     if d.help:
         return d.help
-    from specc.diagnostics.codes import lookup
+    from specc.diagnostics.registry import lookup
 
     info = lookup(d.code) if d.code else None
-    if not info:
+    if info is None:
         return ""
-    text = " ".join(info[1].split())
+    text = " ".join(info.help.split())
     first = text.split(". ")[0].rstrip(".")
     return f"{first} (`specc explain {d.code}`)"
 
@@ -170,17 +170,17 @@ def render_github(diags: list) -> str:
 
 def render_sarif(diags: list) -> str:
     from specc import __version__
-    from specc.diagnostics.codes import lookup
+    from specc.diagnostics.registry import lookup
 
     rule_ids = sorted({d.code for d in diags})
     rules = []
     for code in rule_ids:
         info = lookup(code)
         rule = {"id": code}
-        if info:
-            rule["shortDescription"] = {"text": info[0]}
-            rule["fullDescription"] = {"text": info[1]}
-            rule["help"] = {"text": info[1]}
+        if info is not None:
+            rule["shortDescription"] = {"text": info.title}
+            rule["fullDescription"] = {"text": info.help}
+            rule["help"] = {"text": info.help}
         rules.append(rule)
     index = {c: i for i, c in enumerate(rule_ids)}
     results = []

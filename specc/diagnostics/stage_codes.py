@@ -1,10 +1,8 @@
-"""Long help of the codes raised outside the language front end (bit-blasting, export, emit,
-verify, navigation lowering, synthesis, bench), for ``specc explain CODE``.
+"""The codes of the stages between the language and the artifacts: code -> (title, long help).
 
-Codes by range: E04xx bit-blasting, E06xx export, E07xx artifacts, E080x diff/verify, E086x-E087x
-navigation lowering, E09xx synthesis and benchmarks. The language's own E1xxx/W1xxx codes are in
-``specc.diagnostics.codes``; the SLUGS readers' (E01xx), the ROM's (R01xx) and the locomotion
-stage's next to their code.
+E04xx bit-blasting, E06xx export, E07xx artifacts, E080x diff and verification, E086x-E087x
+navigation lowering, E09xx synthesis and benchmarks. Plain data: ``specc.diagnostics.registry``
+holds every stage's codes.
 """
 
 CODES = {

@@ -1,7 +1,8 @@
-"""The locomotion stage's diagnostic codes (L01xx): code -> (title, long help), shown by
-``specc explain CODE``."""
+"""The locomotion stage's diagnostic codes (L01xx): code -> (title, long help).
 
-CODES = {  # code -> (title, long help), shown by `specc explain CODE`
+Plain data, importing nothing: ``specc.diagnostics.registry`` holds every stage's codes."""
+
+CODES = {
     "L0101": (
         "too few fine cells",
         """\

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 
 class RomError(ValueError):
-    """``code`` (``R01xx``, see ``specc.rom.limits.CODES``), a message naming the theorem and
+    """``code`` (``R01xx``, see ``specc.rom.codes``), a message naming the theorem and
     the numbers, a help line, and ``span``: where the model came from, opaque to the library
     (the compiler passes the robot block's source span)."""
 

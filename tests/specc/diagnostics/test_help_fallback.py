@@ -2,13 +2,13 @@
 first sentence of its code's long help (``specc explain CODE``), and leaves own help alone."""
 
 from specc.diagnostics import Diagnostic
-from specc.diagnostics.codes import lookup
 from specc.diagnostics.emit import render
+from specc.diagnostics.registry import lookup
 
 
 def test_fallback_is_the_codes_first_sentence():
     text = render([Diagnostic("E0872", "region x: cell (1, 2) is not a free cell")], "full")
-    first = " ".join(lookup("E0872")[1].split()).split(". ")[0].rstrip(".")
+    first = " ".join(lookup("E0872").help.split()).split(". ")[0].rstrip(".")
     assert f"= help: {first} (`specc explain E0872`)" in text
 
 

@@ -1,0 +1,72 @@
+"""The one registry of diagnostic codes: every code specc reports, with a title and a long help
+(``specc explain CODE``, the help line of a diagnostic raised without its own, SARIF's rules).
+
+Each stage keeps its codes beside its code, as a plain table (code -> (title, long help)) in a
+module that imports nothing from specc; the registry imports those tables, and no stage imports
+the registry, so the arrows point one way. The ROM library (``specc.rom``), which the runtime
+uses too, imports nothing else from specc: its table is read here, never the reverse.
+
+Numbering (a code never changes meaning; retired codes stay reserved):
+
+- ``E00xx`` reading input files; ``E01xx`` the SLUGS readers and writers (``specc.slugs.codes``)
+- ``E04xx`` bit-blasting, ``E06xx`` export, ``E07xx`` artifacts, ``E08xx`` diff, verification
+  and the navigation stage, ``E09xx`` synthesis and benchmarks (``stage_codes``)
+- ``E1xxx``/``W1xxx`` the .spec language and its warnings (``specc.diagnostics.codes``)
+- ``L01xx`` the locomotion stage (``specc.locomotion.codes``)
+- ``R01xx`` the reduced-order model (``specc.rom.codes``)
+
+The runtime's codes (``RT`` and four digits, ``runtime/errors.py``) are its own.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from specc.diagnostics.codes import CODES as LANGUAGE
+from specc.diagnostics.stage_codes import CODES as STAGES
+from specc.locomotion.codes import CODES as LOCOMOTION
+from specc.rom.codes import CODES as ROM
+from specc.slugs.codes import CODES as SLUGS
+
+CODE = re.compile(r"[EWLR][0-9]{4}")
+
+
+@dataclass(frozen=True)
+class CodeInfo:
+    code: str
+    title: str
+    help: str  # the long help, as ``specc explain`` prints it
+    table: str  # the stage table it is registered by
+
+
+def build(tables: Mapping[str, Mapping[str, tuple[str, str]]]) -> dict[str, CodeInfo]:
+    """The registry of ``tables`` (stage -> its table), sorted by code. A code in two tables, a
+    code not of the form ``CODE``, or an empty title or help is a bug: ValueError."""
+    out: dict[str, CodeInfo] = {}
+    for table, codes in tables.items():
+        for code, (title, text) in codes.items():
+            if not CODE.fullmatch(code):
+                raise ValueError(f"{table}: {code!r} is not a diagnostic code (E/W/L/R + 4 digits)")
+            if code in out:
+                raise ValueError(f"{code} is registered by {out[code].table} and by {table}")
+            if not title.strip() or not text.strip():
+                raise ValueError(f"{table}: {code} needs a title and a long help")
+            out[code] = CodeInfo(code, title, text, table)
+    return dict(sorted(out.items()))
+
+
+TABLES = {
+    "language": LANGUAGE,
+    "slugs": SLUGS,
+    "stages": STAGES,
+    "locomotion": LOCOMOTION,
+    "rom": ROM,
+}
+REGISTRY: dict[str, CodeInfo] = build(TABLES)
+
+
+def lookup(code: str) -> CodeInfo | None:
+    """The registered code (case and surrounding spaces ignored), or None."""
+    return REGISTRY.get(code.strip().upper())
