@@ -57,11 +57,10 @@ def test_slugsin_export_same_verdict(path, tmp_path):
     out = tmp_path / f"{game.name}.slugsin"
     export("slugsin", path, out)
     assert verdict(read_slugsin(str(out))) == want
+    # every shipped spec is expressible in .structuredslugs (the writer's refusals, E0120, are
+    # tested on games made for them in tests/specc/slugs/test_writers.py): a failure is a failure
     out2 = tmp_path / f"{game.name}.structuredslugs"
-    try:
-        export("structuredslugs", path, out2)
-    except AssertionError:
-        pytest.skip("not expressible in structuredslugs")
+    export("structuredslugs", path, out2)
     assert verdict(read_structuredslugs(str(out2))) == want
 
 
