@@ -12,6 +12,8 @@ from pathlib import Path
 import pytest
 
 from runtime.strategy import AssumptionViolation, InputDomainError, load
+from runtime.strategy.cbinding import CController
+from runtime.strategy.errors import BY_CODE, SPECC_E_DOMAIN, SPECC_OK
 from specc.emit import emit_file, write_artifacts
 from specc.ir import InitMode
 from specc.pipeline import load_games
@@ -125,6 +127,15 @@ def check_equivalence(result, tmp_path, n_traces, seed=0, max_len=10, bdd=True):
         out = []
         for c in ctls:
             before = (c.node, c.goal)
+            if isinstance(c, CController):
+                # the C itself, not the binding's domain check: its own range check must reject
+                rc, y = c.call_raw(op, x)
+                if rc != SPECC_OK:
+                    assert (c.node, c.goal) == before
+                    out.append((BY_CODE[rc].__name__ if rc in BY_CODE else "code", rc))
+                else:
+                    out.append((y, c.goal))
+                continue
             try:
                 out.append(((c.init if op == "init" else c.step)(x), c.goal))
             except (InputDomainError, AssumptionViolation) as e:
@@ -221,6 +232,44 @@ def test_shared_benchmarks(tmp_path, rel):
 @pytest.mark.parametrize("rel", BENCH + SLOW_BENCH)
 def test_shared_benchmarks_10k(tmp_path, rel):
     _bench_case(tmp_path, rel, 10_000)
+
+
+INT32 = (-(2**31), 2**31 - 1)
+
+
+@pytest.mark.parametrize("form", ["table", "bdd"])
+@pytest.mark.parametrize("name", sorted(OWN_SPECS))
+def test_the_c_range_check_at_every_bound(tmp_path, name, form):
+    """Each input one past either end of its domain (and at the int32 extremes) is rejected by
+    the generated C itself with SPECC_E_DOMAIN and no state change, and each value at the ends
+    is not; init and step alike. The Python binding checks domains before calling the C, so the
+    C is called raw here."""
+    p = tmp_path / name
+    p.write_text(OWN_SPECS[name])
+    (game,) = load_games(str(p))
+    result = _solve(game)
+    files = emit_file([result], source_name="x", source_sha256="0" * 64, strategy_form=form)
+    write_artifacts(tmp_path, files)
+    cname = [f for f in files if f.endswith(".c")][0][:-2]
+    c = load(tmp_path / f"{cname}.c", build_dir=tmp_path / "build")
+    table = load(tmp_path / f"{cname}.strategy.json")
+    start = tuple(table.table.node_inputs[table.table.initial[0]].tolist())
+    checked = 0
+    for op in ("init", "step"):
+        for i, v in enumerate(table.inputs):
+            for value in (v.lo - 1, v.lo, v.hi, v.hi + 1, *INT32):
+                c.reset()
+                if op == "step":
+                    assert c.call_raw("init", start)[0] == SPECC_OK
+                before = c.state_words
+                x = start[:i] + (value,) + start[i + 1 :]
+                rc, _ = c.call_raw(op, x)
+                outside = not v.lo <= value <= v.hi
+                assert (rc == SPECC_E_DOMAIN) == outside, (op, v.name, value, rc)
+                if outside:
+                    assert c.state_words == before, (op, v.name, value)
+                    checked += 1
+    assert checked >= 8 * len(table.inputs)
 
 
 @pytest.mark.parametrize("form", ["table", "bdd"])
