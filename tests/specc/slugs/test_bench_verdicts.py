@@ -11,6 +11,7 @@ Specs for which SLUGS needed 10 CPU-s or more run only with ``-m slow``.
 """
 
 import io
+import math
 import sys
 from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
@@ -30,7 +31,8 @@ SLOW_CPU = 10.0
 CHECK_CPU = 1.0  # explicit strategies of specs this small are checked explicitly
 MAX_INPUT_BITS = 10
 MAX_NODES = 2500
-MAX_MOVES = 80_000  # nodes x moves enumerated by the checker
+MAX_MOVES = 80_000  # nodes x moves enumerated by the checker (default suite)
+MAX_MOVES_SLOW = 5_000_000  # with -m slow
 
 CHECKED = []
 
@@ -77,28 +79,65 @@ def test_verdict_matches_slugs(spec):
     want = spec["verdict"].upper()
     assert first == want, (spec["file"], first, err[-500:])
     assert rc == (0 if want == "REALIZABLE" else 1)
+
+
+def _small(spec) -> bool:
+    """Small enough for the explicit checker, by SLUGS' own figures (decided before solving)."""
     small = (
         spec.get("slugs_cpu_s_loaded_machine", 99) <= CHECK_CPU
         and spec.get("input_bits", 99) <= MAX_INPUT_BITS
     )
-    if want == "REALIZABLE":  # SLUGS' explicit strategy size, when it printed one
+    if spec["verdict"] == "realizable":  # SLUGS' explicit strategy size, when it printed one
         small = small and spec.get("slugs_explicit_nodes", 10**9) <= MAX_NODES
-    if small:
-        from specc.ir import InitMode
-        from specc.pipeline import load_games
-        from specc.synth import SynthOptions, solve
+    return small
 
-        (game,) = load_games(str(path))
-        mode = InitMode.ROBOTICS if robotics else InitMode.SLUGS
-        res = solve(game, SynthOptions(init=mode, strategy="explicit", progress=False))
-        assert res.realizable == (want == "REALIZABLE")
-        assert res.strategy is not None
-        try:
-            problems = check(game, res.strategy, mode, max_moves=MAX_MOVES)
-        except ValueError:
-            return  # too large for the explicit checker
-        assert problems == [], problems[:3]
-        CHECKED.append((spec["file"], res.strategy.kind, len(res.strategy.nodes)))
+
+def _small_params():
+    params = [p for p in _params() if p.values[0] is None or _small(p.values[0])]
+    return params or [pytest.param(None, marks=pytest.mark.skip(reason="no small spec"))]
+
+
+def _check_strategy(spec, max_moves):
+    """Solve, then check the strategy (or counterstrategy) with the independent checker when its
+    moves (nodes x the environment's moves, or x the system's answers) are at most
+    ``max_moves``; returns the number of moves. The size is computed before checking, so a
+    strategy beyond the bound is reported (skip, with its size), never passed unchecked."""
+    from specc.ir import InitMode
+    from specc.pipeline import load_games
+    from specc.synth import SynthOptions, solve
+
+    robotics = _flags(spec)
+    (game,) = load_games(str(BENCH / "specs" / spec["file"]))
+    mode = InitMode.ROBOTICS if robotics else InitMode.SLUGS
+    res = solve(game, SynthOptions(init=mode, strategy="explicit", progress=False))
+    assert res.realizable == (spec["verdict"] == "realizable")
+    strat = res.strategy
+    assert strat is not None
+    side = game.inputs if strat.kind == "strategy" else game.outputs
+    moves = len(strat.nodes) * math.prod(len(v.domain) for v in side)
+    if moves > max_moves:
+        return strat, moves
+    problems = check(game, strat, mode, max_moves=max_moves)
+    assert problems == [], problems[:3]
+    CHECKED.append((spec["file"], strat.kind, len(strat.nodes)))
+    return strat, moves
+
+
+@pytest.mark.parametrize("spec", _small_params())
+def test_small_specs_strategies_pass_the_checker(spec):
+    strat, moves = _check_strategy(spec, MAX_MOVES)
+    if moves > MAX_MOVES:
+        pytest.skip(
+            f"{strat.kind} of {len(strat.nodes)} nodes, {moves} moves > {MAX_MOVES}: "
+            "checked by the slow test_larger_strategies_pass_the_checker"
+        )
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("spec", _small_params())
+def test_larger_strategies_pass_the_checker(spec):
+    strat, moves = _check_strategy(spec, MAX_MOVES_SLOW)
+    assert moves <= MAX_MOVES_SLOW, (spec["file"], strat.kind, len(strat.nodes), moves)
 
 
 def test_every_expected_spec_is_classified():
