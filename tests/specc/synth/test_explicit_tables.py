@@ -5,6 +5,7 @@ per-move enumeration otherwise) give the same table, and the table passes the in
 checker. Counterstrategies under the robotics reading start from every losing initial state
 (compared with the brute-force solver)."""
 
+import itertools
 import sys
 from pathlib import Path
 
@@ -16,13 +17,12 @@ sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bench import bench_dir  # noqa: E402
 from oracles.bruteforce import BruteForce  # noqa: E402
 from oracles.checker import check  # noqa: E402
+from oracles.evaluate import compile_conj, state_values  # noqa: E402
 from oracles.randgames import random_game  # noqa: E402
 
 import specc.synth.strategy as strategy_mod  # noqa: E402
 from specc.ir import InitMode  # noqa: E402
 from specc.synth import SynthOptions, solve  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[3]
 
 
 def table(s):
@@ -79,13 +79,22 @@ def test_amba_table_follows_symbolic_strategy(monkeypatch):
 
     path = bench_dir() / "specs" / "amba_gr1" / "amba_gr1_2.slugsin"
     game = read_slugsin(str(path))
+    ins, outs = [v.name for v in game.inputs], [v.name for v in game.outputs]
     a, b = solve_both_walks(game, InitMode.SLUGS, monkeypatch)
-    assert a.realizable and len(a.strategy) == 35569
+    assert a.realizable
     assert table(a.strategy) == table(b.strategy)
-    # the table's edges against the symbolic strategy, on a sample of nodes (all 2.6M edges
-    # through CUDD cofactors would take minutes)
     sym, nodes = a.symbolic, a.strategy.nodes
+    # one node per memory state (goal, inputs, outputs): no state is walked twice
+    assert len({(n.goal, n.inputs, n.outputs) for n in nodes}) == len(nodes)
+    # on a sample of nodes (all 2.6M edges through CUDD cofactors would take minutes): the
+    # successors are exactly the environment moves ENV_TRANS allows (the explicit evaluator, in
+    # the order of the moves), each answered as the symbolic strategy answers
+    env_trans = compile_conj(game.env_safety)
+    moves = list(itertools.product(*[tuple(v.domain) for v in game.inputs]))
     for n in nodes[::97]:
+        here = state_values(dict(zip(ins, n.inputs)) | dict(zip(outs, n.outputs)))
+        allowed = [x2 for x2 in moves if env_trans(here | state_values({}, dict(zip(ins, x2))))]
+        assert [nodes[c].inputs for c in n.successors] == allowed, n.id
         for c in n.successors:
             m = nodes[c]
             assert sym.step(n.goal, n.inputs, n.outputs, m.inputs) == (m.outputs, m.goal)
