@@ -1,4 +1,7 @@
-"""Visibility: the traversal implementation against an independent brute force on random maps."""
+"""Visibility: the traversal implementation against an independent brute force on random maps.
+
+The property tests draw their maps deterministically (hypothesis ``derandomize``, no example
+database): every run checks the same maps, so a failure is reproduced by running again."""
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -22,7 +25,7 @@ def maps(draw):
     return rows, cols, frozenset(static)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True, database=None)
 @given(maps())
 def test_traversal_matches_brute_force(m):
     rows, cols, static = m
@@ -46,7 +49,7 @@ def _sampled_blocked(p, q, static, n=4001):
     return False
 
 
-@settings(max_examples=20, deadline=None)
+@settings(max_examples=20, deadline=None, derandomize=True, database=None)
 @given(maps())
 def test_sampling_agrees_away_from_corner_cases(m):
     # Sampling can miss thin intersections and cannot see cracks, so it only implies blocking:
@@ -72,7 +75,7 @@ def test_known_cases():
     assert line_of_sight((0, 0), (1, 2), {(1, 0)})
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80, deadline=None, derandomize=True, database=None)
 @given(maps(), st.integers(1, 4), st.sampled_from(["chebyshev", "manhattan", "euclidean"]))
 def test_self_and_neighbours_visible(m, rng, metric):
     rows, cols, static = m
