@@ -71,7 +71,17 @@ def test_brute_force_strategies_pass_and_mutants_fail():
                     assert check(g, dataclasses.replace(st, nodes=nodes), mode) != []
                     n_mutants += 1
                     break
-    assert n_checked >= 20 and n_mutants >= 20
+            # mutant 3: a second successor for one env move (a copy of the first successor)
+            for n in st.nodes:
+                if n.successors:
+                    nodes = list(st.nodes)
+                    copy = dataclasses.replace(nodes[n.successors[0]], id=len(nodes))
+                    nodes.append(copy)
+                    nodes[n.id] = dataclasses.replace(n, successors=n.successors + (copy.id,))
+                    assert check(g, dataclasses.replace(st, nodes=nodes), mode) != []
+                    n_mutants += 1
+                    break
+    assert n_checked >= 20 and n_mutants >= 40
 
 
 def test_sub_cycle_missing_a_goal_is_caught():
@@ -101,6 +111,26 @@ def test_transition_and_initial_problems_are_caught():
     assert any("no initial node" in p for p in check(g, dataclasses.replace(good, initial=(0,))))
     # robotics reading: every allowed initial state needs a node: (e=0, s=1) has none
     assert any("allowed initial state" in p for p in check(g, good, InitMode.ROBOTICS))
+
+
+def test_two_successors_for_one_move_are_rejected():
+    """A strategy answers each environment move once, a counterstrategy has one successor per
+    system answer: a second successor (even an allowed one) is a problem, not a spare."""
+    g = game(sys_liveness=[Var("s")])  # any answer is allowed
+    good = strat("strategy", [(0, 1, [0, 2]), (0, 1, [0, 2]), (1, 1, [0, 2])], [0, 2])
+    assert check(g, good) == []
+    # node 0 answers the move e'=0 twice (s'=1 via node 0, s'=0 via node 1): both are legal
+    two = strat("strategy", [(0, 1, [0, 1, 2]), (0, 0, [0, 2]), (1, 1, [0, 2])], [0, 2])
+    assert any("env move (0,) has 2 successors, want 1" in p for p in check(g, two))
+    # the same successor listed twice
+    twice = strat("strategy", [(0, 1, [0, 0, 2]), (0, 1, [0, 2]), (1, 1, [0, 2])], [0, 2])
+    assert any("has 2 successors, want 1" in p for p in check(g, twice))
+    # a counterstrategy with two successors for the system's answer s'=0
+    h = game(sys_safety=[Implies(Var("s", True), Var("e", True))], sys_liveness=[Var("s")])
+    cs = strat("counterstrategy", [(0, 0, [2]), (0, 1, [2]), (0, 0, [2])], [0, 1])
+    assert check(h, cs) == []
+    cs2 = strat("counterstrategy", [(0, 0, [2, 3]), (0, 1, [2]), (0, 0, [2]), (0, 0, [2])], [0, 1])
+    assert any("system answer (0,) has 2 successors, want 1" in p for p in check(h, cs2))
 
 
 def test_counterstrategy_checks():
