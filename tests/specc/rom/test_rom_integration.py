@@ -98,13 +98,40 @@ def random_keyframes(n, seed):
     return out
 
 
+# per keyframe: closed form against the integration (positions m, velocities m/s, times s)
+KEYFRAME_TOL = dict(xs=1e-6, vs=1e-6, t1=1e-6, t2=1e-6, vn=1e-6, ydot=1e-6, energy=1e-8, z=1e-6)
+
+
+def keyframe_errors(p, r) -> dict:
+    """How far the closed-form plan ``p`` is from the integrated step ``r``."""
+    hn = 9.81 / p.omega_n**2
+    ss, sn = r["switch"], r["apex"]
+    # orbital energy: first-half invariant (about foot c) and second-half invariant (about foot
+    # n) both hold at the integrated switch state; velocity is continuous there
+    e_c = rom.orbital_energy(p.x0, p.xdot0, 0.0, p.omega_c)
+    return {
+        "xs": abs(ss[0] - p.x_switch),
+        "vs": abs(ss[1] - p.v_switch),
+        "t1": abs(r["t1"] - p.t_fhws),
+        "t2": abs(r["t2"] - p.t_shws),
+        "vn": abs(sn[1] - p.v_apex_n),
+        "ydot": abs(sn[3]),  # lateral velocity zero at the next apex
+        "energy": max(
+            abs(rom.orbital_energy(ss[0], ss[1], 0.0, p.omega_c) - e_c),
+            abs(rom.orbital_energy(ss[0], ss[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
+            abs(rom.orbital_energy(sn[0], sn[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
+        ),
+        # CoM on the sloped line: next apex at dz + h_apex,n above the current foot
+        "z": abs(sn[4] - (p.dz_foot + hn)),
+    }
+
+
 def test_closed_form_matches_integration_1000_keyframes():
-    g = 9.81
-    worst = dict(xs=0.0, vs=0.0, t1=0.0, t2=0.0, vn=0.0, ydot=0.0, energy=0.0, z=0.0)
-    for p in random_keyframes(1000, seed=1):
-        hn = g / p.omega_n**2
-        zline = rom.com_height_line(p.x_foot_n, p.dz_foot, rom.H_APEX, hn)
-        a = float(zline["slope"])
+    """Each keyframe is checked as soon as it is integrated, so a broken closed form fails at the
+    first keyframe it gets wrong (naming it), not after integrating all 1,000."""
+    for k, p in enumerate(random_keyframes(1000, seed=1)):
+        hn = 9.81 / p.omega_n**2
+        a = float(rom.com_height_line(p.x_foot_n, p.dz_foot, rom.H_APEX, hn)["slope"])
         r = integrate_step(
             p.x0,
             p.xdot0,
@@ -117,30 +144,10 @@ def test_closed_form_matches_integration_1000_keyframes():
             a,
             p.y_foot_n,
         )
-        assert r["ok"], r
-        ss, sn = r["switch"], r["apex"]
-        worst["xs"] = max(worst["xs"], abs(ss[0] - p.x_switch))
-        worst["vs"] = max(worst["vs"], abs(ss[1] - p.v_switch))
-        worst["t1"] = max(worst["t1"], abs(r["t1"] - p.t_fhws))
-        worst["t2"] = max(worst["t2"], abs(r["t2"] - p.t_shws))
-        worst["vn"] = max(worst["vn"], abs(sn[1] - p.v_apex_n))
-        worst["ydot"] = max(worst["ydot"], abs(sn[3]))  # lateral velocity zero at next apex
-        # orbital energy: first-half invariant (about foot c) and second-half invariant (about
-        # foot n) both hold at the integrated switch state; velocity is continuous there
-        e_c = rom.orbital_energy(p.x0, p.xdot0, 0.0, p.omega_c)
-        worst["energy"] = max(
-            worst["energy"],
-            abs(rom.orbital_energy(ss[0], ss[1], 0.0, p.omega_c) - e_c),
-            abs(rom.orbital_energy(ss[0], ss[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
-            abs(rom.orbital_energy(sn[0], sn[1], p.x_foot_n, p.omega_n) - p.v_apex_n**2),
-        )
-        # CoM on the sloped line: next apex at dz + h_apex,n above the current foot
-        worst["z"] = max(worst["z"], abs(sn[4] - (p.dz_foot + hn)))
-    assert worst["xs"] < 1e-6 and worst["t1"] < 1e-6 and worst["t2"] < 1e-6, worst
-    assert worst["vs"] < 1e-6 and worst["vn"] < 1e-6, worst
-    assert worst["ydot"] < 1e-6, worst
-    assert worst["energy"] < 1e-8, worst
-    assert worst["z"] < 1e-6, worst
+        assert r["ok"], (k, p, r)
+        err = keyframe_errors(p, r)
+        bad = {q: e for q, e in err.items() if not e < KEYFRAME_TOL[q]}
+        assert bad == {}, (k, p)
 
 
 def _margin_ok(val, lo, hi, eps=1e-6):
