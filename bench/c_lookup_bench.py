@@ -2,7 +2,7 @@
 """C strategy lookups per second, artifact sizes and compile times.
 
     python bench/c_lookup_bench.py --spec FILE            # a spec, solved with specc.synth
-    python bench/c_lookup_bench.py --grid 16              # ../shared/bench/gridgame.py N=16
+    python bench/c_lookup_bench.py --grid 16              # the shared suite's gridgame, N=16
     python bench/c_lookup_bench.py --synthetic 50000      # a random 50,000-node table
 
 Builds the generated C with ``cc -O2`` three times (as generated, ``-DSPECC_DIRECT_INDEX``:

@@ -45,7 +45,7 @@ SHARED_FILES = [
     "slugs_generated/factory_assembly_5x5_2_0errors.slugsin",
 ]
 GRIDGAME_SIZES = (8, 16, 24, 32, 48, 64)
-# SLUGS CPU seconds for gridgame, measured side by side (../shared/bench/README.md)
+# SLUGS' CPU seconds for gridgame N=24 and N=32, measured beside specc on the same machine
 GRIDGAME_SLUGS = {24: 67.0, 32: 113.0}
 
 

@@ -17,8 +17,8 @@ guarantee) for the current and the next state.
 
 Variable order
 --------------
-``ORDERS`` names the static orders the engine can start from; ``"blocked"`` (the default,
-measured best, see ``specc.synth``) keeps each variable's bits contiguous in declaration order,
+``ORDERS`` names the static orders the engine can start from; ``"blocked"`` (the default;
+``bench/NOTES.md`` compares them) keeps each variable's bits contiguous in declaration order,
 each bit followed directly by its primed copy (``v#0 v#0' v#1 v#1' ...``). ``"env_first"`` is the
 same with all environment variables before the system's, ``"interleave"`` interleaves the
 bits of related words (``specc.bitblast.order``), ``"split"`` puts all current-state bits

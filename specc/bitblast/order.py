@@ -81,8 +81,8 @@ def _relates(node: Expr, words: frozenset) -> bool:
     only an order comparison does (``robx < obsx + 2``): the regions such constraints carve
     (distances) are linear in an interleaved order and exponential in a blocked one, while a
     Boolean combination of separate constraints (``ox' = ox | oy' = oy``) or an equality
-    between words (a collision, ``ox' = rx``) is not (gridgame, word-level, runs 4x slower
-    with ox~rx interleaved than blocked)."""
+    between words (a collision, ``ox' = rx``) is not: interleaving such words measured
+    slower than the blocked order on word-level collision games (``bench/NOTES.md``)."""
     if any(w.endswith("@") for w in words):
         return True
     return isinstance(node, Cmp) and node.op in _ORDER_OPS
@@ -112,8 +112,8 @@ def interleaved_words(
             continue
         partner[a], partner[b] = b, a
     # an unpaired word goes right after the pair it is most related to (movx after the
-    # robx/obsx pair); words related to no pair ("free": flags, counters) go first. Measured on
-    # moving_obstacle_24x24_7 (reordering off): free words last 0.87 s, this 0.61 s.
+    # robx/obsx pair), so that the words a constraint relates stay close; words related to no
+    # pair ("free": flags, counters) go first, above every pair (bench/NOTES.md)
     best: dict[str, tuple[int, str]] = {}
     for (a, b), n in weight.items():
         for x, y in ((a, b), (b, a)):

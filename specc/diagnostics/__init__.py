@@ -1,7 +1,7 @@
 """Diagnostics: one ``Diagnostic`` type with a stable code and a source span, and thin emitters.
 
-Contract (DESIGN.md section 4, after ruff): ``path:line:col: CODE message``, the source line with a
-gutter and carets under the span, then ``= help: ...``.
+Format (after ruff's): ``path:line:col: CODE message``, the source line with a gutter and
+carets under the span, then ``= help: ...``. The codes: ``specc.diagnostics.registry``.
 """
 
 from specc.diagnostics.diagnostic import Diagnostic, Severity, SpeccError

@@ -72,8 +72,8 @@ when no hidden allowed cell can reach that neighbourhood (a fact about the map a
 cell, not about the belief, so the assumption means the same in every belief mode and implies
 that the *true* obstacles are out of the way). One conjunctive liveness rather than one per
 obstacle: with one per obstacle two obstacles can take turns blocking the robot forever while
-each is out of the way infinitely often (measured: the 6x6 two-obstacle map is unrealizable
-that way). Not trivially satisfiable: blocking forever, or lurking hidden next to the robot
+each is out of the way infinitely often (the 6x6 two-obstacle map is unrealizable that
+way). Not trivially satisfiable: blocking forever, or lurking hidden next to the robot
 forever, violates it; not too strong: obstacles that go about their business in open space meet
 it, and the tests check that the system cannot falsify it (an unreachable goal is
 unrealizable). With it the robot can always wait (standing still is safe by assumption 1) and
@@ -503,10 +503,8 @@ def encoding(lay: Layout) -> Encoding:
     n = len(lay.cells)
     nv = lay.nv
     R, A, H, G = ROBOT, ACTION, HEADING, NEXT_GOAL
-    # The goal memory first (measured: fixpoint 2.2 -> 1.2 s on nav_two_rooms, 15.1 -> 7.6 s on
-    # nav_occlusion, 30.0 -> 16.6 s on the two-obstacle map, 70.8 -> 51.1 s on the hardware map):
-    # every fixpoint iterate is split by the goal being pursued, and below it each half is a
-    # function of the cells alone.
+    # The goal memory first: every fixpoint iterate is split by the goal being pursued, and
+    # below it each half is a function of the cells alone (bench/NOTES.md).
     variables = [
         Variable(R, IntType(0, n - 1), Owner.SYS),
         Variable(A, EnumType(ACTIONS), Owner.SYS),
@@ -529,8 +527,7 @@ def encoding(lay: Layout) -> Encoding:
         return {k: f"belief_{ob.name}_{lay.region_names[k]}" for k in regions}
 
     bnames_per = [bnames(i) for i in range(len(lay.obstacles))]
-    # obstacles with more cells first (measured on the two-obstacle 10x5 map, cart (22 cells)
-    # above rover (18): fixpoint 16.6 -> 12.0 CPU s; ties keep the declaration order)
+    # obstacles with more cells first (bench/NOTES.md); ties keep the declaration order
     obs_order = sorted(range(len(lay.obstacles)), key=lambda i: -len(lay.obstacles[i].allowed))
     for i in obs_order:
         variables.append(Variable(obs_names[i], IntType(0, nvs[i]), Owner.ENV))

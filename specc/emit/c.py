@@ -191,7 +191,7 @@ def generate_c(t: Table, cname: str, *, source_sha256: str, semantics: str) -> d
     keys = input_keys(t.node_inputs, t.inputs)
     succ = t.succ.tolist()
     succ_key = [keys[s] for s in succ]
-    # the direct index pays when it hits for most edges (measured: bench/c_lookup_bench.py)
+    # the direct index pays when it hits for most edges (bench/NOTES.md)
     starts_l = t.succ_start.tolist()
     hits = 0
     for i in range(n):

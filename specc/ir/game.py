@@ -1,7 +1,7 @@
 """The GR(1) game: the one contract between front ends (``.spec``, SLUGS formats, domain
 lowering) and the synthesis engine.
 
-Semantics (DESIGN.md section 3; printed with every result by ``semantics_text``):
+Semantics (printed with every result by ``semantics_text``, and in the README):
 
 - From state (x, y) the environment picks x' with ENV_TRANS(x, y, x'), then the system picks y'
   with SYS_TRANS(x, y, x', y') (Mealy: the system sees the environment's move).

@@ -121,10 +121,9 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
     if flat is None or zex is None:
         raise ValueError("step heights must contain 0 and the exit height change")
 
-    # Declared (= BDD) order: heading and waypoint on top, then the action, then the flags.
-    # Measured on the paper's 26x26 games (fixpoint + strategy CPU s): 1.5-2.7 s against
-    # 4.3-7.5 s for flags-first; the relative order of the outputs (d, dth, dz), which decides
-    # the lexicographic choice, is unchanged.
+    # Declared (= BDD) order: heading and waypoint on top, then the action, then the flags
+    # (faster than flags first, bench/NOTES.md). The relative order of the outputs (d, dth,
+    # dz), which decides the lexicographic choice, is the declaration order of the action.
     V = [
         Variable("h", IntType(0, H - 1), Owner.ENV),
         Variable("fx", IntType(model.lo, model.hi), Owner.ENV),

@@ -227,8 +227,8 @@ def _intern(ids: dict, packed: np.ndarray):
 
 
 # average environment moves per node from which the joint (x', y') walk beats walking each
-# (x, y, x') row (measured: AMBA ~74 moves/node 15x faster joint; moving-obstacle ~14 and
-# gridgame ~4 slightly slower); both give the same rows
+# (x, y, x') row: one pass over many moves against one pass per move (bench/NOTES.md); both
+# walks give the same rows
 JOINT_BRANCHING = 32
 
 

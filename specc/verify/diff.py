@@ -22,9 +22,9 @@ is copied into the new one's manager. When both versions have the same variables
 types and labels, it lands directly on the new bits. Otherwise the old region is re-encoded in
 its own manager first: old-only variables are projected out, and each shared variable's bits are
 replaced (one simultaneous vector compose) by functions of the new encoding's bits of the same
-variable, so the result copies onto the new bits by name. (Renaming the old bits and joining
-through a bridge relation, the first design, put the renamed bits below the new ones and took
-43 CPU s against 3 s for this on an occlusion-map edit.)
+variable, so the result copies onto the new bits by name. Re-encoding in the old manager keeps
+each old bit next to the bits it is a function of; a bridge relation between renamed copies
+would put the renamed bits below the new ones, far from the bits they are compared with.
 """
 
 from __future__ import annotations

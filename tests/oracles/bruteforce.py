@@ -13,7 +13,7 @@ JCSS 2012, with goals on transitions):
 
 over explicit Python sets, where cpre(T) = { s : every env move x' from s has a system answer y'
 with (s, x', y') in T }. A state without env moves is winning; a state where some env move has no
-system answer is not (dead ends, DESIGN.md section 3). An empty liveness list means TRUE.
+system answer is not (dead ends, as in ``specc.ir.game``). An empty liveness list means TRUE.
 
 ``strategy()`` extracts an explicit winning strategy (goal counter as memory; rank/X-index
 priority), used to test the checker itself.

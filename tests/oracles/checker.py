@@ -2,7 +2,7 @@
 oracle; shares no code with specc.synth/specc.bdd/specc.bitblast, only the IR and the explicit
 evaluator).
 
-Semantics (DESIGN.md section 3): from state s = (x, y) the environment picks x' with
+Semantics (``specc.ir.game``): from state s = (x, y) the environment picks x' with
 ENV_TRANS(s, x'), then the system picks y' with SYS_TRANS(s, x', y'); liveness formulas are
 evaluated on the transition (s, s') of every strategy edge (state goals hold on the edges that
 leave a state satisfying them). The system wins a play if the environment has no legal move,

@@ -2,7 +2,7 @@
 generated C code (ctypes) and the engine's symbolic strategy give the same outputs and memory at
 every step; rejected inputs are rejected by all, with the documented error and no state change.
 
-Specs: our own (written here) and the shared benchmarks (../shared/bench, skipped if absent)."""
+Specs: our own (written here) and the shared benchmarks (``bench.shared``, skipped if absent)."""
 
 import random
 import shutil

@@ -1,5 +1,5 @@
-"""Scaling: linear-size, non-recursive front end (DESIGN.md sec. 5: omega fails at ~350
-conjuncts; a grid map needs O(cells) clauses)."""
+"""Scaling: a linear-size, non-recursive front end (a recursive one fails on a few hundred
+conjuncts in one formula, and a grid map needs O(cells) clauses)."""
 
 import sys
 from pathlib import Path

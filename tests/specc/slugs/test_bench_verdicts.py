@@ -1,5 +1,5 @@
 """Issue 2, must-show 2 (and 3 on the small ones): ``specc synth`` agrees with SLUGS' verdict on
-every spec in ../shared/bench/expected.json that specc supports; explicit strategies and
+every spec of the shared benchmark folder (``bench.shared``) that specc supports; explicit strategies and
 counterstrategies of the small specs pass the independent checker.
 
 Supported SLUGS flags: none (SLUGS' default semantics); ``--sysInitRoboticsSemantics`` (mapped to

@@ -1,4 +1,4 @@
-"""``specc synth`` verdicts agree with SLUGS' on ../shared/bench (skipped when absent).
+"""``specc synth`` verdicts agree with SLUGS' on the shared benchmark folder (skipped when absent).
 
 Specs needing a SLUGS option specc does not offer are listed in UNSUPPORTED with the reason.
 Small specs also get their explicit strategy or counterstrategy checked by the independent
