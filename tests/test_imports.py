@@ -156,6 +156,33 @@ def test_no_import_cycle():
     assert _cycles(graph) == []
 
 
+def _stage(module: str) -> str:
+    """The package a module belongs to (``specc.lang`` for ``specc.lang.unit``), or the module
+    itself when it is not in a sub-package (``specc.pipeline``, ``bench.harness``: ``bench``)."""
+    parts = module.split(".")
+    if parts[0] == "bench":
+        return "bench"
+    if len(parts) > 1 and _is_package(".".join(parts[:2])):
+        return ".".join(parts[:2])
+    return module
+
+
+def test_no_import_cycle_among_packages():
+    """The stages' arrows point one way (ARCHITECTURE.md draws them): with every module
+    collapsed into its package the graph is still acyclic, e.g. ``specc.diagnostics`` never
+    imports a stage that imports it."""
+    graph: dict[str, set[str]] = {}
+    for m, edges in GRAPH.items():
+        graph.setdefault(_stage(m), set()).update(
+            _stage(t) for t, _ in edges if _stage(t) != _stage(m)
+        )
+    for targets in list(graph.values()):
+        for t in targets:
+            graph.setdefault(t, set())
+    assert _cycles(graph) == []
+    assert {"specc.lang", "specc.diagnostics", "specc.synth"} <= set(graph)
+
+
 def test_the_cycle_finder_finds_cycles():
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
     assert _cycles({"a": {"a"}}) == [["a"]]
@@ -167,10 +194,23 @@ def test_no_import_by_string():
     assert found == {}
 
 
+def _reachable(module: str) -> set[str]:
+    seen: set[str] = set()
+    todo = [module]
+    while todo:
+        for t, _ in GRAPH.get(todo.pop(), ()):
+            if t not in seen:
+                seen.add(t)
+                todo.append(t)
+    return seen
+
+
 def test_the_compiler_never_imports_the_runtime():
+    """Not directly, nor through another module (``specc bench`` runs bench/, which must not
+    reach the runtime either)."""
     bad = {
-        m: sorted({t for t, _ in edges if t.startswith("runtime")})
-        for m, edges in GRAPH.items()
+        m: sorted(t for t in _reachable(m) if t.startswith("runtime"))
+        for m in GRAPH
         if m.startswith("specc")
     }
     assert {m: ts for m, ts in bad.items() if ts} == {}

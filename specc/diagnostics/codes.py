@@ -2,7 +2,7 @@
 
 ``E0001``-``E0002`` reading input files; the .spec language: ``E11xx`` syntax, ``E12xx`` names
 and declarations, ``E13xx`` types, ``E14xx`` the GR(1) fragment, ``E15xx`` domain blocks,
-``W1xxx`` its warnings. Plain data: ``specc.diagnostics.registry`` holds every stage's codes.
+``W1xxx`` its warnings. Plain data.
 """
 
 from __future__ import annotations

@@ -1,19 +1,21 @@
 """The one registry of diagnostic codes: every code specc reports, with a title and a long help
 (``specc explain CODE``, the help line of a diagnostic raised without its own, SARIF's rules).
 
-Each stage keeps its codes beside its code, as a plain table (code -> (title, long help)) in a
-module that imports nothing from specc; the registry imports those tables, and no stage imports
-the registry, so the arrows point one way. The ROM library (``specc.rom``), which the runtime
-uses too, imports nothing else from specc: its table is read here, never the reverse.
+The codes are kept as plain tables (code -> (title, long help)), one module per stage, in this
+package, each importing nothing: the stages import ``specc.diagnostics`` for the ``Diagnostic``
+type, so a table beside a stage would make the registry import the stage back. The ROM library
+(``specc.rom``), which the runtime uses too, imports nothing else from specc and raises its own
+``RomError``; its codes' long help is ``rom_codes`` here.
 
 Numbering (a code never changes meaning; retired codes stay reserved):
 
-- ``E00xx`` reading input files; ``E01xx`` the SLUGS readers and writers (``specc.slugs.codes``)
+- ``E00xx`` reading input files and the project configuration (``codes``, ``stage_codes``)
+- ``E01xx`` the SLUGS and TLSF readers and writers (``slugs_codes``, ``stage_codes``)
 - ``E04xx`` bit-blasting, ``E06xx`` export, ``E07xx`` artifacts, ``E08xx`` diff, verification
   and the navigation stage, ``E09xx`` synthesis and benchmarks (``stage_codes``)
-- ``E1xxx``/``W1xxx`` the .spec language and its warnings (``specc.diagnostics.codes``)
-- ``L01xx`` the locomotion stage (``specc.locomotion.codes``)
-- ``R01xx`` the reduced-order model (``specc.rom.codes``)
+- ``E1xxx``/``W1xxx`` the .spec language and its warnings (``codes``)
+- ``L01xx`` the locomotion stage (``locomotion_codes``)
+- ``R01xx`` the reduced-order model (``rom_codes``)
 
 The runtime's codes (``RT`` and four digits, ``runtime/errors.py``) are its own.
 """
@@ -25,10 +27,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from specc.diagnostics.codes import CODES as LANGUAGE
+from specc.diagnostics.locomotion_codes import CODES as LOCOMOTION
+from specc.diagnostics.rom_codes import CODES as ROM
+from specc.diagnostics.slugs_codes import CODES as SLUGS
 from specc.diagnostics.stage_codes import CODES as STAGES
-from specc.locomotion.codes import CODES as LOCOMOTION
-from specc.rom.codes import CODES as ROM
-from specc.slugs.codes import CODES as SLUGS
 
 CODE = re.compile(r"[EWLR][0-9]{4}")
 

@@ -1,8 +1,8 @@
-"""The codes of the stages between the language and the artifacts: code -> (title, long help).
+"""The codes of the stages outside the language: code -> (title, long help). Plain data.
 
-E04xx bit-blasting, E06xx export, E07xx artifacts, E080x diff and verification, E086x-E087x
-navigation lowering, E09xx synthesis and benchmarks. Plain data: ``specc.diagnostics.registry``
-holds every stage's codes.
+E0003 no input, E001x the project configuration, E015x TLSF reading, E04xx bit-blasting,
+E06xx export, E07xx artifacts, E080x diff and verification, E086x-E087x navigation lowering,
+E09xx synthesis and benchmarks.
 """
 
 CODES = {

@@ -2,13 +2,12 @@
 
 ``action_games(domain, name) -> list[Game]`` (called by ``specc.pipeline`` for specs with a
 robot block) and ``explain(domain, name) -> str`` (``specc rom explain FILE``); both take the
-checked ``DomainSpec``. Diagnostic codes: ``specc.locomotion.codes``. See
+checked ``DomainSpec``. Diagnostic codes: ``specc.diagnostics.locomotion_codes``. See
 ``specc.locomotion.discrete`` (abstraction), ``.game`` (GR(1) encoding), ``.compose``
 (composition with the navigation game) and ``.explicit`` (an explicit model of the same game
 for tests and random plays).
 """
 
-from specc.locomotion.codes import CODES
 from specc.locomotion.compose import action_games, game_keys
 from specc.locomotion.discrete import TURNS, FineModel
 from specc.locomotion.explain import explain
@@ -16,7 +15,6 @@ from specc.locomotion.game import action_game
 from specc.locomotion.model import build_model, rom_analysis
 
 __all__ = [
-    "CODES",
     "action_games",
     "game_keys",
     "action_game",

@@ -31,13 +31,12 @@ Theorems and ranges (:mod:`specc.rom.theorems`): ``theorem_iv1[_bounds]`` (eq. 3
 Model limits (:mod:`specc.rom.limits`): ``max_heading_change -> HeadingLimit`` (degrees and the
 deciding bound), ``steps_for_turn, min_steps_for_turn, velocity_grid, transition_matrix,
 viable_step_transitions, step_velocity_ranges, turning_library -> [TurnRule], analyze,
-check_model`` (raises ``RomError``, codes R0101-R0105, see ``specc.rom.codes``).
+check_model`` (raises ``RomError``, codes R0101-R0105, explained by ``specc explain``).
 
 Scalar convenience (:mod:`specc.rom.step`): :class:`Keyframe`, :func:`plan_step` ->
 :class:`StepPlan`.
 """
 
-from specc.rom.codes import CODES
 from specc.rom.errors import RomError
 from specc.rom.limits import (
     HeadingLimit,
@@ -120,7 +119,6 @@ __all__ = [
     "dy1_viable",
     "dy2_viable_range",
     "step_violations",
-    "CODES",
     "HeadingLimit",
     "TurnRule",
     "analyze",

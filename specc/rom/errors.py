@@ -7,9 +7,9 @@ from __future__ import annotations
 
 
 class RomError(ValueError):
-    """``code`` (``R01xx``, see ``specc.rom.codes``), a message naming the theorem and
-    the numbers, a help line, and ``span``: where the model came from, opaque to the library
-    (the compiler passes the robot block's source span)."""
+    """``code`` (``R01xx``; ``specc explain CODE`` has its long help), a message naming the
+    theorem and the numbers, a help line, and ``span``: where the model came from, opaque to
+    the library (the compiler passes the robot block's source span)."""
 
     def __init__(self, code: str, message: str, help: str = "", span=None):
         super().__init__(f"{code} {message}")

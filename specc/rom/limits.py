@@ -2,7 +2,7 @@
 
 Inputs are plain numbers or a :class:`specc.domain.model.Locomotion` (read by attribute, so this
 module does not import the domain package). Infeasible models raise ``RomError`` (``specc.rom.errors``)
-naming the theorem and the numbers (codes ``R0101``-``R0105``, ``specc.rom.codes``).
+naming the theorem and the numbers (codes ``R0101``-``R0105``; ``specc explain CODE``).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Shared helpers of the SLUGS readers and writers: diagnostics, section names, file reading.
 
-The stage's diagnostic codes (E01xx) and their help: ``specc.slugs.codes``.
+The stage's diagnostic codes (E01xx) and their help: ``specc.diagnostics.slugs_codes``.
 """
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from specc.diagnostics import Diagnostic, Span, SpeccError
-from specc.slugs.codes import CODES
+from specc.diagnostics.slugs_codes import CODES
 
 # SLUGS section header -> IR section (None: variable declarations)
 SECTION_OF_HEADER = {

@@ -9,6 +9,8 @@ import ast
 import contextlib
 import io
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -81,16 +83,16 @@ def test_a_code_is_registered_once():
 
 TABLE_MODULES = {
     "language": "specc/diagnostics/codes.py",
-    "slugs": "specc/slugs/codes.py",
+    "slugs": "specc/diagnostics/slugs_codes.py",
     "stages": "specc/diagnostics/stage_codes.py",
-    "locomotion": "specc/locomotion/codes.py",
-    "rom": "specc/rom/codes.py",
+    "locomotion": "specc/diagnostics/locomotion_codes.py",
+    "rom": "specc/diagnostics/rom_codes.py",
 }
 
 
 def test_stage_tables_are_plain_data():
-    """The registry imports the stages' tables, never the reverse: a table module imports
-    nothing (so the ROM library's table keeps the ROM free of specc.diagnostics)."""
+    """A table module imports nothing, so looking a code up never pulls a stage in (numpy,
+    CUDD): ``specc check`` pays for the tables only."""
     assert set(TABLE_MODULES) == set(TABLES)
     for rel in TABLE_MODULES.values():
         tree = ast.parse((ROOT / rel).read_text(encoding="utf-8"))
@@ -101,3 +103,15 @@ def test_stage_tables_are_plain_data():
             and getattr(n, "module", "") != "__future__"
         ]
         assert imports == [], rel
+
+
+def test_looking_a_code_up_imports_no_stage():
+    code = (
+        "import sys; from specc.diagnostics.registry import lookup; lookup('R0101'); "
+        "print(sorted(m for m in sys.modules if m.startswith(('specc', 'numpy', 'dd'))))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True
+    ).stdout
+    loaded = ast.literal_eval(out)
+    assert loaded and all(m == "specc" or m.startswith("specc.diagnostics") for m in loaded), loaded

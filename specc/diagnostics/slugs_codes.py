@@ -1,8 +1,5 @@
-"""The SLUGS readers' and writers' diagnostic codes (E01xx): code -> (title, long help).
-
-Plain data, importing nothing: the diagnostics registry (``specc.diagnostics.registry``) reads
-this table; the readers attach the long help to a diagnostic raised without its own.
-"""
+"""The codes of the SLUGS readers and writers (``specc.slugs``, E01xx): code -> (title, long
+help). Plain data; the readers attach the long help to a diagnostic raised without its own."""
 
 CODES = {
     "E0101": (

@@ -1,7 +1,8 @@
-"""The ROM library's diagnostic codes (R01xx): code -> (title, long help).
+"""The codes of the ROM library (``specc.rom``, R01xx): code -> (title, long help). Plain data.
 
-Plain data, importing nothing: the compiler's diagnostics registry (``specc.diagnostics.registry``)
-reads this table, and the ROM library, which the runtime uses too, never imports the registry.
+The ROM library raises its own ``RomError`` with the code, a message and a help line, and
+imports nothing else from specc (the runtime uses it too); the long help lives here, with the
+compiler's diagnostics, so that looking up any code never imports the ROM (numpy).
 """
 
 CODES = {

@@ -1,6 +1,5 @@
-"""The locomotion stage's diagnostic codes (L01xx): code -> (title, long help).
-
-Plain data, importing nothing: ``specc.diagnostics.registry`` holds every stage's codes."""
+"""The codes of the locomotion stage (``specc.locomotion``, L01xx): code -> (title, long help).
+Plain data."""
 
 CODES = {
     "L0101": (
