@@ -90,16 +90,14 @@ def _solve(game, args):
     from specc.synth import SynthOptions, solve
 
     def opts(strategy):
-        o = SynthOptions(
+        return SynthOptions(
             init=InitMode(args.init),
             strategy=strategy,
             backend=args.backend,
             timeout=args.timeout,
             node_limit=args.node_limit,
+            max_explicit_nodes=MAX_EXPLICIT_NODES,
         )
-        if hasattr(o, "max_explicit_nodes"):
-            o.max_explicit_nodes = MAX_EXPLICIT_NODES
-        return o
 
     try:
         return solve(game, opts("explicit"))
