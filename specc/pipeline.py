@@ -156,14 +156,14 @@ def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | No
         if with_games:
             raise  # compile/synth: an internal error (exit 2), as the CLI contract says
         # check: say so, and go on checking the rest of the spec without the map's variables
-        m = domain.map.span
+        m = domain.map.span if domain.map is not None else None
         unit.add_diagnostics(
             [
                 Diagnostic(
                     "W1501",
                     f"the navigation stage failed on this map ({type(e).__name__}: {e}); "
                     "its variables are not in scope",
-                    Span(m.path, m.line, m.col, m.line, m.col + 3),
+                    Span(m.path, m.line, m.col, m.line, m.col + 3) if m is not None else None,
                     help="this is a bug in specc (specc.domain.navigation); please report it "
                     "with this spec",
                     severity=Severity.WARNING,

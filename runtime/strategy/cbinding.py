@@ -69,8 +69,8 @@ def _names(lib, sym: str) -> list[str]:
     arr = (ctypes.c_char_p * 1_000_000).in_dll(lib, sym)
     out = []
     i = 0
-    while arr[i] is not None:
-        out.append(arr[i].decode("utf-8"))
+    while (name := arr[i]) is not None:
+        out.append(name.decode("utf-8"))
         i += 1
     return out
 

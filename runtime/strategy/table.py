@@ -55,7 +55,7 @@ class VarInfo:
         """An integer value; enum values may be given by name, Booleans as bool."""
         if self.type == "enum" and isinstance(value, str):
             try:
-                return self.values.index(value)
+                return (self.values or ()).index(value)
             except ValueError:
                 from runtime.strategy.errors import InputDomainError
 
@@ -75,7 +75,7 @@ class VarInfo:
                 return "not visible"
             return "(" + ", ".join(str(x) for x in m) + ")" if isinstance(m, tuple) else m
         if self.type == "enum":
-            return self.values[value]
+            return (self.values or ())[value]
         if self.type == "bool":
             return bool(value)
         return value
@@ -241,9 +241,9 @@ def parse_bin(data: bytes, where: str = "<bytes>") -> StrategyTable:
         return np.frombuffer(data, dtype=dtype, count=ln // np.dtype(dtype).itemsize, offset=off)
 
     off, ln = secs[1]
-    strings = data[off : off + ln].split(b"\0")[:-1]
+    raw = data[off : off + ln].split(b"\0")[:-1]
     try:
-        strings = [s.decode("utf-8") for s in strings]
+        strings = [s.decode("utf-8") for s in raw]
         recs = arr(0, "<i4").reshape(ni + no, 5)
         vars_ = []
         for typ, lo, hi, name_idx, first in recs.tolist():

@@ -13,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import re
 from importlib import resources
+from typing import Protocol
 
 import numpy as np
 
@@ -35,8 +36,17 @@ ERROR_CODES = {
 DIRECT_INDEX_MIN_PCT = 50
 
 
+class Variables(Protocol):
+    """What the C header's documentation reads: a table's (or a BDD strategy's) variables."""
+
+    @property
+    def inputs(self) -> tuple[Variable, ...]: ...
+    @property
+    def outputs(self) -> tuple[Variable, ...]: ...
+
+
 def _template(name: str) -> str:
-    return resources.files("specc.emit").joinpath("templates", name).read_text("utf-8")
+    return (resources.files("specc.emit") / "templates" / name).read_text("utf-8")
 
 
 def _fill(text: str, values: dict) -> str:
@@ -130,7 +140,7 @@ def input_keys(node_inputs: np.ndarray, inputs: tuple[Variable, ...]) -> list[in
     return keys
 
 
-def var_doc(t: Table) -> str:
+def var_doc(t: Variables) -> str:
     lines = []
     for label, arr, vs in (("in", "inputs", t.inputs), ("out", "outputs", t.outputs)):
         lines.append(f" * {arr}:")
@@ -145,7 +155,7 @@ def var_doc(t: Table) -> str:
     return c_comment("\n".join(lines)) + "\n"
 
 
-def _index_macros(cname: str, t: Table) -> str:
+def _index_macros(cname: str, t: Variables) -> str:
     """``SPECC_<GAME>_IN_<VAR>`` / ``_OUT_<VAR>`` positions (skipped where names collide)."""
     up = cname.upper()
     lines, seen = [], set()

@@ -24,7 +24,8 @@ def rebuild(root: Expr, leaf: Callable[[Expr], Expr | None]) -> Expr:
         if isinstance(n, (And, Or)):
             new[id(n)] = type(n)(tuple(new[id(k)] for k in kids))
             continue
-        fields = [f.name for f in dataclasses.fields(n)]
+        # every node class below Expr is a dataclass (Expr itself is not)
+        fields = [f.name for f in dataclasses.fields(n)]  # type: ignore[arg-type]
         vals = {}
         it = iter(kids)
         for f in fields:

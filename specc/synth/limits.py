@@ -32,7 +32,7 @@ class Limits:
         self.peak = 0
         self._counter = 0
 
-    settle = None  # a Settle while dynamic reordering may freeze (SynthOptions.reorder_settle)
+    settle: Settle | None = None  # while dynamic reordering may freeze (reorder_settle)
 
     def check(self, what: str) -> None:
         self._counter += 1

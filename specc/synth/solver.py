@@ -66,6 +66,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from specc.bdd import Manager
+from specc.bdd.protocol import Node
 from specc.bitblast import BitBlaster
 from specc.ir import Game, InitMode
 from specc.synth.limits import Limits
@@ -249,7 +250,7 @@ def _chain(mgr: Manager, t, sched):
 class Fixpoint:
     """What the solver keeps: the winning region and, per goal j, the strategy data."""
 
-    Z: object
+    Z: Node
     # per goal j: list of (r, i, X_{r,i}, Y_{r-1}) for the final Z, in iteration order
     layers: list = field(default_factory=list)
     iterations: int = 0
@@ -400,7 +401,7 @@ class EnvFixpoint:
     stages[k] = (Zbar_{k-1}, [per goal j: (Ybar_{k,j}, [per assumption i: [Xbar layers]])])
     """
 
-    W: object
+    W: Node
     stages: list
 
 
