@@ -26,3 +26,24 @@ def test_ruff_lint_clean():
 def test_ruff_format_clean():
     r = _ruff("format", "--check")
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_the_projects_pre_commit_config_runs_these_checks():
+    """.pre-commit-config.yaml (for working on specc) is valid and runs the checks the suite
+    runs: ruff check, ruff format, mypy, and the stale check of generated/ before a push."""
+    import yaml
+
+    r = subprocess.run(
+        [sys.executable, "-m", "pre_commit", "validate-config", ".pre-commit-config.yaml"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    config = yaml.safe_load((ROOT / ".pre-commit-config.yaml").read_text())
+    hooks = {h["id"]: h for repo in config["repos"] for h in repo["hooks"]}
+    assert hooks["ruff-check"]["entry"].startswith("python3 -m ruff check")
+    assert hooks["ruff-format"]["entry"].startswith("python3 -m ruff format")
+    assert hooks["mypy"]["entry"] == "python3 -m mypy"
+    assert hooks["generated-current"]["entry"] == "python3 -m specc compile --check"
+    assert hooks["generated-current"]["stages"] == ["pre-push"]
