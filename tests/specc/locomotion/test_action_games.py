@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import inspect
+
 import pytest
 
 from specc.diagnostics import SpeccError
@@ -95,6 +97,8 @@ def test_the_map_and_the_robot_have_one_default_each(tmp_path):
     without_map = build_model(dom.locomotion, None)
     assert on_map.cell_size == without_map.cell_size == CELL_SIZE
     assert (Locomotion().h_apex, Locomotion().g) == (rom.H_APEX, rom.G)
+    dy2 = inspect.signature(rom.plan_step).parameters["dy2"].default
+    assert dy2 == Locomotion().dy2_d  # plan_step's default stance width is the robot's
 
 
 @pytest.mark.slow
