@@ -11,6 +11,13 @@ Corollary IV.3/IV.4; ``v_switch > v_max``; the directional Theorem IV.2; the lat
 the switch pointing at the stance foot) get an infinite cost: the decision maker only returns
 safe keyframes, or ``None`` when there is none.
 
+With ``track`` set (the TAMP loop's parameters, ``params_from_robot``), Algorithm 1 looks for
+an apex velocity that also gives viable waypoint tracking (Proposition V.1, as Sec. V asks of
+it): a sample whose next keyframe leaves ``R_dy1`` (``dy1 + dy2 <= b_safety``), ``R_dy2`` for the
+largest heading change the robot may make next, or the waypoint's side of the foot, pays
+``TRACK_PENALTY`` per metre of violation, so a viable sample always wins over one that is not,
+and among non-viable ones the least violating. The paper's plain cost is ``track = None``.
+
 Lateral conventions (step frame, origin at the current stance foot, see ``specc.rom``): stance
 ``s`` (+1 left); CoM at ``y = -s dy2_c``; waypoint line at ``y_w = -s (dy1_c + dy2_c)`` (rotated
 with the frame in a turn, the next waypoint lies on the new heading line through the current
@@ -23,7 +30,7 @@ iteration per sample, as Algorithm 1 is written); both return identical decision
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -48,6 +55,11 @@ class DecisionParams:  # frozen and hashable: decide() caches its samples per pa
     c4: float = 0.0
     h_apex: float = 0.985
     g: float = 9.81
+    # Proposition V.1 preference: (b_safety, dy2_lo, dy2_hi) or None (the paper's plain cost)
+    track: tuple | None = None
+    # turn-ready apex velocities (lo, hi): samples outside pay c_band per m/s (None: off)
+    v_band: tuple | None = None
+    c_band: float = 0.0
 
     @property
     def omega(self) -> float:
@@ -57,6 +69,8 @@ class DecisionParams:  # frozen and hashable: decide() caches its samples per pa
         n = int(math.floor((self.v_max - self.v_min) / self.v_inc + 1e-9)) + 1
         return self.v_min + self.v_inc * np.arange(n)
 
+
+TRACK_PENALTY = 1000.0  # cost per metre of Proposition V.1 violation (cost terms are O(1))
 
 TABLE_III = DecisionParams()
 TABLE_III_STEERING = DecisionParams(dy1_d=0.0, c1=7.0, c2=4.0)
@@ -68,6 +82,37 @@ def params_for(dtheta_deg: float, base: DecisionParams = TABLE_III) -> DecisionP
     if dtheta_deg != 0 and base == TABLE_III:
         return TABLE_III_STEERING
     return base
+
+
+def params_from_robot(robot: dict, b_safety: float | None = None):
+    """(straight, steering) parameters for a spec's robot block (``world.json`` ``robot``):
+    its apex velocity range, switching-velocity limit, lateral offsets and apex height, with
+    Table III's cost weights and its steering switch (dy1_d = 0, c1 = 7, c2 = 4). With
+    ``b_safety`` Algorithm 1 prefers samples that keep Proposition V.1 (``track``), ``R_dy2``
+    taken for the largest heading change of the robot block."""
+    track = None
+    if b_safety is not None:
+        turns = [abs(float(h)) for h in robot["heading_changes"] if float(h) != 0.0]
+        lo, hi = 0.0, math.inf
+        if turns:
+            t = math.tan(math.radians(max(turns)))
+            w = float(omega_from_h(float(robot["h_apex"]), float(robot["g"])))
+            lo = float(robot["v_apex"][1]) * t / w
+            hi = float(robot["v_apex"][0]) / (w * t)
+        track = (float(b_safety), lo, hi)
+    base = DecisionParams(
+        v_min=float(robot["v_apex"][0]),
+        v_max=float(robot["v_apex"][1]),
+        v_switch_max=float(robot["v_max"]),
+        dy1_d=float(robot["dy1"]),
+        dy2_d=float(robot["dy2"]),
+        h_apex=float(robot["h_apex"]),
+        g=float(robot["g"]),
+        track=track,
+    )
+    return base, replace(
+        base, dy1_d=TABLE_III_STEERING.dy1_d, c1=TABLE_III_STEERING.c1, c2=TABLE_III_STEERING.c2
+    )
 
 
 @dataclass(frozen=True)
@@ -84,9 +129,14 @@ class Decision:
     dy2_n: float
     step_width: float
     n_viable: int  # number of safe samples
+    y_switch: float = math.nan  # lateral CoM at the switch, step frame
+    ydot_switch: float = math.nan
+    violation: float = 0.0  # metres outside Proposition V.1's ranges (with ``track`` only)
 
 
-def _initial(v_c, dy1_c, dy2_c, dtheta, stance):
+def initial_state(v_c, dy1_c, dy2_c, dtheta, stance):
+    """The CoM at the start of a step in its step frame, ``(x0, xdot0, y0, ydot0)``, and the
+    lateral position of the waypoint line ``y_w`` (``dtheta`` in radians)."""
     s = float(stance)
     if dtheta != 0.0:
         sn, cs = math.sin(dtheta), math.cos(dtheta)
@@ -109,22 +159,23 @@ def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
     return v_c <= dy2_c * w / t
 
 
-def _consts(p: DecisionParams, _cache=None):
-    if _cache is None:
-        _cache = {}
-    c = _cache.get(p)
+_CONSTS: dict = {}
+
+
+def _consts(p: DecisionParams):
+    c = _CONSTS.get(p)
     if c is None:
         vn = p.samples()
-        c = _cache[p] = (vn, vn * vn, 1.0 / vn, p.omega)
+        c = _CONSTS[p] = (vn, vn * vn, 1.0 / vn, p.omega)
     return c
 
 
-def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
-    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
-    ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
+def _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p: DecisionParams, cross=False):
+    """Every sample's plan and cost (infinite where unsafe), or None if no sample can be.
+    ``cross`` drops the lateral leg-crossing condition (the relaxed plan of ``ranked``)."""
     vn, vn2, ivn, w = _consts(p)
     dth = math.radians(dtheta_deg) if dtheta_deg else 0.0
-    x0, xd0, y0, yd0, yw = _initial(v_c, dy1_c, dy2_c, dth, stance)
+    x0, xd0, y0, yd0, yw = initial_state(v_c, dy1_c, dy2_c, dth, stance)
     if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
         return None
     X = x0 + d
@@ -162,13 +213,25 @@ def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = T
         cost += np.abs(np.log(e1 * e2) * (1.0 / w) - p.T_d) * p.c3
     if p.c4:
         cost += np.abs(np.abs(yfn) - p.W_d) * p.c4
+    if p.v_band is not None:
+        lo_v, hi_v = p.v_band
+        cost += (np.maximum(lo_v - vn, 0.0) + np.maximum(vn - hi_v, 0.0)) * p.c_band
+    viol = None
+    if p.track is not None:
+        b, lo, hi = p.track
+        sn = dy1n + dy2n
+        viol = np.maximum(sn - b, 0.0) + np.maximum(lo - dy2n, 0.0) + np.maximum(dy2n - hi, 0.0)
+        viol += np.maximum(-sn, 0.0)
+        cost += viol * TRACK_PENALTY
     ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max)
-    if yd0 != 0.0:
+    if yd0 != 0.0 and not cross:
         ok &= s * yds < 0.0
     cost[~ok] = np.inf
-    i = int(cost.argmin())
-    if not ok[i]:
-        return None
+    return (vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol)
+
+
+def _decision(sw, i: int) -> Decision:
+    vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
     w_inv = 1.0 / w
     return Decision(
         float(vn[i]),
@@ -183,7 +246,40 @@ def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = T
         float(dy2n[i]),
         abs(float(yfn[i])),
         int(ok.sum()),
+        float(ys[i]),
+        float(yds[i]),
+        float(viol[i]) if viol is not None else 0.0,
     )
+
+
+def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
+    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
+    ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
+    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p)
+    if sw is None:
+        return None
+    i = int(sw[1].argmin())
+    return _decision(sw, i) if sw[2][i] else None
+
+
+def ranked(
+    d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III, cross=False
+):
+    """Every safe sample's decision, cheapest first (ties by sample order), lazily: the
+    candidates a decision with lookahead walks through; the first is ``decide(...)``.
+    ``cross``: samples whose lateral velocity at the switch points at the stance foot count as
+    safe too (their next foot crosses the stance leg), for a replay that must go on."""
+    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    if sw is None:
+        return
+    cost, ok = sw[1], sw[2]
+    first = int(cost.argmin())
+    if not ok[first]:
+        return
+    yield _decision(sw, first)
+    for i in np.argsort(cost, kind="stable").tolist():
+        if i != first and ok[i]:
+            yield _decision(sw, i)
 
 
 def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
@@ -191,7 +287,7 @@ def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParam
     closed forms written with ``math``); the benchmark baseline and a test oracle."""
     w = p.omega
     dth = math.radians(dtheta_deg)
-    x0, xd0, y0, yd0, yw = _initial(v_c, dy1_c, dy2_c, dth, stance)
+    x0, xd0, y0, yd0, yw = initial_state(v_c, dy1_c, dy2_c, dth, stance)
     if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
         return None
     X = x0 + d
@@ -229,9 +325,18 @@ def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParam
             + p.c3 * abs(p.T_d - (t1 + t2))
             + p.c4 * abs(p.W_d - width)
         )
+        if p.v_band is not None:
+            lam_new += (max(p.v_band[0] - vn, 0.0) + max(vn - p.v_band[1], 0.0)) * p.c_band
+        if p.track is not None:
+            b, lo, hi = p.track
+            sn = dy1n + dy2n
+            viol = max(sn - b, 0.0) + max(lo - dy2n, 0.0) + max(dy2n - hi, 0.0) + max(-sn, 0.0)
+            lam_new += viol * TRACK_PENALTY
+        else:
+            viol = 0.0
         if lam_new < lam:
             lam = lam_new
-            best = (vn, lam_new, k, xs, vs, t1, t2, yfn, dy1n, dy2n, width)
+            best = (vn, lam_new, k, xs, vs, t1, t2, yfn, dy1n, dy2n, width, ys, yds, viol)
     if best is None:
         return None
-    return Decision(*best, n_ok)
+    return Decision(*best[:11], n_ok, *best[11:])

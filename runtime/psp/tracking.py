@@ -10,7 +10,9 @@ sign (the foot stays on its own side of the waypoint line).
 
 When the check fails, the waypoint is re-centred so that ``dy1 = dy1_d`` at the next apex; the
 shift is quantised to fine cells (the action planner's nondeterministic lateral transition,
-Sec. VI-B, Fig. 9, Fig. 15) and re-checked.
+Sec. VI-B, Fig. 9, Fig. 15) and re-checked. ``b_safety`` and the fine cell are the world's (the
+artifact's robot block and fine model); without them (None) Definition V.1 is not checked and
+the shift is not quantised.
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ def conditions(
 ):
     """The failing conditions of Proposition V.1 (names)."""
     bad = []
-    if not dy1_n + dy2_n <= b_safety:
+    if b_safety is not None and not dy1_n + dy2_n <= b_safety:
         bad.append(f"Definition V.1: dy1 + dy2 = {dy1_n + dy2_n:.3f} > b_safety {b_safety:g} m")
     if dtheta_next and omega:
         lo, hi = dy2_viable_range(omega, dtheta_next, v_min, v_max)
@@ -63,7 +65,7 @@ def check_tracking(
     b_safety,
     dy1_d,
     stance_n,
-    fine_cell=2.7 / 26,
+    fine_cell,
     omega=None,
     dtheta_next=0.0,
     v_min=0.2,
@@ -73,10 +75,13 @@ def check_tracking(
     if not bad:
         return TrackingResult(True, (), 0.0, 0, "none", True)
     shift = stance_n * (dy1_n - dy1_d)
-    cells = int(round(shift / fine_cell))
-    if cells == 0:
-        cells = 1 if shift >= 0 else -1
-    q = cells * fine_cell
+    if fine_cell is None:
+        cells, q = 0, shift
+    else:
+        cells = int(round(shift / fine_cell))
+        if cells == 0:
+            cells = 1 if shift >= 0 else -1
+        q = cells * fine_cell
     dy1_new = dy1_n - stance_n * q
     after = not conditions(dy1_new, dy2_n, dy1_c, dy2_c, b_safety, omega, dtheta_next, v_min, v_max)
     return TrackingResult(False, tuple(bad), q, cells, "left" if q > 0 else "right", after)
