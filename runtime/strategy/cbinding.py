@@ -142,6 +142,7 @@ class CController(Controller):
         self._node_f, self._goal_f = getattr(lib, p + "node"), getattr(lib, p + "goal")
         words = ctypes.c_uint32.in_dll(lib, p + "state_words").value
         self._state = (ctypes.c_uint32 * words)()
+        self._saved = (ctypes.c_uint32 * words)()
         self._in = (ctypes.c_int32 * max(ni, 1))()
         self._out = (ctypes.c_int32 * max(no, 1))()
 
@@ -173,6 +174,20 @@ class CController(Controller):
 
     def step(self, inputs) -> tuple[int, ...]:
         return self._call(self._step_f, inputs)
+
+    def _peek(self, f, inputs) -> tuple[int, ...]:
+        n = ctypes.sizeof(self._state)
+        ctypes.memmove(self._saved, self._state, n)
+        try:
+            return self._call(f, inputs)
+        finally:
+            ctypes.memmove(self._state, self._saved, n)
+
+    def peek(self, inputs) -> tuple[int, ...]:
+        return self._peek(self._step_f, inputs)
+
+    def peek_init(self, inputs) -> tuple[int, ...]:
+        return self._peek(self._init_f, inputs)
 
     def reset(self) -> None:
         ctypes.memset(self._state, 0, ctypes.sizeof(self._state))

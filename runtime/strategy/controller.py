@@ -2,6 +2,8 @@
 
     ctl.init(inputs) -> outputs     start at the first initial node with these inputs
     ctl.step(inputs) -> outputs     follow the successor with these inputs
+    ctl.peek(inputs) -> outputs     what step would answer, without moving (lookahead)
+    ctl.peek_init(inputs) -> outputs  what init would answer, without starting
     ctl.node, ctl.goal              current node id / goal index (None before init)
     ctl.reset()                     forget the state (step then raises NotInitialised)
 
@@ -36,6 +38,14 @@ class Controller:
         raise NotImplementedError
 
     def step(self, inputs) -> tuple[int, ...]:
+        raise NotImplementedError
+
+    def peek(self, inputs) -> tuple[int, ...]:
+        """The outputs ``step(inputs)`` would return; the state stays where it is."""
+        raise NotImplementedError
+
+    def peek_init(self, inputs) -> tuple[int, ...]:
+        """The outputs ``init(inputs)`` would return; the state stays where it is."""
         raise NotImplementedError
 
     def reset(self) -> None:
@@ -101,15 +111,21 @@ class TableController(Controller):
             k = k * v.size + (xi - v.lo)
         return k
 
-    def init(self, inputs) -> tuple[int, ...]:
+    def _initial(self, inputs) -> int:
         key = self._key(self._coerce(inputs))
         node = self._init.get(key)
         if node is None:
             raise AssumptionViolation(f"no initial state of {self.game!r} has inputs {inputs!r}")
-        self._node = node
-        return self._out[node]
+        return node
 
-    def step(self, inputs) -> tuple[int, ...]:
+    def init(self, inputs) -> tuple[int, ...]:
+        self._node = self._initial(inputs)
+        return self._out[self._node]
+
+    def peek_init(self, inputs) -> tuple[int, ...]:
+        return self._out[self._initial(inputs)]
+
+    def _successor(self, inputs) -> int:
         if self._node is None:
             raise NotInitialised(f"{self.game!r}: step before init")
         key = self._key(self._coerce(inputs))
@@ -120,8 +136,14 @@ class TableController(Controller):
                 f"{self.game!r}: inputs {inputs!r} violate the environment assumptions from node "
                 f"{self._node}"
             )
-        self._node = self._succ[i]
+        return self._succ[i]
+
+    def step(self, inputs) -> tuple[int, ...]:
+        self._node = self._successor(inputs)
         return self._out[self._node]
+
+    def peek(self, inputs) -> tuple[int, ...]:
+        return self._out[self._successor(inputs)]
 
     def reset(self) -> None:
         self._node = None
