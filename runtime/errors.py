@@ -26,7 +26,17 @@ CODES: dict[str, str] = {
     "RT0101": "the robot model cannot be loaded",
     "RT0102": "the joint map does not fit the robot model",
     "RT0103": "the robot model lacks an element the runtime needs",
+    "RT0201": "the artifact folder cannot be read",
+    "RT0202": "a strategy the world lists is missing",
+    "RT0203": "the artifacts come from different specs",
+    "RT0204": "world.json is malformed or of another format version",
+    "RT0205": "a strategy does not fit the world (map or robot mismatch)",
+    "RT0206": "a strategy cannot be loaded",
     "RT0301": "unknown scenario",
+    "RT0302": "bad loop option",
+    "RT0303": "the obstacle script cannot be read",
+    "RT0304": "the obstacle script breaks the spec's assumptions",
+    "RT0305": "the world has no robot start",
     "RT0901": "internal runtime error",
 }
 
