@@ -132,7 +132,7 @@ def episodes(args) -> int:
 
 def fig16(args) -> int:
     out = Path(args.out)
-    rows = []
+    rows, results = [], []
     ok = True
     for name, d in (("belief", args.belief), ("no_belief", args.nobelief)):
         res = _run(
@@ -147,19 +147,24 @@ def fig16(args) -> int:
             on_infeasible=args.on_infeasible,
         )
         ok &= res.ok
+        results.append(res)
         m = res.metrics
         r = _row(m)
         r.update(
             spec=name,
             belief=m["belief"],
             stops=m["stops"],
-            time_to_first_goal_s=m["time_to_first_goal_s"],
+            goal_times_s=[round(g["t"], 1) for g in m["goal_events"]],
             path_length_m=m["path_length_m"],
         )
         rows.append(r)
-    head = ("spec", "belief", "steps", "stops", "goals_reached", "time_to_first_goal_s")
+    head = ("spec", "belief", "steps", "stops", "goals_reached", "goal_times_s")
     head += ("path_length_m", "collisions", "min_obstacle_distance_m", "belief_sound", "completed")
     _write(out, "fig16", {"planner": args.planner, "rows": rows}, _md(rows, head))
+    if not args.no_plots:
+        from runtime.tamp.plots import draw_compare
+
+        draw_compare(results, ["with belief", "without belief"], out / "fig16.png")
     print(_md(rows, head), end="")
     return 0 if ok else 1
 

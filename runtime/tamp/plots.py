@@ -97,42 +97,71 @@ def draw_belief(res, world, path: Path) -> None:
     )
     axes = [axes] if len(picks) == 1 else list(getattr(axes, "flat", axes))
     for ax, i in zip(axes, picks):
-        t = turns[i]
-        vis = set(t["visible"])
-        believed = set()
-        for b in t["believed"]:
-            if b is not None:
-                believed |= set(b)
-        for j, (r, c) in enumerate(world.cells):
-            x, y = world.corner((r, c))
-            face = "white" if j in vis else ("#9a9a9a" if j in believed else "black")
-            ax.add_patch(Rectangle((x, y - world.L), world.L, world.L, fc=face, ec="#666666"))
-        for r, c in world.static:
-            x, y = world.corner((r, c))
-            ax.add_patch(Rectangle((x, y - world.L), world.L, world.L, fc="#b22222", ec="#666666"))
-        for cells in world.goals.values():
-            for r, c in cells:
-                x, y = world.corner((r, c))
-                ax.add_patch(
-                    Rectangle((x, y - world.L), world.L, world.L, fill=False, ec="#2a8a2a", lw=2)
-                )
-        rx, ry = world.centre(tuple(t["robot"]))
-        ax.add_patch(Circle((rx, ry), 0.3 * world.L, fc="#1f5fbf"))
-        for o in t["obstacles"]:
-            ox, oy = world.centre(tuple(o))
-            ax.add_patch(Circle((ox, oy), 0.25 * world.L, fc="#e08a00", ec="black"))
-        ax.set_xlim(0, world.cols * world.L)
-        ax.set_ylim(0, world.rows * world.L)
-        ax.set_aspect("equal")
-        ax.set_xticks([])
-        ax.set_yticks([])
-        ax.set_title(f"turn {i}, t = {t['t']:.1f} s", fontsize=8)
+        _snapshot(ax, world, turns[i])
+        ax.set_title(f"turn {i}, t = {turns[i]['t']:.1f} s", fontsize=8)
     for ax in axes[len(picks) :]:
         ax.axis("off")
     fig.suptitle(
         f"{res.metrics['spec']}: belief {world.belief} (grey: hidden cells the belief allows)",
         fontsize=9,
     )
+    fig.tight_layout()
+    fig.savefig(path, dpi=100, metadata=META)
+    plt.close(fig)
+
+
+def _snapshot(ax, world, t) -> None:
+    """One navigation turn: visible cells white, hidden black, believed grey (Fig. 16)."""
+    vis = set(t["visible"])
+    believed = set()
+    for b in t["believed"]:
+        if b is not None:
+            believed |= set(b)
+    for j, (r, c) in enumerate(world.cells):
+        x, y = world.corner((r, c))
+        face = "white" if j in vis else ("#9a9a9a" if j in believed else "black")
+        ax.add_patch(Rectangle((x, y - world.L), world.L, world.L, fc=face, ec="#666666"))
+    for r, c in world.static:
+        x, y = world.corner((r, c))
+        ax.add_patch(Rectangle((x, y - world.L), world.L, world.L, fc="#b22222", ec="#666666"))
+    for cells in world.goals.values():
+        for r, c in cells:
+            x, y = world.corner((r, c))
+            ax.add_patch(
+                Rectangle((x, y - world.L), world.L, world.L, fill=False, ec="#2a8a2a", lw=2)
+            )
+    rx, ry = world.centre(tuple(t["robot"]))
+    ax.add_patch(Circle((rx, ry), 0.3 * world.L, fc="#1f5fbf"))
+    for o in t["obstacles"]:
+        ox, oy = world.centre(tuple(o))
+        ax.add_patch(Circle((ox, oy), 0.25 * world.L, fc="#e08a00", ec="black"))
+    ax.set_xlim(0, world.cols * world.L)
+    ax.set_ylim(0, world.rows * world.L)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def draw_compare(results: list, names: list, path: Path) -> None:
+    """Runs of the same scene side by side (Fig. 16 (a)/(b)): each at the first turn where the
+    robots' cells differ, and each one's whole CoM path."""
+    turns = [r.trace.turns for r in results]
+    n = min(len(t) for t in turns)
+    split = next((i for i in range(n) if len({tuple(t[i]["robot"]) for t in turns}) > 1), n - 1)
+    fig, axes = plt.subplots(2, len(results), figsize=(5.5 * len(results), 9))
+    for j, (res, name) in enumerate(zip(results, names)):
+        w = res.world
+        _snapshot(axes[0][j], w, res.trace.turns[split])
+        axes[0][j].set_title(f"{name}: turn {split} (belief {w.belief})", fontsize=9)
+        _cells(axes[1][j], w)
+        tk = res.trace.ticks
+        axes[1][j].plot([t[1] for t in tk], [t[2] for t in tk], "-", c="#1f5fbf", lw=1)
+        m = res.metrics
+        times = ", ".join(f"{g['goal']} {g['t']:.0f} s" for g in m["goal_events"][:4])
+        axes[1][j].set_title(
+            f"{name}: goals {times}; {m['stops']} stops, path {m['path_length_m']:.1f} m",
+            fontsize=9,
+        )
     fig.tight_layout()
     fig.savefig(path, dpi=100, metadata=META)
     plt.close(fig)
