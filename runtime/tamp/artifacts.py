@@ -62,7 +62,11 @@ def _check_fit(ctl: Controller, world: World, game: str, path: Path) -> None:
     """The strategy's inputs and outputs are the variables the world's value table has."""
     table = world.values.get(game)
     if table is None:
-        raise RuntimeFault("R0205", f"{path}: world.json has no value table for game {game!r}")
+        raise RuntimeFault(
+            "R0205",
+            f"{path}: world.json has no value table for game {game!r}",
+            "the strategy and world.json were compiled from different specs",
+        )
     want = {e["name"]: _table_signature(e) for e in table["variables"]}
     have = list(ctl.inputs) + list(ctl.outputs)
     if sorted(v.name for v in have) != sorted(want):
@@ -125,6 +129,26 @@ def _check_fine(ctl: Controller, world: World, game: str, path: Path) -> None:
         )
 
 
+def _check_report(directory: Path, world: World) -> None:
+    """report.json (which lists the folder's strategies) and world.json name the same spec."""
+    import json
+
+    p = directory / "report.json"
+    try:
+        rep = json.loads(p.read_text("utf-8"))
+    except (OSError, ValueError):
+        return  # strategies are still checked one by one
+    sha = rep.get("source_sha256") if isinstance(rep, dict) else None
+    if sha and sha != world.source_sha256:
+        raise RuntimeFault(
+            "R0203",
+            f"{directory}: world.json was compiled from {world.source} "
+            f"({world.source_sha256[:12]}...), the strategies (report.json) from "
+            f"{rep.get('source')} ({sha[:12]}...)",
+            "use one folder per spec, as `specc compile SPEC -o DIR` writes it",
+        )
+
+
 def open_artifacts(directory, backend: str = "c", build_dir=None) -> Artifacts:
     directory = Path(directory)
     if backend not in BACKENDS:
@@ -136,6 +160,7 @@ def open_artifacts(directory, backend: str = "c", build_dir=None) -> Artifacts:
             "pass the folder `specc compile SPEC -o DIR` wrote (DIR/<spec stem>)",
         )
     world = load_world(directory / "world.json")
+    _check_report(directory, world)
     games = [(world.nav_artifact, world.nav_game)] + [
         (g.artifact, g.game) for g in world.action_games
     ]

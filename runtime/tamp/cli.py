@@ -97,9 +97,15 @@ def run(args) -> int:
     from runtime.tamp import run_episode
 
     if args.steps < 1:
-        raise RuntimeFault("R0302", f"--steps {args.steps}: needs at least one step")
+        raise RuntimeFault(
+            "R0302", f"--steps {args.steps}: needs at least one step", "e.g. --steps 200"
+        )
     if not args.stop_duration > 0:
-        raise RuntimeFault("R0302", f"--stop-duration {args.stop_duration}: must be positive")
+        raise RuntimeFault(
+            "R0302",
+            f"--stop-duration {args.stop_duration}: must be positive",
+            "seconds a navigation stop lasts, e.g. 2",
+        )
     name, script = policy_args(args.obstacles)
     res = run_episode(
         args.artifacts,

@@ -308,6 +308,8 @@ class Episode:
                 self._stop()
             else:
                 fs, entry = self._move(robot, target, fs, entry, direction, nav_cpu_pending)
+                if fs is None:
+                    break  # the step budget ran out inside the coarse move
             self.progress = 1.0
             self.cells = self.next_cells
             prev_goal = named.get("next_goal")
@@ -397,7 +399,7 @@ class Episode:
         pending = nav_cpu + move.first()
         while not move.crossed:
             if self.steps >= self.opt.steps:
-                return fs, entry  # the run ends inside the move
+                return None, None  # the run ends inside the move
             st = self.psp.state
             t0 = time.process_time()
             res, lat = move.plan()

@@ -162,11 +162,15 @@ def load_script(path, world: World) -> list:
     entry 0 is the obstacle's start (the spec's, if it has one), entry t its cell after turn t;
     after the last entry it stays where it is."""
     path = Path(path)
+    hint = f'write {{"format": "{SCRIPT_FORMAT}", "obstacles": {{"<name>": [[row, col], ...]}}}}'
+    rules = (
+        "each entry a cell the obstacle may occupy, one turn of its speed and neighbourhood "
+        "from the one before, entry 0 its start"
+    )
     try:
         doc = json.loads(path.read_text("utf-8"))
     except (OSError, ValueError) as e:
-        raise RuntimeFault("R0303", f"{path}: cannot be read ({e})") from None
-    hint = f'write {{"format": "{SCRIPT_FORMAT}", "obstacles": {{"<name>": [[row, col], ...]}}}}'
+        raise RuntimeFault("R0303", f"{path}: cannot be read ({e})", hint) from None
     if not isinstance(doc, dict) or doc.get("format") != SCRIPT_FORMAT:
         raise RuntimeFault("R0303", f"{path}: not a {SCRIPT_FORMAT} file", hint)
     obs = doc.get("obstacles")
@@ -188,19 +192,23 @@ def load_script(path, world: World) -> list:
                 or len(c) != 2
                 or not all(isinstance(v, int) and not isinstance(v, bool) for v in c)
             ):
-                raise RuntimeFault("R0303", f"{path}: {ob.name}[{t}] = {c!r} is not [row, col]")
+                raise RuntimeFault(
+                    "R0303", f"{path}: {ob.name}[{t}] = {c!r} is not [row, col]", hint
+                )
             j = world.index.get(tuple(c))
             if j is None or j not in ob.allowed:
                 raise RuntimeFault(
                     "R0304",
                     f"{path}: {ob.name} at {tuple(c)} in turn {t}: not a cell it may occupy "
                     "(static, forbidden to it, or outside the map)",
+                    rules,
                 )
             if t and j not in ob.reach[idx[-1]]:
                 raise RuntimeFault(
                     "R0304",
                     f"{path}: {ob.name} moves from {world.cells[idx[-1]]} to {tuple(c)} in turn "
                     f"{t}: beyond its speed {ob.speed} in its {ob.moves}-neighbourhood",
+                    rules,
                 )
             idx.append(j)
         if ob.start is not None and idx[0] != world.index[tuple(ob.start)]:
@@ -208,9 +216,12 @@ def load_script(path, world: World) -> list:
                 "R0304",
                 f"{path}: {ob.name} starts on {world.cells[idx[0]]}, the spec says "
                 f"{tuple(ob.start)}",
+                rules,
             )
         if world.start is not None and idx[0] == world.index[tuple(world.start)]:
-            raise RuntimeFault("R0304", f"{path}: {ob.name} starts on the robot's start cell")
+            raise RuntimeFault(
+                "R0304", f"{path}: {ob.name} starts on the robot's start cell", rules
+            )
         out.append(idx)
     return out
 
