@@ -170,9 +170,25 @@ def _consts(p: DecisionParams):
     return c
 
 
+_SWEEPS: dict = {}  # the last few sweeps: a lookahead's sweep is the next keyframe's
+
+
 def _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p: DecisionParams, cross=False):
     """Every sample's plan and cost (infinite where unsafe), or None if no sample can be.
-    ``cross`` drops the lateral leg-crossing condition (the relaxed plan of ``ranked``)."""
+    ``cross`` drops the lateral leg-crossing condition (the relaxed plan of ``ranked``).
+    Memoised on its arguments (the arrays are never written after they are returned)."""
+    key = (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    hit = _SWEEPS.get(key, False)
+    if hit is not False:
+        return hit
+    out = _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    if len(_SWEEPS) >= 8:
+        _SWEEPS.pop(next(iter(_SWEEPS)))
+    _SWEEPS[key] = out
+    return out
+
+
+def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
     vn, vn2, ivn, w = _consts(p)
     dth = math.radians(dtheta_deg) if dtheta_deg else 0.0
     x0, xd0, y0, yd0, yw = initial_state(v_c, dy1_c, dy2_c, dth, stance)

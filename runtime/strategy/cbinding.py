@@ -148,8 +148,7 @@ class CController(Controller):
 
     def _call(self, f, inputs) -> tuple[int, ...]:
         x = self._coerce(inputs)
-        for i, v in enumerate(x):
-            self._in[i] = v
+        self._in[: len(x)] = x
         rc = f(self._state, self._in, self._out)
         if rc != SPECC_OK:
             exc = BY_CODE.get(rc, StrategyError)
@@ -159,7 +158,7 @@ class CController(Controller):
             )
             e.code = rc
             raise e
-        return tuple(self._out[i] for i in range(self._no))
+        return tuple(self._out[: self._no])
 
     def call_raw(self, which: str, values) -> tuple[int, tuple[int, ...]]:
         """Call init/step with raw int32 values (no domain check in Python): (code, outputs)."""
@@ -209,21 +208,14 @@ class CController(Controller):
 
 def _json_head(path: Path) -> dict:
     """The header fields of a strategy JSON without its nodes (the emitter writes one top-level
-    key per line, so the node lines can be skipped)."""
-    keep = []
-    with open(path, encoding="utf-8") as f:
-        in_nodes = False
-        for line in f:
-            if line.startswith('"nodes":['):
-                in_nodes = not line.rstrip().endswith(("[]", "[],"))
-                keep.append('"nodes":[],' if not line.rstrip().endswith("}") else '"nodes":[]}')
-                if in_nodes:
-                    continue
-                continue
-            if in_nodes:
-                if line.startswith("]"):
-                    in_nodes = False
-                continue
-            keep.append(line)
-    text = "".join(keep)
-    return json.loads(text.replace(",\n}", "\n}").replace(",}", "}"))
+    key per line and the nodes one per line between ``"nodes":[`` and ``]``, so the node lines
+    are cut out as one slice instead of being parsed)."""
+    text = path.read_text(encoding="utf-8")
+    i = text.find('\n"nodes":[')
+    if i >= 0:
+        start = i + len('\n"nodes":[')
+        if not text.startswith(("]", "\n]"), start):
+            end = text.find("\n]", start)
+            if end >= 0:
+                text = text[:start] + text[end + 1 :]
+    return json.loads(text)

@@ -64,6 +64,13 @@ class Controller:
 
     def _coerce(self, inputs) -> tuple[int, ...]:
         """Integer input tuple; InputDomainError if a value is outside its domain."""
+        if type(inputs) is tuple and len(inputs) == len(self.inputs):
+            # the fast path of loops that already speak integers in input order
+            for v, x in zip(self.inputs, inputs):
+                if type(x) is not int or not v.lo <= x <= v.hi:
+                    break
+            else:
+                return inputs
         if isinstance(inputs, Mapping):
             missing = [v.name for v in self.inputs if v.name not in inputs]
             extra = sorted(set(inputs) - {v.name for v in self.inputs})

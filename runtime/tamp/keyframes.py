@@ -35,6 +35,7 @@ LAT = ("none", "left", "right")
 LAT_SIGN = (0, -1, 1)
 STANCE = ("left", "right")
 CANONICAL_EXIT = {"straight": "N", "right": "E", "left": "W", "back": "S"}
+LOOKAHEAD = 8  # Algorithm 1 samples, cheapest first, the lookahead tries before it settles
 
 
 class ActionCodec:
@@ -199,10 +200,12 @@ class CoarseMove:
     ``first()`` starts the game; then ``plan()`` (the decision for the current state) and
     ``advance(foothold)`` (the new state from what the physics measured) alternate until
     ``crossed``. With ``successors`` the decision takes, among Algorithm 1's samples in cost
-    order, the first from which the phase-space planner can execute the action the strategy
-    will ask for next (peeked on the predicted outcome): Corollary IV.6, the target set of this
-    step inside the controllable region of the next, for the keyframe the action planner is
-    about to command."""
+    order (the first ``LOOKAHEAD``), the first from which the phase-space planner can execute
+    the action the strategy will ask for next (peeked on the predicted outcome; after a crossing,
+    the first action of every game the navigation strategy may start): Corollary IV.6, the
+    target set of this step inside the controllable region of the next, for the keyframe the
+    action planner is about to command. None qualifies: the cheapest that keeps the next step
+    executable, else the cheapest."""
 
     def __init__(
         self,
@@ -229,18 +232,21 @@ class CoarseMove:
         self.cross = cross  # replay steps only a leg crossing can execute instead of stopping
         self.crossed = False
         self.codec = codec_for(world, game.game)
+        self._order = tuple(v.name for v in ctl.inputs)
+        self._out_names = tuple(v.name for v in ctl.outputs)
         self.exit_offset = DELTAS[CANONICAL_EXIT[game.turn]]
         self._action = None
         self._pending = None
         self.peeks = 0
 
     # -- strategy I/O ------------------------------------------------------------------------
-    def _inputs(self, fs: FineState, tnd: int, lat: int) -> dict:
+    def _inputs(self, fs: FineState, tnd: int, lat: int) -> tuple:
         fx, fy, h = fs.canonical(self.world, self.entry)
-        return self.codec.inputs(fx, fy, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
+        named = self.codec.inputs(fx, fy, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
+        return tuple(named[n] for n in self._order)
 
     def _decode(self, out) -> tuple:
-        return self.codec.action(dict(zip([v.name for v in self.ctl.outputs], out)))
+        return self.codec.action(dict(zip(self._out_names, out)))
 
     def first(self) -> float:
         """Initialise the game at the entry state; returns the CPU seconds it took."""
@@ -354,12 +360,14 @@ class CoarseMove:
         chosen = fallback = first = None
         if hasattr(self.psp, "target"):  # the waypoint planner walks to the nominal cell
             self.psp.target = self._outcome(di, u, 0, self.psp.state, nominal=True).centre
-        for res in self.psp.candidates(d, dtheta, dz):
+        for n, res in enumerate(self.psp.candidates(d, dtheta, dz)):
             lat = self._lat(res, u)
             if first is None:
                 first = (res, lat)
                 if self.successors is None:
                     break
+            if n >= LOOKAHEAD:
+                break
             ok, viable = self._next_feasible(res, di, u, lat)
             if ok and viable:
                 chosen = (res, lat)

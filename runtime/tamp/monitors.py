@@ -85,13 +85,26 @@ class Monitors:
                 break
         self.static.update(bad is not None, bad)
         if move is not None:
-            cell, entry, exit_ = move
             hit = None
             for side, f in feet.items():
-                for nb in _guarded(cell, entry, exit_):
-                    if w.dist_to_cell(f[0], f[1], nb) <= 0.0 and _holds_obstacle(w, nb, cell):
+                for nb, (x0, x1, y0, y1) in self._boxes(move):
+                    if x0 <= f[0] <= x1 and y0 <= f[1] <= y1:
                         hit = {"t": round(t, 4), "foot": side, "cell": list(nb)}
             self.neighbour.update(hit is not None, hit)
+
+    def _boxes(self, move):
+        """The squares of the guarded neighbours of a move that may hold an obstacle."""
+        cache = self.__dict__.setdefault("_box_cache", {})
+        if move not in cache:
+            w = self.world
+            cell, entry, exit_ = move
+            out = []
+            for nb in _guarded(cell, entry, exit_):
+                if _holds_obstacle(w, nb, cell):
+                    x0, y1 = w.corner(nb)
+                    out.append((nb, (x0, x0 + w.L, y1 - w.L, y1)))
+            cache[move] = out
+        return cache[move]
 
     # ---- every keyframe ------------------------------------------------------------------
     def keyframe(self, point, move) -> float:
