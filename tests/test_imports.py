@@ -136,7 +136,7 @@ def test_the_graph_is_read():
     assert {"specc.pipeline", "specc.lang.unit", "runtime.psp.planner"} <= set(MODULES)
     targets = {t for t, _ in GRAPH["specc.pipeline"]}
     assert {"specc.lang", "specc.domain.navigation", "specc.locomotion"} <= targets
-    assert "specc.rom" in {t for t, _ in GRAPH["runtime.psp.planner"]}
+    assert "specc.rom" in {t for t, _ in GRAPH["runtime.psp.decision"]}
 
 
 def test_relative_imports_resolve_against_the_package():
@@ -254,7 +254,7 @@ def test_the_rom_library_imports_nothing_else_from_specc():
     assert {m: ts for m, ts in bad.items() if ts} == {}
 
 
-FACE_OWNED_ELSEWHERE = {"runtime.strategy"}  # the issue-14 branch owns runtime/strategy
+FACE_OWNED_ELSEWHERE: set = set()
 
 
 def _face_problems(module: str) -> list[str]:

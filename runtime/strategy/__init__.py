@@ -13,8 +13,7 @@ the compiler.
 
 from __future__ import annotations
 
-from pathlib import Path
-
+from runtime.strategy.cbinding import CController
 from runtime.strategy.controller import Controller, TableController
 from runtime.strategy.errors import (
     SPECC_E_ASSUMPTION,
@@ -28,6 +27,7 @@ from runtime.strategy.errors import (
     NotInitialised,
     StrategyError,
 )
+from runtime.strategy.loader import load, open_game
 from runtime.strategy.table import StrategyTable, VarInfo, load_bin, load_json, load_table
 
 __all__ = [
@@ -52,31 +52,3 @@ __all__ = [
     "SPECC_E_ASSUMPTION",
     "SPECC_E_UNINIT",
 ]
-
-
-def __getattr__(name):
-    if name == "CController":
-        from runtime.strategy.cbinding import CController
-
-        return CController
-    raise AttributeError(name)
-
-
-def load(path, **kwargs) -> Controller:
-    """A controller for an artifact: ``.strategy.json`` / ``.strategy.bin`` (table) or ``.c``
-    (C via ctypes; ``build_dir=`` and ``extra_flags=`` are passed on)."""
-    p = str(path)
-    if p.endswith(".c") or p.endswith(".so"):
-        from runtime.strategy.cbinding import CController
-
-        return CController(path, **kwargs)
-    if p.endswith(".json") or p.endswith(".bin"):
-        return TableController(load_table(path))
-    raise ArtifactError(f"{path}: not a strategy artifact (.strategy.json, .strategy.bin, .c)")
-
-
-def open_game(directory, game: str, backend: str = "table", **kwargs) -> Controller:
-    """``backend``: ``table`` (JSON), ``bin`` (binary table) or ``c``."""
-    d = Path(directory)
-    suffix = {"table": ".strategy.json", "bin": ".strategy.bin", "c": ".c"}[backend]
-    return load(d / f"{game}{suffix}", **kwargs)

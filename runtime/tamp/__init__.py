@@ -17,43 +17,6 @@ metrics, timing and pictures.
 from __future__ import annotations
 
 from runtime.tamp.loop import Episode, Options, Result
-
-
-def run_episode(
-    artifacts,
-    *,
-    steps: int = 200,
-    seed: int = 0,
-    policy: str = "random",
-    script=None,
-    physics: str = "rom",
-    backend: str = "c",
-    stop_duration: float = 2.0,
-    on_infeasible: str = "stop",
-    planner: str = "psp",
-    build_dir=None,
-) -> Result:
-    """One run of the loop on an artifact folder (see :mod:`runtime.tamp.cli`)."""
-    from runtime.tamp.artifacts import open_artifacts
-    from runtime.tamp.obstacles import load_script, make_policy
-    from runtime.tamp.physics import make_physics
-
-    phys = make_physics(physics)
-    arts = open_artifacts(artifacts, backend, build_dir=build_dir)
-    cells = load_script(script, arts.world) if policy == "script" else None
-    pol = make_policy(policy, arts.world, seed, cells)
-    opt = Options(
-        steps=steps,
-        seed=seed,
-        policy=policy,
-        stop_duration=stop_duration,
-        on_infeasible=on_infeasible,
-        planner=planner,
-    )
-    try:
-        return Episode(arts, phys, pol, opt).run()
-    finally:
-        phys.close()
-
+from runtime.tamp.run import run_episode
 
 __all__ = ["Episode", "Options", "Result", "run_episode"]

@@ -3,10 +3,10 @@
 ``open_artifacts(DIR, backend)`` loads the navigation strategy and every action-planner
 strategy through ``runtime.strategy`` (``c``: the generated C through ctypes, the default;
 ``table``: the JSON table in Python; ``bin``: the binary table) and refuses, with a
-``RuntimeFault``, a folder whose files do not belong together: a strategy missing (R0202),
-compiled from another spec (R0203: its SHA-256 differs from world.json's), or built for another
-map or robot (R0205: its variables' domains differ from the world's value tables and fine
-model), or one that cannot be loaded at all (R0206).
+``RuntimeFault``, a folder whose files do not belong together: a strategy missing (RT0202),
+compiled from another spec (RT0203: its SHA-256 differs from world.json's), or built for another
+map or robot (RT0205: its variables' domains differ from the world's value tables and fine
+model), or one that cannot be loaded at all (RT0206).
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def _load(directory: Path, artifact: str, game: str, backend: str, build_dir) ->
     path = directory / f"{artifact}{SUFFIX[backend]}"
     if not path.is_file():
         raise RuntimeFault(
-            "R0202",
+            "RT0202",
             f"{path}: missing (world.json lists game {game!r})",
             "the folder is incomplete: recompile the spec with `specc compile SPEC -o DIR`",
         )
@@ -46,7 +46,7 @@ def _load(directory: Path, artifact: str, game: str, backend: str, build_dir) ->
         hint = "recompile the spec"
         if backend == "c":
             hint += ", or run with --backend table (no C compiler needed)"
-        raise RuntimeFault("R0206", f"{path}: {e}", hint) from None
+        raise RuntimeFault("RT0206", f"{path}: {e}", hint) from None
 
 
 def _var_signature(v) -> tuple:
@@ -63,7 +63,7 @@ def _check_fit(ctl: Controller, world: World, game: str, path: Path) -> None:
     table = world.values.get(game)
     if table is None:
         raise RuntimeFault(
-            "R0205",
+            "RT0205",
             f"{path}: world.json has no value table for game {game!r}",
             "the strategy and world.json were compiled from different specs",
         )
@@ -71,7 +71,7 @@ def _check_fit(ctl: Controller, world: World, game: str, path: Path) -> None:
     have = list(ctl.inputs) + list(ctl.outputs)
     if sorted(v.name for v in have) != sorted(want):
         raise RuntimeFault(
-            "R0205",
+            "RT0205",
             f"{path}: variables {sorted(v.name for v in have)} differ from the world's "
             f"{sorted(want)}",
             "the strategy and world.json were compiled from different specs",
@@ -83,7 +83,7 @@ def _check_fit(ctl: Controller, world: World, game: str, path: Path) -> None:
             sig, w = sig[:3], w[:3]
         if sig != w:
             raise RuntimeFault(
-                "R0205",
+                "RT0205",
                 f"{path}: variable {v.name} has domain {sig[1]}..{sig[2]}, the world's "
                 f"{w[1]}..{w[2]}"
                 + (f" ({sig[3]} against {w[3]})" if len(sig) > 3 and sig[3] != w[3] else ""),
@@ -121,7 +121,7 @@ def _check_fine(ctl: Controller, world: World, game: str, path: Path) -> None:
                 problem = "its heading changes differ from the world's fine model"
     if problem is not None:
         raise RuntimeFault(
-            "R0205",
+            "RT0205",
             f"{path}: {problem} ({f.N} fine cells, {f.H} headings, {len(f.step_lengths)} step "
             "lengths)",
             "the action games were compiled for another robot block or cell size: recompile "
@@ -141,7 +141,7 @@ def _check_report(directory: Path, world: World) -> None:
     sha = rep.get("source_sha256") if isinstance(rep, dict) else None
     if sha and sha != world.source_sha256:
         raise RuntimeFault(
-            "R0203",
+            "RT0203",
             f"{directory}: world.json was compiled from {world.source} "
             f"({world.source_sha256[:12]}...), the strategies (report.json) from "
             f"{rep.get('source')} ({sha[:12]}...)",
@@ -152,10 +152,10 @@ def _check_report(directory: Path, world: World) -> None:
 def open_artifacts(directory, backend: str = "c", build_dir=None) -> Artifacts:
     directory = Path(directory)
     if backend not in BACKENDS:
-        raise RuntimeFault("R0302", f"unknown strategy backend {backend!r}", f"use {BACKENDS}")
+        raise RuntimeFault("RT0302", f"unknown strategy backend {backend!r}", f"use {BACKENDS}")
     if not directory.is_dir():
         raise RuntimeFault(
-            "R0201",
+            "RT0201",
             f"{directory}: not a folder",
             "pass the folder `specc compile SPEC -o DIR` wrote (DIR/<spec stem>)",
         )
@@ -170,7 +170,7 @@ def open_artifacts(directory, backend: str = "c", build_dir=None) -> Artifacts:
         path = directory / f"{artifact}{SUFFIX[backend]}"
         if ctl.source_sha256 != world.source_sha256:
             raise RuntimeFault(
-                "R0203",
+                "RT0203",
                 f"{path} was compiled from a spec with SHA-256 {ctl.source_sha256[:12]}..., "
                 f"world.json from {world.source} ({world.source_sha256[:12]}...)",
                 "use one folder per spec, as `specc compile SPEC -o DIR` writes it",

@@ -81,12 +81,12 @@ def policy_args(values: list):
     if name == "script":
         if len(values) != 2:
             raise RuntimeFault(
-                "R0302", "--obstacles script needs one FILE", "--obstacles script FILE"
+                "RT0302", "--obstacles script needs one FILE", "--obstacles script FILE"
             )
         return name, values[1]
     if len(values) != 1 or name not in ("random", "greedy"):
         raise RuntimeFault(
-            "R0302",
+            "RT0302",
             f"--obstacles {' '.join(values)}: unknown policy",
             "use random, greedy or script FILE",
         )
@@ -98,11 +98,11 @@ def run(args) -> int:
 
     if args.steps < 1:
         raise RuntimeFault(
-            "R0302", f"--steps {args.steps}: needs at least one step", "e.g. --steps 200"
+            "RT0302", f"--steps {args.steps}: needs at least one step", "e.g. --steps 200"
         )
     if not args.stop_duration > 0:
         raise RuntimeFault(
-            "R0302",
+            "RT0302",
             f"--stop-duration {args.stop_duration}: must be positive",
             "seconds a navigation stop lasts, e.g. 2",
         )

@@ -100,7 +100,7 @@ def _seeds(text: str) -> list:
             return list(range(int(a), int(b) + 1))
         return [int(x) for x in text.split(",")]
     except ValueError:
-        raise RuntimeFault("R0302", f"--seeds {text}: not seeds", "use A-B or A,B,C") from None
+        raise RuntimeFault("RT0302", f"--seeds {text}: not seeds", "use A-B or A,B,C") from None
 
 
 def episodes(args) -> int:

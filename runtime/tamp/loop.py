@@ -237,7 +237,7 @@ class Episode:
             from runtime.errors import RuntimeFault
 
             raise RuntimeFault(
-                "R0305",
+                "RT0305",
                 f"{w.source}: the map has no robot start",
                 "mark the start cell with a legend entry `'S' start;`",
             )

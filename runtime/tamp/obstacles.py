@@ -10,7 +10,7 @@ robot stands still, the spec's assumption 1):
   able to reach the robot's neighbourhood for ``patience`` turns in a row backs away from it for
   the next ``patience`` turns;
 * ``script``: cells read from a JSON file (``load_script``), checked against the spec's
-  assumptions before the run (R0304).
+  assumptions before the run (RT0304).
 
 Between cells an obstacle moves continuously through cell centres, as the fraction ``s`` of its
 move goes from 0 to 1 (``Motion.at``); the loop drives ``s`` by the robot's progress towards its
@@ -154,8 +154,8 @@ class ScriptViolation(Exception):
 
 
 def load_script(path, world: World) -> list:
-    """Per obstacle (world order), its cells turn by turn; ``RuntimeFault`` R0303 (unreadable)
-    or R0304 (a move the spec rules out). Format::
+    """Per obstacle (world order), its cells turn by turn; ``RuntimeFault`` RT0303 (unreadable)
+    or RT0304 (a move the spec rules out). Format::
 
         {"format": "tamp-obstacle-script", "obstacles": {"<name>": [[r, c], ...], ...}}
 
@@ -170,21 +170,21 @@ def load_script(path, world: World) -> list:
     try:
         doc = json.loads(path.read_text("utf-8"))
     except (OSError, ValueError) as e:
-        raise RuntimeFault("R0303", f"{path}: cannot be read ({e})", hint) from None
+        raise RuntimeFault("RT0303", f"{path}: cannot be read ({e})", hint) from None
     if not isinstance(doc, dict) or doc.get("format") != SCRIPT_FORMAT:
-        raise RuntimeFault("R0303", f"{path}: not a {SCRIPT_FORMAT} file", hint)
+        raise RuntimeFault("RT0303", f"{path}: not a {SCRIPT_FORMAT} file", hint)
     obs = doc.get("obstacles")
     names = [o.name for o in world.obstacles]
     if not isinstance(obs, dict) or sorted(obs) != sorted(names):
         got = sorted(obs) if isinstance(obs, dict) else obs
         raise RuntimeFault(
-            "R0304", f"{path}: scripts obstacles {got}, the spec has {sorted(names)}", hint
+            "RT0304", f"{path}: scripts obstacles {got}, the spec has {sorted(names)}", hint
         )
     out = []
     for ob in world.obstacles:
         cells = obs[ob.name]
         if not isinstance(cells, list) or not cells:
-            raise RuntimeFault("R0303", f"{path}: {ob.name}: expected a list of [row, col]", hint)
+            raise RuntimeFault("RT0303", f"{path}: {ob.name}: expected a list of [row, col]", hint)
         idx = []
         for t, c in enumerate(cells):
             if (
@@ -193,19 +193,19 @@ def load_script(path, world: World) -> list:
                 or not all(isinstance(v, int) and not isinstance(v, bool) for v in c)
             ):
                 raise RuntimeFault(
-                    "R0303", f"{path}: {ob.name}[{t}] = {c!r} is not [row, col]", hint
+                    "RT0303", f"{path}: {ob.name}[{t}] = {c!r} is not [row, col]", hint
                 )
             j = world.index.get(tuple(c))
             if j is None or j not in ob.allowed:
                 raise RuntimeFault(
-                    "R0304",
+                    "RT0304",
                     f"{path}: {ob.name} at {tuple(c)} in turn {t}: not a cell it may occupy "
                     "(static, forbidden to it, or outside the map)",
                     rules,
                 )
             if t and j not in ob.reach[idx[-1]]:
                 raise RuntimeFault(
-                    "R0304",
+                    "RT0304",
                     f"{path}: {ob.name} moves from {world.cells[idx[-1]]} to {tuple(c)} in turn "
                     f"{t}: beyond its speed {ob.speed} in its {ob.moves}-neighbourhood",
                     rules,
@@ -213,14 +213,14 @@ def load_script(path, world: World) -> list:
             idx.append(j)
         if ob.start is not None and idx[0] != world.index[tuple(ob.start)]:
             raise RuntimeFault(
-                "R0304",
+                "RT0304",
                 f"{path}: {ob.name} starts on {world.cells[idx[0]]}, the spec says "
                 f"{tuple(ob.start)}",
                 rules,
             )
         if world.start is not None and idx[0] == world.index[tuple(world.start)]:
             raise RuntimeFault(
-                "R0304", f"{path}: {ob.name} starts on the robot's start cell", rules
+                "RT0304", f"{path}: {ob.name} starts on the robot's start cell", rules
             )
         out.append(idx)
     return out
@@ -233,7 +233,7 @@ def make_policy(name: str, world: World, seed: int, script=None) -> Policy:
         return GreedyPolicy(world, seed)
     if name == "script":
         return ScriptPolicy(world, script)
-    raise RuntimeFault("R0302", f"unknown obstacle policy {name!r}", f"use one of {POLICIES}")
+    raise RuntimeFault("RT0302", f"unknown obstacle policy {name!r}", f"use one of {POLICIES}")
 
 
 class Motion:

@@ -141,10 +141,10 @@ def make_physics(name: str) -> Physics:
         return RomPhysics()
     if name == "mujoco":
         raise RuntimeFault(
-            "R0302",
+            "RT0302",
             "--physics mujoco is not available yet: the MuJoCo biped's online walking API "
             "(runtime.biped) is still being built",
             "run with --physics rom (the phase-space planner's plan, as the paper's Drake "
             "playback)",
         )
-    raise RuntimeFault("R0302", f"unknown physics {name!r}", "use rom or mujoco")
+    raise RuntimeFault("RT0302", f"unknown physics {name!r}", "use rom or mujoco")

@@ -152,7 +152,7 @@ class World:
 
 def _fault(path, what) -> RuntimeFault:
     return RuntimeFault(
-        "R0204",
+        "RT0204",
         f"{path}: {what}",
         "recompile the spec with `specc compile SPEC -o DIR`; the runtime reads "
         f"{FORMAT} version {VERSION}",
@@ -164,13 +164,13 @@ def _cells(xs):
 
 
 def load_world(path) -> World:
-    """Read and check ``world.json``; ``RuntimeFault`` R0201/R0204 on bad input."""
+    """Read and check ``world.json``; ``RuntimeFault`` RT0201/RT0204 on bad input."""
     path = Path(path)
     try:
         doc = json.loads(path.read_text("utf-8"))
     except FileNotFoundError:
         raise RuntimeFault(
-            "R0201",
+            "RT0201",
             f"{path}: no such file",
             "the artifact folder of a spec with a map and a robot block has a world.json; "
             "compile one with `specc compile SPEC -o DIR`",

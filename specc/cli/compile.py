@@ -230,7 +230,7 @@ def _assemble(loaded, parts, timings, args) -> dict:
     from specc.emit import assemble_file
     from specc.ir import InitMode
 
-    path, sha, _games, _names = loaded
+    path, sha, games, _names = loaded
     return assemble_file(
         parts,
         source_name=Path(path).name,
@@ -239,7 +239,22 @@ def _assemble(loaded, parts, timings, args) -> dict:
         measured={"parse_cpu_seconds": round(timings["parse_cpu"], 3)}
         if getattr(args, "measure", False)
         else None,
+        extra=_world(path, games, sha),
     )
+
+
+def _world(path: str, games: list, sha: str) -> dict:
+    """``{"world.json": ...}`` for a spec with a map and a robot block (what the TAMP loop of
+    ``runtime.tamp`` runs on), else nothing."""
+    if not str(path).endswith(".spec"):
+        return {}
+    from specc.emit.world import NAME, has_world, world_json
+    from specc.pipeline import parse_domain
+
+    domain = parse_domain(path)
+    if not has_world(domain):
+        return {}
+    return {NAME: world_json(domain, games, source_name=Path(path).name, source_sha256=sha)}
 
 
 def _expected(loaded) -> str:

@@ -124,10 +124,12 @@ def emit_file(
     dot: bool = False,
     strategy_form: str = "auto",
     measured: Mapping | None = None,
+    extra: Mapping[str, bytes] | None = None,
 ) -> dict[str, bytes]:
     """All files of one input file, ``report.json`` included. ``measured`` (file-level timings,
     e.g. parse CPU seconds) turns on the nondeterministic "measured" entries of the report;
-    without it the report is byte-identical across runs."""
+    without it the report is byte-identical across runs. ``extra``: files of the input that
+    belong to no one game (``world.json``), listed in the report's "files"."""
     results = list(results)
     names = artifact_names(r.game for r in results)
     parts = [
@@ -148,6 +150,7 @@ def emit_file(
         source_sha256=source_sha256,
         init_mode=init_mode,
         measured=measured,
+        extra=extra,
     )
 
 
@@ -163,10 +166,12 @@ def assemble_file(
     source_sha256: str,
     init_mode: InitMode = InitMode.SLUGS,
     measured: Mapping | None = None,
+    extra: Mapping[str, bytes] | None = None,
 ) -> dict[str, bytes]:
     """The files of one input file from ``emit_game``'s ``(files, entry)`` of each of its games,
     in game order (``specc compile -j`` emits the games in other processes), with
-    ``report.json``."""
+    ``report.json``; ``extra``: files of the input that belong to no one game (``world.json``),
+    listed in the report's "files"."""
     files: dict[str, bytes] = {}
     games = []
     for f, entry in parts:
@@ -189,5 +194,10 @@ def assemble_file(
         "error_codes": ERROR_CODES,
         MEASURED: dict(measured) if measured is not None else None,
     }
+    if extra:
+        files.update(extra)
+        report["files"] = {
+            n: {"bytes": len(b), "sha256": sha256_hex(b)} for n, b in sorted(extra.items())
+        }
     files[REPORT] = dumps_report(report)
     return files

@@ -60,8 +60,10 @@ def listed_files(report: dict | None) -> set[str]:
     out: set[str] = set()
     if not report or report.get("format") != REPORT_FORMAT:
         return out
-    for g in report.get("games", []):
-        for name in g.get("files") or {}:
+    groups = [g.get("files") or {} for g in report.get("games", [])]
+    groups.append(report.get("files") or {})  # files of the spec, not of one game (world.json)
+    for files in groups:
+        for name in files:
             if isinstance(name, str) and "/" not in name and not name.startswith("."):
                 out.add(name)
     return out

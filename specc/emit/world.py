@@ -224,12 +224,12 @@ def has_world(domain) -> bool:
 
 def world_files(path: str, games=None) -> dict:
     """``{"world.json": bytes}`` for the spec at ``path`` (empty if it has no map or robot);
-    ``games`` (from ``load_games``) saves lowering the spec again."""
+    ``games`` (from ``load_games``) saves lowering the spec again. ``specc compile`` writes the
+    same file next to the strategies."""
     import hashlib
     from pathlib import Path
 
-    from specc.frontend import load_games
-    from specc.lang import parse_domain
+    from specc.pipeline import load_games, parse_domain
 
     data = Path(path).read_bytes()
     domain = parse_domain(path)
@@ -245,41 +245,3 @@ def world_files(path: str, games=None) -> dict:
             source_sha256=hashlib.sha256(data).hexdigest(),
         )
     }
-
-
-def main(argv=None) -> int:
-    """``python -m specc.emit.world FILE... -o DIR``: write ``DIR/<stem>/world.json`` beside the
-    artifacts of ``specc compile FILE -o DIR`` (until compile writes it itself)."""
-    import argparse
-    import sys
-    from pathlib import Path
-
-    from specc.diagnostics import SpeccError
-    from specc.emit import write_artifacts
-
-    ap = argparse.ArgumentParser(prog="python -m specc.emit.world", description=main.__doc__)
-    ap.add_argument("files", nargs="+", metavar="FILE")
-    ap.add_argument("-o", "--output", required=True, metavar="DIR")
-    args = ap.parse_args(argv)
-    status = 0
-    for f in args.files:
-        try:
-            files = world_files(f)
-        except SpeccError as e:
-            from specc.cli.output import print_diagnostics
-
-            print_diagnostics(e.diagnostics, "full")
-            status = 2
-            continue
-        if not files:
-            print(f"{f}: no map and robot block: no world.json", file=sys.stderr)
-            status = max(status, 1)
-            continue
-        target = Path(args.output) / Path(f).stem
-        write_artifacts(target, files, remove_obsolete=False)
-        print(f"{f}: world.json -> {target}/")
-    return status
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -64,7 +64,7 @@ def test_the_entry_point(small_dir, tmp_path):
         text=True,
         env=ENV,
     )
-    assert bad.returncode == 2 and "error[R0201]" in bad.stderr and "Traceback" not in bad.stderr
+    assert bad.returncode == 2 and "error[RT0201]" in bad.stderr and "Traceback" not in bad.stderr
 
 
 def _bad(proc, code):
@@ -147,14 +147,14 @@ def test_folder_of_another_spec(folder):
     (folder / "world.json").write_bytes(
         world_files(str(SPECS / "tamp_occlusion.spec"))["world.json"]
     )
-    _bad(tamp(folder, "--backend", "bin"), "R0203")
+    _bad(tamp(folder, "--backend", "bin"), "RT0203")
 
 
 def test_missing_action_game(folder):
     for f in folder.glob("tamp_small_action_2.*"):
         f.unlink()
-    _bad(tamp(folder, "--backend", "bin"), "R0202")
-    _bad(tamp(folder, "--backend", "c"), "R0202")
+    _bad(tamp(folder, "--backend", "bin"), "RT0202")
+    _bad(tamp(folder, "--backend", "c"), "RT0202")
 
 
 @pytest.mark.parametrize(
@@ -169,20 +169,20 @@ def test_map_or_robot_mismatch(folder, edit):
     doc = json.loads((folder / "world.json").read_text())
     edit(doc)
     (folder / "world.json").write_text(json.dumps(doc))
-    _bad(tamp(folder, "--backend", "bin"), "R0205")
+    _bad(tamp(folder, "--backend", "bin"), "RT0205")
 
 
 def test_not_an_artifact_folder(tmp_path):
-    _bad(tamp(tmp_path / "nowhere"), "R0201")
+    _bad(tamp(tmp_path / "nowhere"), "RT0201")
     (tmp_path / "empty").mkdir()
-    _bad(tamp(tmp_path / "empty"), "R0201")
+    _bad(tamp(tmp_path / "empty"), "RT0201")
 
 
 def test_bad_options(small_dir):
-    _bad(tamp(small_dir, "--steps", 0), "R0302")
-    _bad(tamp(small_dir, "--obstacles", "chase"), "R0302")
-    _bad(tamp(small_dir, "--obstacles", "script"), "R0302")
-    _bad(tamp(small_dir, "--physics", "mujoco"), "R0302")
+    _bad(tamp(small_dir, "--steps", 0), "RT0302")
+    _bad(tamp(small_dir, "--obstacles", "chase"), "RT0302")
+    _bad(tamp(small_dir, "--obstacles", "script"), "RT0302")
+    _bad(tamp(small_dir, "--physics", "mujoco"), "RT0302")
 
 
 def test_script_breaking_the_assumptions(small_dir, tmp_path):
@@ -190,7 +190,7 @@ def test_script_breaking_the_assumptions(small_dir, tmp_path):
     s.write_text(
         json.dumps({"format": "tamp-obstacle-script", "obstacles": {"bot": [[0, 4], [2, 4]]}})
     )
-    _bad(tamp(small_dir, "--obstacles", "script", s, "--backend", "bin"), "R0304")
+    _bad(tamp(small_dir, "--obstacles", "script", s, "--backend", "bin"), "RT0304")
     # onto the robot while it stands: found during the run, which stops with the reason
     s.write_text(
         json.dumps(

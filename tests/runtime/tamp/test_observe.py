@@ -14,7 +14,7 @@ from specc.domain.navigation import BeliefTracker as RefTracker
 from specc.domain.navigation import layout
 from specc.domain.visibility import visible
 from specc.emit.world import world_files
-from specc.lang import parse_domain
+from specc.pipeline import parse_domain
 
 TWO = SPECS / "tamp_small.spec"
 

@@ -96,13 +96,13 @@ def test_script_is_read_and_followed(world, tmp_path):
 @pytest.mark.parametrize(
     "cells, code, words",
     [
-        ([[0, 4], [2, 4]], "R0304", "beyond its speed"),
-        ([[0, 4], [1, 3]], "R0304", "beyond its speed"),  # diagonal, 4-neighbourhood
-        ([[0, 4], [1, 1]], "R0304", "not a cell it may occupy"),  # static
-        ([[0, 4], [0, 5]], "R0304", "not a cell it may occupy"),  # off the map
-        ([[0, 3]], "R0304", "the spec says"),  # not its start
-        ([[0, 4], "x"], "R0303", "is not [row, col]"),
-        ([], "R0303", "expected a list"),
+        ([[0, 4], [2, 4]], "RT0304", "beyond its speed"),
+        ([[0, 4], [1, 3]], "RT0304", "beyond its speed"),  # diagonal, 4-neighbourhood
+        ([[0, 4], [1, 1]], "RT0304", "not a cell it may occupy"),  # static
+        ([[0, 4], [0, 5]], "RT0304", "not a cell it may occupy"),  # off the map
+        ([[0, 3]], "RT0304", "the spec says"),  # not its start
+        ([[0, 4], "x"], "RT0303", "is not [row, col]"),
+        ([], "RT0303", "expected a list"),
     ],
 )
 def test_script_that_breaks_the_assumptions_is_refused(world, tmp_path, cells, code, words):
@@ -114,16 +114,16 @@ def test_script_that_breaks_the_assumptions_is_refused(world, tmp_path, cells, c
 def test_script_format_and_names(world, tmp_path):
     with pytest.raises(RuntimeFault) as e:
         load_script(_script(tmp_path, [[0, 4]], name="other"), world)
-    assert e.value.code == "R0304"
+    assert e.value.code == "RT0304"
     p = tmp_path / "bad.json"
     p.write_text("[1, 2")
     with pytest.raises(RuntimeFault) as e:
         load_script(p, world)
-    assert e.value.code == "R0303"
+    assert e.value.code == "RT0303"
     p.write_text(json.dumps({"obstacles": {}}))
     with pytest.raises(RuntimeFault) as e:
         load_script(p, world)
-    assert e.value.code == "R0303"
+    assert e.value.code == "RT0303"
 
 
 def test_script_onto_a_standing_robot_stops(world, tmp_path):
@@ -154,4 +154,4 @@ def test_motion_is_continuous_and_goes_round_the_robot(world):
 def test_unknown_policy(world):
     with pytest.raises(RuntimeFault) as e:
         make_policy("chase", world, 0)
-    assert e.value.code == "R0302"
+    assert e.value.code == "RT0302"

@@ -19,10 +19,9 @@ from specc.domain.navigation import layout
 from specc.domain.visibility import in_range, line_of_sight_brute
 from specc.emit.values import value_table
 from specc.emit.world import world_document, world_files
-from specc.frontend import load_games
-from specc.lang import parse_domain
 from specc.locomotion.compose import ALL_TURNS, entry_contract, game_keys
 from specc.locomotion.model import build_model
+from specc.pipeline import load_games, parse_domain
 
 SPEC = SPECS / "tamp_small.spec"
 
@@ -35,11 +34,14 @@ def compiled():
     return domain, games, doc
 
 
-def test_committed_world_json_is_current(compiled):
-    """generated/tamp_small/world.json is what the compiler writes today (the stale check of
-    specc compile --check does not know this file yet)."""
-    have = (ROOT / "generated" / "tamp_small" / "world.json").read_bytes()
+def test_compile_writes_world_json_and_lists_it(compiled):
+    """specc compile writes world.json beside the strategies and lists it in report.json, so
+    the stale check covers it; generated/tamp_small is such a folder."""
+    d = ROOT / "generated" / "tamp_small"
+    have = (d / "world.json").read_bytes()
     assert world_files(str(SPEC), compiled[1])["world.json"] == have
+    rep = json.loads((d / "report.json").read_text())
+    assert rep["files"]["world.json"]["bytes"] == len(have)
 
 
 def test_visibility_table_is_the_brute_force_line_of_sight(compiled):
@@ -148,10 +150,10 @@ def test_runtime_reads_what_the_compiler_wrote(small_dir):
 @pytest.mark.parametrize(
     "edit, code",
     [
-        (lambda d: d.update(version=2), "R0204"),
-        (lambda d: d.update(format="other"), "R0204"),
-        (lambda d: d["map"].pop("cell_size"), "R0204"),
-        (lambda d: d["fine"].update(N=17), "R0204"),  # fine cells no longer tile the map
+        (lambda d: d.update(version=2), "RT0204"),
+        (lambda d: d.update(format="other"), "RT0204"),
+        (lambda d: d["map"].pop("cell_size"), "RT0204"),
+        (lambda d: d["fine"].update(N=17), "RT0204"),  # fine cells no longer tile the map
     ],
 )
 def test_load_world_refuses_bad_files(small_dir, tmp_path, edit, code):
@@ -167,8 +169,8 @@ def test_load_world_refuses_bad_files(small_dir, tmp_path, edit, code):
 def test_load_world_missing_and_unreadable(tmp_path):
     with pytest.raises(RuntimeFault) as e:
         load_world(tmp_path / "world.json")
-    assert e.value.code == "R0201"
+    assert e.value.code == "RT0201"
     (tmp_path / "world.json").write_text("{not json")
     with pytest.raises(RuntimeFault) as e:
         load_world(tmp_path / "world.json")
-    assert e.value.code == "R0204"
+    assert e.value.code == "RT0204"
