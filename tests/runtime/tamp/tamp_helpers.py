@@ -12,15 +12,15 @@ SPECS = ROOT / "specs"
 
 
 def compile_spec(spec: Path, out_root: Path) -> Path:
-    """``specc compile`` plus world.json of ``spec`` into ``out_root/<stem>``."""
+    """``specc compile`` of ``spec`` into ``out_root/<stem>`` (strategies and world.json)."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    for mod in ("specc", "specc.emit.world"):
-        args = [sys.executable, "-m", mod]
-        args += ["compile"] if mod == "specc" else []
-        r = subprocess.run(
-            args + [str(spec), "-o", str(out_root)], capture_output=True, text=True, env=env
-        )
-        assert r.returncode == 0, r.stdout + r.stderr
+    r = subprocess.run(
+        [sys.executable, "-m", "specc", "compile", str(spec), "-o", str(out_root)],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
     return out_root / spec.stem
 
 
