@@ -16,7 +16,9 @@ an apex velocity that also gives viable waypoint tracking (Proposition V.1, as S
 it): a sample whose next keyframe leaves ``R_dy1`` (``dy1 + dy2 <= b_safety``), ``R_dy2`` for the
 largest heading change the robot may make next, or the waypoint's side of the foot, pays
 ``TRACK_PENALTY`` per metre of violation, so a viable sample always wins over one that is not,
-and among non-viable ones the least violating. The paper's plain cost is ``track = None``.
+and among non-viable ones the least violating; a step wider than ``2 b_safety`` (no waypoint
+line has both feet within ``b_safety``) is not safe at all. The paper's plain cost is
+``track = None``.
 
 Lateral conventions (step frame, origin at the current stance foot, see ``specc.rom``): stance
 ``s`` (+1 left); CoM at ``y = -s dy2_c``; waypoint line at ``y_w = -s (dy1_c + dy2_c)`` (rotated
@@ -29,6 +31,7 @@ iteration per sample, as Algorithm 1 is written); both return identical decision
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
@@ -61,8 +64,8 @@ class DecisionParams:  # frozen and hashable: decide() caches its samples per pa
     v_band: tuple | None = None
     c_band: float = 0.0
 
-    @property
-    def omega(self) -> float:
+    @functools.cached_property
+    def omega(self) -> float:  # cached: a frozen dataclass keeps it in its __dict__
         return float(omega_from_h(self.h_apex, self.g))
 
     def samples(self) -> np.ndarray:
@@ -242,6 +245,8 @@ def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
     ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max)
     if yd0 != 0.0 and not cross:
         ok &= s * yds < 0.0
+    if p.track is not None:  # two feet b_safety either side of the waypoint line at most
+        ok &= np.abs(yfn) <= 2.0 * p.track[0]
     cost[~ok] = np.inf
     return (vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol)
 
@@ -249,22 +254,23 @@ def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
 def _decision(sw, i: int) -> Decision:
     vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
     w_inv = 1.0 / w
+    y = yfn.item(i)
     return Decision(
-        float(vn[i]),
-        float(cost[i]),
+        vn.item(i),
+        cost.item(i),
         i,
-        float(xs[i]),
-        float(vs[i]),
-        math.log(e1[i]) * w_inv,
-        math.log(e2[i]) * w_inv,
-        float(yfn[i]),
-        float(dy1n[i]),
-        float(dy2n[i]),
-        abs(float(yfn[i])),
+        xs.item(i),
+        vs.item(i),
+        math.log(e1.item(i)) * w_inv,
+        math.log(e2.item(i)) * w_inv,
+        y,
+        dy1n.item(i),
+        dy2n.item(i),
+        abs(y),
         int(ok.sum()),
-        float(ys[i]),
-        float(yds[i]),
-        float(viol[i]) if viol is not None else 0.0,
+        ys.item(i),
+        yds.item(i),
+        viol.item(i) if viol is not None else 0.0,
     )
 
 
@@ -334,6 +340,8 @@ def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParam
         dy1n = -stance * (yan - yw)
         dy2n = -stance * (yfn - yan)
         width = abs(yfn)
+        if p.track is not None and width > 2.0 * p.track[0]:
+            continue
         n_ok += 1
         lam_new = (
             p.c1 * abs(p.dy1_d - dy1n)

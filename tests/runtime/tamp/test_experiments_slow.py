@@ -19,7 +19,7 @@ def fig14():
 
 def test_table2_command(fig14, tmp_path):
     """Runs of 200, 260 and 500 steps. With the phase-space planner every run ends when the
-    planner meets a commanded step it cannot execute (measured: step 17); the games' motion
+    planner meets a commanded step it cannot execute (measured: step 2); the games' motion
     model runs them all, without a collision, visiting both goals repeatedly."""
     rc = experiments(
         [
