@@ -35,11 +35,19 @@ COLUMNS = (
 )
 
 
-def _run(artifacts, out: Path, plots: bool, **kw):
+def _run(args, artifacts, out: Path, **kw):
+    """One run with the command's strategy backend, planner and infeasibility rule."""
     from runtime.tamp import run_episode
     from runtime.tamp.cli import write_outputs
 
-    res = run_episode(artifacts, **kw)
+    res = run_episode(
+        artifacts,
+        backend=args.backend,
+        planner=args.planner,
+        on_infeasible=args.on_infeasible,
+        **kw,
+    )
+    plots = not args.no_plots
     write_outputs(res, out, plots=plots)
     return res
 
@@ -70,17 +78,7 @@ def table2(args) -> int:
     rows = []
     ok = True
     for seed, (steps, p_turns, p_corr) in enumerate(PAPER_TABLE_II):
-        res = _run(
-            args.artifacts,
-            out / f"run_{steps}",
-            not args.no_plots,
-            steps=steps,
-            seed=seed,
-            policy="random",
-            backend=args.backend,
-            planner=args.planner,
-            on_infeasible=args.on_infeasible,
-        )
+        res = _run(args, args.artifacts, out / f"run_{steps}", steps=steps, seed=seed)
         ok &= res.ok
         r = _row(res.metrics)
         r.update(paper_steps=steps, paper_turns=p_turns, paper_corrections=p_corr, seed=seed)
@@ -110,15 +108,7 @@ def episodes(args) -> int:
     for seed in _seeds(args.seeds):
         policy = "random" if seed % 2 == 0 else "greedy"
         res = _run(
-            args.artifacts,
-            out / f"seed_{seed}",
-            not args.no_plots,
-            steps=args.steps,
-            seed=seed,
-            policy=policy,
-            backend=args.backend,
-            planner=args.planner,
-            on_infeasible=args.on_infeasible,
+            args, args.artifacts, out / f"seed_{seed}", steps=args.steps, seed=seed, policy=policy
         )
         ok &= res.ok
         r = _row(res.metrics)
@@ -135,17 +125,7 @@ def fig16(args) -> int:
     rows, results = [], []
     ok = True
     for name, d in (("belief", args.belief), ("no_belief", args.nobelief)):
-        res = _run(
-            d,
-            out / name,
-            not args.no_plots,
-            steps=args.steps,
-            policy="script",
-            script=args.script,
-            backend=args.backend,
-            planner=args.planner,
-            on_infeasible=args.on_infeasible,
-        )
+        res = _run(args, d, out / name, steps=args.steps, policy="script", script=args.script)
         ok &= res.ok
         results.append(res)
         m = res.metrics

@@ -237,7 +237,6 @@ class CoarseMove:
         self.exit_offset = DELTAS[CANONICAL_EXIT[game.turn]]
         self._action = None
         self._pending = None
-        self.peeks = 0
 
     # -- strategy I/O ------------------------------------------------------------------------
     def _inputs(self, fs: FineState, tnd: int, lat: int) -> tuple:
@@ -315,7 +314,6 @@ class CoarseMove:
         predicted outcome, or, after a crossing, the first action of every action game the
         navigation strategy may select next."""
         if not oc.crossed:
-            self.peeks += 1
             try:
                 yield self._decode(self.ctl.peek(self._inputs(oc.state, oc.tnd, oc.lat)))
             except StrategyError:
@@ -325,7 +323,6 @@ class CoarseMove:
         f = self.world.fine
         x, y, h = to_canonical(f.N, f.H, entry, fs.fx, fs.fy, fs.h)
         for ctl, codec in self.successors(cell, entry):
-            self.peeks += 1
             try:
                 out = ctl.peek_init(codec.inputs(x, y, h, 0, 0, fs.st, fs.last_d, fs.last_turn))
             except StrategyError:

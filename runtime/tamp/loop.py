@@ -265,7 +265,7 @@ class Episode:
             nx, ny = -math.sin(apex.heading), math.cos(apex.heading)
             f0 = (wx + apex.stance * apex.dy2 * nx, wy + apex.stance * apex.dy2 * ny)
             apex = replace(apex, foot=(f0[0], f0[1], w.terrain(*f0)))
-            self.psp = WaypointPlanner(apex, w.robot["h_apex"], v0, w.terrain)
+            self.psp = WaypointPlanner(apex, w.robot["h_apex"], v0)
         else:
             self.psp = PhaseSpacePlanner(
                 apex, straight, b_safety=w.fine.b_safety, fine_cell=w.fine.c, steering=steering

@@ -100,7 +100,7 @@ class Monitors:
             cell, entry, exit_ = move
             out = []
             for nb in _guarded(cell, entry, exit_):
-                if _holds_obstacle(w, nb, cell):
+                if _holds_obstacle(w, nb):
                     x0, y1 = w.corner(nb)
                     out.append((nb, (x0, x0 + w.L, y1 - w.L, y1)))
             cache[move] = out
@@ -149,7 +149,7 @@ def _guarded(cell, entry, exit_):
     ]
 
 
-def _holds_obstacle(w: World, nb, cell) -> bool:
+def _holds_obstacle(w: World, nb) -> bool:
     """A neighbour a foot must not enter: static, off the map, or one a dynamic obstacle may
     occupy (every free cell some obstacle is allowed in)."""
     if not w.in_map(nb) or nb in w.static:

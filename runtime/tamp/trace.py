@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import math
 
-from runtime.tamp.world import World
-
 
 def _r(x):
     if isinstance(x, float):
@@ -52,7 +50,3 @@ def trace_document(res) -> dict:
         "keyframes": [keyframe_dict(k) for k in res.trace.keyframes],
         "footholds": [[s, *_r(list(p))] for s, *p in res.trace.footholds],
     }
-
-
-def cells_of(world: World, indices):
-    return [world.cells[i] for i in indices]

@@ -12,7 +12,7 @@ Same interface as ``runtime.psp.PhaseSpacePlanner`` as far as the loop uses it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from runtime.psp import ApexState
 from runtime.psp.tracking import TrackingResult
@@ -62,11 +62,10 @@ class WaypointPlanner:
     """Steps along the discrete waypoints at ``speed`` m/s. ``resolve(d, dtheta, dz)``, set by
     the loop for each step, gives the world (x, y) of the fine cell the step leads to."""
 
-    def __init__(self, state: ApexState, h_apex: float, speed: float, terrain):
+    def __init__(self, state: ApexState, h_apex: float, speed: float):
         self.state = state
         self.h_apex = h_apex
         self.speed = speed
-        self.terrain = terrain
         self.target = None  # world (x, y) of the next waypoint (set before each step)
 
     def _params(self, dtheta_deg):  # the loop's lookahead is off with this planner
@@ -116,7 +115,3 @@ class WaypointPlanner:
     def commit(self, res):
         self.state = res.next_state
         return res
-
-    def start(self, state: ApexState) -> ApexState:
-        """The apex state whose waypoint is the CoM (this planner walks on the waypoints)."""
-        return replace(state, dy1=0.0)
