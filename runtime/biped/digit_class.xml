@@ -8,8 +8,8 @@
   </asset>
   <worldbody>
     <light pos="0 -2 4" dir="0 0.4 -1" directional="true"/>
-    <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="1" conaffinity="2" condim="3" friction="1 0.02 0.01"/>
-    <body name="torso" pos="0 0 1.04">
+    <geom name="floor" type="plane" size="0 0 0.05" material="grid" condim="3" friction="1 0.02 0.01"/>
+    <body name="torso" pos="0 0 1.04" childclass="robot">
       <freejoint name="base"/>
       <inertial pos="0 0 0.15" mass="18" diaginertia="0.4254 0.3504 0.195"/>
       <geom type="box" size="0.09 0.15 0.2" pos="0 0 0.17" contype="0" conaffinity="0" rgba="0.7 0.7 0.72 1"/>
@@ -41,7 +41,7 @@
                   <body name="left_foot" pos="0 0 0">
                     <joint name="left_toe_roll" axis="1 0 0" range="-35 35" armature="0.02" damping="0.5"/>
                     <inertial pos="0.02 0 -0.0325" mass="0.5" diaginertia="0.000443 0.002043 0.002433"/>
-                    <geom name="left_foot" type="box" size="0.11 0.05 0.0125" pos="0.02 0 -0.0325" contype="2" conaffinity="0" condim="3" friction="1 0.02 0.01" rgba="0.15 0.15 0.15 1"/>
+                    <geom name="left_foot" type="box" size="0.11 0.05 0.0125" pos="0.02 0 -0.0325" contype="1" conaffinity="1" condim="3" friction="1 0.02 0.01" rgba="0.15 0.15 0.15 1"/>
                     <site name="left_sole" type="box" size="0.11 0.05 0.01" pos="0.02 0 -0.045" rgba="0 0 0 0"/>
                   </body>
                 </body>
@@ -76,7 +76,7 @@
                   <body name="right_foot" pos="0 0 0">
                     <joint name="right_toe_roll" axis="1 0 0" range="-35 35" armature="0.02" damping="0.5"/>
                     <inertial pos="0.02 0 -0.0325" mass="0.5" diaginertia="0.000443 0.002043 0.002433"/>
-                    <geom name="right_foot" type="box" size="0.11 0.05 0.0125" pos="0.02 0 -0.0325" contype="2" conaffinity="0" condim="3" friction="1 0.02 0.01" rgba="0.15 0.15 0.15 1"/>
+                    <geom name="right_foot" type="box" size="0.11 0.05 0.0125" pos="0.02 0 -0.0325" contype="1" conaffinity="1" condim="3" friction="1 0.02 0.01" rgba="0.15 0.15 0.15 1"/>
                     <site name="right_sole" type="box" size="0.11 0.05 0.01" pos="0.02 0 -0.045" rgba="0 0 0 0"/>
                   </body>
                 </body>
@@ -127,7 +127,15 @@
       </body>
     </body>
   </worldbody>
-  <default/>
+  <default><default class="robot"><geom contype="0" conaffinity="0"/></default></default>
+  <contact><exclude body1="left_foot" body2="right_foot"/></contact>
+  <custom>
+    <numeric name="specc:pelvis_height" data="1.04"/>
+    <numeric name="specc:step_width" data="0.22"/>
+    <numeric name="specc:sagittal_reach" data="0.6"/>
+    <numeric name="specc:lateral_min" data="0.12"/>
+    <numeric name="specc:lateral_max" data="0.45"/>
+  </custom>
   <equality>
     <joint name="left_tarsus_coupling" joint1="left_tarsus" joint2="left_knee" polycoef="0 -1 0 0 0" solref="0.004 1"/>
     <joint name="right_tarsus_coupling" joint1="right_tarsus" joint2="right_knee" polycoef="0 -1 0 0 0" solref="0.004 1"/>

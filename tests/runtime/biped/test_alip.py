@@ -3,8 +3,9 @@ import math
 import numpy as np
 import pytest
 
-from runtime.biped import plan as P
 from runtime.biped.controller import alip_foothold, alip_predict, cos_blend
+from runtime.biped.gait import Gait, GaitTiming
+from runtime.biped.plan import Footstep
 
 REACH = {"sagittal": 0.55, "lateral": (0.05, 0.6), "max_correction": 0.3}
 
@@ -22,75 +23,105 @@ def test_alip_prediction_matches_numerical_integration():
     assert np.allclose(Le / mh, v, atol=1e-3)
 
 
-def _simulate_lip(pl, dv0, heading_of_frame=0.0, absolute=True):
-    """Point-mass LIP stepping with the ALIP law; returns per-step velocity errors at the end."""
-    mh, lam = 47.2 * pl.h, pl.omega
-    i = int(round(pl.t_switch[0] / pl.dt))
-    c, v = pl.com[i, :2].copy(), pl.vel[i, :2] + dv0
-    p = pl.stance_pos[0][:2].copy()
-    dt = 1e-3
+def _lip_gait(n, length, width=0.22, T=0.4, h=0.985):
+    feet = {"left": np.array([0, width / 2, 0.0]), "right": np.array([0, -width / 2, 0.0])}
+    g = Gait(feet, 0.0, h, np.zeros(3), GaitTiming(settle=0.3, replan_dist=1.0))  # no re-anchoring
+    for i in range(n):
+        side = "left" if i % 2 == 0 else "right"
+        k = i + 1 if i < n - 1 else n - 1
+        g.append(
+            Footstep(
+                side,
+                np.array([length * k, (width / 2) * (1 if side == "left" else -1), 0.0]),
+                0.0,
+                T,
+            ),
+            0.0,
+        )
+    return g
+
+
+def _simulate_lip(g, dv0, absolute=True):
+    """Point-mass LIP stepping on the gait's reference with the ALIP law; returns per-step
+    velocity errors against the reference at the end of each step."""
+    mh, lam = 47.2 * g.h, g.omega
+    t, dt = 0.0, 1e-3
+    while g.phase != "single":
+        g.update(t)
+        t += dt
+    c, v, _ = g.com_ref(t)
+    c, v = c[:2].copy(), v[:2] + dv0
+    p = g.feet[g.stance_side][:2].copy()
     errs = []
-    for k in range(len(pl.steps) - 1):
-        st = pl.steps[k]
-        for j in range(int(round(st.T / dt))):
-            cr, vr, _ = P.ref_at(pl, pl.t_switch[k] + j * dt)
-            if j < 0.8 * st.T / dt:
+    while g.phase == "single" and g.queue:
+        st, t0 = g.current, t
+        f = g.planned(st)[:2]
+        while t - t0 < st.T - 1e-9:
+            cr, vr, _ = g.com_ref(t)
+            if t - t0 < 0.8 * st.T:
                 f, _ = alip_foothold(
                     c,
                     p,
                     mh * v,
                     cr[:2],
-                    pl.stance_pos[k][:2],
+                    g.feet[g.stance_side][:2],
                     mh * vr[:2],
-                    st.T - j * dt,
-                    pl.steps[k + 1].T,
+                    st.T - (t - t0),
+                    g.next_T(),
                     mh,
                     lam,
-                    st.pos[:2],
-                    heading_of_frame,
+                    g.planned(st)[:2],
+                    0.0,
                     st.side,
                     REACH,
                     absolute=absolute,
                 )
             v = v + lam**2 * (c - p) * dt
             c = c + v * dt
-        cr, vr, _ = P.ref_at(pl, pl.t_switch[k] + st.T)
+            t += dt
+        _, vr, _ = g.com_ref(t - 1e-9)
         errs.append(np.linalg.norm(v - vr[:2]))
+        g.touchdown(t, np.array([f[0], f[1], 0.0]))
         p = f
     return errs
 
 
 @pytest.mark.parametrize("dv0", [(0.0, 0.1), (0.15, 0.0), (-0.1, -0.08)])
 def test_alip_is_deadbeat_on_the_lip(dv0):
-    pl = P.build_reference(P.straight(8, 0.25, 0.22, 0.4, 0.985))
-    errs = _simulate_lip(pl, np.array(dv0))
+    errs = _simulate_lip(_lip_gait(8, 0.25), np.array(dv0))
     assert errs[0] > 0.02  # the perturbation is visible at the end of the first step
     assert max(errs[1:]) < 0.01  # and gone one step later
 
 
 def test_alip_unperturbed_keeps_planned_footholds():
-    pl = P.build_reference(P.straight(6, 0.3, 0.22, 0.4, 0.985))
-    mh, lam = 47.2 * pl.h, pl.omega
-    k = 2
-    i = int(round((pl.t_switch[k] + 0.1) / pl.dt))
-    c, v = pl.com[i, :2], pl.vel[i, :2]
+    g = _lip_gait(6, 0.3)
+    mh, lam = 47.2 * g.h, g.omega
+    t = 0.0
+    while g.started < 3:
+        g.update(t)
+        if g.phase == "single" and g.t_step(t) >= g.current.T - 1e-9:
+            g.touchdown(t, g.planned(g.current))
+        t += 1e-3
+    c, v, _ = g.com_ref(t + 0.1)
+    st = g.current
+    p_st = g.feet[g.stance_side][:2]
     f, delta = alip_foothold(
-        c,
-        pl.stance_pos[k][:2],
-        mh * v,
-        c,
-        pl.stance_pos[k][:2],
-        mh * v,
+        c[:2],
+        p_st,
+        mh * v[:2],
+        c[:2],
+        p_st,
+        mh * v[:2],
         0.3,
         0.4,
         mh,
         lam,
-        pl.steps[k].pos[:2],
+        st.pos[:2],
         0.0,
-        pl.steps[k].side,
+        st.side,
         REACH,
     )
-    assert np.allclose(f, pl.steps[k].pos[:2]) and np.allclose(delta, 0)
+    assert np.allclose(f, st.pos[:2]) and np.allclose(delta, 0)
 
 
 def test_heading_frame_transform_is_equivariant_and_clip_is_in_heading_frame():
@@ -134,15 +165,3 @@ def test_cosine_blend_boundaries():
     s, sd, _ = cos_blend(0.2, 0.4)
     assert s == pytest.approx(0.5) and sd == pytest.approx(0.5 * math.pi / 0.4)
     assert cos_blend(0.5, 0.4)[0] == 1.0
-
-
-def test_reference_is_lip_consistent_and_stops():
-    pl = P.build_reference(P.straight(8, 0.3, 0.22, 0.4, 0.985))
-    w2 = pl.omega**2
-    mid = slice(100, len(pl.t) - 100)
-    acc_fd = np.gradient(pl.vel[:, 0], pl.dt)
-    e = np.abs(acc_fd[mid] - w2 * (pl.com[mid, 0] - pl.zmp[mid, 0]))
-    # exact except at the ZMP jumps of the step switches (finite differences straddle them)
-    assert np.percentile(e, 98) < 0.02
-    assert np.linalg.norm(pl.vel[-1, :2]) < 1e-3
-    assert pl.com[-1, 0] == pytest.approx(pl.steps[-1].pos[0], abs=1e-3)

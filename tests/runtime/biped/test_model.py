@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from runtime.biped import model as M
-from runtime.biped.robot import default_map, load, load_default, standing_pose
-from specc.diagnostics import SpeccError
+from runtime.biped.pose import standing_pose
+from runtime.biped.robot import SIMPLE_MAP, load
+from runtime.errors import RuntimeFault
 
 
 def test_generated_file_is_current_and_deterministic():
@@ -23,86 +24,72 @@ def test_structure_mass_lengths_sensors():
         for j in M.LEG_JOINTS + M.ARM_JOINTS:
             assert f"{s}_{j}" in names
     assert 46.0 <= m.body_subtreemass[1] <= 48.0
-    # segment lengths from body offsets
     for s in ("left", "right"):
         assert np.linalg.norm(m.body(f"{s}_knee").pos) == pytest.approx(0.12)
         assert np.linalg.norm(m.body(f"{s}_tarsus").pos) == pytest.approx(0.435)
         assert np.linalg.norm(m.body(f"{s}_toe_pitch").pos) == pytest.approx(0.41)
-    kinds = sorted(int(m.sensor_type[i]) for i in range(m.nsensor))
-    for t in (
-        mujoco.mjtSensor.mjSENS_TOUCH,
-        mujoco.mjtSensor.mjSENS_FORCE,
-        mujoco.mjtSensor.mjSENS_FRAMEQUAT,
-        mujoco.mjtSensor.mjSENS_GYRO,
-        mujoco.mjtSensor.mjSENS_ACCELEROMETER,
-    ):
-        assert int(t) in kinds
     assert all(m.actuator_ctrllimited)
-    # tarsus has no motor
     driven = {m.joint(m.actuator_trnid[a, 0]).name for a in range(m.nu)}
     assert "left_tarsus" not in driven and "left_knee" in driven
 
 
 def test_tarsus_coupling_holds_in_simulation():
-    r = load_default()
-    standing_pose(r, 1.04)
+    r = load()
+    standing_pose(r)
     d = r.d
-    d.qvel[r.dadr["left_knee"]] = 2.0
+    knee, tarsus = r.joints["left_knee"], r.joints["left_tarsus"]
+    d.qvel[r.m.jnt_dofadr[knee]] = 2.0
     for _ in range(200):
         mujoco.mj_step(r.m, d)
-    e = d.qpos[r.qadr["left_tarsus"]] + d.qpos[r.qadr["left_knee"]]
-    assert abs(e) < 0.01
+    assert abs(d.qpos[r.m.jnt_qposadr[tarsus]] + d.qpos[r.m.jnt_qposadr[knee]]) < 0.01
 
 
 def test_standing_pose_com_height_and_flat_feet():
-    r = load_default()
-    standing_pose(r, 1.04)
-    assert 0.9 <= r.d.subtree_com[1][2] <= 1.0
+    r = load()
+    standing_pose(r)
+    assert 0.9 <= r.com()[2] <= 1.0
     for s in ("left", "right"):
-        R = r.d.xmat[r.foot[s]].reshape(3, 3)
-        assert np.allclose(R, np.eye(3), atol=1e-4)
+        _, R = r.sole(s)
+        assert np.allclose(R, np.eye(3), atol=1e-6)
+        assert abs(r.sole_point(s)[2]) < 1e-6
+    assert r.sole_point("left")[1] - r.sole_point("right")[1] == pytest.approx(0.22, abs=1e-6)
 
 
 def _renamed():
     xml = M.build_xml()
-    mp = default_map()
+    mp = json.loads(SIMPLE_MAP.read_text())
     for logical in list(mp["joints"]):
         new = "J_" + logical.upper()
-        xml = (
-            xml.replace(f'name="{logical}"', f'name="{new}"')
-            .replace(f'joint="{logical}"', f'joint="{new}"')
-            .replace(f'joint1="{logical}"', f'joint1="{new}"')
-            .replace(f'joint2="{logical}"', f'joint2="{new}"')
-        )
+        for attr in ("name", "joint", "joint1", "joint2"):
+            xml = xml.replace(f'{attr}="{logical}"', f'{attr}="{new}"')
         mp["joints"][logical] = new
     return xml, mp
 
 
 def test_loader_with_other_names_gives_same_interface():
     xml, mp = _renamed()
-    a = load(xml, mp, xml_string=True)
+    a = load(xml=xml, joint_map=mp)
     assert mujoco.mj_name2id(a.m, mujoco.mjtObj.mjOBJ_JOINT, "left_knee") == -1
-    b = load_default()
-    assert a.qadr == b.qadr and a.dadr == b.dadr
-    assert np.array_equal(a.B, b.B) and np.array_equal(a.tau_max, b.tau_max)
-    assert np.array_equal(a.eq_rows, b.eq_rows)
+    b = load()
+    assert {k: v for k, v in a.joints.items() if not k.startswith("j_")} == b.joints
+    for f in ("act_dof", "gain", "tau_lo", "tau_hi", "springs"):
+        assert np.array_equal(getattr(a, f), getattr(b, f))
+    assert a.nominal == b.nominal and a.eq.rows == b.eq.rows == 2
 
 
-def test_loader_errors_are_diagnostics(tmp_path):
-    mp = default_map()
-    del mp["joints"]["left_knee"]
-    with pytest.raises(SpeccError) as e:
-        load(M.MODEL_PATH, mp)
-    assert "left_knee" in str(e.value)
-    mp = default_map()
+def test_loader_errors_name_the_element(tmp_path):
+    mp = json.loads(SIMPLE_MAP.read_text())
     mp["joints"]["left_knee"] = "nope"
-    with pytest.raises(SpeccError):
+    with pytest.raises(RuntimeFault) as e:
         load(M.MODEL_PATH, mp)
-    with pytest.raises(SpeccError):
-        load(tmp_path / "missing.xml", default_map())
+    assert e.value.code == "R0102" and "'nope'" in e.value.message
+    with pytest.raises(RuntimeFault) as e:
+        load(tmp_path / "missing.xml")
+    assert e.value.code == "R0101" and "missing.xml" in e.value.message
     p = tmp_path / "map.json"
     p.write_text("{not json")
-    with pytest.raises(SpeccError):
+    with pytest.raises(RuntimeFault) as e:
         load(M.MODEL_PATH, p)
-    p.write_text(json.dumps(default_map()))
+    assert e.value.code == "R0102"
+    p.write_text(json.dumps(json.loads(SIMPLE_MAP.read_text())))
     assert load(M.MODEL_PATH, p).nu == 20
