@@ -1,50 +1,141 @@
-"""CPU cost of one control tick: ``python -m runtime.biped.bench``.
+"""CPU cost of one control tick on both models: ``python -m runtime.biped.bench``.
 
-Walks into single support, then times (process CPU time, repeated on the frozen state) the
-pieces of the loop: MuJoCo step, the whole-body QP (update + Clarabel solve) and a full
-controller tick; prints the implied real-time factor (2 physics steps per 500 Hz tick).
+Each variant walks the same 8-step plan for ``--seconds`` of simulated time (2 physics steps
+at 1 kHz per 500 Hz control tick) and records the process CPU time of every controller tick
+and of every whole loop tick (physics + control); variants run interleaved, ``--repeat`` times,
+so that machine load affects them alike. Printed per model and variant: QP size, median and
+95th-percentile tick (ms), median QP (ms), the share of ticks that needed Clarabel, and the
+CPU real-time factor (simulated time / CPU time of the whole loop).
+
+Levers (each adds to the one before; the last is the production controller):
+  full       qdd, tau, corner-pyramid coefficients and chain forces as variables
+  reduced    closed chains eliminated (reduced coordinates), contacts/torques still variables
+  tau-only   joint accelerations and contact wrenches eliminated: a QP over the torques
+  no-refine  Clarabel without iterative refinement
+  shortcut   the unconstrained optimum is used when it satisfies every row (exact)
+  rebuild    (shown apart) the production QP but a new Clarabel solver every tick
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import time
 
-import mujoco
+import numpy as np
+
+from . import plan as P
+from .robot import FIDELITY_MODEL, SIMPLE_MODEL
+from .walker import Walker
+from .wbc import WBC
+from .wbc_full import FullWBC
+
+LEVERS = {
+    "full": lambda r: FullWBC(r, iterative_refinement_enable=True),
+    "reduced": lambda r: FullWBC(r, reduced=True, iterative_refinement_enable=True),
+    "tau-only": lambda r: WBC(r, fast=False, iterative_refinement_enable=True),
+    "no-refine": lambda r: WBC(r, fast=False),
+    "shortcut": lambda r: WBC(r),
+    "rebuild": lambda r: WBC(r, rebuild=True),
+}
+MODELS = {"simple": SIMPLE_MODEL, "fidelity": FIDELITY_MODEL}
 
 
-def main(n: int = 300) -> dict:
-    from .controller import Controller
-    from .scenarios import _setup, make_plan
-    from .sim import run
+def _run(model, lever, seconds):
+    w = Walker(model)
+    w.ctl.wbc = LEVERS[lever](w.robot)
+    for st in P.straight(8, 0.3, w.robot.params.step_width, 0.4).steps:
+        w.append(st)
+    ctl_cpu, loop_cpu, qp = [], [], []
+    step = w.ctl.step
+    solve = w.ctl.wbc.solve
 
-    r, c, feet = _setup("walk")
-    pl = make_plan("walk", feet, float(c[2]), True, {"no_psp": True})
-    ctl = Controller(r, pl)
-    run(r, ctl, pl.t_pre + 0.2)
-    qp = ctl.wbc.qps[ctl.mode]
+    def timed_solve(*a):
+        t = time.process_time()
+        out = solve(*a)
+        qp.append(time.process_time() - t)
+        return out
 
-    def cpu(f):
-        t0 = time.process_time()
-        for _ in range(n):
-            f()
-        return (time.process_time() - t0) / n * 1e3
+    def timed_step(t):
+        c = time.process_time()
+        step(t)
+        ctl_cpu.append(time.process_time() - c)
 
-    d2 = mujoco.MjData(r.m)
-    d2.qpos[:] = r.d.qpos
-    d2.qvel[:] = r.d.qvel
-    out = {
-        "mode": ctl.mode,
-        "qp_variables": qp.n,
-        "qp_constraints": qp.m_rows,
-        "mj_step_ms": cpu(lambda: mujoco.mj_step(r.m, d2)),
-        "qp_ms": cpu(qp.solve),
-        "tick_ms": cpu(ctl._step),
+    w.ctl.step = timed_step
+    w.ctl.wbc.solve = timed_solve
+    sim0 = w.data.time
+    while w.data.time - sim0 < seconds and not w.fallen:
+        c = time.process_time()
+        w.tick()
+        loop_cpu.append(time.process_time() - c)
+    wb = w.ctl.wbc
+    calls = sum(q.calls for q in wb.qps.values()) if hasattr(wb, "qps") else len(qp)
+    size = _size(wb, w)
+    return {
+        "ctl": ctl_cpu,
+        "loop": loop_cpu,
+        "qp": qp,
+        "clarabel_share": calls / max(len(qp), 1),
+        "sim": w.data.time - sim0,
+        "fell": w.fallen,
+        "size": size,
     }
-    out["loop_ms_per_tick"] = out["tick_ms"] + 2 * out["mj_step_ms"]
-    out["real_time_factor_cpu"] = 2.0 / out["loop_ms_per_tick"]
-    out = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in out.items()}
-    print(json.dumps(out, sort_keys=True))
+
+
+def _size(wb, w):
+    if isinstance(wb, FullWBC):
+        return f"{wb.last['n_var']} var / {wb.last['n_con']} rows"
+    qp = wb.qps["left"]
+    return f"{len(qp.q)} var / {qp.nrow} rows"
+
+
+def main(argv=None) -> dict:
+    ap = argparse.ArgumentParser(
+        prog="python -m runtime.biped.bench", description=__doc__.split("\n")[0]
+    )
+    ap.add_argument("--seconds", type=float, default=2.5)
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--levers", default=",".join(LEVERS))
+    ap.add_argument("--models", default=",".join(MODELS))
+    ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    a = ap.parse_args(argv)
+    levers = a.levers.split(",")
+    models = a.models.split(",")
+    acc = {(m, lv): [] for m in models for lv in levers}
+    for _ in range(a.repeat):
+        for m in models:
+            for lv in levers:
+                acc[(m, lv)].append(_run(MODELS[m], lv, a.seconds))
+    out = {}
+    for (m, lv), runs in acc.items():
+        ctl = np.concatenate([r["ctl"] for r in runs]) * 1e3
+        loop = np.concatenate([r["loop"] for r in runs])
+        qp = np.concatenate([r["qp"] for r in runs]) * 1e3
+        sim = sum(r["sim"] for r in runs)
+        out[f"{m}/{lv}"] = {
+            "qp_size": runs[0]["size"],
+            "tick_ms_median": round(float(np.median(ctl)), 3),
+            "tick_ms_p95": round(float(np.percentile(ctl, 95)), 3),
+            "qp_ms_median": round(float(np.median(qp)), 3),
+            "clarabel_share": round(float(np.mean([r["clarabel_share"] for r in runs])), 3),
+            "real_time_factor_cpu": round(sim / float(np.sum(loop)), 3),
+            "fell": any(r["fell"] for r in runs),
+        }
+    if a.json:
+        print(json.dumps(out, indent=1, sort_keys=True))
+    else:
+        cols = (
+            "qp_size",
+            "tick_ms_median",
+            "tick_ms_p95",
+            "qp_ms_median",
+            "clarabel_share",
+            "real_time_factor_cpu",
+            "fell",
+        )
+        print("model/lever".ljust(20) + "".join(c.rjust(22) for c in cols))
+        for k, v in out.items():
+            print(k.ljust(20) + "".join(str(v[c]).rjust(22) for c in cols))
     return out
 
 

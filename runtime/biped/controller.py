@@ -25,7 +25,7 @@ import numpy as np
 
 from .gait import Gait, cos_blend, other
 from .robot import SIDES, Robot
-from .wbc import WBC
+from .wbc import WBC, Tasks
 
 __all__ = ["Controller", "Gains", "alip_foothold", "alip_predict", "cos_blend"]
 
@@ -172,6 +172,9 @@ class Controller:
         self.swing_yaw0 = 0.0
         self.z_apex = 0.0
         self.alip_delta = np.zeros(2)
+        self.tasks = Tasks(m.nv)
+        self._jdr = np.zeros((3, m.nv))
+        self._jd6 = np.zeros((6, m.nv))
         self.events: list[dict] = []
         self.push = None
         self.tick_times: list[float] = []
@@ -230,6 +233,7 @@ class Controller:
 
     def _step(self, t):
         r, d, g, gt = self.r, self.r.d, self.g, self.gait
+        m = r.m
         c, v, Lc = self.com_state()
         if gt.update(t):
             self._start_swing()
@@ -242,10 +246,12 @@ class Controller:
                 self._touchdown(t)
         c_ref, v_ref, a_ref = gt.com_ref(t)
         self.c_ref, self.v_ref = c_ref, v_ref
-        tasks = []
-        Jcom = self.wbc.com_jac()
-        zero3 = np.zeros(3)
+        T = self.tasks
+        T.clear()
         swing = gt.swing_side
+        # CoM: ankle-actuated regulation in single support, PD to the reference in double
+        k = T.rows(3)
+        mujoco.mj_jacSubtreeCom(m, d, T.J[k], r.root)
         if swing is None:
             a_xy = a_ref[:2] + g.com_kp * (c_ref[:2] - c[:2]) + g.com_kd * (v_ref[:2] - v[:2])
             w_xy = g.w_com_xy_ds
@@ -257,24 +263,32 @@ class Controller:
                 + g.ss_com_kd * (v_ref[:2] - v[:2])
             )
             w_xy = g.w_com_xy_ss
-        a_z = a_ref[2] + g.z_kp * (c_ref[2] - c[2]) + g.z_kd * (v_ref[2] - v[2])
-        tasks.append(
-            (Jcom, zero3, np.array([a_xy[0], a_xy[1], a_z]), np.array([w_xy, w_xy, g.w_com_z]))
+        T.jd[k] = 0.0
+        T.a[k] = (
+            a_xy[0],
+            a_xy[1],
+            a_ref[2] + g.z_kp * (c_ref[2] - c[2]) + g.z_kd * (v_ref[2] - v[2]),
         )
-        # torso orientation
+        T.w[k] = (w_xy, w_xy, g.w_com_z)
+        # torso orientation: roll = pitch = 0, yaw blended to the step's heading
         yaw_d = gt.heading
         if swing is not None:
             s, _, _ = cos_blend(gt.t_step(t), gt.current.T)
             yaw_d = gt.heading_prev + s * wrap(gt.heading - gt.heading_prev)
-        Rt = d.xmat[r.torso].reshape(3, 3)
-        J, jd = self.wbc.body_jac(r.torso, d.xpos[r.torso])
-        a_t = g.torso_kp * rot_err(Rt, rotz(yaw_d)) - g.torso_kd * (J[3:] @ d.qvel)
-        tasks.append((J[3:], jd[3:], a_t, g.w_torso))
+        k = T.rows(3)
+        Jr = T.J[k]
+        mujoco.mj_jac(m, d, None, Jr, d.xpos[r.torso], r.torso)
+        mujoco.mj_jacDot(m, d, None, self._jdr, d.xpos[r.torso], r.torso)
+        T.jd[k] = self._jdr @ d.qvel
+        T.a[k] = g.torso_kp * rot_err(d.xmat[r.torso].reshape(3, 3), rotz(yaw_d)) - g.torso_kd * (
+            Jr @ d.qvel
+        )
+        T.w[k] = g.w_torso
         if swing is not None:
-            tasks.append(self._swing_task(t, c, v, Lc, c_ref, v_ref))
+            self._swing_task(t, c, v, Lc, c_ref, v_ref)
         qe = self.q_nom[self.post_q] - d.qpos[self.post_q]
         a_post = g.post_kp * qe - g.post_kd * d.qvel[self.post_dofs]
-        ctrl, _ = self.wbc.solve(gt.mode, tasks, (self.post_dofs, a_post, self.post_w))
+        ctrl, _ = self.wbc.solve(gt.mode, T, (self.post_dofs, a_post, self.post_w))
         d.ctrl[:] = ctrl
 
     def _swing_task(self, t, c, v, Lc, c_ref, v_ref):
@@ -336,13 +350,18 @@ class Controller:
                 pd[2], vd[2] = tgt[2] - 0.2 * (ts - T), -0.2
         f = r.feet[st.side]
         p, Rf = r.sole(st.side)
-        J, jd = self.wbc.body_jac(f.body, p)
+        tk = self.tasks
+        k = tk.rows(6)
+        J = tk.J[k]
+        mujoco.mj_jac(r.m, d, J[:3], J[3:], p, f.body)
+        mujoco.mj_jacDot(r.m, d, self._jd6[:3], self._jd6[3:], p, f.body)
+        tk.jd[k] = self._jd6 @ d.qvel
         vel = J @ d.qvel
-        a_p = ad + g.swing_kp * (pd - p) + g.swing_kd * (vd - vel[:3])
         sy, _, _ = cos_blend(ts, 0.7 * T)
         yaw_f = self.swing_yaw0 + sy * wrap(st.heading - self.swing_yaw0)
-        a_r = g.swing_kp * rot_err(Rf, rotz(yaw_f)) - g.swing_kd * vel[3:]
-        return (J, jd, np.concatenate([a_p, a_r]), g.w_swing)
+        tk.a[k.start : k.start + 3] = ad + g.swing_kp * (pd - p) + g.swing_kd * (vd - vel[:3])
+        tk.a[k.start + 3 : k.stop] = g.swing_kp * rot_err(Rf, rotz(yaw_f)) - g.swing_kd * vel[3:]
+        tk.w[k] = g.w_swing
 
 
 def feet_now(r: Robot) -> dict:

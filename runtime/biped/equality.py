@@ -4,10 +4,12 @@ Closed kinematic chains (Digit's achilles rod and toe rods are ``connect`` const
 coupled tarsus is a ``joint`` constraint, a rigidly attached part is a ``weld``) must enter the
 whole-body QP: dropping one lets the QP command motions the mechanism cannot make. Each
 active constraint gives, at the current state, its residual ``e`` (k), Jacobian ``J`` (k x nv)
-and velocity-product term ``Jdot qd`` (k), from the anchors (``mj_jac`` / ``mj_jacDot``), so
-that the drift is known exactly. MuJoCo's own rows (``efc_J`` of the equality rows) span the
-same space; the tests compare the two. Other types (tendon, flex, distance) are refused with
-``R0104``: a constraint the runtime cannot represent is never silently dropped.
+and velocity-product term ``Jdot qd`` (k). ``evaluate`` computes all three from the anchors
+(``mj_jac`` / ``mj_jacDot``); ``per_tick`` is the per-tick path: the Jacobian and residual of
+``connect`` and ``joint`` rows are MuJoCo's own (``efc_J`` / ``efc_pos`` of the equality rows,
+which the tests check equal the anchors'), the drift from ``mj_jacDot`` on the anchors. Other
+types (tendon, flex, distance) are refused with ``R0104``: a constraint the runtime cannot
+represent is never silently dropped.
 """
 
 from __future__ import annotations
@@ -19,7 +21,12 @@ import numpy as np
 
 from runtime.errors import RuntimeFault
 
-_ROWS = {mujoco.mjtEq.mjEQ_CONNECT: 3, mujoco.mjtEq.mjEQ_WELD: 6, mujoco.mjtEq.mjEQ_JOINT: 1}
+_KIND = {
+    int(mujoco.mjtEq.mjEQ_CONNECT): ("connect", 3),
+    int(mujoco.mjtEq.mjEQ_WELD): ("weld", 6),
+    int(mujoco.mjtEq.mjEQ_JOINT): ("joint", 1),
+}
+_SITE = int(mujoco.mjtObj.mjOBJ_SITE)
 
 
 @dataclass(frozen=True)
@@ -28,13 +35,13 @@ class Equality:
     kind: str  # "connect" | "weld" | "joint"
     name: str
     rows: int
+    row0: int  # first row in the stacked constraint rows
 
 
 def _quat_err(q1, q2):
-    """Rotation vector of q2^-1 q1 (small-angle: 2 * vector part), world frame via q2."""
+    """Rotation vector (world frame) taking orientation q2 to q1 (small-angle form)."""
     dq = np.empty(4)
-    qc = np.array([q2[0], -q2[1], -q2[2], -q2[3]])
-    mujoco.mju_mulQuat(dq, qc, q1)
+    mujoco.mju_mulQuat(dq, np.array([q2[0], -q2[1], -q2[2], -q2[3]]), q1)
     if dq[0] < 0:
         dq = -dq
     R2 = np.empty(9)
@@ -49,10 +56,11 @@ class Equalities:
         self.m = m
         self.items: list[Equality] = []
         self.inactive: list[str] = []
+        row = 0
         for e in range(m.neq):
             name = m.eq(e).name or f"#{e}"
             kind = int(m.eq_type[e])
-            if kind not in _ROWS:
+            if kind not in _KIND:
                 raise RuntimeFault(
                     "R0104",
                     f"equality constraint '{name}' is of type "
@@ -64,78 +72,159 @@ class Equalities:
             if not m.eq_active0[e]:
                 self.inactive.append(name)
                 continue
-            label = {3: "connect", 6: "weld", 1: "joint"}[_ROWS[kind]]
-            self.items.append(Equality(e, label, name, _ROWS[kind]))
-        self.rows = sum(it.rows for it in self.items)
+            label, k = _KIND[kind]
+            self.items.append(Equality(e, label, name, k, row))
+            row += k
+        self.rows = row
+        self.has_weld = any(it.kind == "weld" for it in self.items)
+        # anchors of connect/weld rows: (body, site or -1, offset in the body frame)
+        self._anch = []
+        for it in self.items:
+            if it.kind == "joint":
+                continue
+            k = it.index
+            for which in (1, 2):
+                oid = int(m.eq_obj1id[k] if which == 1 else m.eq_obj2id[k])
+                if int(m.eq_objtype[k]) == _SITE:
+                    self._anch.append((it, which, int(m.site_bodyid[oid]), oid, np.zeros(3)))
+                    continue
+                data = m.eq_data[k]
+                if it.kind == "connect":
+                    off = data[0:3] if which == 1 else data[3:6]
+                else:  # weld: data[0:3] the anchor on body2, data[3:6] its place on body1
+                    off = data[3:6] if which == 1 else data[0:3]
+                self._anch.append((it, which, oid, -1, np.array(off, float)))
+        self._joints = []
+        for it in self.items:
+            if it.kind != "joint":
+                continue
+            k = it.index
+            j1, j2 = int(m.eq_obj1id[k]), int(m.eq_obj2id[k])
+            self._joints.append(
+                (
+                    it.row0,
+                    int(m.jnt_qposadr[j1]),
+                    int(m.jnt_dofadr[j1]),
+                    int(m.jnt_qposadr[j2]) if j2 >= 0 else -1,
+                    int(m.jnt_dofadr[j2]) if j2 >= 0 else -1,
+                    np.array(m.eq_data[k, :5], float),
+                )
+            )
+        # vectorised per-tick drift of the body-anchored connect rows
+        fast = [
+            (it, w, b, o) for it, w, b, site, o in self._anch if it.kind == "connect" and site < 0
+        ]
+        self._fast_ok = len(fast) == len(self._anch)
+        if self._fast_ok and fast:
+            self._fb = np.array([b for _, _, b, _ in fast], int)
+            self._fo = np.array([o for _, _, _, o in fast], float)
+            self._fbuf = np.zeros((len(fast), 3, m.nv))
+            self._fsign = np.zeros((self.rows, 3 * len(fast)))
+            for i, (it, w, _, _) in enumerate(fast):
+                for c in range(3):
+                    self._fsign[it.row0 + c, 3 * i + c] = 1.0 if w == 1 else -1.0
+        self._jdp = np.zeros((3, m.nv))
+        self._jdr = np.zeros((3, m.nv))
         self._jp = np.zeros((3, m.nv))
         self._jr = np.zeros((3, m.nv))
-        self._jp2 = np.zeros((3, m.nv))
-        self._jr2 = np.zeros((3, m.nv))
 
-    def _anchor(self, d, e, which):
-        """(body, world point, world quat) of one side of a connect/weld."""
+    # ------------------------------------------------------------------ helpers
+    def _point(self, d, body, site, off):
+        if site >= 0:
+            return d.site_xpos[site].copy()
+        return d.xpos[body] + d.xmat[body].reshape(3, 3) @ off
+
+    def _joint_rows(self, d, J, e, drift):
         m = self.m
-        oid = int(m.eq_obj1id[e] if which == 1 else m.eq_obj2id[e])
-        if m.eq_objtype[e] == mujoco.mjtObj.mjOBJ_SITE:
-            b = int(m.site_bodyid[oid])
-            q = np.empty(4)
-            mujoco.mju_mat2Quat(q, d.site_xmat[oid])
-            return b, d.site_xpos[oid].copy(), q
-        b = oid
-        data = m.eq_data[e]
-        if m.eq_type[e] == mujoco.mjtEq.mjEQ_CONNECT:
-            off = data[0:3] if which == 1 else data[3:6]
-        else:  # weld: data[0:3] anchor on body2, data[3:6] its relative position on body1
-            off = data[3:6] if which == 1 else data[0:3]
-        p = d.xpos[b] + d.xmat[b].reshape(3, 3) @ off
-        return b, p, d.xquat[b].copy()
+        for row, qa1, da1, qa2, da2, a in self._joints:
+            if J is not None:
+                J[row] = 0.0
+                J[row, da1] = 1.0
+            q1 = d.qpos[qa1] - m.qpos0[qa1]
+            if qa2 >= 0:
+                x = d.qpos[qa2] - m.qpos0[qa2]
+                xd = d.qvel[da2]
+                poly = a[0] + x * (a[1] + x * (a[2] + x * (a[3] + x * a[4])))
+                ddpoly = 2 * a[2] + x * (6 * a[3] + x * 12 * a[4])
+                if J is not None:
+                    J[row, da2] = -(a[1] + x * (2 * a[2] + x * (3 * a[3] + x * 4 * a[4])))
+                drift[row] = -ddpoly * xd * xd
+            else:
+                poly = a[0]
+                drift[row] = 0.0
+            if e is not None:
+                e[row] = q1 - poly
 
-    def _point(self, d, b, p, jp, jr, rot=False):
-        mujoco.mj_jac(self.m, d, jp, jr if rot else None, p, b)
-        jdp = np.zeros((3, self.m.nv))
-        jdr = np.zeros((3, self.m.nv))
-        mujoco.mj_jacDot(self.m, d, jdp, jdr if rot else None, p, b)
-        return jdp @ d.qvel, (jdr @ d.qvel if rot else None)
-
+    # ------------------------------------------------------------------ evaluation
     def evaluate(self, d: mujoco.MjData, J: np.ndarray, e: np.ndarray, drift: np.ndarray):
-        """Fill J (rows x nv), e (rows) and drift = Jdot qd (rows) at the state of ``d``
-        (kinematics and velocities computed, e.g. after ``mj_step1`` or ``mj_forward``)."""
+        """Fill J (rows x nv), e (rows) and drift = Jdot qd (rows) from the anchors, at the
+        state of ``d`` (kinematics and velocities computed: after ``mj_step1`` /
+        ``mj_forward``)."""
         m = self.m
-        r = 0
         J[:] = 0.0
-        for it in self.items:
-            k = it.index
-            if it.kind == "joint":
-                j1, j2 = int(m.eq_obj1id[k]), int(m.eq_obj2id[k])
-                a = m.eq_data[k, :5]
-                q1 = d.qpos[m.jnt_qposadr[j1]] - m.qpos0[m.jnt_qposadr[j1]]
-                J[r, m.jnt_dofadr[j1]] = 1.0
-                if j2 >= 0:
-                    x = d.qpos[m.jnt_qposadr[j2]] - m.qpos0[m.jnt_qposadr[j2]]
-                    xd = d.qvel[m.jnt_dofadr[j2]]
-                    poly = a[0] + x * (a[1] + x * (a[2] + x * (a[3] + x * a[4])))
-                    dpoly = a[1] + x * (2 * a[2] + x * (3 * a[3] + x * 4 * a[4]))
-                    ddpoly = 2 * a[2] + x * (6 * a[3] + x * 12 * a[4])
-                    J[r, m.jnt_dofadr[j2]] -= dpoly
-                    drift[r] = -ddpoly * xd * xd
-                else:
-                    poly = a[0]
-                    drift[r] = 0.0
-                e[r] = q1 - poly
-                r += 1
-                continue
-            b1, p1, q1 = self._anchor(d, k, 1)
-            b2, p2, q2 = self._anchor(d, k, 2)
+        drift[:] = 0.0
+        self._joint_rows(d, J, e, drift)
+        quats = {}
+        for it, which, body, site, off in self._anch:
+            p = self._point(d, body, site, off)
             rot = it.kind == "weld"
-            a1, w1 = self._point(d, b1, p1, self._jp, self._jr, rot)
-            a2, w2 = self._point(d, b2, p2, self._jp2, self._jr2, rot)
-            J[r : r + 3] = self._jp - self._jp2
-            e[r : r + 3] = p1 - p2
-            drift[r : r + 3] = a1 - a2
+            mujoco.mj_jac(m, d, self._jp, self._jr if rot else None, p, body)
+            mujoco.mj_jacDot(m, d, self._jdp, self._jdr if rot else None, p, body)
+            s = 1.0 if which == 1 else -1.0
+            r = it.row0
+            J[r : r + 3] += s * self._jp
+            drift[r : r + 3] += s * (self._jdp @ d.qvel)
+            if which == 1:  # anchors come in order: e = p1 - p2
+                e[r : r + 3] = p
+            else:
+                e[r : r + 3] -= p
             if rot:
-                J[r + 3 : r + 6] = self._jr - self._jr2
+                J[r + 3 : r + 6] += s * self._jr
+                drift[r + 3 : r + 6] += s * (self._jdr @ d.qvel)
+                q = np.empty(4)
+                if site >= 0:
+                    mujoco.mju_mat2Quat(q, d.site_xmat[site])
+                else:
+                    q[:] = d.xquat[body]
+                quats[(it.index, which)] = q
+        for it in self.items:
+            if it.kind == "weld":
                 rel = np.empty(4)
-                mujoco.mju_mulQuat(rel, q2, m.eq_data[k, 6:10])  # body2 frame moved by relpose
-                e[r + 3 : r + 6] = _quat_err(q1, rel)
-                drift[r + 3 : r + 6] = w1 - w2
-            r += it.rows
+                mujoco.mju_mulQuat(rel, quats[(it.index, 2)], m.eq_data[it.index, 6:10])
+                e[it.row0 + 3 : it.row0 + 6] = _quat_err(quats[(it.index, 1)], rel)
+
+    def drift_only(self, d: mujoco.MjData, drift: np.ndarray) -> None:
+        """drift = Jdot qd (the per-tick path; no Jacobians built)."""
+        m = self.m
+        drift[:] = 0.0
+        self._joint_rows(d, None, None, drift)
+        if self._fast_ok:
+            if not self._anch:
+                return
+            b = self._fb
+            pts = d.xpos[b] + np.einsum("kij,kj->ki", d.xmat[b].reshape(-1, 3, 3), self._fo)
+            buf = self._fbuf
+            for i in range(len(b)):
+                mujoco.mj_jacDot(m, d, buf[i], None, pts[i], int(b[i]))
+            drift += self._fsign @ (buf.reshape(-1, m.nv) @ d.qvel)
+            return
+        for it, which, body, site, off in self._anch:
+            p = self._point(d, body, site, off)
+            rot = it.kind == "weld"
+            mujoco.mj_jacDot(m, d, self._jdp, self._jdr if rot else None, p, body)
+            s = 1.0 if which == 1 else -1.0
+            drift[it.row0 : it.row0 + 3] += s * (self._jdp @ d.qvel)
+            if rot:
+                drift[it.row0 + 3 : it.row0 + 6] += s * (self._jdr @ d.qvel)
+
+    def per_tick(self, d: mujoco.MjData, J: np.ndarray, e: np.ndarray, drift: np.ndarray) -> None:
+        """The per-tick path: MuJoCo's equality rows of ``efc_J`` / ``efc_pos`` (computed by
+        ``mj_step1``) when they are all there and dense, else ``evaluate``."""
+        m = self.m
+        if self.has_weld or d.ne != self.rows or mujoco.mj_isSparse(m):
+            self.evaluate(d, J, e, drift)
+            return
+        nv = m.nv
+        J[:] = d.efc_J[: self.rows * nv].reshape(self.rows, nv)
+        e[:] = d.efc_pos[: self.rows]
+        self.drift_only(d, drift)

@@ -8,7 +8,8 @@ seed posture (the model's ``qpos0`` with the map's ``nominal`` angles; the right
 the mirror of the left's in the model's own sign convention, see ``robot._mirror``), which picks
 the knee branch. Joint ranges are respected (the step is clamped into them). The base is lowered
 from the seed's own height to the target in stages, so the solution stays on the seed's branch.
-Finally the base is moved horizontally so the CoM is above the middle of the feet.
+The soles' forward position follows the CoM during the iterations, so the CoM ends above the
+middle of the feet; the robot is then placed with that middle at x = y = 0.
 """
 
 from __future__ import annotations
@@ -29,7 +30,24 @@ def _rot_err(R, Rd):
 
 
 def seed(r: Robot) -> np.ndarray:
-    q = r.m.qpos0.copy()
+    """qpos0 with the map's nominal angles; a leg joint that sits at (within 10% of) an end of
+    its range at qpos0 (a straight knee at its stop) is seeded 25% into the range instead, so
+    the IK bends it the way the range allows."""
+    m = r.m
+    q = m.qpos0.copy()
+    legs = set(r.leg_dofs["left"].tolist()) | set(r.leg_dofs["right"].tolist())
+    for j in range(m.njnt):
+        if not m.jnt_limited[j] or int(m.jnt_type[j]) != mujoco.mjtJoint.mjJNT_HINGE:
+            continue
+        if int(m.jnt_dofadr[j]) not in legs:
+            continue
+        lo, hi = m.jnt_range[j]
+        a = int(m.jnt_qposadr[j])
+        span = hi - lo
+        if q[a] - lo < 0.1 * span:
+            q[a] = lo + 0.25 * span
+        elif hi - q[a] < 0.1 * span:
+            q[a] = hi - 0.25 * span
     for adr, v in r.nominal.items():
         q[adr] = v
     return q
@@ -48,8 +66,17 @@ def _limits(r: Robot):
     return out
 
 
-def solve(r: Robot, pelvis_z: float, width: float, q0=None, iters: int = 60, tol: float = 1e-9):
-    """One IK solve at a fixed pelvis height; returns (qpos, residual norm)."""
+def solve(
+    r: Robot,
+    pelvis_z: float,
+    width: float,
+    q0=None,
+    iters: int = 60,
+    tol: float = 1e-9,
+    center: bool = True,
+):
+    """One IK solve at a fixed pelvis height (base at x = y = 0); with ``center`` the soles'
+    x target follows the CoM, so the CoM ends above their middle. Returns (qpos, residual)."""
     m, d = r.m, r.d
     nv = m.nv
     q = (seed(r) if q0 is None else q0).copy()
@@ -81,10 +108,11 @@ def solve(r: Robot, pelvis_z: float, width: float, q0=None, iters: int = 60, tol
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)
         rows, errs = [], []
+        x_c = d.subtree_com[r.root][0] - q[qb] if center else 0.0  # feet below the CoM
         for s in SIDES:
             f = r.feet[s]
             p, R = r.sole(s)
-            target = np.array([0.0, width / 2 if s == "left" else -width / 2, 0.0])
+            target = np.array([x_c, width / 2 if s == "left" else -width / 2, 0.0])
             mujoco.mj_jac(m, d, jp, jr, p, f.body)
             rows += [jp[:, free], jr[:, free]]
             errs += [target - p, _rot_err(R, np.eye(3))]
@@ -139,11 +167,9 @@ def standing_pose(
         )
     d.qpos[:] = q
     mujoco.mj_kinematics(m, d)
-    mujoco.mj_comPos(m, d)
-    com = d.subtree_com[r.root]
     mid = 0.5 * (r.sole_point("left") + r.sole_point("right"))
-    q[r.qbase] -= com[0] - mid[0]
-    q[r.qbase + 1] -= com[1] - mid[1]
+    q[r.qbase] -= mid[0]  # the feet's middle (and the CoM above it) at x = y = 0
+    q[r.qbase + 1] -= mid[1]
     d.qpos[:] = q
     d.qvel[:] = 0.0
     mujoco.mj_forward(m, d)
@@ -158,7 +184,7 @@ def max_pelvis_height(r: Robot) -> float:
     d.qpos[:] = q
     mujoco.mj_kinematics(r.m, d)
     z = float(d.xpos[r.root][2] - min(r.sole_point(s)[2] for s in SIDES))
-    q, res = solve(r, z, width, q, iters=200)
+    q, res = solve(r, z, width, q, iters=200, center=False)
     if res > 1e-6:
         raise RuntimeFault(
             "R0106",
@@ -168,7 +194,7 @@ def max_pelvis_height(r: Robot) -> float:
     best = z
     for _ in range(60):
         z1 = best * 1.01
-        q1, res = solve(r, z1, width, q, iters=80)
+        q1, res = solve(r, z1, width, q, iters=80, center=False)
         if res > 1e-6:
             break
         best, q = z1, q1

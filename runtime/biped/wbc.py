@@ -32,6 +32,7 @@ import clarabel
 import mujoco
 import numpy as np
 import scipy.sparse as sp
+from scipy.linalg import lapack, qr
 
 MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 KP_EQ, KD_EQ = 400.0, 40.0  # Baumgarte feedback on the chain residuals (1/s^2, 1/s)
@@ -47,6 +48,7 @@ def settings(**kw) -> clarabel.DefaultSettings:
     s.max_iter = 60
     s.tol_gap_abs = s.tol_gap_rel = s.tol_feas = 1e-6
     s.max_threads = 1
+    s.iterative_refinement_enable = False  # measured: same iterations and solution, 2x faster
     for k, v in kw.items():
         setattr(s, k, v)
     return s
@@ -76,8 +78,44 @@ def cwc(half, mu) -> np.ndarray:
     return np.array(rows, float)
 
 
+class Tasks:
+    """Task rows ``J qdd + jd -> a`` with weights ``w``, stacked in preallocated arrays that
+    the controller fills every tick (``clear`` then ``rows(k)`` per task)."""
+
+    def __init__(self, nv: int, kmax: int = 12):
+        self.J = np.zeros((kmax, nv))
+        self.jd = np.zeros(kmax)
+        self.a = np.zeros(kmax)
+        self.w = np.zeros(kmax)
+        self.k = 0
+
+    def clear(self) -> None:
+        self.k = 0
+
+    def rows(self, n: int) -> slice:
+        s = slice(self.k, self.k + n)
+        self.k += n
+        return s
+
+    @classmethod
+    def of(cls, nv: int, items) -> Tasks:
+        """From (J, jd, a, w) tuples (tests and tools)."""
+        t = cls(nv, sum(len(it[2]) for it in items))
+        for J, jd, a, w in items:
+            k = t.rows(len(a))
+            t.J[k], t.jd[k], t.a[k], t.w[k] = J, jd, a, w
+        return t
+
+
 class Reduction:
-    """qd = G u, qdd = G udd + qdd_p over the robot's dofs (indices relative to r.dofs)."""
+    """qd = G u, qdd = G udd + qdd_p over the robot's dofs (rows: robot dofs, in order).
+
+    Coordinates u: the floating base, the actuated joints, the springs when they are modelled,
+    every dof no chain row touches (e.g. a rod's spin about its own axis) and every internal
+    mobility the chain rows leave (found by column-pivoted QR at qpos0), each with its own
+    dynamics. Locked springs (``springs="rigid"``) have G row 0 and qdd_p 0: the QP's model
+    holds them at their present deflection. The remaining joints follow the chains,
+    ``E_dep qd_dep = -E_ind qd_ind`` with ``E_dep`` square and invertible."""
 
     def __init__(self, r, springs: str = "rigid"):
         self.r = r
@@ -91,66 +129,66 @@ class Reduction:
         spr = rel(r.springs)
         ind = [base, act] + ([spr] if springs == "model" else [])
         self.locked = spr if springs == "rigid" else np.zeros(0, int)
-        # dofs no chain row touches and no lock holds are coordinates too (free passive joints)
-        J = np.zeros((r.eq.rows, m.nv))
-        e, dr = np.zeros(r.eq.rows), np.zeros(r.eq.rows)
+        ne = r.eq.rows
+        self.E = np.zeros((ne, m.nv))
+        self._e = np.zeros(ne)
+        self._drift = np.zeros(ne)
         d0 = mujoco.MjData(m)
         mujoco.mj_forward(m, d0)
-        if r.eq.rows:
-            r.eq.evaluate(d0, J, e, dr)
-        touched = np.abs(J[:, r.dofs]).max(axis=0) > 1e-12 if r.eq.rows else np.zeros(n, bool)
-        rest = [x for x in range(n) if x not in set(np.concatenate(ind).tolist())]
-        free = [x for x in rest if not touched[x] and x not in set(self.locked.tolist())]
-        self.ind = np.concatenate(ind + [np.array(free, int)]).astype(int)
-        self.dep = np.array(sorted(set(rest) - set(free)), int)
+        if ne:
+            r.eq.evaluate(d0, self.E, self._e, self._drift)
+        touched = np.abs(self.E[:, r.dofs]).max(axis=0) > 1e-12 if ne else np.zeros(n, bool)
+        taken = set(np.concatenate(ind).tolist()) | set(self.locked.tolist())
+        rest = [x for x in range(n) if x not in taken]
+        free = [x for x in rest if not touched[x]]
+        cand = np.array([x for x in rest if touched[x]], int)
+        self.redundant = False
+        dep = cand
+        if len(cand):
+            _, R, piv = qr(self.E[:, cand + self.off], mode="economic", pivoting=True)
+            diag = np.abs(np.diag(R))
+            rank = int(np.sum(diag > 1e-9 * max(diag[0], 1.0)))
+            dep = np.sort(cand[piv[:rank]])
+            free += sorted(cand[piv[rank:]].tolist())  # the chains' internal mobility
+            self.redundant = rank < ne
+        self.ind = np.concatenate([*ind, np.array(free, int)]).astype(int)
+        self.dep = dep
         self.nr = len(self.ind)
         self.G = np.zeros((n, self.nr))
         self.G[self.ind, np.arange(self.nr)] = 1.0
         self.qdd_p = np.zeros(n)
-        self.rows = r.eq.rows + len(self.locked)
-        self.C = np.zeros((self.rows, m.nv))
-        self._e = np.zeros(r.eq.rows)
-        self._drift = np.zeros(r.eq.rows)
-        self._rhs = np.zeros(self.rows)
-        for i, x in enumerate(self.locked):
-            self.C[r.eq.rows + i, x + self.off] = 1.0
-        # actuator a drives u coordinate ucol[a]
         pos = {int(x): i for i, x in enumerate(self.ind)}
-        self.ucol = np.array([pos[int(x)] for x in rel(r.act_dof)], int)
-        if len(self.dep):
-            self.update(d0)
-            CD = self.C[:, self.dep + self.off]
-            sv = np.linalg.svd(CD, compute_uv=False)
-            self.rank_deficient = bool(sv[-1] < 1e-9 * max(sv[0], 1.0))
-        else:
-            self.rank_deficient = False
+        self.ucol = np.array([pos[int(x)] for x in rel(r.act_dof)], int)  # u of each actuator
+        self._dep_abs = self.dep + self.off
+        self._ind_abs = self.ind + self.off
 
     def update(self, d) -> None:
         if not len(self.dep):
             return
         r = self.r
-        ne = r.eq.rows
-        if ne:
-            r.eq.evaluate(d, self.C[:ne], self._e, self._drift)
-        qd = d.qvel
-        self._rhs[:ne] = -self._drift - KP_EQ * self._e - KD_EQ * (self.C[:ne] @ qd)
-        if len(self.locked):
-            self._rhs[ne:] = 0.0
-        cols = self.C[:, self.off : self.off + self.n]
-        CD = cols[:, self.dep]
-        CI = cols[:, self.ind]
-        if getattr(self, "rank_deficient", False):
-            Pinv = np.linalg.pinv(CD, rcond=1e-9)
+        E = self.E
+        r.eq.per_tick(d, E, self._e, self._drift)
+        rhs = -self._drift - KP_EQ * self._e - KD_EQ * (E @ d.qvel)
+        B = np.empty((len(rhs), self.nr + 1))
+        B[:, : self.nr] = E[:, self._ind_abs]
+        B[:, -1] = rhs
+        CD = E[:, self._dep_abs]
+        if self.redundant:  # more rows than the chains' rank: least squares (consistent)
+            X = np.linalg.lstsq(CD, B, rcond=None)[0]
         else:
-            Pinv = CD.T @ np.linalg.inv(CD @ CD.T)
-        self.G[self.dep] = -Pinv @ CI
-        self.qdd_p[self.dep] = Pinv @ self._rhs
+            X = lapack.dgesv(CD, B)[2]
+        self.G[self.dep] = -X[:, : self.nr]
+        self.qdd_p[self.dep] = X[:, -1]
 
 
 class _ModeQP:
-    """Clarabel problem of one contact mode over tau, fixed dense pattern."""
+    """The QP of one contact mode over tau: ``min 1/2 tau' P tau + q' tau, A tau <= b``.
 
-    def __init__(self, r, feet, mu, s):
+    ``fast``: first the unconstrained minimiser ``-P^-1 q``; when it satisfies every row it
+    is the QP's solution (convex QP, all multipliers zero) and Clarabel is not called.
+    Otherwise Clarabel, on a fixed dense pattern built once, values updated in place."""
+
+    def __init__(self, r, feet, mu, s, fast=True, rebuild=False):
         self.feet = feet
         nu = r.nu
         self.nc = 16 * len(feet)
@@ -164,47 +202,71 @@ class _ModeQP:
         self.b[self.nc + nu :] = -r.tau_lo
         self.P = np.zeros((nu, nu))
         self.q = np.zeros(nu)
-        self.triu = np.triu_indices(nu)
-        # CSC of the dense upper triangle of P and of dense A: column-major value order
-        self.P_order = np.lexsort((self.triu[0], self.triu[1]))
-        self.A_mask = np.ones((self.nrow, nu), bool)
-        self.A_mask[self.nc :] = False
-        self.A_mask[self.nc + np.arange(nu), np.arange(nu)] = True
-        self.A_mask[self.nc + nu + np.arange(nu), np.arange(nu)] = True
+        i, j = np.triu_indices(nu)
+        order = np.lexsort((i, j))  # CSC: column-major
+        self._Pi, self._Pj = i[order], j[order]
+        mask = np.ones((self.nrow, nu), bool)
+        mask[self.nc :] = False
+        mask[self.nc + np.arange(nu), np.arange(nu)] = True
+        mask[self.nc + nu + np.arange(nu), np.arange(nu)] = True
+        self._Ar, self._Ac = np.nonzero(mask.T)[::-1]  # column-major order
         self.settings = s
+        self.fast = fast
+        self.rebuild = rebuild  # a new Clarabel solver every call (a lever of bench.py)
         self.solver = None
         self.cones = [clarabel.NonnegativeConeT(self.nrow)]
-
-    def _P_values(self):
-        i, j = self.triu
-        return self.P[i, j][self.P_order]
-
-    def _A_values(self):
-        return self.A.T[self.A_mask.T]
+        self.iters = 0
+        self.calls = 0  # Clarabel calls
+        self.ticks = 0
 
     def solve(self):
-        if self.solver is None:
-            i, j = self.triu
-            Pm = sp.csc_matrix((self.P[i, j], (i, j)), shape=self.P.shape)
-            Pm.sort_indices()
-            rows, cols = np.nonzero(self.A_mask)
-            Am = sp.csc_matrix((self.A[rows, cols], (rows, cols)), shape=self.A.shape)
-            Am.sort_indices()
+        self.ticks += 1
+        if self.fast:
+            c, x, info = lapack.dposv(self.P, -self.q)
+            nc, nu = self.nc, len(x)
+            b = self.b
+            if (
+                info == 0
+                and np.all(self.A[:nc] @ x <= b[:nc])
+                and np.all(x <= b[nc : nc + nu])
+                and np.all(-x <= b[nc + nu :])
+            ):
+                self.iters = 0
+                return x
+        self.calls += 1
+        Pv = self.P[self._Pi, self._Pj]
+        Av = self.A[self._Ar, self._Ac]
+        if self.solver is None or self.rebuild:
+            n = len(self.q)
+            Pm = sp.csc_matrix((Pv, (self._Pi, self._Pj)), shape=(n, n))
+            Am = sp.csc_matrix((Av, (self._Ar, self._Ac)), shape=self.A.shape)
             self.solver = clarabel.DefaultSolver(Pm, self.q, Am, self.b, self.cones, self.settings)
         else:
-            self.solver.update(P=self._P_values(), q=self.q, A=self._A_values(), b=self.b)
-        return self.solver.solve()
+            self.solver.update(P=Pv, q=self.q, A=Av, b=self.b)
+        res = self.solver.solve()
+        self.iters = res.iterations
+        if "Solved" not in str(res.status):
+            return None
+        return np.asarray(res.x).copy()
 
 
 class WBC:
     """Whole-body QP controller; ``solve(mode, tasks, posture)`` after ``mj_step1``."""
 
-    def __init__(self, r, mu: float | None = None, springs: str | None = None, **solver_kw):
+    def __init__(
+        self,
+        r,
+        mu: float | None = None,
+        springs: str | None = None,
+        fast: bool = True,
+        rebuild: bool = False,
+        **solver_kw,
+    ):
         self.r = r
         mu = r.params.mu if mu is None else mu
         self.red = Reduction(r, springs or r.params.springs)
         s = settings(**solver_kw)
-        self.qps = {k: _ModeQP(r, feet, mu, s) for k, feet in MODES.items()}
+        self.qps = {k: _ModeQP(r, feet, mu, s, fast, rebuild) for k, feet in MODES.items()}
         m = r.m
         self.n = len(r.dofs)
         self.off = int(r.dofs[0])
@@ -212,112 +274,94 @@ class WBC:
         self.M = np.zeros((m.nv, m.nv))
         self.S = np.zeros((self.red.nr, r.nu))  # u rows driven by each actuator
         self.S[self.red.ucol, np.arange(r.nu)] = 1.0
-        self._jp = np.zeros((3, m.nv))
-        self._jr = np.zeros((3, m.nv))
-        self._jdp = np.zeros((3, m.nv))
-        self._jdr = np.zeros((3, m.nv))
+        self._Jc = {k: np.zeros((6 * len(f), m.nv)) for k, f in MODES.items()}
+        self._diag = np.diag_indices(r.nu)
+        self._jd6 = np.zeros((6, m.nv))
+        self._Hw = np.zeros((16, 6))
+        self._rel = {}
         self.solve_times: list[float] = []
         self.fail = 0
         self.last_tau = np.zeros(r.nu)
         self.last = {}
         self.passive_fn = None  # override of the passive forces the QP sees (tests)
 
-    # --- kinematic helpers ---------------------------------------------------------------
-    def body_jac(self, body, point):
-        """6 x nv Jacobian (translation, rotation) of a point on a body, and Jdot qd."""
-        m, d = self.r.m, self.r.d
-        J = np.empty((6, m.nv))
-        mujoco.mj_jac(m, d, J[:3], J[3:], point, body)
-        mujoco.mj_jacDot(m, d, self._jdp, self._jdr, point, body)
-        return J, np.concatenate([self._jdp @ d.qvel, self._jdr @ d.qvel])
-
-    def com_jac(self):
-        J = np.empty((3, self.r.m.nv))
-        mujoco.mj_jacSubtreeCom(self.r.m, self.r.d, J, self.r.root)
-        return J
-
     # --- the QP --------------------------------------------------------------------------
     def solve(self, mode, tasks, posture):
-        """tasks: list of (J (k x nv), Jdot_qd (k), a_des (k), weight (k or scalar));
-        posture: (dofs, a_des, weights) joint accelerations. Returns (ctrl, tau)."""
+        """tasks: ``Tasks`` (rows J qdd + jd -> a, weights w); posture: (dofs, a_des, weights)
+        joint accelerations. Returns (ctrl in actuator units, tau in joint N m)."""
         r = self.r
         m, d = r.m, r.d
         sl = self.sl
         red = self.red
         qp = self.qps[mode]
+        nu = r.nu
         red.update(d)
         G, qdd_p = red.G, red.qdd_p
         mujoco.mj_fullM(m, d, self.M)
         M = self.M[sl, sl]
         passive = d.qfrc_passive[sl] if self.passive_fn is None else self.passive_fn(d)[sl]
-        MG = M @ G
-        Mr = G.T @ MG
+        Mr = G.T @ (M @ G)
         hr = G.T @ (d.qfrc_bias[sl] - passive + M @ qdd_p)
-        # stance soles: 6 rows each (world-frame point and rotation)
-        Jc, dc = [], []
-        for f in qp.feet:
-            p = r.sole_point(f)
-            J, jd = self.body_jac(r.feet[f].body, p)
-            Jn = J[:, sl]
-            Jc.append(Jn)
-            dc.append(jd + Jn @ qdd_p + K_CONTACT * (J @ d.qvel))
-        Jc = np.vstack(Jc)
-        Jcr = Jc @ G
-        dc = np.concatenate(dc)
-        nu = r.nu
-        rhs = np.hstack([self.S, Jcr.T, hr[:, None]])
-        X = np.linalg.solve(Mr, rhs)  # Mr^-1 [S, Jr^T, hr]
-        MiS, MiJ, Mih = X[:, :nu], X[:, nu : nu + Jcr.shape[0]], X[:, -1]
-        Lam = np.linalg.inv(Jcr @ MiJ)
-        W = -Lam @ (Jcr @ MiS)
-        w0 = -Lam @ (dc - Jcr @ Mih)
+        # stance soles: 6 rows each (world-frame point and rotation), not accelerating
+        nc = 6 * len(qp.feet)
+        Jc = self._Jc[mode]
+        dc = np.empty(nc)
+        soles = [r.sole(f) for f in qp.feet]
+        for i, f in enumerate(qp.feet):
+            J = Jc[6 * i : 6 * i + 6]
+            b = r.feet[f].body
+            mujoco.mj_jac(m, d, J[:3], J[3:], soles[i][0], b)
+            mujoco.mj_jacDot(m, d, self._jd6[:3], self._jd6[3:], soles[i][0], b)
+            dc[6 * i : 6 * i + 6] = self._jd6 @ d.qvel
+        Jcs = Jc[:, sl]
+        dc += Jcs @ qdd_p + K_CONTACT * (Jc @ d.qvel)
+        Jcr = Jcs @ G
+        rhs = np.empty((red.nr, nu + nc + 1))
+        rhs[:, :nu] = self.S
+        rhs[:, nu : nu + nc] = Jcr.T
+        rhs[:, -1] = hr
+        _, X, _ = lapack.dposv(Mr, rhs)  # Mr^-1 [S, Jr^T, hr]
+        MiS, MiJ, Mih = X[:, :nu], X[:, nu : nu + nc], X[:, -1]
+        rhs2 = np.empty((nc, nu + 1))
+        rhs2[:, :nu] = Jcr @ MiS
+        rhs2[:, -1] = dc - Jcr @ Mih
+        _, Y, _ = lapack.dposv(Jcr @ MiJ, rhs2)
+        W, w0 = -Y[:, :nu], -Y[:, -1]
         U = MiS + MiJ @ W
         u0 = MiJ @ w0 - Mih
         GU = G @ U
         g0 = G @ u0 + qdd_p
-        P, q = qp.P, qp.q
-        P[:] = 0.0
-        q[:] = 0.0
-        for J, jd, a, w in tasks:
-            w = np.broadcast_to(np.asarray(w, float), (J.shape[0],))
-            Js = J[:, sl]
-            R = Js @ GU
-            res = Js @ g0 + jd - a
-            Rw = R * w[:, None]
-            P += R.T @ Rw
-            q += Rw.T @ res
+        # tasks and posture as rows R tau + res with weights w
+        k = tasks.k
+        Jt = tasks.J[:k, sl]
         dofs, a_post, w_post = posture
-        rel = np.asarray(dofs) - self.off
-        R = GU[rel]
-        Rw = R * w_post[:, None]
-        P += R.T @ Rw
-        q += Rw.T @ (g0[rel] - a_post)
-        P[np.diag_indices(nu)] += TAU_REG
-        k = 0
-        for i, f in enumerate(qp.feet):
-            _, Rs = r.sole(f)
+        rel = self._rel.get(id(dofs))
+        if rel is None:
+            rel = self._rel[id(dofs)] = np.asarray(dofs) - self.off
+        R = np.vstack([Jt @ GU, GU[rel]])
+        res = np.concatenate([Jt @ g0 + tasks.jd[:k] - tasks.a[:k], g0[rel] - a_post])
+        Rw = R * np.concatenate([tasks.w[:k], w_post])[:, None]
+        P = R.T @ Rw
+        P[self._diag] += TAU_REG
+        q = Rw.T @ res
+        qp.P[:] = P
+        qp.q[:] = q
+        Hw = self._Hw
+        for i, f in enumerate(qp.feet):  # the sole's cone, rotated into the world frame
+            Rt = soles[i][1].T
             H = qp.H[f]
-            Hw = np.hstack([H[:, :3] @ Rs.T, H[:, 3:] @ Rs.T])
-            qp.A[k : k + 16] = Hw @ W[6 * i : 6 * i + 6]
-            qp.b[k : k + 16] = -Hw @ w0[6 * i : 6 * i + 6]
-            k += 16
+            Hw[:, :3] = H[:, :3] @ Rt
+            Hw[:, 3:] = H[:, 3:] @ Rt
+            qp.A[16 * i : 16 * i + 16] = Hw @ W[6 * i : 6 * i + 6]
+            qp.b[16 * i : 16 * i + 16] = -Hw @ w0[6 * i : 6 * i + 6]
         t0 = time.perf_counter()
-        res = qp.solve()
+        tau = qp.solve()
         self.solve_times.append(time.perf_counter() - t0)
-        if "Solved" not in str(res.status):
+        if tau is None:
             self.fail += 1
             return self.last_tau / r.gain, self.last_tau
-        tau = np.asarray(res.x).copy()
         self.last_tau = tau
-        self.last = {
-            "W": W,
-            "w0": w0,
-            "U": U,
-            "u0": u0,
-            "G": G,
-            "qdd_p": qdd_p,
-            "iters": res.iterations,
-        }
+        self.last = {"W": W, "w0": w0, "U": U, "u0": u0, "G": G, "qdd_p": qdd_p, "iters": qp.iters}
         return tau / r.gain, tau
 
     def predicted(self, tau):

@@ -10,7 +10,7 @@ from scipy.optimize import nnls
 
 from runtime.biped.pose import standing_pose
 from runtime.biped.robot import load
-from runtime.biped.wbc import WBC, cwc
+from runtime.biped.wbc import WBC, Tasks, cwc
 
 
 def test_cwc_is_the_image_of_the_corner_pyramids():
@@ -53,8 +53,8 @@ def standing():
 
 def _solve(r, w, a_com, mode="double"):
     post = (np.sort(r.act_dof), np.zeros(r.nu), np.full(r.nu, 1e-2))
-    Jc = w.com_jac()
-    return w.solve(mode, [(Jc, np.zeros(3), a_com, 10.0)], post)
+    tasks = Tasks.of(r.m.nv, [(r.com_jac(), np.zeros(3), a_com, 10.0)])
+    return w.solve(mode, tasks, post)
 
 
 def test_qp_prediction_matches_mujoco_one_tick(standing):
@@ -67,7 +67,7 @@ def test_qp_prediction_matches_mujoco_one_tick(standing):
     # total contact force = m (g + a_com) (the QP's own books balance)
     F = wrench[0:3] + wrench[6:9]
     assert F == pytest.approx(r.mass * (np.array([0, 0, 9.81]) + a_com), rel=0.02, abs=2.0)
-    assert w.com_jac()[:, r.dofs] @ qdd == pytest.approx(a_com, abs=0.02)
+    assert r.com_jac()[:, r.dofs] @ qdd == pytest.approx(a_com, abs=0.02)
     # in MuJoCo (soft contacts and chains: compare over 0.1 s of closed loop at 500 Hz, which
     # averages out the constraints' fast modes) the CoM velocity changes by a_com * 0.1 s
     mujoco.mj_subtreeVel(r.m, r.d)
