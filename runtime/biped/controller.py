@@ -129,6 +129,9 @@ class Gains:
     w_leg_post: float = 0.02
     w_arm_post: float = 1.0
     freeze: float = 0.8
+    alip_mpc: bool = False  # foot placement by ALIP-MPC (alip_mpc.py) instead of the closed form
+    mpc_every: int = 10  # MPC re-solved every this many control ticks during the swing
+    mpc_horizon: int = 2
 
 
 class Controller:
@@ -174,6 +177,10 @@ class Controller:
         self.alip_delta = np.zeros(2)
         self.tasks = Tasks(m.nv)
         self._jdr = np.zeros((3, m.nv))
+        self._mpc = None
+        self.keepout: list = []  # half-planes (n_x, n_y, d): footholds kept in n . f <= d
+        self._mpc_tick = 0
+        self._mpc_f = None
         self._jd6 = np.zeros((6, m.nv))
         self.events: list[dict] = []
         self.push = None
@@ -202,6 +209,7 @@ class Controller:
     # ---------------------------------------------------------------- phases
     def _start_swing(self):
         gt = self.gait
+        self._mpc_tick = 0
         st = gt.current
         self.swing_p0 = self.r.sole_point(st.side).copy()
         self.swing_cmd = gt.planned(st)
@@ -211,6 +219,37 @@ class Controller:
         p0, p1 = self.swing_p0, self.swing_cmd
         zs = [self.ground(*(p0[:2] + s * (p1[:2] - p0[:2]))) for s in np.linspace(0, 1, 9)]
         self.z_apex = max(p0[2], p1[2], *zs) + self.p.clearance
+
+    @property
+    def mpc(self):
+        """The ALIP-MPC, in use with ``Gains.alip_mpc`` or whenever keep-out half-planes are
+        set (the closed form cannot respect them)."""
+        if self._mpc is None and (self.g.alip_mpc or self.keepout):
+            from .alip_mpc import AlipMPC
+
+            self._mpc = AlipMPC(self.mh, self.lam, horizon=self.g.mpc_horizon)
+        return self._mpc if (self.g.alip_mpc or self.keepout) else None
+
+    def _mpc_foothold(self, c, piv, L_now, c_ref, v_ref, p_plan_st, tau):
+        """ALIP-MPC foothold for the current swing (alip_mpc.AlipMPC) over the next steps."""
+        gt = self.gait
+        steps = [gt.current, *gt.queue[: self.mpc.N - 1]]
+        Ts = [tau] + [s.T for s in steps[1:]]
+        Ts.append(gt.queue[len(steps) - 1].T if len(gt.queue) >= len(steps) else steps[-1].T)
+        f = self.mpc.solve(
+            np.concatenate([c[:2] - piv, L_now]),
+            np.concatenate([c_ref[:2] - p_plan_st, self.mh * v_ref[:2]]),
+            piv,
+            p_plan_st,
+            np.array([gt.planned(s)[:2] for s in steps]),
+            np.array(Ts),
+            np.array([s.heading for s in steps]),
+            np.array([self.reach["sagittal"], *self.reach["lateral"]]),
+            np.array([1.0 if s.side == "left" else -1.0 for s in steps]),
+            self.keepout,
+            self.p.b_safety,
+        )
+        return None if f is None else f[0]
 
     def _touchdown(self, t):
         st = self.gait.current
@@ -306,23 +345,31 @@ class Controller:
             off = p_st[:2] - p_plan_st
             piv = p_plan_st + off - np.clip(off, -g.ankle_absorb, g.ankle_absorb)
             L_now = self.L_about(c, v, Lc, np.array([piv[0], piv[1], p_st[2]]))
-            f, _ = alip_foothold(
-                c[:2],
-                piv,
-                L_now,
-                c_ref[:2],
-                p_plan_st,
-                self.mh * v_ref[:2],
-                max(T - ts, 0.0),
-                gt.next_T(),
-                self.mh,
-                self.lam,
-                planned[:2],
-                st.heading,
-                st.side,
-                self.reach,
-                kpos=g.alip_kpos,
-            )
+            if self.mpc is not None:
+                if self._mpc_tick % g.mpc_every == 0:
+                    self._mpc_f = self._mpc_foothold(
+                        c, piv, L_now, c_ref, v_ref, p_plan_st, max(T - ts, 0.0)
+                    )
+                self._mpc_tick += 1
+                f = self._mpc_f
+            if self.mpc is None or f is None:
+                f, _ = alip_foothold(
+                    c[:2],
+                    piv,
+                    L_now,
+                    c_ref[:2],
+                    p_plan_st,
+                    self.mh * v_ref[:2],
+                    max(T - ts, 0.0),
+                    gt.next_T(),
+                    self.mh,
+                    self.lam,
+                    planned[:2],
+                    st.heading,
+                    st.side,
+                    self.reach,
+                    kpos=g.alip_kpos,
+                )
             self.alip_delta = f - planned[:2]
             if self.use_alip:
                 self.swing_cmd = np.array([f[0], f[1], planned[2]])

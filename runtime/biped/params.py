@@ -43,6 +43,9 @@ class RobotParams:
     mu: float = 0.7
     # landing beyond this distance from the planned foothold re-anchors the rest of the plan
     replan_dist: float = 0.05
+    # keep-out margin of the ALIP-MPC footholds from the caller's half-planes (the paper's 0.52 m
+    # is the CoM's margin to an obstacle cell; footholds use the foot's half width by default)
+    b_safety: float = 0.05
     # "rigid" (springs held rigid in the QP) or "model" (springs are QP coordinates)
     springs: str = "rigid"
 
@@ -61,6 +64,7 @@ _RANGES = {
     "touch_frac": (0.0, 1.0),
     "mu": (0.05, 2.0),
     "replan_dist": (0.0, 1.0),
+    "b_safety": (0.0, 2.0),
 }
 
 

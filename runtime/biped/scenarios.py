@@ -23,6 +23,7 @@ import numpy as np
 from runtime.errors import RuntimeFault
 
 from . import plan as P
+from .controller import Gains
 from .walker import Walker
 
 SCENARIOS = ("stand", "walk", "turn", "stairs", "stop", "push")
@@ -158,6 +159,7 @@ def run_scenario(name, model=None, joint_map=None, short=False, out=None, frames
         ground=stairs_ground if name == "stairs" else None,
         springs=opts.get("springs"),
         use_alip=not opts.get("no_alip", False),
+        gains=Gains(**opts.get("gains", {})),
     )
     r = w.robot
     pl = make_plan(name, r.params.step_width, short, opts)
@@ -275,6 +277,7 @@ def push_sweep(
     directions=("x", "-x", "y", "-y"),
     dvs=(0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0),
     short=True,
+    **opts,
 ):
     """For each direction, the push scenario with increasing dv until the robot falls; the
     largest commanded dv (and the measured CoM velocity jump) it survived."""
@@ -282,7 +285,9 @@ def push_sweep(
     for d in directions:
         rows, best = [], None
         for dv in dvs:
-            met, _ = run_scenario("push", model, joint_map, short=short, dv=dv, dir=d, frames=False)
+            met, _ = run_scenario(
+                "push", model, joint_map, short=short, dv=dv, dir=d, frames=False, **opts
+            )
             rows.append(
                 {
                     "dv": dv,

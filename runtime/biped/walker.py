@@ -35,6 +35,10 @@ Contract (stable; the task-and-motion-planning loop builds on it)::
   (``data.mocap_pos``) and apply external forces (``data.xfrc_applied``) between ticks. World
   geometry added by ``scene`` collides with the feet when its collision bits match the feet's
   (MuJoCo's defaults, contype = conaffinity = 1, do for the shipped models).
+- ``w.keepout = [(n_x, n_y, d), ...]`` (world half-planes ``n . p <= d``): the footholds are
+  then placed by the ALIP-MPC (``alip_mpc.py``) at least ``params.b_safety`` inside every one
+  of them, even when the closed-form placement would step out (e.g. after a push); ``[]``
+  restores the closed form. Up to two half-planes are used.
 - Works with any model ``robot.load`` accepts, e.g. the simple and the Digit-fidelity models.
 """
 
@@ -193,6 +197,17 @@ class Walker:
     @property
     def fallen(self) -> bool:
         return self._fallen
+
+    @property
+    def keepout(self) -> list:
+        return self.ctl.keepout
+
+    @keepout.setter
+    def keepout(self, planes) -> None:
+        planes = [tuple(float(x) for x in h) for h in planes]
+        if any(len(h) != 3 or not all(math.isfinite(x) for x in h) for h in planes):
+            raise RuntimeFault("R0390", "keep-out half-planes are (n_x, n_y, d) triples of numbers")
+        self.ctl.keepout = planes
 
     @property
     def state(self) -> WalkerState:

@@ -186,7 +186,10 @@ class _ModeQP:
 
     ``fast``: first the unconstrained minimiser ``-P^-1 q``; when it satisfies every row it
     is the QP's solution (convex QP, all multipliers zero) and Clarabel is not called.
-    Otherwise Clarabel, on a fixed dense pattern built once, values updated in place."""
+    Otherwise Clarabel, on a fixed dense pattern built once, values updated in place. (Tried
+    and dropped: certifying the previous tick's active set by its KKT system; on the
+    Digit-fidelity model it held in 3% of the ticks: the sole's cone rows are active in
+    degenerate groups, rank <= 6 in wrench space, and the set changes from tick to tick.)"""
 
     def __init__(self, r, feet, mu, s, fast=True, rebuild=False):
         self.feet = feet
@@ -219,18 +222,18 @@ class _ModeQP:
         self.calls = 0  # Clarabel calls
         self.ticks = 0
 
+    def _unconstrained(self):
+        """-P^-1 q if it satisfies every row (then it is the QP's solution), else None."""
+        x, info = lapack.dposv(self.P, -self.q)[1:]
+        if info or np.any(self.A @ x > self.b):
+            return None
+        return x
+
     def solve(self):
         self.ticks += 1
         if self.fast:
-            c, x, info = lapack.dposv(self.P, -self.q)
-            nc, nu = self.nc, len(x)
-            b = self.b
-            if (
-                info == 0
-                and np.all(self.A[:nc] @ x <= b[:nc])
-                and np.all(x <= b[nc : nc + nu])
-                and np.all(-x <= b[nc + nu :])
-            ):
+            x = self._unconstrained()
+            if x is not None:
                 self.iters = 0
                 return x
         self.calls += 1

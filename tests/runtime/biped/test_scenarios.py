@@ -84,3 +84,27 @@ def test_full_scenarios(name):
         assert met["apex_velocity"]["max_abs_err"] < 0.1
     if name == "walk":
         assert met["distance_x"] > 9.9
+
+
+def _renamed(tmp_path):
+    """The simple model with every joint renamed, and the map that names them."""
+    from runtime.biped.robot import SIMPLE_MAP, SIMPLE_MODEL
+
+    xml = SIMPLE_MODEL.read_text()
+    mp = json.loads(SIMPLE_MAP.read_text())
+    for logical in list(mp["joints"]):
+        new = "X" + logical[::-1].upper()
+        for attr in ("name", "joint", "joint1", "joint2"):
+            xml = xml.replace(f'{attr}="{logical}"', f'{attr}="{new}"')
+        mp["joints"][logical] = new
+    (tmp_path / "renamed.xml").write_text(xml)
+    (tmp_path / "renamed.json").write_text(json.dumps(mp))
+    return tmp_path / "renamed.xml", tmp_path / "renamed.json"
+
+
+def test_a_renamed_model_through_a_map_walks_identically(tmp_path):
+    model, mp = _renamed(tmp_path)
+    a, _ = run_scenario("walk", short=True, frames=False)
+    b, _ = run_scenario("walk", model, mp, short=True, frames=False)
+    _no_fall(b)
+    assert a == b  # the same metrics to the last digit: the map only renames

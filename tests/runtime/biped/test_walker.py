@@ -104,3 +104,19 @@ def test_bad_footsteps_are_refused(bad):
     with pytest.raises(RuntimeFault) as e:
         w.append(bad)
     assert e.value.code == "R0390"
+
+
+@pytest.mark.slow
+def test_keepout_is_respected_after_a_push_toward_it():
+    """A wall at y = 0.28 m and a 0.3 m/s push toward it mid-step: with the wall set as a
+    keep-out half-plane no foothold comes within b_safety of it, and the robot recovers."""
+    w = Walker()
+    w.keepout = [(0.0, 1.0, 0.28)]
+    for fs in _stream(10, ground=lambda x, y: 0.0):
+        w.append(fs)
+    t_mid = w.gait.timing.settle + w.gait.timing.shift + 2 * 0.4 + 0.2
+    w.ctl.push = (t_mid - 0.05, 0.1, np.array([0, 1.0, 0]) * w.robot.mass * 0.3 / 0.1)
+    while w.data.time < 6.5 and not w.fallen:
+        w.tick()
+    assert not w.fallen and len(w.touchdowns) == 10
+    assert max(td.pos[1] for td in w.touchdowns) <= 0.28 - w.robot.params.b_safety + 0.005
