@@ -24,7 +24,7 @@ import mujoco
 import numpy as np
 
 from .gait import Gait, cos_blend, other
-from .robot import SIDES, Robot
+from .robot import Robot
 from .wbc import WBC, Tasks
 
 __all__ = ["Controller", "Gains", "alip_foothold", "alip_predict", "cos_blend"]
@@ -85,23 +85,38 @@ def alip_foothold(
     The computation is done in the next step's heading frame (Fig. 13 transform); the result is
     clipped to the leg's reach in that frame.
     """
-    Rh = np.array([[math.cos(heading), math.sin(heading)], [-math.sin(heading), math.cos(heading)]])
-    r_e, L_e = alip_predict(Rh @ (c_now - p_st), Rh @ L_now, mh, lam, tau)
-    r_er, L_er = alip_predict(Rh @ (c_ref - p_st_ref), Rh @ L_ref, mh, lam, tau)
+    # plain floats (this runs every control tick); Rh = [[ch, sh], [-sh, ch]] into the frame
+    ch, sh = math.cos(heading), math.sin(heading)
+
+    def fr(x, y):  # world -> heading frame
+        return ch * x + sh * y, -sh * x + ch * y
+
+    co, si = math.cosh(lam * tau), math.sinh(lam * tau)
     beta = float(absolute)  # weight of the stance-foot offset (1: the full ALIP law)
-    ce = beta * (Rh @ p_st) + r_e
-    cer = beta * (Rh @ p_st_ref) + r_er
-    delta = (1.0 + kpos) * (ce - cer) + (L_e - L_er) / (math.tanh(lam * Tn) * mh * lam)
-    delta = np.clip(delta, -reach["max_correction"], reach["max_correction"])
-    f = Rh @ foot_plan + delta
-    rel = f - Rh @ p_st
-    rel[0] = np.clip(rel[0], -reach["sagittal"], reach["sagittal"])
+    k_cot = 1.0 / (math.tanh(lam * Tn) * mh * lam)
+    px, py = fr(p_st[0], p_st[1])
+    prx, pry = fr(p_st_ref[0], p_st_ref[1])
+    rx, ry = fr(c_now[0] - p_st[0], c_now[1] - p_st[1])
+    Lx, Ly = fr(L_now[0], L_now[1])
+    rrx, rry = fr(c_ref[0] - p_st_ref[0], c_ref[1] - p_st_ref[1])
+    Lrx, Lry = fr(L_ref[0], L_ref[1])
+    mc = reach["max_correction"]
+    delta = []
+    for r, L, rr, Lr, p, pr in ((rx, Lx, rrx, Lrx, px, prx), (ry, Ly, rry, Lry, py, pry)):
+        ce = beta * p + r * co + L * si / (mh * lam)  # predicted CoM at the step end
+        cer = beta * pr + rr * co + Lr * si / (mh * lam)
+        Le = mh * lam * r * si + L * co
+        Ler = mh * lam * rr * si + Lr * co
+        dl = (1.0 + kpos) * (ce - cer) + (Le - Ler) * k_cot
+        delta.append(min(max(dl, -mc), mc))
+    fx, fy = fr(foot_plan[0], foot_plan[1])
+    relx = min(max(fx + delta[0] - px, -reach["sagittal"]), reach["sagittal"])
     lo, hi = reach["lateral"]
-    if side == "left":
-        rel[1] = np.clip(rel[1], lo, hi)
-    else:
-        rel[1] = np.clip(rel[1], -hi, -lo)
-    return Rh.T @ (Rh @ p_st + rel), Rh.T @ delta
+    rely = fy + delta[1] - py
+    rely = min(max(rely, lo), hi) if side == "left" else min(max(rely, -hi), -lo)
+    wx, wy = px + relx, py + rely
+    f = np.array([ch * wx - sh * wy, sh * wx + ch * wy])  # back to the world frame
+    return f, np.array([ch * delta[0] - sh * delta[1], sh * delta[0] + ch * delta[1]])
 
 
 @dataclass
@@ -409,7 +424,3 @@ class Controller:
         tk.a[k.start : k.start + 3] = ad + g.swing_kp * (pd - p) + g.swing_kd * (vd - vel[:3])
         tk.a[k.start + 3 : k.stop] = g.swing_kp * rot_err(Rf, rotz(yaw_f)) - g.swing_kd * vel[3:]
         tk.w[k] = g.w_swing
-
-
-def feet_now(r: Robot) -> dict:
-    return {s: r.sole_point(s).copy() for s in SIDES}

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .model import arm_xml
+
 MODEL_PATH = Path(__file__).with_name("digit_fidelity.xml")
 
 HIP_Y = 0.10  # hip roll axis from the base centre, laterally
@@ -56,11 +58,7 @@ MASS = {
     "toe-B-rod": 0.06,
     "toe-pitch": 0.05,
     "toe-roll": 0.55,
-    "shoulder-roll": 0.6,
-    "shoulder-pitch": 1.4,
-    "shoulder-yaw": 1.0,
-    "elbow": 1.0,
-}
+}  # arms: model.arm_xml, the simple model's (4.0 kg each)
 # motors: (gear, ctrlrange in motor N m, armature = rotor inertia x gear^2)
 MOTOR = {
     "hip-roll": (80, 1.4, 0.173),
@@ -313,41 +311,15 @@ class _Leg:
         return out
 
 
-def _arm(side: str, ind: str) -> list[str]:
+def _arm_joint(side: str, kind: str, axis) -> str:
+    k = kind.replace("_", "-")
     m = 1.0 if side == "left" else -1.0
-    s = side
-    L = []
-    a = L.append
-
-    def j(k, axis):
-        lo, hi = RANGE[k]
-        lo, hi = (lo, hi) if m > 0 else (-hi, -lo)
-        ax = _v(axis[0], m * axis[1], axis[2])
-        return f'<joint name="{s}-{k}" axis="{ax}" range="{_f(lo)} {_f(hi)}" armature="{_f(MOTOR[k][2])}" damping="1"/>'
-
-    a(f'{ind}<body name="{s}-shoulder-roll" pos="{_v(-0.01, m * 0.2, 0.32)}">')
-    a(f"{ind}  " + j("shoulder-roll", (1, 0, 0)))
-    a(f"{ind}  " + _inertial(MASS["shoulder-roll"], (0, 0, 0), (0.03, 0.03, 0.03)))
-    a(f'{ind}  <geom type="sphere" size="0.045" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}  <body name="{s}-shoulder-pitch" pos="{_v(0, m * 0.03, 0)}">')
-    a(f"{ind}    " + j("shoulder-pitch", (0, 1, 0)))
-    a(f"{ind}    " + _inertial(MASS["shoulder-pitch"], (0, 0, -0.1), (0.03, 0.03, 0.12)))
-    a(f'{ind}    <geom type="capsule" fromto="0 0 0 0 0 -0.2" size="0.035" rgba="0.2 0.4 0.7 1"/>')
-    a(f'{ind}    <body name="{s}-shoulder-yaw" pos="0 0 -0.2">')
-    a(f"{ind}      " + j("shoulder-yaw", (0, 0, 1)))
-    a(f"{ind}      " + _inertial(MASS["shoulder-yaw"], (0, 0, -0.04), (0.03, 0.03, 0.05)))
-    a(f'{ind}      <geom type="cylinder" size="0.035 0.04" pos="0 0 -0.04" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}      <body name="{s}-elbow" pos="0 0 -0.09">')
-    a(f"{ind}        " + j("elbow", (0, 1, 0)))
-    a(f"{ind}        " + _inertial(MASS["elbow"], (0.1, 0, 0), (0.12, 0.03, 0.03)))
-    a(
-        f'{ind}        <geom type="capsule" fromto="0 0 0 0.24 0 0" size="0.03" rgba="0.2 0.4 0.7 1"/>'
+    lo, hi = RANGE[k] if m > 0 else (-RANGE[k][1], -RANGE[k][0])
+    ax = _v(axis[0], m * axis[1], axis[2])
+    return (
+        f'<joint name="{side}-{k}" axis="{ax}" range="{_f(lo)} {_f(hi)}" '
+        f'armature="{_f(MOTOR[k][2])}" damping="1"/>'
     )
-    a(f"{ind}      </body>")
-    a(f"{ind}    </body>")
-    a(f"{ind}  </body>")
-    a(f"{ind}</body>")
-    return L
 
 
 def build_xml() -> str:
@@ -382,8 +354,8 @@ def build_xml() -> str:
     legs = {s: _Leg(s) for s in ("left", "right")}
     for s in ("left", "right"):
         L.extend(legs[s].build("      "))
-    for s in ("left", "right"):
-        L.extend(_arm(s, "      "))
+    for s, sign in (("left", 1.0), ("right", -1.0)):
+        L.extend(arm_xml(s, sign, "      ", lambda k, ax, s=s: _arm_joint(s, k, ax), sep="-"))
     a("    </body>")
     a("  </worldbody>")
     a('  <contact><exclude body1="left-toe-roll" body2="right-toe-roll"/></contact>')

@@ -179,24 +179,30 @@ def _leg(side: str, sign: float, ind: str) -> list[str]:
     return L
 
 
-def _arm(side: str, sign: float, ind: str) -> list[str]:
-    s = side
+def arm_xml(side: str, sign: float, ind: str, joint, sep: str = "_") -> list[str]:
+    """A 4-DoF arm (shoulder roll, pitch, yaw, elbow; the simple model's geometry and masses),
+    shared by both generators: ``joint(kind, axis)`` writes each joint's element, ``sep``
+    joins the names (``left_elbow`` / ``left-elbow``)."""
+
+    def nm(kind):
+        return f"{side}{sep}{kind.replace('_', sep)}"
+
     L = []
     a = L.append
-    a(f'{ind}<body name="{s}_shoulder_roll" pos="{_v(-0.01, sign * 0.2, 0.32)}">')
-    a(f"{ind}  " + _joint(f"{s}_shoulder_roll", "shoulder_roll", (1, 0, 0)))
+    a(f'{ind}<body name="{nm("shoulder_roll")}" pos="{_v(-0.01, sign * 0.2, 0.32)}">')
+    a(f"{ind}  " + joint("shoulder_roll", (1, 0, 0)))
     a(f"{ind}  " + _inertial(MASS["shoulder_roll"], (0, 0, 0), (0.03, 0.03, 0.03)))
     a(f'{ind}  <geom type="sphere" size="0.045" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}  <body name="{s}_shoulder_pitch" pos="{_v(0, sign * 0.03, 0)}">')
-    a(f"{ind}    " + _joint(f"{s}_shoulder_pitch", "shoulder_pitch", (0, 1, 0)))
+    a(f'{ind}  <body name="{nm("shoulder_pitch")}" pos="{_v(0, sign * 0.03, 0)}">')
+    a(f"{ind}    " + joint("shoulder_pitch", (0, 1, 0)))
     a(f"{ind}    " + _inertial(MASS["shoulder_pitch"], (0, 0, -0.1), (0.03, 0.03, 0.12)))
     a(f'{ind}    <geom type="capsule" fromto="0 0 0 0 0 -0.2" size="0.035" rgba="0.2 0.4 0.7 1"/>')
-    a(f'{ind}    <body name="{s}_shoulder_yaw" pos="0 0 -0.2">')
-    a(f"{ind}      " + _joint(f"{s}_shoulder_yaw", "shoulder_yaw", (0, 0, 1)))
+    a(f'{ind}    <body name="{nm("shoulder_yaw")}" pos="0 0 -0.2">')
+    a(f"{ind}      " + joint("shoulder_yaw", (0, 0, 1)))
     a(f"{ind}      " + _inertial(MASS["shoulder_yaw"], (0, 0, -0.04), (0.03, 0.03, 0.05)))
     a(f'{ind}      <geom type="cylinder" size="0.035 0.04" pos="0 0 -0.04" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}      <body name="{s}_elbow" pos="0 0 -0.09">')
-    a(f"{ind}        " + _joint(f"{s}_elbow", "elbow", (0, 1, 0)))
+    a(f'{ind}      <body name="{nm("elbow")}" pos="0 0 -0.09">')
+    a(f"{ind}        " + joint("elbow", (0, 1, 0)))
     a(f"{ind}        " + _inertial(MASS["elbow"], (0.1, 0, 0), (0.12, 0.03, 0.03)))
     a(
         f'{ind}        <geom type="capsule" fromto="0 0 0 0.24 0 0" size="0.03" rgba="0.2 0.4 0.7 1"/>'
@@ -242,8 +248,8 @@ def build_xml() -> str:
     a('      <site name="imu" pos="0 0 0.1" size="0.01"/>')
     L.extend(_leg("left", 1.0, "      "))
     L.extend(_leg("right", -1.0, "      "))
-    L.extend(_arm("left", 1.0, "      "))
-    L.extend(_arm("right", -1.0, "      "))
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        L.extend(arm_xml(side, sign, "      ", lambda k, ax, s=side: _joint(f"{s}_{k}", k, ax)))
     a("    </body>")
     a("  </worldbody>")
     a('  <default><default class="robot"><geom contype="0" conaffinity="0"/></default></default>')

@@ -60,22 +60,34 @@ class LIPReference:
             self.slope[i] = sl
             self.K[i] = (xi_b - z1 - sl / w) * math.exp(-w * D)
             xi_b = z0 + sl / w + self.K[i]  # xi at the start of this segment
+        self._z0 = [tuple(float(x) for x in np.asarray(s.z0, float)) for s in segments]
+        self._sl = [tuple(float(x) for x in sl) for sl in self.slope]
+        self._K = [tuple(float(x) for x in K) for K in self.K]
+        self._E = [(0.0, 0.0)] * n
         c = np.asarray(c0, float)[:2]
         for i, s in enumerate(segments):
             D = s.t1 - s.t0
             z0 = np.asarray(s.z0, float)
             self.E[i] = c - z0 - 0.5 * self.K[i]
+            self._E[i] = (float(self.E[i][0]), float(self.E[i][1]))
             c = self._eval(i, D)[0]
 
     def _eval(self, i: int, tau: float):
-        s, w = self.segs[i], self.w
-        z = np.asarray(s.z0, float) + self.slope[i] * tau
+        # per axis in plain floats: this runs every control tick
+        w = self.w
+        z0 = self._z0[i]
+        sl = self._sl[i]
+        K, E = self._K[i], self._E[i]
         ep, em = math.exp(w * tau), math.exp(-w * tau)
-        K, E = self.K[i], self.E[i]
-        c = z + 0.5 * K * ep + E * em
-        v = self.slope[i] + 0.5 * w * K * ep - w * E * em
-        a = w * w * (0.5 * K * ep + E * em)
-        return c, v, a, z
+        c, v, a, z = [], [], [], []
+        for k in (0, 1):
+            zk = z0[k] + sl[k] * tau
+            ek = 0.5 * K[k] * ep + E[k] * em
+            c.append(zk + ek)
+            v.append(sl[k] + w * (0.5 * K[k] * ep - E[k] * em))
+            a.append(w * w * ek)
+            z.append(zk)
+        return np.array(c), np.array(v), np.array(a), np.array(z)
 
     def at(self, t: float):
         """(c, v, a, zmp) at absolute time t (2-D each); before the first segment: its start."""

@@ -125,15 +125,6 @@ class Robot:
         mujoco.mj_jacSubtreeCom(self.m, self.d, J, self.root)
         return J
 
-    def body_jac(self, body: int, point):
-        """6 x nv Jacobian (translation, rotation) of a point on a body, and Jdot qd (6)."""
-        m, d = self.m, self.d
-        J = np.empty((6, m.nv))
-        Jd = np.empty((6, m.nv))
-        mujoco.mj_jac(m, d, J[:3], J[3:], point, body)
-        mujoco.mj_jacDot(m, d, Jd[:3], Jd[3:], point, body)
-        return J, Jd @ d.qvel
-
     def touch(self, side: str) -> float:
         """Normal force on a foot (N): its touch sensor, else summed contact normal forces."""
         f = self.feet[side]

@@ -5,11 +5,13 @@ The robot's dynamics ``M qdd + h = B tau + Jc^T w + E^T lam`` carry closed chain
 keeps only what the inequalities act on, the joint torques, by eliminating the rest exactly:
 
 1. **Closed chains -> reduced coordinates** (``Reduction``): the base, the actuated joints (and,
-   with ``springs="model"``, the springs) are the coordinates ``u``; every other joint follows
-   from the chain rows, ``qd = G(q) u`` and ``qdd = G udd + qdd_p`` (``qdd_p`` the chain's drift,
-   with Baumgarte feedback on the residual). With ``springs="rigid"`` each spring is held at
-   its current deflection (a row ``qdd_spring = 0``): its torque is carried by the structure.
-   Projecting with ``G^T`` removes the chain forces ``lam``: ``Mr udd + hr = Sr tau + Jr^T w``.
+   with ``springs="model"``, the springs), the dofs no chain row touches and the chains' own
+   internal mobility are the coordinates ``u``; every other joint follows from the chain rows,
+   ``qd = G(q) u`` and ``qdd = G udd + qdd_p`` (``qdd_p`` the chains' drift, with Baumgarte
+   feedback on the residual). With ``springs="rigid"`` (the default, chosen by measurement,
+   see README) each spring is held at its current deflection (zero rows of G): its torque is
+   carried by the structure. Projecting with ``G^T`` removes the chain forces ``lam``:
+   ``Mr udd + hr = Sr tau + Jr^T w``.
 2. **Contacts -> wrench as a function of torque**: each stance sole must not accelerate
    (``Jr udd = -drift``), which fixes the contact wrench ``w = W tau + w0`` and then
    ``udd = U tau + u0``.
@@ -19,9 +21,10 @@ keeps only what the inequalities act on, the joint torques, by eliminating the r
    (joint torques: gear x gain x ctrlrange). Commands are written back in actuator units.
 
 One Clarabel solver per contact mode is built once with a fixed dense pattern; each tick
-updates the values in place (``solver.update``). ``python -m runtime.biped.bench`` measures
-this against the full formulation (``wbc_full.py``: qdd, tau, friction-cone coefficients and
-chain forces as variables), lever by lever.
+updates the values in place (``solver.update``); when the unconstrained minimiser already
+satisfies every row, Clarabel is not called. ``python -m runtime.biped.bench`` measures this
+against the full formulation (``wbc_full.py``: qdd, tau, friction-cone coefficients and chain
+forces as variables), lever by lever.
 """
 
 from __future__ import annotations

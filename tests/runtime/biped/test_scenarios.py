@@ -25,9 +25,14 @@ def test_stand_short():
     assert met["com_drift_m"] < 0.01
 
 
+@pytest.fixture(scope="module")
+def walk_short():
+    return run_scenario("walk", short=True, frames=False)[0]
+
+
 @pytest.mark.parametrize("name", ["walk", "turn"])
-def test_walks_track_footholds_and_apex_velocity(name):
-    met, _ = run_scenario(name, short=True)
+def test_walks_track_footholds_and_apex_velocity(name, walk_short):
+    met = walk_short if name == "walk" else run_scenario(name, short=True, frames=False)[0]
     _no_fall(met)
     assert met["steps_taken"] == met["steps_planned"]
     pe = met["placement_error_vs_plan_m"]
@@ -102,9 +107,8 @@ def _renamed(tmp_path):
     return tmp_path / "renamed.xml", tmp_path / "renamed.json"
 
 
-def test_a_renamed_model_through_a_map_walks_identically(tmp_path):
+def test_a_renamed_model_through_a_map_walks_identically(tmp_path, walk_short):
     model, mp = _renamed(tmp_path)
-    a, _ = run_scenario("walk", short=True, frames=False)
     b, _ = run_scenario("walk", model, mp, short=True, frames=False)
     _no_fall(b)
-    assert a == b  # the same metrics to the last digit: the map only renames
+    assert walk_short == b  # the same metrics to the last digit: the map only renames

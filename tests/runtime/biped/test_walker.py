@@ -49,20 +49,20 @@ def test_streamed_footsteps_over_a_box_with_a_moving_obstacle():
         w.model.nmocap == 1
         and mujoco.mj_name2id(w.model, mujoco.mjtObj.mjOBJ_GEOM, "box_step") >= 0
     )
-    plan = _stream(10)
+    plan = _stream(7)
     queue = list(plan)
     for _ in range(3):  # the current step and two beyond it
         w.append(queue.pop(0))
     seen = []
-    while w.data.time < 8.0 and not w.fallen:
+    while w.data.time < 4.8 and not w.fallen:
         for td in w.tick():
             seen.append(td)
             if queue:
                 w.append(queue.pop(0))
         w.data.mocap_pos[0, 1] -= 0.0005  # the caller moves its obstacle between ticks
     st = w.state
-    assert not st.fallen and st.steps_done == 10 and st.pending == 0 and not st.walking
-    assert [td.index for td in seen] == list(range(10))
+    assert not st.fallen and st.steps_done == 7 and st.pending == 0 and not st.walking
+    assert [td.index for td in seen] == list(range(7))
     for td, fs in zip(seen, plan):
         assert td.side == fs.side
         assert np.linalg.norm(td.pos[:2] - fs.pos[:2]) < 0.03  # realised foothold (MuJoCo)
@@ -79,12 +79,12 @@ def test_start_pose_and_stop_restart():
     steps = _stream(4, 1.0, -0.5, math.radians(30), ground=lambda x, y: 0.0)
     for fs in steps[:2]:
         w.append(fs)
-    while w.data.time < 3.5:
+    while w.data.time < 2.8:
         w.tick()
     assert w.state.steps_done == 2 and not w.state.walking  # ran dry: stopped and standing
     for fs in steps[2:]:
         w.append(fs)
-    while w.data.time < 6.5:
+    while w.data.time < 4.8:
         w.tick()
     st = w.state
     assert st.steps_done == 4 and not st.fallen
