@@ -52,12 +52,12 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     if a.scenario not in SCENARIOS:
         raise RuntimeFault(
-            "R0301", f"unknown scenario '{a.scenario}'", "one of: " + ", ".join(SCENARIOS)
+            "RT0301", f"unknown scenario '{a.scenario}'", "one of: " + ", ".join(SCENARIOS)
         )
     # load once up front: bad models and maps fail here, and the warnings are shown once
     robot = load(a.model, a.map)
     for msg in robot.warnings:
-        print(f"warning[R0150]: {msg}", file=sys.stderr)
+        print(f"warning[RT0150]: {msg}", file=sys.stderr)
     out = Path(a.out or os.path.join("out", "walk", a.scenario))
     if a.sweep and a.scenario == "push":
         res = push_sweep(a.model, a.map, short=a.short)

@@ -8,7 +8,7 @@ and velocity-product term ``Jdot qd`` (k). ``evaluate`` computes all three from 
 (``mj_jac`` / ``mj_jacDot``); ``per_tick`` is the per-tick path: the Jacobian and residual of
 ``connect`` and ``joint`` rows are MuJoCo's own (``efc_J`` / ``efc_pos`` of the equality rows,
 which the tests check equal the anchors'), the drift from ``mj_jacDot`` on the anchors. Other
-types (tendon, flex, distance) are refused with ``R0104``: a constraint the runtime cannot
+types (tendon, flex, distance) are refused with ``RT0104``: a constraint the runtime cannot
 represent is never silently dropped.
 """
 
@@ -62,7 +62,7 @@ class Equalities:
             kind = int(m.eq_type[e])
             if kind not in _KIND:
                 raise RuntimeFault(
-                    "R0104",
+                    "RT0104",
                     f"equality constraint '{name}' is of type "
                     f"{mujoco.mjtEq(kind).name.removeprefix('mjEQ_').lower()}, which the "
                     "whole-body controller cannot represent",

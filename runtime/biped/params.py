@@ -6,7 +6,7 @@ Scenario code never holds a robot's numbers. Each constant is resolved, first fo
 2. an MJCF ``<custom><numeric name="specc:NAME" data="..."/></custom>`` in the model itself;
 3. a rule on the model's geometry (documented per field below).
 
-Every value is checked (finite, in range); a bad one is ``R0105`` naming the field and source.
+Every value is checked (finite, in range); a bad one is ``RT0105`` naming the field and source.
 """
 
 from __future__ import annotations
@@ -72,19 +72,19 @@ def _check(name: str, value, source: str):
     if name == "springs":
         if value not in ("rigid", "model"):
             raise RuntimeFault(
-                "R0105", f"parameter 'springs' = {value!r} from {source}", "'rigid' or 'model'"
+                "RT0105", f"parameter 'springs' = {value!r} from {source}", "'rigid' or 'model'"
             )
         return value
     try:
         v = float(value)
     except (TypeError, ValueError):
         raise RuntimeFault(
-            "R0105", f"parameter '{name}' = {value!r} from {source} is not a number"
+            "RT0105", f"parameter '{name}' = {value!r} from {source} is not a number"
         ) from None
     lo, hi = _RANGES[name]
     if not (math.isfinite(v) and lo <= v <= hi):
         raise RuntimeFault(
-            "R0105",
+            "RT0105",
             f"parameter '{name}' = {v} from {source} is outside [{lo}, {hi}]",
         )
     return v
@@ -99,7 +99,7 @@ def from_sources(m: mujoco.MjModel, given: dict) -> tuple[RobotParams, dict]:
     for k in given:
         if k not in names:
             raise RuntimeFault(
-                "R0105",
+                "RT0105",
                 f"unknown parameter '{k}' in the map's \"params\"",
                 "known: " + ", ".join(sorted(names)),
             )
@@ -109,7 +109,7 @@ def from_sources(m: mujoco.MjModel, given: dict) -> tuple[RobotParams, dict]:
             continue
         k = nm[len(PREFIX) :]
         if k not in names or k == "springs":
-            raise RuntimeFault("R0105", f"unknown parameter '{k}' in the model's <numeric {nm}>")
+            raise RuntimeFault("RT0105", f"unknown parameter '{k}' in the model's <numeric {nm}>")
         adr = m.numeric_adr[i]
         setattr(p, k, _check(k, m.numeric_data[adr], f"the model's <numeric {nm}>"))
         src[k] = "model"

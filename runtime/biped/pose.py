@@ -160,7 +160,7 @@ def standing_pose(
     q, res = solve(r, pelvis_z, width, q, iters=200)
     if res > 1e-6:
         raise RuntimeFault(
-            "R0106",
+            "RT0106",
             f"no standing pose with the pelvis at {pelvis_z:.3f} m and the feet {width:.3f} m "
             f"apart (IK residual {res:.2e})",
             "set params.pelvis_height / params.step_width in the joint map",
@@ -187,7 +187,7 @@ def max_pelvis_height(r: Robot) -> float:
     q, res = solve(r, z, width, q, iters=200, center=False)
     if res > 1e-6:
         raise RuntimeFault(
-            "R0106",
+            "RT0106",
             "cannot place the feet flat below the hips from the model's qpos0",
             "set params.pelvis_height in the joint map",
         )

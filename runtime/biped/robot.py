@@ -2,7 +2,7 @@
 
 What the runtime needs from a model, and where it finds it:
 
-- the floating base: the free joint whose body carries both feet (``R0103`` without one);
+- the floating base: the free joint whose body carries both feet (``RT0103`` without one);
 - two feet, as sites or bodies: the map's ``"feet"`` (``{"left": NAME, "right": NAME}``), else a
   site or body named ``left-foot`` / ``left_foot`` (Agility's naming), else the body of the
   ``left-toe-roll`` joint. The sole frame is the site's frame (z = sole normal, origin = sole
@@ -22,7 +22,7 @@ The joint map is optional. ``"joints"`` renames joints to the logical names of t
 posture angles by logical or model name (a left-leg value is mirrored to the right leg with the
 model's own sign convention); ``"params"`` sets per-robot constants (``params.py``). Every model
 element the runtime does not use (sensors it does not read, tendons, keyframes, inactive
-equalities, actuator dynamics) is reported in ``Robot.warnings`` (code ``R0150``).
+equalities, actuator dynamics) is reported in ``Robot.warnings`` (code ``RT0150``).
 """
 
 from __future__ import annotations
@@ -152,19 +152,19 @@ def read_map(joint_map) -> dict:
         try:
             jm = json.loads(p.read_text())
         except OSError as e:
-            raise RuntimeFault("R0102", f"cannot read joint map {p}: {e.strerror}") from None
+            raise RuntimeFault("RT0102", f"cannot read joint map {p}: {e.strerror}") from None
         except json.JSONDecodeError as e:
             raise RuntimeFault(
-                "R0102", f"joint map {p} is not JSON: {e.msg} (line {e.lineno})"
+                "RT0102", f"joint map {p} is not JSON: {e.msg} (line {e.lineno})"
             ) from None
     else:
         jm = dict(joint_map)
     if not isinstance(jm, dict):
-        raise RuntimeFault("R0102", "the joint map must be a JSON object")
+        raise RuntimeFault("RT0102", "the joint map must be a JSON object")
     extra = set(jm) - MAP_KEYS
     if extra:
         raise RuntimeFault(
-            "R0102",
+            "RT0102",
             f"unknown key '{sorted(extra)[0]}' in the joint map",
             "known keys: " + ", ".join(sorted(MAP_KEYS)),
         )
@@ -181,18 +181,18 @@ def compile_model(model=None, *, xml: str | None = None, scene=None) -> mujoco.M
             path = Path(model) if model is not None else SIMPLE_MODEL
             label = str(path)
             if not path.is_file():
-                raise RuntimeFault("R0101", f"robot model {path} does not exist")
+                raise RuntimeFault("RT0101", f"robot model {path} does not exist")
             spec = mujoco.MjSpec.from_file(str(path))
     except RuntimeFault:
         raise
     except Exception as e:  # mujoco raises ValueError with the parser's message
-        raise RuntimeFault("R0101", f"cannot load {label}: {e}") from None
+        raise RuntimeFault("RT0101", f"cannot load {label}: {e}") from None
     if scene is not None:
         scene(spec)
     try:
         return spec.compile()
     except Exception as e:
-        raise RuntimeFault("R0101", f"cannot compile {label}: {e}") from None
+        raise RuntimeFault("RT0101", f"cannot compile {label}: {e}") from None
 
 
 def load(model=None, joint_map=None, *, xml: str | None = None, scene=None) -> Robot:
@@ -218,7 +218,7 @@ def _find_root(m) -> int:
     roots = [j for j in free if m.body_parentid[m.jnt_bodyid[j]] == 0]
     if not roots:
         raise RuntimeFault(
-            "R0103",
+            "RT0103",
             "the model has no floating base (no free joint on a body of the world)",
             "the runtime walks a floating-base robot: give its base body a <freejoint/>",
         )
@@ -249,13 +249,13 @@ def _foot(m, side, jm, joints):
             return "body", bid, nm
     if spec or legacy:
         raise RuntimeFault(
-            "R0102", f"foot '{spec or legacy}' (for '{side}') is neither a site nor a body"
+            "RT0102", f"foot '{spec or legacy}' (for '{side}') is neither a site nor a body"
         )
     jid = joints.get(f"{side}_toe_roll")
     if jid is not None:
         return "body", int(m.jnt_bodyid[jid]), m.body(int(m.jnt_bodyid[jid])).name
     raise RuntimeFault(
-        "R0103",
+        "RT0103",
         f"the model has no {side} foot: no site or body '{side}-foot' / '{side}_foot' and no "
         f"'{side}-toe-roll' joint",
         'name the feet in the joint map: {"feet": {"left": "<site or body>", "right": ...}}',
@@ -303,7 +303,7 @@ def _sole(m, d, side, kind, oid, jm):
             half = np.asarray(given["half"], float).reshape(2)
         except (KeyError, TypeError, ValueError):
             raise RuntimeFault(
-                "R0102", f'sole for \'{side}\' needs "center": [x, y, z] and "half": [hx, hy]'
+                "RT0102", f'sole for \'{side}\' needs "center": [x, y, z] and "half": [hx, hy]'
             ) from None
         return body, p, np.eye(3), half
     if kind == "site":
@@ -317,7 +317,7 @@ def _sole(m, d, side, kind, oid, jm):
         if half is None:
             if box is None:
                 raise RuntimeFault(
-                    "R0103",
+                    "RT0103",
                     f"cannot size the {side} sole: the foot site is not a box and its body has "
                     "no collision box",
                     'give the sole in the joint map: "sole": {"left": {"center": ..., "half": ...}}',
@@ -327,7 +327,7 @@ def _sole(m, d, side, kind, oid, jm):
     box = _geom_box_sole(m, d, body)
     if box is None:
         raise RuntimeFault(
-            "R0103",
+            "RT0103",
             f"cannot find the {side} sole: foot body '{m.body(body).name}' has no collision box",
             'give the sole in the joint map: "sole": {"left": {"center": ..., "half": ...}}',
         )
@@ -347,20 +347,20 @@ def _actuators(m, warnings):
             mujoco.mjtTrn.mjTRN_JOINTINPARENT,
         ):
             raise RuntimeFault(
-                "R0104",
+                "RT0104",
                 f"actuator '{name}' does not drive a joint (transmission "
                 f"{mujoco.mjtTrn(m.actuator_trntype[a]).name})",
                 "the controller commands joint torques: use <motor joint=...>",
             )
         j = int(m.actuator_trnid[a, 0])
         if int(m.jnt_type[j]) not in (mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE):
-            raise RuntimeFault("R0104", f"actuator '{name}' drives a ball or free joint")
+            raise RuntimeFault("RT0104", f"actuator '{name}' drives a ball or free joint")
         if (
             m.actuator_gaintype[a] != mujoco.mjtGain.mjGAIN_FIXED
             or m.actuator_biastype[a] != mujoco.mjtBias.mjBIAS_NONE
         ):
             raise RuntimeFault(
-                "R0104",
+                "RT0104",
                 f"actuator '{name}' is a servo (gain/bias type "
                 f"{mujoco.mjtGain(m.actuator_gaintype[a]).name}/"
                 f"{mujoco.mjtBias(m.actuator_biastype[a]).name}), not a torque motor",
@@ -372,10 +372,10 @@ def _actuators(m, warnings):
             )
         g = float(m.actuator_gear[a, 0] * m.actuator_gainprm[a, 0])
         if g == 0.0:
-            raise RuntimeFault("R0104", f"actuator '{name}' has zero gear or gain")
+            raise RuntimeFault("RT0104", f"actuator '{name}' has zero gear or gain")
         dof = int(m.jnt_dofadr[j])
         if dof in act_dof[:a]:
-            raise RuntimeFault("R0104", f"actuator '{name}' drives a joint another one drives")
+            raise RuntimeFault("RT0104", f"actuator '{name}' drives a joint another one drives")
         act_dof[a], gain[a] = dof, g
         c_lo, c_hi = -math.inf, math.inf
         if m.actuator_ctrllimited[a]:
@@ -425,7 +425,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
         jid = _obj(m, mujoco.mjtObj.mjOBJ_JOINT, name)
         if jid < 0:
             raise RuntimeFault(
-                "R0102",
+                "RT0102",
                 f"joint '{name}' (mapped from '{logical}') is not in the model",
                 "the joint map's \"joints\" maps logical names to the model's joint names",
             )
@@ -443,7 +443,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
             root_j = j
     if root_j is None:
         raise RuntimeFault(
-            "R0103", "no free-floating body carries both feet: the feet are not on one robot"
+            "RT0103", "no free-floating body carries both feet: the feet are not on one robot"
         )
     root = int(m.jnt_bodyid[root_j])
     bodies = _subtree(m, root)
@@ -456,13 +456,13 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
     )
     vbase = int(m.jnt_dofadr[root_j])
     if dofs[0] != vbase or not np.array_equal(dofs, np.arange(vbase, vbase + len(dofs))):
-        raise RuntimeFault("R0104", "the robot's degrees of freedom are not contiguous")
+        raise RuntimeFault("RT0104", "the robot's degrees of freedom are not contiguous")
     torso = root
     tname = jm.get("torso") or jm.get("bodies", {}).get("torso")
     if tname:
         torso = _obj(m, mujoco.mjtObj.mjOBJ_BODY, tname)
         if torso < 0:
-            raise RuntimeFault("R0102", f"torso body '{tname}' is not in the model")
+            raise RuntimeFault("RT0102", f"torso body '{tname}' is not in the model")
     # feet and soles
     feet = {}
     sensors_used = set()
@@ -474,7 +474,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
             if m.geom_bodyid[g] == body and (m.geom_contype[g] or m.geom_conaffinity[g])
         )
         if not geoms:
-            raise RuntimeFault("R0103", f"the {s} foot '{nm}' has no collision geometry")
+            raise RuntimeFault("RT0103", f"the {s} foot '{nm}' has no collision geometry")
         touch_adr = None
         tname = jm.get("touch", {}).get(s)
         for i in range(m.nsensor):
@@ -487,7 +487,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
                 sensors_used.add(i)
                 break
         if tname and touch_adr is None:
-            raise RuntimeFault("R0102", f"touch sensor '{tname}' (for '{s}') is not in the model")
+            raise RuntimeFault("RT0102", f"touch sensor '{tname}' (for '{s}') is not in the model")
         feet[s] = Foot(s, body, nm, p, R, half, geoms, touch_adr)
     act_dof, gain, lo, hi = _actuators(m, warnings)
     actuated = set(act_dof.tolist())
@@ -513,7 +513,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
             b = m.body_parentid[b]
         sub = _subtree(m, b)
         if feet[SIDES[1 - SIDES.index(s)]].body in sub:
-            raise RuntimeFault("R0104", "both feet hang from one limb: the legs are not separate")
+            raise RuntimeFault("RT0104", "both feet hang from one limb: the legs are not separate")
         leg_dofs[s] = np.array(
             sorted(
                 x
@@ -530,7 +530,7 @@ def build(m: mujoco.MjModel, jm: dict) -> Robot:
     for key, val in jm.get("nominal", {}).items():
         jid = joints.get(norm(key), _obj(m, mujoco.mjtObj.mjOBJ_JOINT, key))
         if jid is None or jid < 0:
-            raise RuntimeFault("R0102", f"nominal posture names joint '{key}', not in the model")
+            raise RuntimeFault("RT0102", f"nominal posture names joint '{key}', not in the model")
         nominal[int(m.jnt_qposadr[jid])] = float(val)
     inv = {int(m.jnt_dofadr[j]): j for j in range(m.njnt)}
     for ldof, (rdof, sign) in mirror.items():

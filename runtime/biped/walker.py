@@ -145,12 +145,12 @@ class Walker:
     # ------------------------------------------------------------------ input
     def append(self, step: Footstep) -> None:
         if step.side not in SIDES:
-            raise RuntimeFault("R0390", f"footstep side {step.side!r} is not 'left' or 'right'")
+            raise RuntimeFault("RT0107", f"footstep side {step.side!r} is not 'left' or 'right'")
         if not (step.T > 0.05 and math.isfinite(step.T)):
-            raise RuntimeFault("R0390", f"footstep single-support time T = {step.T} s")
+            raise RuntimeFault("RT0107", f"footstep single-support time T = {step.T} s")
         pos = np.asarray(step.pos, float).reshape(3)
         if not np.all(np.isfinite(pos)) or not math.isfinite(step.heading):
-            raise RuntimeFault("R0390", "footstep position/heading must be finite")
+            raise RuntimeFault("RT0107", "footstep position/heading must be finite")
         self.gait.append(
             Footstep(step.side, pos, float(step.heading), float(step.T)), self.data.time
         )
@@ -206,7 +206,7 @@ class Walker:
     def keepout(self, planes) -> None:
         planes = [tuple(float(x) for x in h) for h in planes]
         if any(len(h) != 3 or not all(math.isfinite(x) for x in h) for h in planes):
-            raise RuntimeFault("R0390", "keep-out half-planes are (n_x, n_y, d) triples of numbers")
+            raise RuntimeFault("RT0107", "keep-out half-planes are (n_x, n_y, d) triples of numbers")
         self.ctl.keepout = planes
 
     @property

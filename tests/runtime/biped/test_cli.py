@@ -51,13 +51,13 @@ def models(tmp_path):
 @pytest.mark.parametrize(
     "case, code, names",
     [
-        ("no_base", "R0103", ["floating base", "free joint"]),
-        ("no_feet", "R0103", ["left foot", "'left-foot'"]),
-        ("bad_map", "R0102", ["'left_kneee'", "'left_knee'"]),
-        ("not_json", "R0102", ["broken.json", "not JSON"]),
-        ("garbage", "R0101", ["garbage.xml"]),
-        ("missing", "R0101", ["missing.xml", "does not exist"]),
-        ("scenario", "R0301", ["'dance'"]),
+        ("no_base", "RT0103", ["floating base", "free joint"]),
+        ("no_feet", "RT0103", ["left foot", "'left-foot'"]),
+        ("bad_map", "RT0102", ["'left_kneee'", "'left_knee'"]),
+        ("not_json", "RT0102", ["broken.json", "not JSON"]),
+        ("garbage", "RT0101", ["garbage.xml"]),
+        ("missing", "RT0101", ["missing.xml", "does not exist"]),
+        ("scenario", "RT0301", ["'dance'"]),
     ],
 )
 def test_bad_input_is_a_diagnostic(capsys, models, case, code, names):
@@ -86,7 +86,7 @@ def test_every_runtime_code_raised_in_biped_is_registered():
     root = Path(runtime.__file__).parent
     used = set()
     for p in [*root.joinpath("biped").glob("*.py"), root / "walk.py"]:
-        used |= set(re.findall(r'"(R\d{4})"', p.read_text()))
+        used |= set(re.findall(r'"(RT\d{4})"', p.read_text()))
     assert used and used <= set(CODES), used - set(CODES)
 
 
@@ -96,4 +96,4 @@ def test_cli_exit_status_and_warnings_in_a_real_process(models):
         capture_output=True,
         text=True,
     )
-    assert p.returncode == 2 and "error[R0103]" in p.stderr and "Traceback" not in p.stderr
+    assert p.returncode == 2 and "error[RT0103]" in p.stderr and "Traceback" not in p.stderr

@@ -82,14 +82,14 @@ def test_loader_errors_name_the_element(tmp_path):
     mp["joints"]["left_knee"] = "nope"
     with pytest.raises(RuntimeFault) as e:
         load(M.MODEL_PATH, mp)
-    assert e.value.code == "R0102" and "'nope'" in e.value.message
+    assert e.value.code == "RT0102" and "'nope'" in e.value.message
     with pytest.raises(RuntimeFault) as e:
         load(tmp_path / "missing.xml")
-    assert e.value.code == "R0101" and "missing.xml" in e.value.message
+    assert e.value.code == "RT0101" and "missing.xml" in e.value.message
     p = tmp_path / "map.json"
     p.write_text("{not json")
     with pytest.raises(RuntimeFault) as e:
         load(M.MODEL_PATH, p)
-    assert e.value.code == "R0102"
+    assert e.value.code == "RT0102"
     p.write_text(json.dumps(json.loads(SIMPLE_MAP.read_text())))
     assert load(M.MODEL_PATH, p).nu == 20

@@ -103,7 +103,7 @@ def test_bad_footsteps_are_refused(bad):
     w = Walker()
     with pytest.raises(RuntimeFault) as e:
         w.append(bad)
-    assert e.value.code == "R0390"
+    assert e.value.code == "RT0107"
 
 
 @pytest.mark.slow
