@@ -228,19 +228,6 @@ def _runtime_compiler_imports() -> dict[str, list[str]]:
     return out
 
 
-BIPED = ("runtime.biped", "runtime.walk")
-_outside_biped = {m: ts for m, ts in _runtime_compiler_imports().items() if not m.startswith(BIPED)}
-
-
-def test_runtime_outside_the_biped_imports_only_the_rom_library():
-    assert _outside_biped == {}
-
-
-# fails today only through runtime/biped and runtime/walk.py (the test above checks the rest);
-# strict, so that it reports when the issue-15 branch lands and this marker must go
-@pytest.mark.xfail(
-    strict=True, reason="issue 15 branch replaces specc.diagnostics in runtime/biped"
-)
 def test_runtime_imports_only_the_rom_library():
     assert _runtime_compiler_imports() == {}
 

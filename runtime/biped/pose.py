@@ -21,7 +21,7 @@ import numpy as np
 
 from runtime.errors import RuntimeFault
 
-from .robot import SIDES, Robot
+from .robot_data import SIDES, Robot
 
 
 def _rot_err(R, Rd):

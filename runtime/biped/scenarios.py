@@ -110,7 +110,9 @@ def make_plan(name, width, short=False, opts=None) -> P.Plan:
     elif name == "push":
         pl = P.straight(8 if short else 14, float(opts.get("length", 0.25)), width, T)
     else:
-        raise RuntimeFault("RT0301", f"unknown scenario '{name}'", "one of: " + ", ".join(SCENARIOS))
+        raise RuntimeFault(
+            "RT0301", f"unknown scenario '{name}'", "one of: " + ", ".join(SCENARIOS)
+        )
     if short and name != "stand":
         pl.t_pre, pl.t_post = 0.8, 0.8
     return pl
@@ -151,7 +153,9 @@ class Log:
 
 def run_scenario(name, model=None, joint_map=None, short=False, out=None, frames=True, **opts):
     if name not in SCENARIOS:
-        raise RuntimeFault("RT0301", f"unknown scenario '{name}'", "one of: " + ", ".join(SCENARIOS))
+        raise RuntimeFault(
+            "RT0301", f"unknown scenario '{name}'", "one of: " + ", ".join(SCENARIOS)
+        )
     w = Walker(
         model,
         joint_map,

@@ -206,7 +206,9 @@ class Walker:
     def keepout(self, planes) -> None:
         planes = [tuple(float(x) for x in h) for h in planes]
         if any(len(h) != 3 or not all(math.isfinite(x) for x in h) for h in planes):
-            raise RuntimeFault("RT0107", "keep-out half-planes are (n_x, n_y, d) triples of numbers")
+            raise RuntimeFault(
+                "RT0107", "keep-out half-planes are (n_x, n_y, d) triples of numbers"
+            )
         self.ctl.keepout = planes
 
     @property

@@ -15,7 +15,6 @@ RUNTIME = ROOT / "runtime"
 RT_CODE = re.compile(r"RT[0-9]{4}")
 RT_IN_TEXT = re.compile(r"(?<![A-Za-z0-9_])RT[0-9]{4}(?![0-9])")
 COMPILER_CODE = re.compile(r"""["'][EWLR][0-9]{4}["']""")  # a compiler code as a literal
-BIPED = ("biped", "walk.py")  # still on specc.diagnostics until the issue-15 branch lands
 
 
 def _sources():
@@ -48,14 +47,7 @@ def _compiler_codes_in(paths) -> dict[str, list[str]]:
 
 
 def test_the_runtime_raises_no_compiler_code():
-    rest = [p for p in _sources() if p.relative_to(RUNTIME).parts[0] not in BIPED]
-    assert _compiler_codes_in(rest) == {}
-
-
-@pytest.mark.xfail(strict=True, reason="issue 15 branch gives runtime/biped RT codes")
-def test_the_biped_raises_no_compiler_code():
-    biped = [p for p in _sources() if p.relative_to(RUNTIME).parts[0] in BIPED]
-    assert _compiler_codes_in(biped) == {}
+    assert _compiler_codes_in(_sources()) == {}
 
 
 def test_an_unregistered_code_is_refused():

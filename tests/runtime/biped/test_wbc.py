@@ -9,7 +9,7 @@ import pytest
 from scipy.optimize import nnls
 
 from runtime.biped.pose import standing_pose
-from runtime.biped.robot import load
+from runtime.biped.robot import FIDELITY_MODEL, load
 from runtime.biped.wbc import WBC, Tasks, cwc
 
 
@@ -41,14 +41,18 @@ def test_cwc_is_the_image_of_the_corner_pyramids():
     assert inside > 30 and outside > 30
 
 
-@pytest.fixture()
-def standing():
-    r = load()
+def _standing(model=None):
+    r = load(model)
     standing_pose(r)
     for _ in range(20):
         mujoco.mj_step(r.m, r.d)
     mujoco.mj_forward(r.m, r.d)
     return r
+
+
+@pytest.fixture()
+def standing():
+    return _standing()
 
 
 def _solve(r, w, a_com, mode="double"):
@@ -83,11 +87,37 @@ def test_qp_prediction_matches_mujoco_one_tick(standing):
     assert r.d.subtree_linvel[r.root] - v0 == pytest.approx(0.1 * a_com, abs=0.012)
 
 
-def test_reduced_coordinates_respect_the_chain(standing):
-    r = standing
-    w = WBC(r)
-    red = w.red
+def _chain_residual(r, qpos):
+    d = mujoco.MjData(r.m)
+    d.qpos[:] = qpos
+    mujoco.mj_forward(r.m, d)
+    J, e, dr = np.zeros((r.eq.rows, r.m.nv)), np.zeros(r.eq.rows), np.zeros(r.eq.rows)
+    r.eq.evaluate(d, J, e, dr)
+    return e
+
+
+@pytest.mark.parametrize("model", [None, FIDELITY_MODEL], ids=["simple", "fidelity"])
+def test_reduced_coordinates_respect_the_chain(model):
+    """Every motion qd = G u keeps the chains closed: E G = 0 on the rows the reduction uses,
+    and (independently of them) moving the configuration along a column of G changes the
+    anchors' residual only to second order, while moving one dependent joint alone opens the
+    chain to first order (simple model: a joint coupling; Digit-fidelity: six connects)."""
+    r = _standing(model)
+    red = WBC(r).red
     red.update(r.d)
-    ne = r.eq.rows
-    E = red.C[:ne, red.off : red.off + red.n]
-    assert np.abs(E @ red.G).max() < 1e-9
+    assert r.eq.rows and len(red.dep)
+    sl = slice(red.off, red.off + red.n)
+    assert np.abs(red.E[:, sl] @ red.G).max() < 1e-9
+    e0 = _chain_residual(r, r.d.qpos)
+    eps = 1e-4
+    for k in range(red.nr):
+        v = np.zeros(r.m.nv)
+        v[sl] = red.G[:, k] / max(1.0, np.abs(red.G[:, k]).max())
+        q = r.d.qpos.copy()
+        mujoco.mj_integratePos(r.m, q, v, eps)
+        assert np.abs(_chain_residual(r, q) - e0).max() < 50 * eps**2, k
+    v = np.zeros(r.m.nv)
+    v[red.dep[0] + red.off] = 1.0
+    q = r.d.qpos.copy()
+    mujoco.mj_integratePos(r.m, q, v, eps)
+    assert np.abs(_chain_residual(r, q) - e0).max() > 0.01 * eps
