@@ -148,7 +148,7 @@ class CController(Controller):
 
     def _call(self, f, inputs) -> tuple[int, ...]:
         x = self._coerce(inputs)
-        self._in[: len(x)] = x
+        self._in[: len(x)] = list(x)
         rc = f(self._state, self._in, self._out)
         if rc != SPECC_OK:
             exc = BY_CODE.get(rc, StrategyError)
