@@ -1,7 +1,7 @@
 """The oracles themselves: the checker rejects broken strategies and counterstrategies (so a
-passing check means something), accepts the brute-force solver's strategies, and its cycle test
-is the exact GR(1) one (a sub-cycle that misses a goal is caught even when its SCC visits every
-goal somewhere)."""
+passing check means something), accepts the brute-force solver's strategies and the engine's
+counterstrategies, and its cycle test is the exact GR(1) one (a sub-cycle that misses a goal is
+caught even when its SCC visits every goal somewhere)."""
 
 import dataclasses
 import sys
@@ -25,6 +25,7 @@ from specc.ir import (  # noqa: E402
     Variable,
 )
 from specc.ir.types import BoolType, Owner  # noqa: E402
+from specc.synth import SynthOptions, solve  # noqa: E402
 
 E = Variable("e", BoolType(), Owner.ENV)
 S = Variable("s", BoolType(), Owner.SYS)
@@ -131,6 +132,34 @@ def test_two_successors_for_one_move_are_rejected():
     assert check(h, cs) == []
     cs2 = strat("counterstrategy", [(0, 0, [2, 3]), (0, 1, [2]), (0, 0, [2]), (0, 0, [2])], [0, 1])
     assert any("system answer (0,) has 2 successors, want 1" in p for p in check(h, cs2))
+
+
+def test_engine_counterstrategies_pass_and_mutants_fail():
+    """The brute force builds strategies only, so counterstrategies come from the engine on the
+    random games it cannot win: each passes, and fails with a second successor for one system
+    answer (a copy of a successor) or with a successor dropped."""
+    n_mutated = 0
+    for seed in range(60):
+        g = random_game(seed)
+        for mode in InitMode:
+            if BruteForce(g, mode).realizable():
+                continue
+            res = solve(g, SynthOptions(init=mode, strategy="explicit", progress=False))
+            cs = res.strategy
+            assert not res.realizable and cs.kind == "counterstrategy", (seed, mode)
+            assert check(g, cs, mode) == [], (seed, mode)
+            n = next((n for n in cs.nodes if n.successors), None)
+            if n is None:
+                continue  # the system is stuck at once: no answer to mutate
+            copy = dataclasses.replace(cs.nodes[n.successors[0]], id=len(cs.nodes))
+            twice = list(cs.nodes) + [copy]
+            twice[n.id] = dataclasses.replace(n, successors=n.successors + (copy.id,))
+            assert check(g, dataclasses.replace(cs, nodes=twice), mode) != [], (seed, mode)
+            dropped = list(cs.nodes)
+            dropped[n.id] = dataclasses.replace(n, successors=n.successors[1:])
+            assert check(g, dataclasses.replace(cs, nodes=dropped), mode) != [], (seed, mode)
+            n_mutated += 1
+    assert n_mutated >= 8, n_mutated  # 11 of the 64 counterstrategies have a successor
 
 
 def test_counterstrategy_checks():
