@@ -42,6 +42,7 @@ CODES: dict[str, str] = {
     "RT0303": "the obstacle script cannot be read",
     "RT0304": "the obstacle script breaks the spec's assumptions",
     "RT0305": "the world has no robot start",
+    "RT0306": "the physics backend is not available",
     "RT0901": "internal runtime error",
 }
 

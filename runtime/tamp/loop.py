@@ -118,6 +118,7 @@ class Episode:
         self.progress = 0.0
         self._succ_cache: dict = {}
         self.lookahead = True
+        self.setup_cpu = 0.0  # building the physics' scene and standing the robot up
 
     # ---- obstacles during a turn -----------------------------------------------------------
     def _begin_turn(self, robot: int, target: int, standing: bool):
@@ -276,7 +277,9 @@ class Episode:
         of = (apex.foot[0] + s * gap, apex.foot[1] - c * gap)
         feet = {STANCE[fs.st]: apex.foot, other: (of[0], of[1], w.terrain(*of))}
         obstacles = [(*w.centre(w.cells[c]), opt.obstacle_radius) for c in self.cells]
+        t0 = time.process_time()
         self.physics.start(w, feet, apex.heading, apex.com(w.robot["h_apex"]), obstacles)
+        self.setup_cpu = time.process_time() - t0
         for side, f in sorted(feet.items()):
             self.trace.footholds.append((side, *f))
         return fs, entry
@@ -515,17 +518,21 @@ class Episode:
                 "max_us": round(s[-1] * 1e6, 2),
             }
 
+        run = cpu - self.setup_cpu
         return {
             "backend": self.arts.backend,
             "physics": self.physics.name,
             "loop_cpu_s": round(cpu, 4),
+            "physics_setup_cpu_s": round(self.setup_cpu, 4),
             "sim_time_s": round(self.sim_t, 4),
-            "real_time_factor": round(self.sim_t / cpu, 2) if cpu > 0 else None,
+            "real_time_factor": round(self.sim_t / run, 2) if run > 0 else None,
             "keyframe_decision": stats(self.kf_cpu),
             "action_strategy_step": stats(self.strategy_cpu),
             "psp_step": stats(self.psp_cpu),
             "navigation_decision": stats(self.nav_cpu),
-            "note": "CPU time (process_time); a keyframe decision is the action strategy's step "
+            "note": "CPU time (process_time); the real-time factor is the simulated time over "
+            "the loop's CPU time without the physics' setup (scene compilation, standing "
+            "pose); a keyframe decision is the action strategy's step "
             "on the last realised state, the phase-space planner (Algorithm 1, the plan, "
             "Proposition V.1) and the tnd/lat choice, plus, on the first keyframe of a coarse "
             "move, the observation, the navigation step and the action game's start",

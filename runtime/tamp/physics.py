@@ -7,17 +7,13 @@ the obstacles and run its monitors. A stop of the navigation strategy is ``stand
 
 ``Physics`` is that contract; ``RomPhysics`` (``--physics rom``) replays the phase-space
 planner's own plan (the CoM of the PIPM in closed form, feet exactly on the planned footholds):
-the paper's Drake playback. A MuJoCo biped (``--physics mujoco``) implements the same four
-methods on the online walking API of ``runtime.biped``: footsteps appended while walking,
-touchdowns and CoM reported, world geometry (floor, static blocks, stairs, moving obstacle
-bodies) added to its scene, falls detected.
+the paper's Drake playback. ``runtime.tamp.mujoco_physics.MujocoPhysics`` (``--physics
+mujoco``) implements the same methods on the online walking API of ``runtime.biped``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-
-from runtime.errors import RuntimeFault
 
 
 @dataclass(frozen=True)
@@ -134,17 +130,3 @@ class RomPhysics(Physics):
             on_tick(Tick(t0 + u, self.com, dict(self.feet), "double"))
         self.t = t0 + duration
         return StepReport(self.t, self.com, (0.0, 0.0), dict(self.feet))
-
-
-def make_physics(name: str) -> Physics:
-    if name == "rom":
-        return RomPhysics()
-    if name == "mujoco":
-        raise RuntimeFault(
-            "RT0302",
-            "--physics mujoco is not available yet: the MuJoCo biped's online walking API "
-            "(runtime.biped) is still being built",
-            "run with --physics rom (the phase-space planner's plan, as the paper's Drake "
-            "playback)",
-        )
-    raise RuntimeFault("RT0302", f"unknown physics {name!r}", "use rom or mujoco")

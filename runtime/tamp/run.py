@@ -3,7 +3,20 @@
 
 from __future__ import annotations
 
+from runtime.errors import RuntimeFault
 from runtime.tamp.loop import Options, Result
+from runtime.tamp.physics import Physics, RomPhysics
+
+
+def make_physics(name: str, obstacle_radius: float = 0.3) -> Physics:
+    """``rom`` (the PSP's plan replayed) or ``mujoco`` (the biped, loaded only when asked)."""
+    if name == "rom":
+        return RomPhysics()
+    if name == "mujoco":
+        from runtime.tamp.mujoco_physics import MujocoPhysics
+
+        return MujocoPhysics(obstacle_radius=obstacle_radius)
+    raise RuntimeFault("RT0302", f"unknown physics {name!r}", "use rom or mujoco")
 
 
 def run_episode(
@@ -24,7 +37,6 @@ def run_episode(
     from runtime.tamp.artifacts import open_artifacts
     from runtime.tamp.loop import Episode
     from runtime.tamp.obstacles import load_script, make_policy
-    from runtime.tamp.physics import make_physics
 
     phys = make_physics(physics)
     arts = open_artifacts(artifacts, backend, build_dir=build_dir)

@@ -182,7 +182,6 @@ def test_bad_options(small_dir):
     _bad(tamp(small_dir, "--steps", 0), "RT0302")
     _bad(tamp(small_dir, "--obstacles", "chase"), "RT0302")
     _bad(tamp(small_dir, "--obstacles", "script"), "RT0302")
-    _bad(tamp(small_dir, "--physics", "mujoco"), "RT0302")
 
 
 def test_script_breaking_the_assumptions(small_dir, tmp_path):

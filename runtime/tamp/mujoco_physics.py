@@ -1,0 +1,135 @@
+"""``--physics mujoco``: the biped walks the planner's footholds and timings in MuJoCo.
+
+The robot is ``runtime.biped``'s online walker (ALIP foot placement and the whole-body QP) in a
+scene built from ``world.json`` (``runtime.tamp.scene``): floor, terrain boxes, static blocks,
+one mocap body per obstacle. Each ``walk`` appends the commanded footstep (swing side, foothold,
+heading, the ALIP step time) and ticks the walker until that foot touches down; the realised
+sole centre is the foothold the loop's next keyframe starts from. At every control tick the loop
+gets the CoM and the feet (``Tick``) and returns where the obstacle bodies are, which are then
+moved there (on the terrain). A ``stand`` ticks without footsteps: the walker stops between its
+feet.
+
+The loop decides a step at the apex before it, and the walker needs a footstep before its
+liftoff, so each step is walked from a stop: the walker shifts its weight onto the stance foot,
+swings, lands and (its queue empty) comes back between its feet. That costs time, not safety:
+the monitors and the fall check see every tick.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from runtime.errors import RuntimeFault
+from runtime.tamp.keyframes import StopRun
+from runtime.tamp.physics import Physics, StepReport, Tick
+from runtime.tamp.scene import Scene, obstacle_mocap_ids
+
+T_MIN, T_MAX = 0.3, 0.8  # single-support times (s) the walker is given (clipped to these)
+TOUCHDOWN_WAIT = 3.0  # s after the step's nominal end before a missing touchdown stops the run
+
+
+def _walker_api():
+    try:
+        from runtime.biped.walker import Footstep, Walker
+    except ImportError as e:  # MuJoCo or the biped package missing
+        raise RuntimeFault(
+            "RT0306",
+            f"--physics mujoco needs the MuJoCo biped (runtime.biped.walker): {e}",
+            "install the simulation extra (`pip install -e .[sim]`) or run with --physics rom",
+        ) from None
+    return Walker, Footstep
+
+
+class MujocoPhysics(Physics):
+    """The ``Physics`` contract on ``runtime.biped.walker.Walker`` (see the module)."""
+
+    name = "mujoco"
+
+    def __init__(self, model=None, joint_map=None, obstacle_radius: float = 0.3):
+        self.Walker, self.Footstep = _walker_api()
+        self.model_path, self.joint_map = model, joint_map
+        self.obstacle_radius = obstacle_radius
+        self.walker = None
+        self.n_steps = 0
+        self.clipped = 0
+
+    def start(self, world, feet, heading, com, obstacles) -> None:
+        self.world = world
+        mx = 0.5 * (feet["left"][0] + feet["right"][0])
+        my = 0.5 * (feet["left"][1] + feet["right"][1])
+        self.walker = w = self.Walker(
+            self.model_path,
+            self.joint_map,
+            start=(mx, my, heading),
+            ground=world.terrain,
+            scene=Scene(world, self.obstacle_radius),
+        )
+        self.mocap = obstacle_mocap_ids(w.model, world)
+        self._place([(x, y) for x, y, _r in obstacles])
+
+    def _place(self, xy) -> None:
+        pos = self.walker.data.mocap_pos
+        for i, (x, y) in zip(self.mocap, xy):
+            pos[i] = (x, y, self.world.terrain(x, y))
+
+    def _feet(self) -> dict:
+        r = self.walker.robot
+        return {s: tuple(float(v) for v in r.sole_point(s)) for s in ("left", "right")}
+
+    def _tick(self, on_tick):
+        w = self.walker
+        events = w.tick()
+        d = w.data
+        com = tuple(float(v) for v in d.subtree_com[w.robot.root])
+        support = w.gait.mode
+        self._place(on_tick(Tick(float(d.time), com, self._feet(), support)))
+        return events
+
+    def _report(self) -> StepReport:
+        st = self.walker.state
+        return StepReport(
+            st.t,
+            tuple(float(v) for v in st.com),
+            (float(st.com_vel[0]), float(st.com_vel[1])),
+            self._feet(),
+            st.fallen,
+        )
+
+    def walk(self, cmd, on_tick) -> StepReport:
+        w = self.walker
+        T = min(max(float(cmd.t_alip), T_MIN), T_MAX)
+        self.clipped += T != cmd.t_alip
+        w.append(self.Footstep(cmd.swing, np.asarray(cmd.foothold, float), cmd.heading, T))
+        index = self.n_steps
+        self.n_steps += 1
+        t_end = w.data.time + T + TOUCHDOWN_WAIT
+        landed = None
+        while landed is None and not w.fallen:
+            for td in self._tick(on_tick):
+                if td.index == index:
+                    landed = td
+            if w.data.time > t_end:
+                raise StopRun(
+                    f"the biped did not touch down with its {cmd.swing} foot within "
+                    f"{T + TOUCHDOWN_WAIT:.1f} s of step {cmd.index}",
+                    "physics",
+                )
+        rep = self._report()
+        if landed is not None:
+            feet = dict(rep.feet)
+            feet[cmd.swing] = tuple(float(v) for v in landed.pos)
+            miss = math.dist(landed.pos[:2], cmd.foothold[:2])
+            rep = StepReport(rep.t, rep.com, rep.com_vel, feet, rep.fallen, {"miss_m": miss})
+        return rep
+
+    def stand(self, duration: float, on_tick) -> StepReport:
+        w = self.walker
+        t_end = w.data.time + duration - 0.5 * w.ctrl_dt
+        while w.data.time < t_end and not w.fallen:
+            self._tick(on_tick)
+        return self._report()
+
+    def fallen(self) -> bool:
+        return bool(self.walker is not None and self.walker.fallen)
