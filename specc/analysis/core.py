@@ -1,0 +1,211 @@
+"""Minimal unrealizable cores: which guarantees conflict, and which assumptions the conflict needs.
+
+A *core* of an unrealizable game is a set C of its guarantees such that the game with all its
+assumptions and only the guarantees C is unrealizable, and dropping any one guarantee of C
+makes it realizable (minimal, not minimum). Guarantees whose origin is a *definition*
+(``specc.analysis.provenance``: belief update, goal memory, ...) stay in every sub-game and are
+reported as background; the core is chosen among the requirements.
+
+Algorithm. Realizability is monotone in the guarantees (more guarantees, fewer winning
+strategies), so a minimal unrealizable subset is found by QuickXplain (Junker, AAAI 2004), which
+needs O(k log(n/k)) realizability checks for a core of k out of n candidates, every check
+answered from a cache when monotonicity decides it (a subset of a realizable set is realizable,
+a superset of an unrealizable one is not). Before that, two reductions:
+
+1. Reachability. A safety guarantee that holds on every transition leaving a reachable state of
+   the game, whatever the system answers, never removes a move the system could make; the
+   game's reachable part, and so its winner, is the same without it. All such guarantees are
+   dropped at once (``robot == p -> ...`` for every cell p the robot never reaches).
+2. Groups. Candidates are first minimised as groups of one origin (all the robot's moves on the
+   map, the visits of one goal, each clause the user wrote), then clause by clause inside the
+   groups that remain.
+
+Each check lowers nothing: ``specc.analysis.subgame`` lowers every clause once and runs the
+engine's fixpoint, which stops as soon as an initial state is lost.
+
+*Assumptions the core needs*: a minimal set A' of the assumptions (by origin group) such that
+the core is still minimal with only A': every core minus one guarantee stays realizable. The
+assumptions outside A' play no part in this conflict (the core is unrealizable without any
+assumption; A' is what keeps each smaller set of guarantees realizable).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from specc.analysis.provenance import DEFINITION, origins
+from specc.analysis.subgame import ASSUMPTIONS, GUARANTEES, ClauseId, Subgames, clause_ids
+from specc.ir import Game
+from specc.synth import SynthOptions
+
+
+@dataclass
+class Core:
+    game: Game
+    clauses: list  # ClauseId of the core's guarantees, in the game's order
+    background: list  # definitions kept in every sub-game
+    assumptions: list | None  # ClauseId of the assumptions the core needs (None: not computed)
+    origins: dict  # ClauseId -> Origin
+    stats: dict = field(default_factory=dict)
+
+
+def quickxplain(test: Callable[[list], bool], items: Sequence) -> list:
+    """A minimal subset X of ``items`` with ``test(X)``, for a monotone ``test`` (true on X
+    stays true on every superset) that holds on ``items``. Junker's QuickXplain: items earlier
+    in the list are preferred (the result is the minimal set found by keeping as many of the
+    first items as possible)."""
+
+    def qx(base: list, added: bool, cand: list) -> list:
+        if added and test(base):
+            return []
+        if len(cand) == 1:
+            return list(cand)
+        k = len(cand) // 2
+        c1, c2 = cand[:k], cand[k:]
+        x2 = qx(base + c1, True, c2)
+        x1 = qx(base + x2, bool(x2), c1)
+        return x1 + x2
+
+    items = list(items)
+    if not items:
+        return []
+    return qx([], False, items)
+
+
+class _Oracle:
+    """Realizability of (fixed clauses + a selection), cached by monotonicity."""
+
+    def __init__(self, sub: Subgames, fixed: list):
+        self.sub = sub
+        self.fixed = fixed
+        self.real: list[frozenset] = []
+        self.unreal: list[frozenset] = []
+        self.hits = 0
+
+    def unrealizable(self, sel) -> bool:
+        s = frozenset(sel)
+        if any(s <= r for r in self.real) or any(u <= s for u in self.unreal):
+            self.hits += 1
+            return not any(s <= r for r in self.real)
+        ok = self.sub.realizable(self.fixed + sorted(s))
+        (self.real if ok else self.unreal).append(s)
+        return not ok
+
+
+def reachable(sub: Subgames, keep: list):
+    """The states reachable from the initial states by moves both sides' safety allows."""
+    rel = sub.assemble(keep)
+    mgr = rel.mgr
+    R = rel.env_init & rel.sys_init
+    T = rel.env_trans & rel.sys_trans
+    while True:
+        img = mgr.rename(mgr.and_exists(R, T, rel.XY), rel.unprime)
+        Rn = R | img
+        if Rn == R:
+            return R
+        R = Rn
+
+
+def vacuous_on(sub: Subgames, R, ids: list) -> list:
+    """The safety guarantees among ``ids`` that hold on every transition out of ``R``."""
+    rel = sub.rel
+    mgr = rel.mgr
+    base = R & rel.env_trans & sub._dom_yp
+    out = []
+    for cid in ids:
+        s, i = cid
+        if s != "sys_safety":
+            continue
+        if (base & ~sub.bdd[s][i]) == mgr.false:
+            out.append(cid)
+    return out
+
+
+def _group_key(o) -> tuple:
+    if o.block == "spec":
+        return ("spec", o.text)
+    return (o.block, o.item, o.name)
+
+
+def _rank(cid: ClauseId, o) -> tuple:
+    # prefer what the user wrote, then the task's goals, initial conditions, the rest
+    sec = {"sys_liveness": 0, "sys_init": 1, "sys_safety": 2}.get(cid[0], 3)
+    return (0 if o.block == "spec" else 1, sec, cid)
+
+
+def find_core(
+    game: Game, options: SynthOptions | None = None, assumptions: bool = True
+) -> Core | None:
+    """A minimal core of ``game``, or None if the game is realizable."""
+    c0 = time.process_time()
+    sub = Subgames(game, options)
+    orig = origins(game)
+    env = clause_ids(game, ASSUMPTIONS)
+    gs = clause_ids(game, GUARANTEES)
+    background = [c for c in gs if orig[c].role == DEFINITION]
+    cand = sorted((c for c in gs if orig[c].role != DEFINITION), key=lambda c: _rank(c, orig[c]))
+    oracle = _Oracle(sub, env + background)
+    if not oracle.unrealizable(cand):
+        return None
+    stats = {"candidates": len(cand), "background": len(background)}
+    if oracle.unrealizable([]):
+        # the definitions and assumptions alone lose: look for the core among the definitions
+        cand, background = sorted(background, key=lambda c: _rank(c, orig[c])), []
+        oracle = _Oracle(sub, env)
+    R = reachable(sub, env + background + cand)
+    drop = set(vacuous_on(sub, R, cand))
+    cand = [c for c in cand if c not in drop]
+    stats["unreachable"] = len(drop)
+    groups: dict = {}
+    for c in cand:
+        groups.setdefault(_group_key(orig[c]), []).append(c)
+    keys = list(groups)
+
+    def flat(ks):
+        return [c for k in ks for c in groups[k]]
+
+    core_keys = quickxplain(lambda ks: oracle.unrealizable(flat(ks)), keys)
+    core = quickxplain(oracle.unrealizable, flat(core_keys))
+    stats["core_checks"] = sub.solves
+    stats["core_seconds"] = round(time.process_time() - c0, 3)
+    need = None
+    if assumptions:
+        need = needed_assumptions(sub, game, orig, core, background)
+        stats["assumption_checks"] = sub.solves - stats["core_checks"]
+    stats["checks"] = sub.solves
+    stats["cache_hits"] = oracle.hits
+    stats["seconds"] = round(time.process_time() - c0, 3)
+    order = {c: k for k, c in enumerate(clause_ids(game))}
+    return Core(
+        game,
+        sorted(core, key=order.get),
+        background,
+        None if need is None else sorted(need, key=order.get),
+        orig,
+        stats,
+    )
+
+
+def needed_assumptions(sub: Subgames, game: Game, orig: dict, core: list, background: list):
+    """A minimal set of assumption groups that keeps ``core`` minimal (module docstring)."""
+    env = clause_ids(game, ASSUMPTIONS)
+    groups: dict = {}
+    for c in env:
+        groups.setdefault(_group_key(orig[c]), []).append(c)
+    keys = list(groups)
+    cache: dict = {}
+
+    def keeps_minimal(ks) -> bool:
+        key = frozenset(ks)
+        if key not in cache:
+            sel = [c for k in ks for c in groups[k]]
+            cache[key] = all(
+                sub.realizable(sel + background + [d for d in core if d != g]) for g in core
+            )
+        return cache[key]
+
+    if keeps_minimal([]):
+        return []
+    return [c for k in quickxplain(keeps_minimal, keys) for c in groups[k]]

@@ -1,0 +1,117 @@
+"""A core as diagnostics (``path:line:col``, source line, carets, label) and as JSON.
+
+One diagnostic per guarantee the user wrote, per generated item (a task goal, an obstacle's
+collision rule, the map's start), and per map row for the robot's moves from that row's cells
+(the carets under those cells). The JSON has a top-level ``core`` list with one item per core
+clause: its ``label``, 1-based ``line`` and ``column`` (null when the input has no source
+positions), ``section`` and ``origin``.
+"""
+
+from __future__ import annotations
+
+from specc.analysis.provenance import span as origin_span
+from specc.diagnostics import Diagnostic, Severity, Span
+
+
+def _items(core, ids, smap, domain):
+    out = []
+    for cid in ids:
+        c = getattr(core.game, cid[0])[cid[1]]
+        o = core.origins[cid]
+        out.append((cid, c, o, origin_span(o, c, smap, domain)))
+    return out
+
+
+def _what(o, c) -> str:
+    if o.block == "spec" or not o.text:
+        return c.label or f"{o.block} clause"
+    return o.text
+
+
+def _grouped(items):
+    """Map-cell items of one grid row and one kind become one entry."""
+    rows: dict = {}
+    out = []
+    for it in items:
+        cid, c, o, sp = it
+        if o.block == "map" and o.item == "cell" and o.cell and sp is not None:
+            kind = o.text.split(" from ")[0].split(" possible")[0]
+            key = (o.cell[0], kind)
+            if key not in rows:
+                rows[key] = [it]
+                out.append(rows[key])
+            else:
+                rows[key].append(it)
+        else:
+            out.append([it])
+    return out
+
+
+def _entry(group, code, severity, n, what_all):
+    cid, c, o, sp = group[0]
+    if len(group) == 1:
+        what = _what(o, c)
+    else:
+        cells = sorted(it[2].cell for it in group)
+        sps = [it[3] for it in group]
+        sp = Span(sp.path, sp.line, min(s.col for s in sps), sp.line, max(s.end_col for s in sps))
+        what = "the robot moves one cell from " + ", ".join(f"({r}, {cc})" for r, cc in cells)
+        if o.text.startswith("the robot commits"):
+            what = "the robot commits only to moves possible from " + ", ".join(
+                f"({r}, {cc})" for r, cc in cells
+            )
+    return Diagnostic(code, f"{what_all}: {what}", sp, help="", severity=severity)
+
+
+def core_diagnostics(core, smap=None, domain=None, explanation=()) -> list[Diagnostic]:
+    n = len(core.clauses)
+    items = _items(core, core.clauses, smap, domain)
+    groups = _grouped(items)
+    diags = [_entry(g, "E1610", Severity.ERROR, n, "in the unrealizable core") for g in groups]
+    helps = list(explanation) or [
+        f"dropping any one of the core's {n} guarantee{'s' if n != 1 else ''} makes the spec "
+        "realizable"
+    ]
+    if diags:
+        import dataclasses
+
+        diags[0] = dataclasses.replace(diags[0], help="; ".join(helps))
+    for g in _grouped(_items(core, core.assumptions or [], smap, domain)):
+        d = _entry(g, "W1611", Severity.WARNING, n, "an assumption the core needs")
+        diags.append(d)
+    return sorted(diags, key=_order)
+
+
+def _order(d: Diagnostic):
+    sp = d.span
+    return (d.code != "E1610", sp is None, sp or Span("", 0, 0, 0, 0), d.message)
+
+
+def core_json(core, smap=None, domain=None) -> dict:
+    def item(it):
+        cid, c, o, sp = it
+        return {
+            "label": c.label,
+            "text": _what(o, c),
+            "section": cid[0],
+            "index": cid[1],
+            "path": sp.path if sp else None,
+            "line": sp.line if sp else None,
+            "column": sp.col if sp else None,
+            "origin": {
+                "block": o.block,
+                "item": o.item,
+                "name": o.name,
+                "cell": list(o.cell) if o.cell else None,
+                "role": o.role,
+            },
+        }
+
+    return {
+        "core": [item(it) for it in _items(core, core.clauses, smap, domain)],
+        "assumptions": None
+        if core.assumptions is None
+        else [item(it) for it in _items(core, core.assumptions, smap, domain)],
+        "background": len(core.background),
+        "checks": core.stats.get("checks"),
+    }
