@@ -47,7 +47,7 @@ def _grouped(items):
     return out
 
 
-def _entry(group, code, severity, n, what_all):
+def _entry(group, code, severity, what_all):
     cid, c, o, sp = group[0]
     if len(group) == 1:
         what = _what(o, c)
@@ -63,23 +63,56 @@ def _entry(group, code, severity, n, what_all):
     return Diagnostic(code, f"{what_all}: {what}", sp, help="", severity=severity)
 
 
-def core_diagnostics(core, smap=None, domain=None, explanation=()) -> list[Diagnostic]:
+def core_diagnostics(core, smap=None, domain=None) -> list[Diagnostic]:
     n = len(core.clauses)
     items = _items(core, core.clauses, smap, domain)
     groups = _grouped(items)
-    diags = [_entry(g, "E1610", Severity.ERROR, n, "in the unrealizable core") for g in groups]
-    helps = list(explanation) or [
-        f"dropping any one of the core's {n} guarantee{'s' if n != 1 else ''} makes the spec "
-        "realizable"
-    ]
-    if diags:
+    diags = [_entry(g, "E1610", Severity.ERROR, "in the unrealizable core") for g in groups]
+    for what, sp, k in assumption_groups(core, smap, domain):
+        more = f" ({k} generated clauses)" if k > 1 else ""
+        diags.append(
+            Diagnostic(
+                "W1611",
+                f"an assumption the core needs: {what}{more}",
+                sp,
+                severity=Severity.WARNING,
+            )
+        )
+    diags.sort(key=_order)
+    if diags and diags[0].code == "E1610":
         import dataclasses
 
-        diags[0] = dataclasses.replace(diags[0], help="; ".join(helps))
-    for g in _grouped(_items(core, core.assumptions or [], smap, domain)):
-        d = _entry(g, "W1611", Severity.WARNING, n, "an assumption the core needs")
-        diags.append(d)
-    return sorted(diags, key=_order)
+        help_ = (
+            f"dropping any one of the core's {n} guarantee{'s' if n != 1 else ''} makes the "
+            "spec realizable; every other guarantee is innocent of this conflict"
+        )
+        diags[0] = dataclasses.replace(diags[0], help=help_)
+    return diags
+
+
+_ASSUMPTION_GROUPS = {
+    ("obstacle", "moves"): "how obstacle {name} moves (speed, neighbourhood, never onto the "
+    "standing robot)",
+    ("obstacle", "forbidden"): "the cells obstacle {name} may occupy",
+    ("obstacle", "start"): "where obstacle {name} starts",
+    ("obstacle", "fairness"): "the obstacles are out of the robot's way infinitely often",
+    ("sensor", "range"): "what the sensor reports of obstacle {name} (range, occlusion)",
+    ("regions", "belief"): "where a hidden obstacle {name} may reappear (its belief regions)",
+}
+
+
+def assumption_groups(core, smap, domain) -> list:
+    """[(what, span, number of clauses)] for the assumptions the core needs, one entry per
+    origin (an obstacle's moves, the sensor, ...) or per clause the user wrote."""
+    groups: dict = {}
+    for cid, c, o, sp in _items(core, core.assumptions or [], smap, domain):
+        key = (o.block, o.item, o.name) if o.block != "spec" else (cid,)
+        if key not in groups:
+            text = _ASSUMPTION_GROUPS.get((o.block, o.item))
+            what = text.format(name=o.name) if text else _what(o, c)
+            groups[key] = [what, sp, 0]
+        groups[key][2] += 1
+    return [tuple(v) for v in groups.values()]
 
 
 def _order(d: Diagnostic):
