@@ -55,42 +55,66 @@ def quickxplain(test: Callable[[list], bool], items: Sequence) -> list:
     """A minimal subset X of ``items`` with ``test(X)``, for a monotone ``test`` (true on X
     stays true on every superset) that holds on ``items``. Junker's QuickXplain: items earlier
     in the list are preferred (the result is the minimal set found by keeping as many of the
-    first items as possible)."""
-
-    def qx(base: list, added: bool, cand: list) -> list:
-        if added and test(base):
-            return []
-        if len(cand) == 1:
-            return list(cand)
-        k = len(cand) // 2
-        c1, c2 = cand[:k], cand[k:]
-        x2 = qx(base + c1, True, c2)
-        x1 = qx(base + x2, bool(x2), c1)
-        return x1 + x2
-
+    first items as possible). About 2k log(n/k) + 2k tests for k needed items of n."""
     items = list(items)
-    if not items:
+    return _qx(test, [], False, items) if items else []
+
+
+def _qx(test, base: list, added: bool, cand: list) -> list:
+    # module-level (not a closure): a recursive closure is a reference cycle that would keep
+    # the BDDs ``test`` reaches alive until the garbage collector runs
+    if added and test(base):
         return []
-    return qx([], False, items)
+    if len(cand) == 1:
+        return list(cand)
+    k = len(cand) // 2
+    c1, c2 = cand[:k], cand[k:]
+    x2 = _qx(test, base + c1, True, c2)
+    x1 = _qx(test, base + x2, bool(x2), c1)
+    return x1 + x2
+
+
+def deletion(test: Callable[[list], bool], items: Sequence) -> list:
+    """A minimal subset X of ``items`` with ``test(X)`` (monotone, true on ``items``) by
+    dropping one item at a time: ``len(items)`` tests, fewer than QuickXplain when most items
+    are needed (the robot's moves from the cells of a region usually are)."""
+    keep = list(items)
+    for x in list(keep):
+        rest = [y for y in keep if y is not x]
+        if test(rest):
+            keep = rest
+    return keep
 
 
 class _Oracle:
-    """Realizability of (fixed clauses + a selection), cached by monotonicity."""
+    """Realizability of (fixed clauses + a selection), cached by monotonicity.
+
+    The winning region of a realizable selection R over-approximates that of every superset
+    (more guarantees, fewer winning states), so a check starts the system's fixpoint inside the
+    intersection of the winning regions of the realizable subsets it knows (``Subgames``'
+    ``within``): the same verdict, reached in fewer steps."""
 
     def __init__(self, sub: Subgames, fixed: list):
         self.sub = sub
         self.fixed = fixed
-        self.real: list[frozenset] = []
+        self.real: list[tuple[frozenset, object]] = []  # (selection, winning region)
         self.unreal: list[frozenset] = []
         self.hits = 0
 
     def unrealizable(self, sel) -> bool:
         s = frozenset(sel)
-        if any(s <= r for r in self.real) or any(u <= s for u in self.unreal):
+        if any(s <= r for r, _ in self.real) or any(u <= s for u in self.unreal):
             self.hits += 1
-            return not any(s <= r for r in self.real)
-        ok = self.sub.realizable(self.fixed + sorted(s))
-        (self.real if ok else self.unreal).append(s)
+            return not any(s <= r for r, _ in self.real)
+        within = None
+        for r, W in self.real:
+            if r <= s:
+                within = W if within is None else within & W
+        ok = self.sub.realizable(self.fixed + sorted(s), within)
+        if ok:
+            self.real.append((s, self.sub.last_Z))
+        else:
+            self.unreal.append(s)
         return not ok
 
 
@@ -126,7 +150,7 @@ def vacuous_on(sub: Subgames, R, ids: list) -> list:
 def _group_key(o) -> tuple:
     if o.block == "spec":
         return ("spec", o.text)
-    return (o.block, o.item, o.name)
+    return (o.block, o.item, o.name, o.kind)
 
 
 def _rank(cid: ClauseId, o) -> tuple:
@@ -167,7 +191,7 @@ def find_core(
         return [c for k in ks for c in groups[k]]
 
     core_keys = quickxplain(lambda ks: oracle.unrealizable(flat(ks)), keys)
-    core = quickxplain(oracle.unrealizable, flat(core_keys))
+    core = deletion(oracle.unrealizable, flat(core_keys))
     stats["core_checks"] = sub.solves
     stats["core_seconds"] = round(time.process_time() - c0, 3)
     need = None

@@ -160,3 +160,25 @@ def counterplay(strat: ExplicitStrategy, game: Game, lay=None) -> Play:
     elif loop is None:
         play.notes[len(path) - 1] = f"(cut after {MAX_STEPS} steps)"
     return play
+
+
+def strategy_play(strat: ExplicitStrategy, game: Game) -> Play:
+    """A play of the strategy ``strat``: the environment takes, at each step, the first of its
+    moves (in the table's order) that leads to a node not visited yet, else the first move; the
+    play ends when it returns to a node (a lasso)."""
+    nodes = strat.nodes
+    seen: dict = {}
+    path: list = []
+    cur = nodes[strat.initial[0]]
+    loop = None
+    while len(path) < MAX_STEPS:
+        seen[cur.id] = len(path)
+        path.append(cur)
+        if not cur.successors:
+            break
+        nxt = next((nodes[i] for i in cur.successors if i not in seen), nodes[cur.successors[0]])
+        if nxt.id in seen:
+            loop = seen[nxt.id]
+            break
+        cur = nxt
+    return Play(game, "play", [_state(strat, n) for n in path], loop)

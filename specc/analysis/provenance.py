@@ -24,8 +24,6 @@ from specc.ir import Clause
 
 REQUIREMENT, DEFINITION = "requirement", "definition"
 
-_CELL = r"\((\d+), (\d+)\)"
-
 
 @dataclass(frozen=True)
 class Origin:
@@ -35,200 +33,178 @@ class Origin:
     cell: tuple | None = None  # (row, col) for per-cell items
     role: str = REQUIREMENT
     text: str = ""  # what the clause says, in words
+    kind: str = ""  # the rule of the lowering that made it ("robot_moves", "visit", ...)
 
 
-def _cell(m, k=1):
-    return (int(m.group(k)), int(m.group(k + 1)))
+# The navigation stage's clause labels (specc.domain.navigation.build_game): (kind, pattern,
+# origin). "{c}" is a cell "(r, c)" (group c1 for the first, c2 for a second); "{n}" a name.
+def _rx(p: str):
+    p = p.replace("(", r"\(").replace(")", r"\)")
+    p = p.replace("{c}", r"\((\d+), (\d+)\)").replace("{n}", r"(\w+)")
+    return re.compile("^" + p + "$")
 
 
-# The navigation stage's clause labels (specc.domain.navigation.build_game), most specific first.
-# name: the obstacle's name where the label starts with it.
+D = DEFINITION
 _RULES = [
+    ("robot_moves", "move from cell {c}", "map", "cell", "the robot moves one cell from {c}", 0),
     (
-        rf"^move from cell {_CELL}$",
-        lambda m: Origin(
-            "map", "cell", cell=_cell(m), text=f"the robot moves one cell from {_cs(m)}"
-        ),
+        "valid_actions",
+        "valid actions in {c}",
+        "map",
+        "cell",
+        "the robot commits only to moves possible from {c}",
+        0,
     ),
     (
-        rf"^valid actions in {_CELL}$",
-        lambda m: Origin(
-            "map",
-            "cell",
-            cell=_cell(m),
-            text=f"the robot commits only to moves possible from {_cs(m)}",
-        ),
+        "robot_cells",
+        "robot stays in allowed cells",
+        "map",
+        "grid",
+        "the robot stays on cells it may enter",
+        0,
+    ),
+    ("heading", "heading", "map", "grid", "the heading follows the moves", D),
+    ("robot_start", "robot start", "map", "start", "the robot starts on the start cell", 0),
+    (
+        "start_allowed",
+        "robot starts in an allowed cell",
+        "map",
+        "grid",
+        "the robot starts on a cell it may enter",
+        0,
+    ),
+    ("start_standing", "robot starts standing", "map", "start", "the robot starts standing", 0),
+    ("first_goal", "first goal first", "task", "visit", "the visits start with the first goal", D),
+    (
+        "goal_memory",
+        "goal memory {n}",
+        "task",
+        "visit",
+        "after goal {n} the next goal in the visiting order is due",
+        D,
+    ),
+    ("visit", "visit {n}", "task", "visit", "the robot visits goal {n} infinitely often", 0),
+    ("joint_belief", "joint initial belief at {c}", "regions", "belief", "the initial belief", D),
+    ("belief_update", "belief update ({c}, {n})", "regions", "belief", "the belief update", D),
+    (
+        "fairness",
+        "the obstacles eventually get out of the way",
+        "obstacle",
+        "fairness",
+        "the obstacles are out of the robot's way infinitely often",
+        0,
     ),
     (
-        r"^robot stays in allowed cells$",
-        lambda m: Origin("map", "grid", text="the robot stays on cells it may enter"),
+        "initial_observation",
+        "{n} initial observation at {c}",
+        "obstacle",
+        "start",
+        "the initial observation",
+        D,
     ),
     (
-        r"^heading$",
-        lambda m: Origin("map", "grid", role=DEFINITION, text="the heading follows the moves"),
-    ),
-    (r"^robot start$", lambda m: Origin("map", "start", text="the robot starts on the start cell")),
-    (
-        r"^robot starts in an allowed cell$",
-        lambda m: Origin("map", "grid", text="the robot starts on a cell it may enter"),
-    ),
-    (
-        r"^robot starts standing$",
-        lambda m: Origin("map", "start", text="the robot starts standing"),
+        "obstacle_cells",
+        "{n} stays in its allowed cells",
+        "obstacle",
+        "forbidden",
+        "{n} stays on its allowed cells",
+        0,
     ),
     (
-        r"^first goal first$",
-        lambda m: Origin(
-            "task", "visit", role=DEFINITION, text="the visits start with the first goal"
-        ),
+        "observation",
+        "{n} seen from {c}",
+        "sensor",
+        "range",
+        "{n} is reported only where the sensor sees from {c}",
+        0,
     ),
     (
-        r"^goal memory (\w+)$",
-        lambda m: Origin(
-            "task",
-            "visit",
-            m.group(1),
-            role=DEFINITION,
-            text=f"after goal {m.group(1)} the next goal in the visiting order is due",
-        ),
+        "no_run_in",
+        "{n} does not run into a standing robot",
+        "obstacle",
+        "moves",
+        "{n} never moves onto the standing robot",
+        0,
     ),
     (
-        r"^visit (\w+)$",
-        lambda m: Origin(
-            "task", "visit", m.group(1), text=f"the robot visits goal {m.group(1)} infinitely often"
-        ),
+        "obstacle_moves",
+        "{n} moves from {c}",
+        "obstacle",
+        "moves",
+        "{n} moves at most its speed from {c}",
+        0,
+    ),
+    ("can_hide", "{n} can hide from {c}", "sensor", "range", "{n} hides only where it can", 0),
+    (
+        "reappears_hidden",
+        "{n} reappears near a hidden cell of {c}",
+        "sensor",
+        "range",
+        "{n} reappears near where it hid",
+        0,
     ),
     (
-        r"^joint initial belief at " + _CELL + "$",
-        lambda m: Origin(
-            "regions", "belief", cell=_cell(m), role=DEFINITION, text="the initial belief"
-        ),
+        "cannot_stay_hidden",
+        "{n} cannot stay hidden ({c}, {n})",
+        "sensor",
+        "range",
+        "{n} cannot stay hidden",
+        0,
     ),
     (
-        r"^belief update \(" + _CELL + r", (\w+)\)$",
-        lambda m: Origin(
-            "regions", "belief", cell=_cell(m), role=DEFINITION, text="the belief update"
-        ),
+        "reappears_belief",
+        "{n} reappears from its belief near {c}",
+        "regions",
+        "belief",
+        "{n} reappears from its belief",
+        0,
     ),
     (
-        r"^the obstacles eventually get out of the way$",
-        lambda m: Origin(
-            "obstacle",
-            "fairness",
-            text="the obstacles are out of the robot's way infinitely often",
-        ),
-    ),
-    # obstacle clauses: "<name> ..."
-    (
-        r"^(\w+) initial observation at " + _CELL + "$",
-        lambda m: Origin(
-            "obstacle", "start", m.group(1), _cell(m, 2), DEFINITION, "the initial observation"
-        ),
+        "stays_hidden",
+        "{n} stays hidden only where it can ({c}, {n})",
+        "regions",
+        "belief",
+        "{n} stays hidden only where it can",
+        0,
     ),
     (
-        r"^(\w+) stays in its allowed cells$",
-        lambda m: Origin(
-            "obstacle", "forbidden", m.group(1), text=f"{m.group(1)} stays on its allowed cells"
-        ),
+        "no_collision",
+        "no collision with {n}",
+        "obstacle",
+        "collision",
+        "the robot never collides with {n}",
+        0,
     ),
     (
-        r"^(\w+) seen from " + _CELL + "$",
-        lambda m: Origin(
-            "sensor",
-            "range",
-            m.group(1),
-            _cell(m, 2),
-            text=f"{m.group(1)} is reported only where the sensor sees from {_cs(m, 2)}",
-        ),
+        "no_swap",
+        "no swap with {n}",
+        "obstacle",
+        "collision",
+        "the robot never swaps cells with {n}",
+        0,
     ),
-    (
-        r"^(\w+) does not run into a standing robot$",
-        lambda m: Origin(
-            "obstacle",
-            "moves",
-            m.group(1),
-            text=f"{m.group(1)} never moves onto the standing robot",
-        ),
-    ),
-    (
-        r"^(\w+) moves from " + _CELL + "$",
-        lambda m: Origin(
-            "obstacle",
-            "moves",
-            m.group(1),
-            _cell(m, 2),
-            text=f"{m.group(1)} moves at most its speed from {_cs(m, 2)}",
-        ),
-    ),
-    (
-        r"^(\w+) can hide from " + _CELL + "$",
-        lambda m: Origin(
-            "sensor", "range", m.group(1), _cell(m, 2), text=f"{m.group(1)} hides only where it can"
-        ),
-    ),
-    (
-        r"^(\w+) reappears near a hidden cell of " + _CELL + "$",
-        lambda m: Origin(
-            "sensor",
-            "range",
-            m.group(1),
-            _cell(m, 2),
-            text=f"{m.group(1)} reappears near where it hid",
-        ),
-    ),
-    (
-        r"^(\w+) cannot stay hidden \(" + _CELL + r", (\w+)\)$",
-        lambda m: Origin(
-            "sensor", "range", m.group(1), _cell(m, 2), text=f"{m.group(1)} cannot stay hidden"
-        ),
-    ),
-    (
-        r"^(\w+) reappears from its belief near " + _CELL + "$",
-        lambda m: Origin(
-            "regions",
-            "belief",
-            m.group(1),
-            _cell(m, 2),
-            text=f"{m.group(1)} reappears from its belief",
-        ),
-    ),
-    (
-        r"^(\w+) stays hidden only where it can \(" + _CELL + r", (\w+)\)$",
-        lambda m: Origin(
-            "regions",
-            "belief",
-            m.group(1),
-            _cell(m, 2),
-            text=f"{m.group(1)} stays hidden only where it can",
-        ),
-    ),
-    (
-        r"^no collision with (\w+)$",
-        lambda m: Origin(
-            "obstacle", "collision", m.group(1), text=f"the robot never collides with {m.group(1)}"
-        ),
-    ),
-    (
-        r"^no swap with (\w+)$",
-        lambda m: Origin(
-            "obstacle",
-            "collision",
-            m.group(1),
-            text=f"the robot never swaps cells with {m.group(1)}",
-        ),
-    ),
-    (
-        r"^(\w+) initially$",
-        lambda m: Origin(
-            "obstacle", "start", m.group(1), text=f"{m.group(1)} starts where its block says"
-        ),
-    ),
+    ("obstacle_start", "{n} initially", "obstacle", "start", "{n} starts where its block says", 0),
 ]
-_COMPILED = [(re.compile(p), f) for p, f in _RULES]
+_COMPILED = [
+    (kind, _rx(p), p, block, item, text, role) for kind, p, block, item, text, role in _RULES
+]
 
 
-def _cs(m, k=1) -> str:
-    return f"({m.group(k)}, {m.group(k + 1)})"
+def _make(kind, pattern, m, block, item, text, role) -> Origin:
+    """The origin of a label that ``pattern`` matched: the first name and cell it holds."""
+    slots = re.findall(r"\{[cn]\}", pattern)
+    name, cell, k = "", None, 1
+    for sl in slots:
+        if sl == "{c}":
+            cell = cell or (int(m.group(k)), int(m.group(k + 1)))
+            k += 2
+        else:
+            name = name or m.group(k)
+            k += 1
+    words = text.replace("{n}", name)
+    if cell is not None:
+        words = words.replace("{c}", f"({cell[0]}, {cell[1]})")
+    return Origin(block, item, name, cell, role or REQUIREMENT, words, kind)
 
 
 def origin(clause: Clause, generated: bool) -> Origin:
@@ -236,13 +212,13 @@ def origin(clause: Clause, generated: bool) -> Origin:
     game's meta says which clauses it added)."""
     label = clause.label
     if generated:
-        for rx, make in _COMPILED:
+        for kind, rx, pattern, block, item, text, role in _COMPILED:
             m = rx.match(label)
             if m:
-                return make(m)
-        return Origin("map", "grid", text=label)
+                return _make(kind, pattern, m, block, item, text, role)
+        return Origin("map", "grid", text=label, kind="other")
     name = label.split("'")[1] if label.count("'") >= 2 else ""
-    return Origin("spec", "clause", name, text=label)
+    return Origin("spec", "clause", name, text=label, kind="clause")
 
 
 def origins(game) -> dict:
