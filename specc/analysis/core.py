@@ -35,8 +35,9 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from specc.analysis.provenance import DEFINITION, origins
+from specc.analysis.provenance import DEFINITION, WORLD, origins
 from specc.analysis.subgame import ASSUMPTIONS, GUARANTEES, ClauseId, Subgames, clause_ids
+from specc.domain.navigation import ROBOT
 from specc.ir import Game
 from specc.synth import SynthOptions
 
@@ -49,6 +50,8 @@ class Core:
     assumptions: list | None  # ClauseId of the assumptions the core needs (None: not computed)
     origins: dict  # ClauseId -> Origin
     stats: dict = field(default_factory=dict)
+    # navigation: the robot's moves in the core's game (cell index -> next cell indices)
+    robot_moves: dict | None = None
 
 
 def quickxplain(test: Callable[[list], bool], items: Sequence) -> list:
@@ -160,24 +163,31 @@ def _rank(cid: ClauseId, o) -> tuple:
 
 
 def find_core(
-    game: Game, options: SynthOptions | None = None, assumptions: bool = True
+    game: Game, options: SynthOptions | None = None, assumptions: bool = True, cells: bool = False
 ) -> Core | None:
-    """A minimal core of ``game``, or None if the game is realizable."""
+    """A minimal core of ``game``, or None if the game is realizable. The world's clauses (the
+    robot's moves on the map) are background unless ``cells``: then they are minimised too,
+    cell by cell (one realizability check per cell of the region the robot is confined to)."""
     c0 = time.process_time()
     sub = Subgames(game, options)
     orig = origins(game)
     env = clause_ids(game, ASSUMPTIONS)
     gs = clause_ids(game, GUARANTEES)
-    background = [c for c in gs if orig[c].role == DEFINITION]
-    cand = sorted((c for c in gs if orig[c].role != DEFINITION), key=lambda c: _rank(c, orig[c]))
+    kept_roles = {DEFINITION} if cells else {DEFINITION, WORLD}
+    background = [c for c in gs if orig[c].role in kept_roles]
+    cand = sorted((c for c in gs if c not in set(background)), key=lambda c: _rank(c, orig[c]))
     oracle = _Oracle(sub, env + background)
     if not oracle.unrealizable(cand):
         return None
+    # the background alone may lose: then its world clauses, and last its definitions, become
+    # candidates too
+    for roles in ({DEFINITION}, set()):
+        if not oracle.unrealizable([]):
+            break
+        background = [c for c in gs if orig[c].role in roles]
+        cand = sorted((c for c in gs if c not in set(background)), key=lambda c: _rank(c, orig[c]))
+        oracle = _Oracle(sub, env + background)
     stats = {"candidates": len(cand), "background": len(background)}
-    if oracle.unrealizable([]):
-        # the definitions and assumptions alone lose: look for the core among the definitions
-        cand, background = sorted(background, key=lambda c: _rank(c, orig[c])), []
-        oracle = _Oracle(sub, env)
     R = reachable(sub, env + background + cand)
     drop = set(vacuous_on(sub, R, cand))
     cand = [c for c in cand if c not in drop]
@@ -202,7 +212,7 @@ def find_core(
     stats["cache_hits"] = oracle.hits
     stats["seconds"] = round(time.process_time() - c0, 3)
     order = {c: k for k, c in enumerate(clause_ids(game))}
-    return Core(
+    result = Core(
         game,
         sorted(core, key=order.get),
         background,
@@ -210,6 +220,27 @@ def find_core(
         orig,
         stats,
     )
+    if any(v.name == ROBOT for v in game.variables):
+        result.robot_moves = cell_moves(sub, env + background + core, ROBOT)
+    oracle.real.clear()
+    return result
+
+
+def cell_moves(sub: Subgames, keep: list, name: str) -> dict:
+    """``value -> frozenset of next values`` of variable ``name`` over the transitions out of
+    the reachable states of the selection ``keep`` (the robot's moves in a core's game)."""
+    R = reachable(sub, keep)
+    rel = sub.rel
+    mgr, bb = rel.mgr, rel.bb
+    v = sub.game.variable(name)
+    bits, pbits = set(bb.bits[name]), set(bb.pbits[name])
+    others = [b for b in rel.XY + rel.Xp + rel.Yp if b not in bits | pbits]
+    pairs = mgr.exist(others, R & rel.env_trans & rel.sys_trans)
+    out = {}
+    for (x,) in bb.smallest(mgr.exist(list(pbits), pairs), [v], len(v.domain)):
+        nxt = mgr.rename(mgr.let(bb.assignment({name: x}), pairs), rel.unprime)
+        out[x] = frozenset(y for (y,) in bb.smallest(nxt, [v], len(v.domain)))
+    return out
 
 
 def needed_assumptions(sub: Subgames, game: Game, orig: dict, core: list, background: list):

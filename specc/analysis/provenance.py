@@ -6,12 +6,18 @@ map cell, the map's start symbol, an obstacle's ``moves`` or ``forbidden`` setti
 a task goal) and what it means in words, and ``span(origin, smap)`` finds that item in the
 source (``specc.analysis.sourcemap``).
 
-Each origin also has a *role*. Requirements are what a spec asks for or what the world is like
-(the map's moves, the task's goals, no collision). Definitions are bookkeeping that the system
-has no freedom in: the belief update, the initial observation, the goal memory of the visiting
-order, the heading. Cores leave definitions in place (dropping one would let the system write
-its belief freely, and the environment's assumptions read that belief: "realizable" would then
-mean "the system deadlocks the environment", not a repair); reports name them as background.
+Each origin also has a *role*:
+
+- requirements: what the spec asks of the robot (the task's goals, no collision, the start
+  cell the map marks, every clause the user wrote);
+- the world: how the robot moves on the map (one cell along its committed move, only onto cells
+  it may enter, stairs along their axis, standing at the start). Dropping one of these is no
+  repair (the robot would jump across walls), so cores keep them in place and the explanation
+  says what they do (``specc.analysis.explain``); ``find_core(cells=True)`` minimises them too;
+- definitions: bookkeeping the system has no freedom in (the belief update, the initial
+  observation, the goal memory of the visiting order, the heading). Always kept: dropping one
+  would let the system write its belief freely, and the environment's assumptions read that
+  belief, so "realizable" would mean "the system deadlocks the environment", not a repair.
 """
 
 from __future__ import annotations
@@ -22,7 +28,7 @@ from dataclasses import dataclass
 from specc.diagnostics import Span
 from specc.ir import Clause
 
-REQUIREMENT, DEFINITION = "requirement", "definition"
+REQUIREMENT, DEFINITION, WORLD = "requirement", "definition", "world"
 
 
 @dataclass(frozen=True)
@@ -44,16 +50,16 @@ def _rx(p: str):
     return re.compile("^" + p + "$")
 
 
-D = DEFINITION
+D, M = DEFINITION, WORLD
 _RULES = [
-    ("robot_moves", "move from cell {c}", "map", "cell", "the robot moves one cell from {c}", 0),
+    ("robot_moves", "move from cell {c}", "map", "cell", "the robot moves one cell from {c}", M),
     (
         "valid_actions",
         "valid actions in {c}",
         "map",
         "cell",
         "the robot commits only to moves possible from {c}",
-        0,
+        M,
     ),
     (
         "robot_cells",
@@ -61,7 +67,7 @@ _RULES = [
         "map",
         "grid",
         "the robot stays on cells it may enter",
-        0,
+        M,
     ),
     ("heading", "heading", "map", "grid", "the heading follows the moves", D),
     ("robot_start", "robot start", "map", "start", "the robot starts on the start cell", 0),
@@ -71,9 +77,9 @@ _RULES = [
         "map",
         "grid",
         "the robot starts on a cell it may enter",
-        0,
+        M,
     ),
-    ("start_standing", "robot starts standing", "map", "start", "the robot starts standing", 0),
+    ("start_standing", "robot starts standing", "map", "start", "the robot starts standing", M),
     ("first_goal", "first goal first", "task", "visit", "the visits start with the first goal", D),
     (
         "goal_memory",

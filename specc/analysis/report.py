@@ -63,11 +63,13 @@ def _entry(group, code, severity, what_all):
     return Diagnostic(code, f"{what_all}: {what}", sp, help="", severity=severity)
 
 
-def core_diagnostics(core, smap=None, domain=None) -> list[Diagnostic]:
+def core_diagnostics(core, smap=None, domain=None, explanation=None) -> list[Diagnostic]:
     n = len(core.clauses)
     items = _items(core, core.clauses, smap, domain)
     groups = _grouped(items)
     diags = [_entry(g, "E1610", Severity.ERROR, "in the unrealizable core") for g in groups]
+    if explanation is not None and smap is not None and smap.map is not None:
+        diags += obstruction_diagnostics(explanation, smap)
     for what, sp, k in assumption_groups(core, smap, domain):
         more = f" ({k} generated clauses)" if k > 1 else ""
         diags.append(
@@ -148,3 +150,37 @@ def core_json(core, smap=None, domain=None) -> dict:
         "background": len(core.background),
         "checks": core.stats.get("checks"),
     }
+
+
+def obstruction_diagnostics(ex, smap) -> list[Diagnostic]:
+    """W1612 per grid row: the walls, forbidden cells and stair cells that close the region the
+    robot is confined to in the core's game (carets under those cells)."""
+    kinds = [
+        (ex.walls, "walls"),
+        (ex.forbidden, "cells it may not enter"),
+        (ex.stairs, "stairs it cannot pass sideways"),
+    ]
+    rows: dict = {}
+    for cells, what in kinds:
+        for r, c in cells:
+            rows.setdefault(r, []).append((c, what))
+    out = []
+    for r in sorted(rows):
+        cols = sorted(c for c, _ in rows[r])
+        sp = smap.map.cells(r, cols[0], cols[-1])
+        if sp is None:
+            continue
+        whats = []
+        for _, what in sorted(rows[r]):
+            if what not in whats:
+                whats.append(what)
+        cells = ", ".join(f"({r}, {c})" for c in cols)
+        out.append(
+            Diagnostic(
+                "W1612",
+                f"the robot cannot get past these cells of map row {r} ({' and '.join(whats)}): {cells}",
+                sp,
+                severity=Severity.WARNING,
+            )
+        )
+    return out

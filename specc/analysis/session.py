@@ -43,7 +43,7 @@ class Analysis:
     result: object  # SynthResult
     ctx: MapContext | None
     core: object = None
-    explanation: list = field(default_factory=list)
+    explanation: object = None  # specc.analysis.explain.Explanation of a map's core
     counterplay: object = None
     separation: object = None
     vacuity: list = field(default_factory=list)
@@ -65,7 +65,7 @@ class Analysis:
         smap = self.ctx.smap if self.ctx else None
         domain = self.ctx.domain if self.ctx else None
         if self.core is not None:
-            out += core_diagnostics(self.core, smap, domain)
+            out += core_diagnostics(self.core, smap, domain, self.explanation)
         if self.separation is not None and not self.separation.separated:
             out.append(self._separation_diagnostic())
         out += vacuity.diagnostics(self.game, self.vacuity, self.file_span())
@@ -100,6 +100,15 @@ class Analysis:
             severity=Severity.WARNING,
         )
 
+    def sentences(self) -> list[str]:
+        if self.explanation is not None:
+            return list(self.explanation.sentences)
+        if self.core is not None and self.core.assumptions == []:
+            return [
+                "no assumption takes part: these guarantees conflict whatever the environment does"
+            ]
+        return []
+
     def to_json(self) -> dict:
         from specc.analysis.report import core_json
 
@@ -108,7 +117,7 @@ class Analysis:
         domain = self.ctx.domain if self.ctx else None
         if self.core is not None:
             d.update(core_json(self.core, smap, domain))
-            d["explanation"] = list(self.explanation)
+            d["explanation"] = self.sentences()
         else:
             d.update(core=[], assumptions=None)
         if self.counterplay is not None:
@@ -147,10 +156,7 @@ def analyse(game, path=None, options=None, assumptions=True, measure=False) -> A
             from specc.analysis.explain import explain
 
             a.explanation = explain(a.core, ctx.lay, ctx.domain)
-        elif a.core.assumptions == []:
-            a.explanation = [
-                "no assumption takes part: these guarantees conflict whatever the environment does"
-            ]
+
         if res.strategy is not None:
             a.counterplay = counterplay(res.strategy, game, ctx.lay if ctx else None)
     else:

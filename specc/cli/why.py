@@ -143,16 +143,17 @@ def _summary(a) -> str:
     return (
         f"game {a.game.name}: UNREALIZABLE; a minimal core of {len(c.clauses)} guarantee"
         f"{'s' if len(c.clauses) != 1 else ''} (of {s['candidates']}"
-        + (f"; {s['background']} definitions kept" if s["background"] else "")
+        + (f"; {s['background']} clauses of the map's rules and bookkeeping kept" if s["background"] else "")
         + f"), found in {s['core_checks']} realizability checks"
     )
 
 
 def _details(a, measure: bool) -> str:
     lines = []
-    if a.explanation:
-        lines.append(f"why, on the map of {a.game.name}:")
-        lines += [f"  - {s}" for s in a.explanation]
+    sentences = a.sentences()
+    if sentences:
+        lines.append(f"why, {'on the map of ' if a.ctx else 'in '}{a.game.name}:")
+        lines += [f"  - {s}" for s in sentences]
     if a.counterplay is not None:
         lines.append(
             f"counterplay of {a.game.name}: the environment wins like this (step, then the "

@@ -37,8 +37,13 @@ MAPS = [
     "nav_two_rooms_stairs_north.spec",
     "nav_occlusion_keep_west.spec",
     "nav_pick_place_upstairs_forbidden.spec",
+    "nav_hardware_b_walled.spec",
 ]
-SLOW_MAPS = {"nav_occlusion_keep_west.spec", "nav_pick_place_upstairs_forbidden.spec"}
+SLOW_MAPS = {
+    "nav_occlusion_keep_west.spec",
+    "nav_pick_place_upstairs_forbidden.spec",
+    "nav_hardware_b_walled.spec",
+}
 GUARANTEES = ("sys_init", "sys_safety", "sys_liveness")
 
 
@@ -56,10 +61,10 @@ def realizable(game, brute: bool) -> bool:
     return solve(game, SynthOptions(strategy="none", progress=False)).realizable
 
 
-def check_core(path: Path, brute: bool):
+def check_core(path: Path, brute: bool, cells: bool = False):
     game = load_games(str(path))[0]
     assert not realizable(game, brute), "the variant must be unrealizable"
-    core = find_core(game, assumptions=False)
+    core = find_core(game, assumptions=False, cells=cells)
     assert core is not None and core.clauses
     kept = set(core.background)
     assert not kept & set(core.clauses)
@@ -85,8 +90,33 @@ def test_plain_variant_cores_by_brute_force(name):
 def test_map_variant_cores_by_separate_solves(name):
     game, core = check_core(VARIANTS / name, brute=False)
     kinds = {core.origins[c].kind for c in core.clauses}
-    assert "robot_moves" in kinds  # every map variant walls the robot in
-    assert not {core.origins[c].role for c in core.clauses} - {"requirement"}
+    assert "visit" in kinds  # a goal of the task is always part of the conflict
+    assert {core.origins[c].role for c in core.clauses} == {"requirement"}
+    roles = {core.origins[c].role for c in core.background}
+    assert roles == {"world", "definition"}
+
+
+@pytest.mark.slow
+def test_cell_level_core_of_a_walled_map():
+    """With the world's clauses minimised too, the core names the robot's moves from exactly the
+    cells of the room it cannot leave (a breadth-first search on the map's moves), and is again
+    minimal by separate solves."""
+    from specc.domain.navigation import layout
+    from specc.lang import parse_domain
+
+    path = VARIANTS / "two_rooms_walled.spec"
+    game, core = check_core(path, brute=False, cells=True)
+    lay = layout(parse_domain(str(path)))
+    cells = {core.origins[c].cell for c in core.clauses if core.origins[c].kind == "robot_moves"}
+    todo = [lay.index[(0, 0)]]
+    seen = set(todo)
+    while todo:
+        for q in lay.moves[todo.pop()].values():
+            if q not in seen:
+                seen.add(q)
+                todo.append(q)
+    room = {lay.cells[i] for i in seen}
+    assert cells == room
 
 
 def test_assumptions_the_core_needs_keep_it_minimal():
@@ -112,5 +142,5 @@ def test_assumptions_the_core_needs_keep_it_minimal():
 
 
 def test_no_core_for_a_realizable_spec():
-    game = load_games("specs/corridor.spec")[0]
+    game = load_games(str(Path(__file__).resolve().parents[3] / "specs" / "corridor.spec"))[0]
     assert find_core(game) is None

@@ -136,9 +136,14 @@ def test_closet_doorway_map_is_not_well_separated():
     k = min(sep.example.notes)
     state = sep.example.states[k]
     assert blocking_from(game, state)
-    # the robot blocks in the doorway or in the closet behind it
-    cell = tuple(game.meta["cells"][state["robot"]])
-    assert cell in {(2, 3), (3, 3)}
+    # on the loop the robot stands in the doorway and the mop is shut in the closet
+    cells = game.meta["cells"]
+    mop = game.meta["obstacles"][0]
+    loop = sep.example.states[sep.example.loop :]
+    assert {tuple(cells[s["robot"]]) for s in loop} == {(2, 3)}
+    for s in loop:
+        seen = s["obs_mop"] != mop["not_visible"]
+        assert not seen or tuple(mop["cells"][s["obs_mop"]]) in {(3, 3), (4, 3)}
 
 
 @pytest.mark.parametrize(
