@@ -40,6 +40,7 @@ MAPS = [
     "nav_hardware_b_walled.spec",
 ]
 SLOW_MAPS = {
+    "nav_two_rooms_stairs_north.spec",
     "nav_occlusion_keep_west.spec",
     "nav_pick_place_upstairs_forbidden.spec",
     "nav_hardware_b_walled.spec",
@@ -78,7 +79,12 @@ def check_core(path: Path, brute: bool, cells: bool = False):
     return game, core
 
 
-@pytest.mark.parametrize("name", PLAIN)
+SLOW_PLAIN = {"patrol_no_home.spec", "warehouse_stay_left.spec"}  # 600-700 states to enumerate
+
+
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=[pytest.mark.slow] if n in SLOW_PLAIN else []) for n in PLAIN]
+)
 def test_plain_variant_cores_by_brute_force(name):
     game, core = check_core(VARIANTS / name, brute=True)
     assert core.background == []  # a plain spec has no definitions the domain added
@@ -119,6 +125,7 @@ def test_cell_level_core_of_a_walled_map():
     assert cells == room
 
 
+@pytest.mark.slow
 def test_assumptions_the_core_needs_keep_it_minimal():
     """The assumptions reported keep every smaller set of the core's guarantees realizable
     (brute force), and with no assumption at all some smaller set is unrealizable (else the

@@ -23,6 +23,9 @@ from specc.frontend import load_games  # noqa: E402
 VARIANTS = Path(__file__).parent / "variants"
 ALL = sorted(p.name for p in VARIANTS.glob("*.spec"))
 SLOW = {
+    "patrol_no_home.spec",
+    "warehouse_stay_left.spec",
+    "nav_two_rooms_stairs_north.spec",
     "nav_occlusion_keep_west.spec",
     "nav_pick_place_upstairs_forbidden.spec",
     "nav_hardware_b_walled.spec",

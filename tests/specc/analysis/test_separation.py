@@ -123,10 +123,22 @@ def test_gridgame_8_is_not_well_separated(tmp_path):
     game = load_games(str(gridgame(tmp_path)))[0]
     sep = check(game)
     assert not sep.separated
-    assert sep.blocking_states == explicit_blocking(game) > 0
     assert sep.example is not None and sep.example.loop is not None
     k = min(sep.example.notes)  # the step from which the system blocks
     assert blocking_from(game, sep.example.states[k])
+    # on the loop the robot keeps the obstacle from its home (0, N - 1)
+    assert all((s["ox"], s["oy"]) != (0, 7) for s in sep.example.states[sep.example.loop :])
+
+
+@pytest.mark.parametrize(
+    "n",
+    [pytest.param(5), pytest.param(8, marks=pytest.mark.slow)],  # 625 / 4,096 states
+)
+def test_gridgame_blocking_states_agree_with_explicit_oracle(tmp_path, n):
+    game = load_games(str(gridgame(tmp_path, n)))[0]
+    sep = check(game)
+    assert sep.blocking_states == explicit_blocking(game)
+    assert sep.separated == (sep.blocking_states == 0)
 
 
 def test_closet_doorway_map_is_not_well_separated():
@@ -159,7 +171,7 @@ def test_plain_specs_agree_with_explicit_oracle(spec):
 
 def test_corridor_and_two_rooms_are_well_separated():
     assert check(load_games(str(ROOT / "specs" / "corridor.spec"))[0]).separated
-    game = load_games(str(ROOT / "specs" / "nav_two_rooms.spec"))[0]
+    game = load_games(str(ROOT / "examples" / "04_two_rooms.spec"))[0]
     sep = check(game)
     assert sep.separated and sep.example is None
     # cross-check one state with the engine: from the start the system cannot block

@@ -21,7 +21,7 @@ SPEC = ROOT / "specs" / "nav_two_rooms.spec"
 
 
 def test_overview_is_deterministic_png_and_svg(tmp_path):
-    domain = parse_domain(str(SPEC))
+    domain = parse_domain(str(ROOT / "examples" / "04_two_rooms.spec"))
     a = save(overview(domain), tmp_path / "a")
     b = save(overview(domain), tmp_path / "b")
     assert [p.suffix for p in a] == [".png", ".svg"]
