@@ -97,6 +97,17 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
         warnings.extend(d for d in diags if d.severity is not Severity.ERROR)
     if errors or game is None:
         raise SpeccError(errors or diags, exit_code=1)
+    if not game.variables and not any(getattr(game, s) for s in SECTIONS):
+        # definitions only (a library): there is nothing to synthesize
+        raise SpeccError(
+            Diagnostic(
+                "E1601",
+                "the spec declares nothing to synthesize: no variables and no clauses",
+                Span(str(path), 1, 1, 1, 2),
+                help="synthesize a spec that imports this one, or add variables and clauses",
+            ),
+            exit_code=1,
+        )
     games = [game]
     if unit.domain is not None and unit.domain.locomotion is not None:
         from specc.locomotion import action_games

@@ -49,6 +49,18 @@ Shown with an unrealizable core (E1610): the core stays minimal with only these 
 the conflict. Strengthening one of these assumptions is one way to repair the spec; weakening
 one cannot help.""",
     ),
+    "W1612": (
+        "map cells that confine the robot in an unrealizable core",
+        """\
+Shown with an unrealizable core (E1610) of a map spec: in the core's game the robot can move
+back and forth only among some cells, and these cells of the grid (walls, cells the robot may not
+enter, stair cells it cannot pass sideways) close that region. The goal the core names lies
+outside it, or the next goal of the visiting order does. `specc why` prints the region and the
+goal after the diagnostics; `specc show FILE -o DIR` draws the map.
+
+To repair: open a way (a free cell instead of a wall, stairs along the way the robot must go),
+allow the robot onto the cells, or move the goal.""",
+    ),
     "W1620": (
         "not well-separated: the system can force the environment to break its assumptions",
         """\

@@ -35,10 +35,10 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from specc.analysis.provenance import DEFINITION, WORLD, origins
+from specc.analysis.provenance import origins
 from specc.analysis.subgame import ASSUMPTIONS, GUARANTEES, ClauseId, Subgames, clause_ids
 from specc.domain.navigation import ROBOT
-from specc.ir import Game
+from specc.ir import DEFINITION, WORLD, Game
 from specc.synth import SynthOptions
 
 
@@ -139,7 +139,7 @@ def vacuous_on(sub: Subgames, R, ids: list) -> list:
     """The safety guarantees among ``ids`` that hold on every transition out of ``R``."""
     rel = sub.rel
     mgr = rel.mgr
-    base = R & rel.env_trans & sub._dom_yp
+    base = R & rel.env_trans & sub.rel.dom_yp
     out = []
     for cid in ids:
         s, i = cid

@@ -85,9 +85,10 @@ def core_diagnostics(core, smap=None, domain=None, explanation=None) -> list[Dia
         import dataclasses
 
         help_ = (
-            f"dropping any one of the core's {n} guarantee{'s' if n != 1 else ''} makes the "
-            "spec realizable; every other guarantee is innocent of this conflict"
-        )
+            "without this guarantee the spec is realizable"
+            if n == 1
+            else f"dropping any one of the core's {n} guarantees makes the spec realizable"
+        ) + "; every other guarantee is innocent of this conflict"
         diags[0] = dataclasses.replace(diags[0], help=help_)
     return diags
 

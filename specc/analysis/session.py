@@ -30,7 +30,7 @@ class MapContext:
         if path is None or game.meta.get("generator") != "specc.domain.navigation":
             return None
         from specc.domain.navigation import layout
-        from specc.lang import parse_domain
+        from specc.pipeline import parse_domain
 
         domain = parse_domain(path)
         return cls(domain, layout(domain), SourceMap.load(path))

@@ -111,7 +111,7 @@ def _unsat_at(sub, game, state) -> list:
     parts = {("env_safety", i): mgr.let(at, u) for i, u in enumerate(sub.bdd["env_safety"])}
 
     def dead(ids):
-        u = mgr.conj([parts[k] for k in ids] + [sub._dom_xp])
+        u = mgr.conj([parts[k] for k in ids] + [sub.rel.dom_xp])
         return mgr.exist(rel.Xp, u) == mgr.false
 
     keep = list(parts)
@@ -131,7 +131,7 @@ def _guarantees(sub, game) -> list[Finding]:
     rel, mgr = sub.rel, sub.mgr
     out = []
     dom = rel.dom_x & rel.dom_y
-    trans_ctx = rel.env_trans & dom & sub._dom_yp
+    trans_ctx = rel.env_trans & dom & sub.rel.dom_yp
     user = {
         s: [i for i in range(len(getattr(game, s))) if _user(game, (s, i))]
         for s in ("sys_init", "sys_safety", "sys_liveness")

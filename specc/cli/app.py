@@ -14,7 +14,9 @@ import sys
 
 from specc import __version__
 
-VERBS = ("check", "compile", "synth", "export", "explain", "diff", "ls", "rom", "bench")
+VERBS = (
+    "check", "compile", "synth", "why", "show", "export", "explain", "diff", "ls", "rom", "bench",
+)
 
 
 def _load(verb: str):
@@ -26,6 +28,10 @@ def _load(verb: str):
         from specc.cli import compile as mod
     elif verb == "synth":
         from specc.cli import synth as mod
+    elif verb == "why":
+        from specc.cli import why as mod
+    elif verb == "show":
+        from specc.cli import show as mod
     elif verb == "export":
         from specc.cli import export as mod
     elif verb == "explain":

@@ -39,6 +39,7 @@ import time
 from pathlib import Path
 
 from specc.cli import flags
+from specc.cli.engine import add_non_blocking
 
 HELP = "synthesize and write strategy artifacts (tables, C code, report), or check them"
 
@@ -62,6 +63,7 @@ def add_arguments(parser) -> None:
     flags.add_init(parser)
     flags.add_backend(parser)
     flags.add_limits(parser)
+    add_non_blocking(parser)
     flags.add_jobs(parser)
     flags.add_skip_foreign(parser)
     parser.add_argument(
@@ -94,6 +96,7 @@ def _solve(game, args):
             init=InitMode(args.init),
             strategy=strategy,
             backend=args.backend,
+            non_blocking=args.non_blocking,
             timeout=args.timeout,
             node_limit=args.node_limit,
             max_explicit_nodes=MAX_EXPLICIT_NODES,

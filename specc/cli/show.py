@@ -71,7 +71,7 @@ def run(args) -> int:
         raise _bad(f"unknown format in {args.format!r}", "use png, svg or png,svg")
     if not args.file.endswith(".spec"):
         raise _bad(f"{args.file}: specc show draws .spec files", "give a .spec file with a map")
-    from specc.lang import parse_domain
+    from specc.pipeline import parse_domain
 
     try:
         domain = parse_domain(args.file)
@@ -89,7 +89,7 @@ def run(args) -> int:
     if args.play:
         from specc.analysis.plays import strategy_play
         from specc.analysis.session import MapContext
-        from specc.frontend import load_games
+        from specc.pipeline import load_games
         from specc.show.playfig import frames
         from specc.synth import SynthOptions, solve
 

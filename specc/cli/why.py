@@ -63,7 +63,7 @@ def add_arguments(parser) -> None:
 
 def _games(args):
     from specc.diagnostics import Diagnostic, SpeccError
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
 
     warnings: list = []
     try:
@@ -143,7 +143,11 @@ def _summary(a) -> str:
     return (
         f"game {a.game.name}: UNREALIZABLE; a minimal core of {len(c.clauses)} guarantee"
         f"{'s' if len(c.clauses) != 1 else ''} (of {s['candidates']}"
-        + (f"; {s['background']} clauses of the map's rules and bookkeeping kept" if s["background"] else "")
+        + (
+            f"; {s['background']} clauses of the map's rules and bookkeeping kept"
+            if s["background"]
+            else ""
+        )
         + f"), found in {s['core_checks']} realizability checks"
     )
 

@@ -96,8 +96,11 @@ from specc.diagnostics import Diagnostic, SpeccError
 from specc.domain.model import DELTAS, DIRECTIONS, DomainSpec
 from specc.domain.visibility import visibility_table
 from specc.ir import (
+    DEFINITION,
     FALSE,
+    REQUIREMENT,
     TRUE,
+    WORLD,
     And,
     BoolType,
     Clause,
@@ -109,6 +112,7 @@ from specc.ir import (
     Implies,
     IntType,
     Not,
+    Origin,
     Owner,
     Var,
     Variable,
@@ -469,6 +473,56 @@ def obstacle_codes(lay: Layout, ob_index: int) -> dict:
     return code
 
 
+# What each kind of generated clause is, in the spec's terms (specc.ir.origin): the block and
+# the item that make it, its role, and what it says ({name}: the obstacle or goal, {cell}: the
+# cell it is about). Cores and reports read these (specc.analysis).
+_R, _W, _D = REQUIREMENT, WORLD, DEFINITION
+ORIGINS = {
+    "robot_moves": ("map", "cell", _W, "the robot moves one cell from {cell}"),
+    "valid_actions": ("map", "cell", _W, "the robot commits only to moves possible from {cell}"),
+    "robot_cells": ("map", "grid", _W, "the robot stays on cells it may enter"),
+    "heading": ("map", "grid", _D, "the heading follows the moves"),
+    "robot_start": ("map", "start", _R, "the robot starts on the start cell"),
+    "start_allowed": ("map", "grid", _W, "the robot starts on a cell it may enter"),
+    "start_standing": ("map", "start", _W, "the robot starts standing"),
+    "first_goal": ("task", "visit", _D, "the visits start with the first goal"),
+    "goal_memory": ("task", "visit", _D, "after goal {name} the next goal in the order is due"),
+    "visit": ("task", "visit", _R, "the robot visits goal {name} infinitely often"),
+    "joint_belief": ("regions", "belief", _D, "the initial belief"),
+    "belief_update": ("regions", "belief", _D, "the belief update"),
+    "fairness": (
+        "obstacle",
+        "fairness",
+        _R,
+        "the obstacles are out of the robot's way infinitely often",
+    ),
+    "initial_observation": ("obstacle", "start", _D, "the initial observation"),
+    "obstacle_cells": ("obstacle", "forbidden", _R, "{name} stays on its allowed cells"),
+    "observation": (
+        "sensor",
+        "range",
+        _R,
+        "{name} is reported only where the sensor sees from {cell}",
+    ),
+    "no_run_in": ("obstacle", "moves", _R, "{name} never moves onto the standing robot"),
+    "obstacle_moves": ("obstacle", "moves", _R, "{name} moves at most its speed from {cell}"),
+    "can_hide": ("sensor", "range", _R, "{name} hides only where it can"),
+    "reappears_hidden": ("sensor", "range", _R, "{name} reappears near where it hid"),
+    "cannot_stay_hidden": ("sensor", "range", _R, "{name} cannot stay hidden"),
+    "reappears_belief": ("regions", "belief", _R, "{name} reappears from its belief"),
+    "stays_hidden": ("regions", "belief", _R, "{name} stays hidden only where it can"),
+    "no_collision": ("obstacle", "collision", _R, "the robot never collides with {name}"),
+    "no_swap": ("obstacle", "collision", _R, "the robot never swaps cells with {name}"),
+    "obstacle_start": ("obstacle", "start", _R, "{name} starts where its block says"),
+}
+
+
+def origin(kind: str, name: str = "", cell=None) -> Origin:
+    block, item, role, text = ORIGINS[kind]
+    where = f"({cell[0]}, {cell[1]})" if cell is not None else ""
+    return Origin(block, item, name, cell, role, text.format(name=name, cell=where), kind)
+
+
 def navigation_game(domain: DomainSpec, name: str) -> Game:
     lay = layout(domain)
     return build_game(lay, name, domain)
@@ -581,8 +635,8 @@ def build_game(
 
     env_init, sys_init, env_safety, sys_safety, env_live, sys_live = [], [], [], [], [], []
 
-    def cl(lst, expr, label):
-        lst.append(Clause(expr, None, label))
+    def cl(lst, expr, label, kind, name="", cell=None):
+        lst.append(Clause(expr, None, label, origin(kind, name, cell)))
 
     rob_in = lambda s, primed=False: in_set(R, s, 0, n - 1, primed)  # noqa: E731
 
@@ -596,15 +650,19 @@ def build_game(
             sys_safety,
             Implies(_eq(R, p), conj([act_in(m)] + parts)),
             f"move from cell {lay.cells[p]}",
+            "robot_moves",
+            cell=lay.cells[p],
         )
     # next action valid in the next cell; robot stays in allowed cells
-    cl(sys_safety, rob_in(lay.robot_allowed, True), "robot stays in allowed cells")
+    cl(sys_safety, rob_in(lay.robot_allowed, True), "robot stays in allowed cells", "robot_cells")
     for p in sorted(lay.robot_allowed):
         if len(allowed_actions[p]) < len(ACTIONS):
             cl(
                 sys_safety,
                 Implies(_eq(R, p, True), act_in(allowed_actions[p], True)),
                 f"valid actions in {lay.cells[p]}",
+                "valid_actions",
+                cell=lay.cells[p],
             )
     cl(
         sys_safety,
@@ -613,16 +671,17 @@ def build_game(
             + [Implies(_eq(A, a), _eq(H, a, True)) for a in range(4)]
         ),
         "heading",
+        "heading",
     )
     # init
     if lay.robot_start is not None:
-        cl(sys_init, _eq(R, lay.robot_start), "robot start")
-    cl(sys_init, rob_in(lay.robot_allowed), "robot starts in an allowed cell")
-    cl(sys_init, _eq(A, STOP), "robot starts standing")
+        cl(sys_init, _eq(R, lay.robot_start), "robot start", "robot_start")
+    cl(sys_init, rob_in(lay.robot_allowed), "robot starts in an allowed cell", "start_allowed")
+    cl(sys_init, _eq(A, STOP), "robot starts standing", "start_standing")
 
     # --- goals (GT1/GT2 scheme) ----------------------------------------------------------------
     if ngoals >= 2:
-        cl(sys_init, _eq(G, 0), "first goal first")
+        cl(sys_init, _eq(G, 0), "first goal first", "first_goal")
         for k, (gname, gcells) in enumerate(lay.goals):
             at = rob_in(gcells)
             cl(
@@ -637,10 +696,18 @@ def build_game(
                     ),
                 ),
                 f"goal memory {gname}",
+                "goal_memory",
+                name=gname,
             )
-            cl(sys_live, And((_eq(G, k), at)), f"visit {gname}")
+            cl(sys_live, And((_eq(G, k), at)), f"visit {gname}", "visit", name=gname)
     elif ngoals == 1:
-        cl(sys_live, rob_in(lay.goals[0][1]), f"visit {lay.goals[0][0]}")
+        cl(
+            sys_live,
+            rob_in(lay.goals[0][1]),
+            f"visit {lay.goals[0][0]}",
+            "visit",
+            name=lay.goals[0][0],
+        )
 
     # --- obstacles -----------------------------------------------------------------------------
     # target(p, a) = robot' ; group (p, a) pairs by target cell.
@@ -663,7 +730,13 @@ def build_game(
         bn = bnames_per[i]
         A_i = ob.allowed
         # (4) domain: allowed cells or NV (with the obstacle's own numbering, its domain)
-        cl(env_safety, obs_in(set(A_i) | {nv}, True), f"{ob.name} stays in its allowed cells")
+        cl(
+            env_safety,
+            obs_in(set(A_i) | {nv}, True),
+            f"{ob.name} stays in its allowed cells",
+            "obstacle_cells",
+            name=ob.name,
+        )
         # (5) observation relative to the robot's next cell
         for c in sorted(by_target):
             vis_c = (lay.vis[c] & A_i) | {nv}
@@ -671,6 +744,9 @@ def build_game(
                 env_safety,
                 Implies(target_is(c), obs_in(vis_c, True)),
                 f"{ob.name} seen from {lay.cells[c]}",
+                "observation",
+                name=ob.name,
+                cell=lay.cells[c],
             )
         # (1) never onto a standing robot
         cl(
@@ -679,6 +755,8 @@ def build_game(
                 _eq(A, STOP), Not(disj([And((oeq(i, x, True), _eq(R, x))) for x in sorted(A_i)]))
             ),
             f"{ob.name} does not run into a standing robot",
+            "no_run_in",
+            name=ob.name,
         )
         # (2) visible moves
         for o in sorted(A_i):
@@ -686,6 +764,9 @@ def build_game(
                 env_safety,
                 Implies(oeq(i, o), obs_in(set(ob.reach[o]) | {nv}, True)),
                 f"{ob.name} moves from {lay.cells[o]}",
+                "obstacle_moves",
+                name=ob.name,
+                cell=lay.cells[o],
             )
         # visible -> hidden only if a reachable cell is hidden from the target
         for c in sorted(by_target):
@@ -694,6 +775,9 @@ def build_game(
                 env_safety,
                 Implies(And((target_is(c), NVe(True))), obs_in(can_hide | {nv})),
                 f"{ob.name} can hide from {lay.cells[c]}",
+                "can_hide",
+                name=ob.name,
+                cell=lay.cells[c],
             )
         # hidden -> visible / hidden -> hidden, from the belief (or any hidden cell)
         if lay.belief == "none" or not bn:
@@ -704,6 +788,9 @@ def build_game(
                     env_safety,
                     Implies(And((_eq(R, p), NVe())), obs_in(set(reach) | {nv}, True)),
                     f"{ob.name} reappears near a hidden cell of {lay.cells[p]}",
+                    "reappears_hidden",
+                    name=ob.name,
+                    cell=lay.cells[p],
                 )
                 for a, c in sorted(lay.moves[p].items()):
                     if not (reach - lay.vis[c]):
@@ -711,6 +798,9 @@ def build_game(
                             env_safety,
                             Implies(And((at_pa(p, a), NVe())), Not(NVe(True))),
                             f"{ob.name} cannot stay hidden ({lay.cells[p]}, {ACTIONS[a]})",
+                            "cannot_stay_hidden",
+                            name=ob.name,
+                            cell=lay.cells[p],
                         )
         else:
             for p in sorted(lay.robot_allowed):
@@ -725,6 +815,9 @@ def build_game(
                     env_safety,
                     Implies(And((_eq(R, p), NVe())), disj(alts)),
                     f"{ob.name} reappears from its belief near {lay.cells[p]}",
+                    "reappears_belief",
+                    name=ob.name,
+                    cell=lay.cells[p],
                 )
                 # belief -> belief needs an escape
                 for a, c in sorted(lay.moves[p].items()):
@@ -733,12 +826,17 @@ def build_game(
                         env_safety,
                         Implies(And((at_pa(p, a), NVe(), NVe(True))), disj(esc)),
                         f"{ob.name} stays hidden only where it can ({lay.cells[p]}, {ACTIONS[a]})",
+                        "stays_hidden",
+                        name=ob.name,
+                        cell=lay.cells[p],
                     )
         # safety guarantees
         cl(
             sys_safety,
             Not(disj([And((_eq(R, x, True), oeq(i, x, True))) for x in sorted(A_i)])),
             f"no collision with {ob.name}",
+            "no_collision",
+            name=ob.name,
         )
         # swap: obs = robot' and obs' = robot; robot' = target(robot, action) by the move
         # guarantee, so it is written per (robot, action) (small cubes instead of a comparison
@@ -752,7 +850,7 @@ def build_game(
             ]
             if parts:
                 swaps.append(Implies(_eq(R, p), conj(parts)))
-        cl(sys_safety, conj(swaps), f"no swap with {ob.name}")
+        cl(sys_safety, conj(swaps), f"no swap with {ob.name}", "no_swap", name=ob.name)
         # init
         _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl)
 
@@ -777,7 +875,7 @@ def build_game(
                     far.add(nv)
                 per.append(oin(i, far))
             alts.append(And((_eq(R, p), conj(per))))
-        cl(env_live, disj(alts), "the obstacles eventually get out of the way")
+        cl(env_live, disj(alts), "the obstacles eventually get out of the way", "fairness")
 
     # --- belief update (system bookkeeping) ---------------------------------------------------
     if lay.belief == "individual":
@@ -867,9 +965,9 @@ def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
             init_vals.add(nv)
         if not init_vals:
             raise _err("E0878", f"obstacle {ob.name!r} starts on the robot")
-        cl(env_init, obs_in(init_vals), f"{ob.name} initially")
+        cl(env_init, obs_in(init_vals), f"{ob.name} initially", "obstacle_start", name=ob.name)
     else:
-        cl(env_init, obs_in(starts | {nv}), f"{ob.name} initially")
+        cl(env_init, obs_in(starts | {nv}), f"{ob.name} initially", "obstacle_start", name=ob.name)
     # system side: consistency of the robot's initial cell with the observation, initial belief
     for p in sorted(lay.robot_allowed):
         vis_starts = {s for s in starts if s in lay.vis[p] and s != p}
@@ -885,6 +983,9 @@ def _obstacle_init(lay, i, ob, obs_in, NVe, bn, env_init, sys_init, cl):
             sys_init,
             Implies(_eq(R, p), conj(parts)),
             f"{ob.name} initial observation at {lay.cells[p]}",
+            "initial_observation",
+            name=ob.name,
+            cell=lay.cells[p],
         )
 
 
@@ -899,7 +1000,13 @@ def _joint_init(lay, nves, bn, sys_init, cl):
                 if lay.region_cells[k] & {s for s in st if s not in lay.vis[p]}:
                     alts.append(nves[j]())
             parts.append(Iff(_b(b), disj(alts)))
-        cl(sys_init, Implies(_eq(ROBOT, p), conj(parts)), f"joint initial belief at {lay.cells[p]}")
+        cl(
+            sys_init,
+            Implies(_eq(ROBOT, p), conj(parts)),
+            f"joint initial belief at {lay.cells[p]}",
+            "joint_belief",
+            cell=lay.cells[p],
+        )
 
 
 def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
@@ -938,6 +1045,8 @@ def _belief_update(lay, obs_idx, bn, oin, oeq, sys_safety, cl, hidden_of):
                 sys_safety,
                 Implies(And((_eq(R, p), _eq(A, a))), conj(parts)),
                 f"belief update ({lay.cells[p]}, {ACTIONS[a]})",
+                "belief_update",
+                cell=lay.cells[p],
             )
 
 

@@ -25,6 +25,7 @@ REPORT_STATS = (
     "explicit_nodes",
     "relation_nodes",
     "winning_states",
+    "non_blocking",  # present (true) only for strategies synthesized with --non-blocking
 )
 
 

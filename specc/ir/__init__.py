@@ -26,6 +26,7 @@ from specc.ir.expr import (
     variables,
 )
 from specc.ir.game import SECTIONS, Clause, Game, InitMode, semantics_text
+from specc.ir.origin import DEFINITION, REQUIREMENT, WORLD, Origin
 from specc.ir.strategy import ExplicitStrategy, Node
 from specc.ir.types import BoolType, EnumType, IntType, Owner, Type, Variable
 
@@ -49,6 +50,10 @@ __all__ = [
     "postorder",
     "variables",
     "Clause",
+    "DEFINITION",
+    "Origin",
+    "REQUIREMENT",
+    "WORLD",
     "Game",
     "InitMode",
     "SECTIONS",

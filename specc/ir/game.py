@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 from specc.diagnostics.span import Span
 from specc.ir.expr import Expr, variables
+from specc.ir.origin import Origin
 from specc.ir.types import Owner, Variable
 
 
@@ -43,6 +44,7 @@ class Clause:
     expr: Expr
     span: Span | None = None
     label: str = ""  # a source-level name, e.g. "guarantee 'no_collision'"
+    origin: Origin | None = None  # the domain item that generated it (None: the user wrote it)
 
 
 SECTIONS = ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness")

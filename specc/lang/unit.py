@@ -10,9 +10,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from specc.diagnostics import Severity, Span
+from specc.diagnostics import Diagnostic, Severity, Span
 from specc.ir.game import SECTIONS, Game
 from specc.ir.types import Variable
+from specc.lang import ast as A
 from specc.lang import declarations
 from specc.lang.checker import Checker
 from specc.lang.clauses import check_clauses
@@ -36,9 +37,24 @@ class Unit:
         if not files:
             return
         ck.files = files
+        if not any(not isinstance(it, A.SpecDecl) for it, _f in ck.seq):
+            # an empty file would pass check, solve as REALIZABLE and compile to C that does
+            # nothing: almost always the wrong file
+            ck.diags.append(
+                Diagnostic(
+                    "E1601",
+                    "the spec declares nothing: no variables, clauses or domain blocks",
+                    self._start(),
+                    help="check that this is the file you meant; a spec needs variables and "
+                    "clauses, or a map",
+                )
+            )
         self._clauses, blocks = declarations.declare_items(ck)
         if blocks:
             self.domain = build_domain(ck, blocks)
+
+    def _start(self) -> Span:
+        return Span(self.path, 1, 1, 1, 2)
 
     @property
     def name(self) -> str:
@@ -70,6 +86,25 @@ class Unit:
         """Check the clauses (after the domain stages' variables are in scope):
         ``{section: [Clause, ...]}``."""
         self.sections = check_clauses(self.ck, self._clauses)
+        ck = self.ck
+        has_map = self.domain is not None and self.domain.map is not None
+        if (
+            not ck.has_errors()
+            and not has_map
+            and ck.vars
+            and not any(self.sections[s] for s in ("sys_init", "sys_safety", "sys_liveness"))
+        ):
+            ck.diags.append(
+                Diagnostic(
+                    "W1602",
+                    "the spec has no guarantees: the system may do anything, so it is "
+                    "trivially realizable",
+                    self._start(),
+                    help="add what the system must do: `guarantee always ...;` or "
+                    "`guarantee always eventually ...;`",
+                    severity=Severity.WARNING,
+                )
+            )
         return self.sections
 
     def user_variables(self) -> tuple[Variable, ...]:

@@ -56,6 +56,10 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         if sift_once:
             mgr.reorder()
             mgr.set_reordering(False)
+        if opts.non_blocking:
+            from specc.synth.nonblocking import restrict
+
+            restrict(rel)
         if opts.reorder == "dynamic" and opts.reorder_settle > 0 and mgr.cheap_polls():
             lim.settle = Settle(mgr, rel.XY, method, opts.reorder_settle, SETTLE_REGROW)
         c1 = time.process_time()
@@ -97,6 +101,7 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         "relation_nodes": list(rel.relation_nodes()),
         "wall_seconds": round(time.perf_counter() - t0, 3),
         "reorder_freezes": [settle.freezes, settle.thaws] if settle is not None else None,
+        "non_blocking": opts.non_blocking or None,
     }
     res = SynthResult(
         game,

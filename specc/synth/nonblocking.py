@@ -118,15 +118,13 @@ def constraint(rel, coop=None):
     return C
 
 
-def restrict(rel, opts) -> object:
+def restrict(rel) -> object:
     """Add the non-blocking guarantee to ``rel`` (its system safety and its initial
     condition); returns Coop."""
-    from specc.synth.solver import cluster_limit
-
     mgr = rel.mgr
     coop = cooperative_region(rel)
     rel.sys_parts = list(rel.sys_parts) + [constraint(rel, coop)]
-    rel.cluster(cluster_limit(opts))
+    rel.cluster(rel.limit)
     init_ok = mgr.exist(rel.Y, rel.sys_init & coop)
     rel.sys_init = rel.sys_init & (~init_ok | coop)
     return coop

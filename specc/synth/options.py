@@ -37,6 +37,9 @@ class SynthOptions:
     # specc.synth.limits.Settle
     reorder_settle: float = 0.05
     max_explicit_nodes: int | None = 5_000_000  # explicit table limit -> SpeccError E0904
+    # accept only strategies that never take from the environment the possibility to meet its
+    # assumptions (specc.synth.nonblocking; `--non-blocking`)
+    non_blocking: bool = False
 
 
 def check_options(o: SynthOptions) -> None:

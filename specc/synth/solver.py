@@ -68,7 +68,7 @@ from dataclasses import dataclass, field
 from specc.bdd import Manager
 from specc.bdd.protocol import Node
 from specc.bitblast import BitBlaster
-from specc.ir import Game, InitMode
+from specc.ir import SECTIONS, Game, InitMode
 from specc.synth.limits import Limits
 from specc.synth.options import SynthOptions
 
@@ -76,7 +76,9 @@ from specc.synth.options import SynthOptions
 class Relations:
     """The bit-blasted game: initial conditions, partitioned transition relations, liveness."""
 
-    def __init__(self, game: Game, mgr: Manager, opts: SynthOptions):
+    def __init__(self, game: Game, mgr: Manager, opts: SynthOptions, keep_clauses: bool = False):
+        """``keep_clauses``: keep each clause's BDD (``self.clauses``, per section) for
+        ``set_clauses`` (sub-games); the engine itself lets them go once conjoined."""
         self.game = game
         self.mgr = mgr
         formulas = (
@@ -99,34 +101,45 @@ class Relations:
         self.prime = bb.prime_map
         self.unprime = bb.unprime_map
 
-        def lower(section):
-            clauses = getattr(game, section)
-            return bb.lower_many([c.expr for c in clauses], what=section.replace("_", " "))
+        self.dom_x = mgr.conj(bb.domain(v, False) for v in ins)
+        self.dom_y = mgr.conj(bb.domain(v, False) for v in outs)
+        self.dom_xp = mgr.conj(bb.domain(v, True) for v in ins)
+        self.dom_yp = mgr.conj(bb.domain(v, True) for v in outs)
+        self._primed = set(self.Xp) | set(self.Yp)
+        self.limit = cluster_limit(opts)
+        lowered = {
+            s: bb.lower_many([c.expr for c in getattr(game, s)], what=s.replace("_", " "))
+            for s in SECTIONS
+        }
+        self.clauses = lowered if keep_clauses else None
+        self.set_clauses(**lowered)
 
-        dom_x = mgr.conj(bb.domain(v, False) for v in ins)
-        dom_y = mgr.conj(bb.domain(v, False) for v in outs)
-        dom_xp = mgr.conj(bb.domain(v, True) for v in ins)
-        dom_yp = mgr.conj(bb.domain(v, True) for v in outs)
-        self.dom_x, self.dom_y = dom_x, dom_y
-        self.env_init = mgr.conj(lower("env_init") + [dom_x])
-        self.sys_init = mgr.conj(lower("sys_init") + [dom_y])
-        env_parts = [p for p in lower("env_safety") + [dom_xp] if p != mgr.true]
-        sys_parts = [p for p in lower("sys_safety") + [dom_yp] if p != mgr.true]
+    def set_clauses(
+        self, env_init, sys_init, env_safety, sys_safety, env_liveness, sys_liveness
+    ) -> None:
+        """The relations of these clause BDDs (one list per section): the initial conditions
+        with the ranges, the safety split into state invariants and clustered moves, the
+        liveness (TRUE when a section is empty). Sub-games of one game reuse its BDDs this
+        way (``specc.analysis.subgame``)."""
+        mgr = self.mgr
+        self.env_init = mgr.conj(list(env_init) + [self.dom_x])
+        self.sys_init = mgr.conj(list(sys_init) + [self.dom_y])
+        env_parts = [p for p in list(env_safety) + [self.dom_xp] if p != mgr.true]
+        sys_parts = [p for p in list(sys_safety) + [self.dom_yp] if p != mgr.true]
         # state invariants: safety clauses with no primed variable (``robx < obsx | ...``)
         # constrain the current state only and are applied outside the relational products
         # (module doc)
-        primed = set(self.Xp) | set(self.Yp)
+        self.env_inv, self.env_parts = self._split(env_parts)
+        self.sys_inv, self.sys_parts = self._split(sys_parts)
+        self.env_live = list(env_liveness) or [mgr.true]
+        self.sys_live = list(sys_liveness) or [mgr.true]
+        self.cluster(self.limit)
 
-        def split(parts):
-            moves = [bool(mgr.support(p) & primed) for p in parts]
-            inv = [p for p, m in zip(parts, moves) if not m]
-            return mgr.conj(inv), [p for p, m in zip(parts, moves) if m]
-
-        self.env_inv, self.env_parts = split(env_parts)
-        self.sys_inv, self.sys_parts = split(sys_parts)
-        self.env_live = lower("env_liveness") or [mgr.true]
-        self.sys_live = lower("sys_liveness") or [mgr.true]
-        self.cluster(CLUSTER_NODES if opts.reorder == "dynamic" else 0)
+    def _split(self, parts):
+        mgr = self.mgr
+        moves = [bool(mgr.support(p) & self._primed) for p in parts]
+        inv = [p for p, m in zip(parts, moves) if not m]
+        return mgr.conj(inv), [p for p, m in zip(parts, moves) if m]
 
     def cluster(self, limit: int) -> None:
         mgr = self.mgr
@@ -190,6 +203,10 @@ class Relations:
 # while sifting, and clusters of this size keep that cheap without slowing AMBA). Static orders
 # keep monolithic relations.
 CLUSTER_NODES = 5_000
+
+
+def cluster_limit(opts: SynthOptions) -> int:
+    return CLUSTER_NODES if opts.reorder == "dynamic" else 0
 
 
 def _clusters(mgr: Manager, parts: list, limit: int) -> list:

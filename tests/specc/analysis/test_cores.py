@@ -19,8 +19,8 @@ sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.bruteforce import BruteForce  # noqa: E402
 
 from specc.analysis.core import find_core  # noqa: E402
-from specc.frontend import load_games  # noqa: E402
 from specc.ir import InitMode  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 from specc.synth import SynthOptions, solve  # noqa: E402
 
 VARIANTS = Path(__file__).parent / "variants"
@@ -108,7 +108,7 @@ def test_cell_level_core_of_a_walled_map():
     cells of the room it cannot leave (a breadth-first search on the map's moves), and is again
     minimal by separate solves."""
     from specc.domain.navigation import layout
-    from specc.lang import parse_domain
+    from specc.pipeline import parse_domain
 
     path = VARIANTS / "two_rooms_walled.spec"
     game, core = check_core(path, brute=False, cells=True)

@@ -18,7 +18,7 @@ sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.evaluate import compile_conj, compile_expr  # noqa: E402
 
 from specc.analysis.session import analyse  # noqa: E402
-from specc.frontend import load_games  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 
 VARIANTS = Path(__file__).parent / "variants"
 ALL = sorted(p.name for p in VARIANTS.glob("*.spec"))

@@ -9,8 +9,7 @@ import pytest
 from specc.analysis.core import find_core
 from specc.analysis.explain import explain, parts
 from specc.domain.navigation import layout
-from specc.frontend import load_games
-from specc.lang import parse_domain
+from specc.pipeline import load_games, parse_domain
 
 VARIANTS = Path(__file__).parent / "variants"
 

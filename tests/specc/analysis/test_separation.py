@@ -22,9 +22,9 @@ sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.evaluate import compile_conj, compile_expr  # noqa: E402
 
 from specc.analysis.separation import check  # noqa: E402
-from specc.frontend import load_games  # noqa: E402
 from specc.ir import FALSE, Clause, Cmp, Const, InitMode, conj  # noqa: E402
 from specc.ir import Var as IVar  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 from specc.synth import SynthOptions, solve  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]

@@ -12,7 +12,7 @@ from oracles.evaluate import compile_conj, compile_expr  # noqa: E402
 
 from specc.analysis.vacuity import check, diagnostics  # noqa: E402
 from specc.diagnostics.codes import lookup  # noqa: E402
-from specc.frontend import load_games  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]
 

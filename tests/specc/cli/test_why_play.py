@@ -21,7 +21,7 @@ import pytest
 sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.evaluate import compile_conj  # noqa: E402
 
-from specc.frontend import load_games  # noqa: E402
+from specc.pipeline import load_games  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]
 VARIANT = ROOT / "tests" / "specc" / "analysis" / "variants" / "corridor_door_shut.spec"

@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 
 from specc.domain.navigation import layout  # noqa: E402
 from specc.domain.visibility import visible_set  # noqa: E402
-from specc.lang import parse_domain  # noqa: E402
+from specc.pipeline import parse_domain  # noqa: E402
 from specc.show.mapfig import WALL, draw_view, overview  # noqa: E402
 from specc.show.save import save  # noqa: E402
 
@@ -73,7 +73,7 @@ def test_view_panel_tints_exactly_the_visible_cells():
 
 def test_play_frames_shade_the_hidden_obstacles_belief(tmp_path):
     from specc.analysis.plays import Play
-    from specc.frontend import load_games
+    from specc.pipeline import load_games
     from specc.show.playfig import _hidden_cells, frames
 
     domain = parse_domain(str(SPEC))
