@@ -9,6 +9,8 @@ positions), ``section`` and ``origin``.
 
 from __future__ import annotations
 
+import dataclasses
+
 from specc.analysis.provenance import span as origin_span
 from specc.diagnostics import Diagnostic, Severity, Span
 
@@ -68,6 +70,11 @@ def core_diagnostics(core, smap=None, domain=None, explanation=None) -> list[Dia
     items = _items(core, core.clauses, smap, domain)
     groups = _grouped(items)
     diags = [_entry(g, "E1610", Severity.ERROR, "in the unrealizable core") for g in groups]
+    if n > 1:
+        diags = [
+            dataclasses.replace(d, help=f"one of {n} guarantees that cannot hold together")
+            for d in diags
+        ]
     if explanation is not None and smap is not None and smap.map is not None:
         diags += obstruction_diagnostics(explanation, smap)
     for what, sp, k in assumption_groups(core, smap, domain):
@@ -82,8 +89,6 @@ def core_diagnostics(core, smap=None, domain=None, explanation=None) -> list[Dia
         )
     diags.sort(key=_order)
     if diags and diags[0].code == "E1610":
-        import dataclasses
-
         help_ = (
             "without this guarantee the spec is realizable"
             if n == 1
@@ -140,6 +145,7 @@ def core_json(core, smap=None, domain=None) -> dict:
                 "name": o.name,
                 "cell": list(o.cell) if o.cell else None,
                 "role": o.role,
+                "kind": o.kind,
             },
         }
 
@@ -181,7 +187,29 @@ def obstruction_diagnostics(ex, smap) -> list[Diagnostic]:
                 "W1612",
                 f"the robot cannot get past these cells of map row {r} ({' and '.join(whats)}): {cells}",
                 sp,
+                help="open a way (a free cell for a wall, stairs along the robot's way), let the "
+                "robot onto the cells, or move the goal",
                 severity=Severity.WARNING,
             )
         )
     return out
+
+
+def explanation_json(ex, smap) -> dict:
+    """The region of a map core and the cells that close it, each with its place in the grid."""
+
+    def where(cell, what):
+        sp = smap.map.cell(cell) if smap is not None and smap.map is not None else None
+        return {
+            "cell": list(cell),
+            "what": what,
+            "line": sp.line if sp else None,
+            "column": sp.col if sp else None,
+        }
+
+    closed = [(c, "wall") for c in ex.walls] + [(c, "forbidden") for c in ex.forbidden]
+    closed += [(c, "stairs") for c in ex.stairs] + [(c, "ruled out") for c in ex.ruled_out]
+    return {
+        "region": [list(c) for c in sorted(ex.region)],
+        "closed_by": [where(c, w) for c, w in sorted(closed)],
+    }

@@ -118,6 +118,10 @@ class Analysis:
         if self.core is not None:
             d.update(core_json(self.core, smap, domain))
             d["explanation"] = self.sentences()
+            if self.explanation is not None:
+                from specc.analysis.report import explanation_json
+
+                d["map"] = explanation_json(self.explanation, smap)
         else:
             d.update(core=[], assumptions=None)
         if self.counterplay is not None:
@@ -135,7 +139,7 @@ class Analysis:
         return d
 
 
-def analyse(game, path=None, options=None, assumptions=True, measure=False) -> Analysis:
+def analyse(game, path=None, options=None, assumptions=True, cells=False) -> Analysis:
     """Solve ``game`` and analyse it (module docstring)."""
     from specc.synth import SynthOptions, solve
 
@@ -150,7 +154,7 @@ def analyse(game, path=None, options=None, assumptions=True, measure=False) -> A
         from specc.analysis.core import find_core
         from specc.analysis.plays import counterplay
 
-        a.core = find_core(game, opts, assumptions=assumptions)
+        a.core = find_core(game, opts, assumptions=assumptions, cells=cells)
         a.seconds["core"] = round(time.process_time() - c1, 3)
         if ctx is not None:
             from specc.analysis.explain import explain

@@ -65,6 +65,8 @@ def _ask(prompt: str, n: int, inp, out) -> int | None:
         line = inp.readline()
         if not line:
             return None
+        if not getattr(inp, "isatty", lambda: False)():
+            out.write(line if line.endswith("\n") else line + "\n")  # a transcript reads well
         line = line.strip().lower()
         if line in ("q", "quit", "exit"):
             return None

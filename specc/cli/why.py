@@ -37,6 +37,12 @@ def add_arguments(parser) -> None:
         help="do not compute the assumptions the core needs (saves solves)",
     )
     parser.add_argument(
+        "--cells",
+        action="store_true",
+        help="minimise the robot's moves on the map too (a core that lists the cells of the "
+        "region the robot cannot leave; one realizability check per cell)",
+    )
+    parser.add_argument(
         "--play",
         action="store_true",
         help="then play in the terminal: the system's side against the counterstrategy "
@@ -90,10 +96,10 @@ def run(args) -> int:
     opts = SynthOptions(init=mode, progress=False, **engine_options(args))
     path = args.file if args.file.endswith(".spec") else None
     results = [
-        analyse(g, path, opts, assumptions=not args.no_assumptions, measure=args.measure)
-        for g in games
+        analyse(g, path, opts, assumptions=not args.no_assumptions, cells=args.cells) for g in games
     ]
-    diags = list(warnings) + [d for a in results for d in a.diagnostics()]
+    seen = {w.code for w in warnings if w.code == "W1602"}  # the language's own check said so
+    diags = list(warnings) + [d for a in results for d in a.diagnostics() if d.code not in seen]
     fmt = args.output_format
     out = sys.stdout
     if fmt == "json":

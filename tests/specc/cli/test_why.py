@@ -66,18 +66,29 @@ def test_json_core_names_its_lines():
     assert specc("why", str(path), "--output-format", "json").stdout == r.stdout  # deterministic
 
 
-def test_json_core_of_a_map_points_at_grid_cells():
+def test_json_core_of_a_map_points_at_the_goal_and_the_walls():
     path = VARIANTS / "two_rooms_walled.spec"
     d = json.loads(specc("why", str(path), "--output-format", "json").stdout)
     lines = path.read_text().splitlines()
-    cells = [i for i in d["core"] if i["origin"]["kind"] == "robot_moves"]
-    assert cells
-    grid_rows = [k for k, line in enumerate(lines, 1) if line.strip().startswith('"')]
-    first = grid_rows[0]
-    for i in cells:
-        r, c = i["origin"]["cell"]
-        assert i["line"] == first + r  # map row r is the r-th grid line
-        assert lines[i["line"] - 1][i["column"] - 1] != "#"  # a free cell's character
+    (goal,) = [i for i in d["core"] if i["origin"]["kind"] == "visit"]
+    visit = lines[goal["line"] - 1]
+    assert visit.strip().startswith("visit") and visit[goal["column"] - 1] == goal["origin"]["name"]
+    # the walls that close the robot's room, each at its character of the grid
+    walls = [c for c in d["map"]["closed_by"] if c["what"] == "wall"]
+    assert [c["cell"] for c in walls] == [[0, 3], [1, 3], [2, 3]]
+    first = min(k for k, line in enumerate(lines, 1) if line.strip().startswith('"'))
+    for c in walls:
+        r, col = c["cell"]
+        assert c["line"] == first + r and lines[c["line"] - 1][c["column"] - 1] == "#"
+    assert [0, 0] in d["map"]["region"] and [2, 6] not in d["map"]["region"]
+
+
+@pytest.mark.slow
+def test_cell_level_core_on_the_command_line():
+    path = VARIANTS / "two_rooms_walled.spec"
+    d = json.loads(specc("why", "--cells", str(path), "--output-format", "json").stdout)
+    cells = sorted(i["origin"]["cell"] for i in d["core"] if i["origin"]["kind"] == "robot_moves")
+    assert cells == [[r, c] for r in range(3) for c in range(3)]
 
 
 def test_sarif_and_github(tmp_path):

@@ -121,7 +121,7 @@ def test_play_the_system_against_the_counterstrategy():
         assert offered(s, "your answers:") == ["pos=0"]  # the initial condition: pos = 0
         pane.send("0")
         for turn in range(1, 5):
-            s = pane.wait_after(f"turn {turn}: ", "> ")
+            s = pane.wait_after(f"turn {turn}: ", "\n>")
             tail = s.split(f"turn {turn}: ")[-1]
             state = dict(kv.split("=") for kv in tail.split("\n")[0].split())
             env = tail.split("the environment moves: ")[1].split("\n")[0].split("=")[1]
@@ -134,7 +134,7 @@ def test_play_the_system_against_the_counterstrategy():
             assert offered(tail, "your answers:") == want
             assert "keeping guarantee" in tail  # the counterstrategy names the goal it blocks
             pane.send(str(len(want) - 1))  # the last answer: right, when the rules allow it
-        pane.wait_after("turn 5: ", "> ")
+        pane.wait_after("turn 5: ", "\n>")
         pane.send("q")
         pane.wait("stopped after 5 turns")
     finally:
