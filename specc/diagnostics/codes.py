@@ -450,4 +450,26 @@ at all: then any free cell may be initial).""",
         """\
 Each setting appears once per block (except `forbidden`, `rect` and `cells`, which add up).""",
     ),
+    # ------------------------------------------------------------------ E16xx meaning
+    "E1601": (
+        "the spec declares nothing",
+        """\
+The file has no variables, no clauses and no domain blocks (or only comments), so there is no
+game to solve: without this error `specc synth` would call it realizable and `specc compile`
+would write C code that does nothing.
+
+Check that you passed the right file. A library of definitions and constants that other specs
+import is fine on its own for `specc check`; it needs variables or a map before it can be
+synthesised.""",
+    ),
+    "W1602": (
+        "the spec has no guarantees",
+        """\
+No `guarantee` clause and no domain block that adds guarantees (a `map` does: the robot's moves,
+the task's goals): the system may do anything, so every such spec is realizable and its strategy
+is arbitrary.
+
+Add what the system must do: `guarantee always ...;` (safety) or
+`guarantee always eventually ...;` (a goal).""",
+    ),
 }

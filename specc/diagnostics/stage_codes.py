@@ -84,6 +84,11 @@ CODES = {
         "`specc export --format aiger` writes the winning strategy as a circuit; an "
         "unrealizable game has none. `specc compile` writes its counterstrategy table.",
     ),
+    "E0605": (
+        "specc show cannot draw this input",
+        "`specc show FILE -o DIR` draws the map of a .spec file: the file needs a `map` block, "
+        "`--from ROW,COL` a free cell of it, `--format` a list of png and svg.",
+    ),
     "E0701": (
         "two games map to the same artifact name",
         "Artifact and C names are the game names with every character outside "

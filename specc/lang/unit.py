@@ -37,7 +37,7 @@ class Unit:
         if not files:
             return
         ck.files = files
-        if not any(not isinstance(it, A.SpecDecl) for it, _f in ck.seq):
+        if not ck.has_errors() and not any(not isinstance(it, A.SpecDecl) for it, _f in ck.seq):
             # an empty file would pass check, solve as REALIZABLE and compile to C that does
             # nothing: almost always the wrong file
             ck.diags.append(

@@ -55,6 +55,9 @@ CASES = {
         "case.spec": "sys i: 0..3;\nguarantee always forall i in 0..2: i >= 0;\n"
         "guarantee always i' == i;\n"
     },
+    # --- what the spec means
+    "E1601": {"case.spec": "// only a comment\n"},
+    "W1602": {"case.spec": "env door: bool;\nassume always eventually door;\n"},
     # --- types
     "E1301": {"case.spec": "sys x: bool;\nguarantee always x && 3;\n"},
     "E1302": {"case.spec": "sys mode: {walk, stop};\nguarantee always mode == 3;\n"},
