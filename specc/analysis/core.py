@@ -2,31 +2,34 @@
 
 A *core* of an unrealizable game is a set C of its guarantees such that the game with all its
 assumptions and only the guarantees C is unrealizable, and dropping any one guarantee of C
-makes it realizable (minimal, not minimum). Guarantees whose origin is a *definition*
-(``specc.analysis.provenance``: belief update, goal memory, ...) stay in every sub-game and are
-reported as background; the core is chosen among the requirements.
+makes it realizable (minimal, not minimum). Generated guarantees keep their role
+(``specc.ir.origin``): definitions (belief update, goal memory, heading) and the world (the
+robot's moves on the map) stay in every sub-game as background, and the core is chosen among the
+requirements: what the user wrote, the task's goals, the start, no collision. ``cells=True``
+minimises the world's clauses too (a core that lists the cells of the region the robot cannot
+leave).
 
 Algorithm. Realizability is monotone in the guarantees (more guarantees, fewer winning
-strategies), so a minimal unrealizable subset is found by QuickXplain (Junker, AAAI 2004), which
-needs O(k log(n/k)) realizability checks for a core of k out of n candidates, every check
-answered from a cache when monotonicity decides it (a subset of a realizable set is realizable,
-a superset of an unrealizable one is not). Before that, two reductions:
+strategies), so minimal unrealizable sets can be found by testing sets, every test answered from
+a cache when monotonicity decides it (a subset of a realizable set is realizable, a superset of
+an unrealizable one is not), the others by the engine's fixpoint on the sub-game
+(``specc.analysis.subgame``: no clause is lowered twice; the fixpoint stops as soon as an
+initial state is lost, and starts inside the winning regions of realizable subsets it knows):
 
 1. Reachability. A safety guarantee that holds on every transition leaving a reachable state of
    the game, whatever the system answers, never removes a move the system could make; the
    game's reachable part, and so its winner, is the same without it. All such guarantees are
    dropped at once (``robot == p -> ...`` for every cell p the robot never reaches).
-2. Groups. Candidates are first minimised as groups of one origin (all the robot's moves on the
-   map, the visits of one goal, each clause the user wrote), then clause by clause inside the
-   groups that remain.
+2. Groups, by QuickXplain (Junker, AAAI 2004; about 2k log(n/k) + 2k tests for k needed of n):
+   the candidates as groups of one origin (each clause the user wrote, the visits of one goal,
+   the robot's moves on the map), QuickXplain preferring earlier groups (the user's first).
+3. Clauses, by deletion, inside the groups that remain (one test per clause; the dense groups,
+   such as the cells of a region, need most of theirs).
 
-Each check lowers nothing: ``specc.analysis.subgame`` lowers every clause once and runs the
-engine's fixpoint, which stops as soon as an initial state is lost.
-
-*Assumptions the core needs*: a minimal set A' of the assumptions (by origin group) such that
-the core is still minimal with only A': every core minus one guarantee stays realizable. The
-assumptions outside A' play no part in this conflict (the core is unrealizable without any
-assumption; A' is what keeps each smaller set of guarantees realizable).
+*Assumptions the core needs*: a minimal set A' of the assumptions (by origin group, QuickXplain)
+such that the core is still minimal with only A': every core minus one guarantee stays
+realizable. (With fewer assumptions the core stays unrealizable, by monotonicity; A' is what
+keeps each smaller set of its guarantees realizable, and the others play no part.)
 """
 
 from __future__ import annotations

@@ -7,10 +7,10 @@ and the play repeats that loop forever.
 
 ``counterplay(result, ...)`` follows the engine's explicit counterstrategy. The environment's
 moves are the counterstrategy's; the system's answers (the counterstrategy keeps them all) are
-chosen to show the system *trying*: on a map, the robot walks towards the goal the environment
-is keeping it from (shortest path on the map's moves, or, where no path exists, the reachable
-cell nearest to it); elsewhere it prefers states it has not been in. Ties go to the smallest
-values, so the play is deterministic.
+chosen to show the system *trying*: on a map, the robot commits to the move towards the goal
+that is due (shortest path on the map's moves, or, where no path exists, the cell nearest to the
+goal), never to one after which it would have no move left; elsewhere it prefers states it has
+not been in. Ties go to the smallest values, so the play is deterministic.
 """
 
 from __future__ import annotations

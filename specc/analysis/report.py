@@ -1,10 +1,13 @@
 """A core as diagnostics (``path:line:col``, source line, carets, label) and as JSON.
 
-One diagnostic per guarantee the user wrote, per generated item (a task goal, an obstacle's
-collision rule, the map's start), and per map row for the robot's moves from that row's cells
-(the carets under those cells). The JSON has a top-level ``core`` list with one item per core
-clause: its ``label``, 1-based ``line`` and ``column`` (null when the input has no source
-positions), ``section`` and ``origin``.
+E1610 per guarantee the user wrote and per generated item (a task goal at its name in ``visit``,
+an obstacle's collision rule, the map's start cell), and per grid row for the robot's moves from
+that row's cells (cell-level cores). W1612 per grid row for the walls, forbidden cells and
+stairs that close the robot's region (``specc.analysis.explain``), W1611 per origin of the
+assumptions the core needs. The JSON has a top-level ``core`` list with one item per core
+clause: its ``label``, ``text``, 1-based ``line`` and ``column`` (null when the input has no
+source positions), ``section`` and ``origin``; a map core adds its region and the cells that
+close it (``explanation_json``).
 """
 
 from __future__ import annotations
@@ -30,15 +33,21 @@ def _what(o, c) -> str:
     return o.text
 
 
+# per-cell kinds shown one diagnostic per grid row (cores with ``cells=True``)
+_ROW_TEXT = {
+    "robot_moves": "the robot moves one cell from",
+    "valid_actions": "the robot commits only to moves possible from",
+}
+
+
 def _grouped(items):
-    """Map-cell items of one grid row and one kind become one entry."""
+    """Per-cell items of one grid row and one kind become one entry."""
     rows: dict = {}
     out = []
     for it in items:
         cid, c, o, sp = it
-        if o.block == "map" and o.item == "cell" and o.cell and sp is not None:
-            kind = o.text.split(" from ")[0].split(" possible")[0]
-            key = (o.cell[0], kind)
+        if o.kind in _ROW_TEXT and o.cell and sp is not None:
+            key = (o.cell[0], o.kind)
             if key not in rows:
                 rows[key] = [it]
                 out.append(rows[key])
@@ -51,18 +60,13 @@ def _grouped(items):
 
 def _entry(group, code, severity, what_all):
     cid, c, o, sp = group[0]
-    if len(group) == 1:
-        what = _what(o, c)
-    else:
-        cells = sorted(it[2].cell for it in group)
+    what = _what(o, c)
+    if len(group) > 1:
+        cells = ", ".join(f"({r}, {cc})" for r, cc in sorted(it[2].cell for it in group))
         sps = [it[3] for it in group]
         sp = Span(sp.path, sp.line, min(s.col for s in sps), sp.line, max(s.end_col for s in sps))
-        what = "the robot moves one cell from " + ", ".join(f"({r}, {cc})" for r, cc in cells)
-        if o.text.startswith("the robot commits"):
-            what = "the robot commits only to moves possible from " + ", ".join(
-                f"({r}, {cc})" for r, cc in cells
-            )
-    return Diagnostic(code, f"{what_all}: {what}", sp, help="", severity=severity)
+        what = f"{_ROW_TEXT[o.kind]} {cells}"
+    return Diagnostic(code, f"{what_all}: {what}", sp, severity=severity)
 
 
 def core_diagnostics(core, smap=None, domain=None, explanation=None) -> list[Diagnostic]:

@@ -66,8 +66,10 @@ def blocking_layers(rel):
         Z = Zn
 
 
-def check(game: Game, options: SynthOptions | None = None) -> Separation:
-    sub = Subgames(game, options)
+def check(
+    game: Game, options: SynthOptions | None = None, sub: Subgames | None = None
+) -> Separation:
+    sub = sub or Subgames(game, options)
     rel = sub.assemble(clause_ids(game))
     mgr = rel.mgr
     dom = rel.dom_x & rel.dom_y

@@ -139,13 +139,17 @@ class Analysis:
         return d
 
 
-def analyse(game, path=None, options=None, assumptions=True, cells=False) -> Analysis:
-    """Solve ``game`` and analyse it (module docstring)."""
+def analyse(game, path=None, options=None, assumptions=True, cells=False, play=False) -> Analysis:
+    """Solve ``game`` and analyse it (module docstring). ``play``: keep the explicit strategy
+    of a realizable game too (for the terminal play); an unrealizable game always gets its
+    explicit counterstrategy."""
     from specc.synth import SynthOptions, solve
 
     opts = options or SynthOptions(progress=False)
     c0 = time.process_time()
-    res = solve(game, dataclasses.replace(opts, strategy="explicit"))
+    res = solve(game, dataclasses.replace(opts, strategy="explicit" if play else "none"))
+    if not res.realizable and res.strategy is None:
+        res = solve(game, dataclasses.replace(opts, strategy="explicit"))
     c1 = time.process_time()
     ctx = MapContext.of(game, path)
     a = Analysis(game, path, res, ctx)
@@ -169,6 +173,6 @@ def analyse(game, path=None, options=None, assumptions=True, cells=False) -> Ana
 
         sub = Subgames(game, opts)
         a.vacuity = vacuity.check(game, opts, sub)
-        a.separation = separation.check(game, opts)
+        a.separation = separation.check(game, opts, sub)
         a.seconds["analysis"] = round(time.process_time() - c1, 3)
     return a

@@ -36,6 +36,11 @@ class Finding:
     others: tuple = ()  # ClauseIds it names besides
 
 
+def _about(code: str, message: str, ids: list) -> Finding:
+    """A finding about the clauses ``ids``: shown at the first, the others named."""
+    return Finding(code, message, ids[0] if ids else None, tuple(ids[1:]))
+
+
 def _pick_state(sub, u, variables) -> dict | None:
     vals = sub.rel.bb.smallest(u, variables, 1)
     return {v.name: x for v, x in zip(variables, vals[0])} if vals else None
@@ -58,11 +63,10 @@ def check(game: Game, options=None, sub: Subgames | None = None) -> list[Finding
     if rel.env_init == mgr.false:
         ids = [("env_init", i) for i in range(len(game.env_init))]
         out.append(
-            Finding(
+            _about(
                 "W1630",
                 "no initial state of the environment satisfies the initial assumptions",
-                ids[0] if ids else None,
-                tuple(ids[1:]),
+                ids,
             )
         )
         return out
@@ -71,17 +75,11 @@ def check(game: Game, options=None, sub: Subgames | None = None) -> list[Finding
     if dead != mgr.false:
         s = _pick_state(sub, dead, game.variables)
         culprits = _unsat_at(sub, game, s)
-        out.append(
-            Finding(
-                "W1631",
-                "from the initial state "
-                + state_text(game, s)
-                + " the environment has no move its assumptions allow, so the system wins "
-                "without doing anything",
-                culprits[0] if culprits else None,
-                tuple(culprits[1:]),
-            )
+        msg = (
+            f"from the initial state {state_text(game, s)} the environment has no move its "
+            "assumptions allow, so the system wins without doing anything"
         )
+        out.append(_about("W1631", msg, culprits))
     from specc.synth.nonblocking import cooperative_region
 
     coop = cooperative_region(rel)
@@ -89,17 +87,11 @@ def check(game: Game, options=None, sub: Subgames | None = None) -> list[Finding
     if lost != mgr.false:
         s = _pick_state(sub, lost, game.variables)
         live = [("env_liveness", i) for i in range(len(game.env_liveness))]
-        out.append(
-            Finding(
-                "W1632",
-                "from the initial state "
-                + state_text(game, s)
-                + " no play meets the assumptions, whatever both players do: the system wins "
-                "every play from there",
-                live[0] if live else None,
-                tuple(live[1:]),
-            )
+        msg = (
+            f"from the initial state {state_text(game, s)} no play meets the assumptions, "
+            "whatever both players do: the system wins every play from there"
         )
+        out.append(_about("W1632", msg, live))
     out.extend(_guarantees(sub, game))
     return out
 

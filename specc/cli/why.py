@@ -96,7 +96,7 @@ def run(args) -> int:
     opts = SynthOptions(init=mode, progress=False, **engine_options(args))
     path = args.file if args.file.endswith(".spec") else None
     results = [
-        analyse(g, path, opts, assumptions=not args.no_assumptions, cells=args.cells) for g in games
+        analyse(g, path, opts, not args.no_assumptions, args.cells, play=args.play) for g in games
     ]
     seen = {w.code for w in warnings if w.code == "W1602"}  # the language's own check said so
     diags = list(warnings) + [d for a in results for d in a.diagnostics() if d.code not in seen]

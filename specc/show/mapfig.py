@@ -157,8 +157,8 @@ def draw_view(ax, domain: DomainSpec, cell):
     draw_robot(ax, cell, None)
 
 
-def legend(ax):
-    """What the map's colours mean, under the panel."""
+def legend(fig):
+    """What the map's colours mean, along the bottom of the figure."""
     from matplotlib.patches import Patch
 
     items = [
@@ -167,14 +167,7 @@ def legend(ax):
         Patch(facecolor="none", edgecolor=STAIRS, lw=1.5, label="stairs (arrow: up)"),
         Patch(facecolor="none", edgecolor=FORBIDDEN, hatch="////", label="forbidden to the robot"),
     ]
-    ax.legend(
-        handles=items,
-        loc="upper center",
-        bbox_to_anchor=(0.5, -0.02),
-        ncol=2,
-        fontsize=6,
-        frameon=False,
-    )
+    fig.legend(handles=items, loc="lower center", ncol=len(items), fontsize=7, frameon=False)
 
 
 def draw_robot(ax, cell, heading, action=None):
@@ -223,12 +216,12 @@ def overview(domain: DomainSpec, view_from=None):
     for ax, p in zip(axes.flat, panels):
         if p == "map":
             draw_map(ax, domain, f"map {g.name} ({g.rows} x {g.cols} cells of {g.cell_size:g} m)")
-            legend(ax)
         elif p == "regions":
             draw_regions(ax, domain)
         elif p == "view":
             draw_view(ax, domain, tuple(cell))
         else:
             draw_obstacle(ax, domain, p[1])
-    fig.tight_layout()
+    legend(fig)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     return fig
