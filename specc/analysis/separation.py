@@ -90,7 +90,7 @@ def check(
     if bad == mgr.false:
         return Separation(True, False, None, None, 0)
     from_initial = (init & bad) != mgr.false
-    play = _example(sub, rel, layers, bad, WA)
+    play = _example(sub, rel, layers, bad)
     return Separation(False, from_initial, play.goal, play, n_bad)
 
 
@@ -125,7 +125,7 @@ class _Explicit:
         ]
 
 
-def _example(sub, rel, layers, bad, WA) -> Play:
+def _example(sub, rel, layers, bad) -> Play:
     mgr = rel.mgr
     ex = _Explicit(sub, rel)
     game = sub.game
@@ -140,13 +140,13 @@ def _example(sub, rel, layers, bad, WA) -> Play:
         pred = mgr.exist(rel.Xp + rel.Yp, T & nxt) & layers[j]
         path.append(ex.pick(pred, allv))
     path.reverse()
-    Z, blk = blocking_layers(rel)
+    _, blk = blocking_layers(rel)
     coop = _coop_distance(rel)
     states = list(path)
     seen = {}
     loop = None
     cur = states[-1]
-    goal = None
+    goal = mode = None
     while len(states) < MAX_STEPS:
         key = tuple(sorted(cur.items())) + (goal,)
         if key in seen:
@@ -155,19 +155,14 @@ def _example(sub, rel, layers, bad, WA) -> Play:
             break
         seen[key] = len(states) - 1
         c = ex.cube(cur)
-        # the system's blocking choice: the lowest layer k and its first Y containing cur
-        choice = None
-        for Zprev, per in blk:
-            for i, Y in per:
-                if (c & Y) != mgr.false:
-                    a = rel.env_live[i] if i is not None else mgr.false
-                    choice = (
-                        (~a if i is not None else mgr.false) | rel.primed(Zprev)
-                    ) & rel.primed(Y)
-                    goal = i
-                    break
-            if choice is not None:
-                break
+        # the system's blocking choice: the layer (k, i) it was in while the state stays in
+        # its Y and has not dropped to a lower layer (switching i inside a layer could let
+        # every A_i hold in turn), else the lowest layer k and its first Y containing cur
+        if mode is None or (c & mode[1]) == mgr.false or (c & mode[0]) != mgr.false:
+            mode = next((Zprev, Y, i) for Zprev, per in blk for i, Y in per if (c & Y) != mgr.false)
+        Zprev, Y, goal = mode
+        keep_off = ~rel.env_live[goal] if goal is not None else mgr.false
+        choice = (keep_off | rel.primed(Zprev)) & rel.primed(Y)
         env_u = mgr.rename(mgr.exist(rel.X + rel.Y, c & rel.env_trans), rel.unprime)
         cands = ex.moves(env_u, game.inputs)
         if not cands:
