@@ -8,6 +8,7 @@ readable counterplays, well-separation and vacuity.
 - ``report``: cores as diagnostics and JSON;
 - ``plays`` / ``names``: example plays and states in source names;
 - ``separation``: can the system force the environment to break its assumptions?
-- ``vacuity``: specs that are realizable for the wrong reason;
-- ``codes``: the E16xx/W16xx diagnostic codes.
+- ``vacuity``: specs that are realizable for the wrong reason.
+
+Their E16xx/W16xx codes are ``specc.diagnostics.analysis_codes``.
 """

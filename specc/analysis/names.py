@@ -48,6 +48,25 @@ def belief_of(game: Game) -> dict:
     return out
 
 
+def hidden_cells(game: Game, state: dict, lay, ob_index: int) -> set:
+    """Cells where a hidden obstacle may be: its belief regions (individual or joint) minus
+    what the robot sees; all of its hidden cells without belief."""
+    ob = lay.obstacles[ob_index]
+    p = state["robot"]
+    hidden = ob.allowed - lay.vis[p]
+    bits = belief_of(game)
+    regions = [
+        reg for name, (owner, reg) in bits.items() if state.get(name) and owner in ("", ob.name)
+    ]
+    if not bits:
+        return {lay.cells[i] for i in hidden}
+    idx = {n: k for k, n in enumerate(lay.region_names)}
+    cells = set()
+    for reg in regions:
+        cells |= lay.region_cells[idx[reg]] & hidden
+    return {lay.cells[i] for i in cells}
+
+
 def state_fields(game: Game, values: dict, names=None) -> list[tuple[str, str]]:
     """``[(name, text)]`` for a state (source-level integers by variable name), in the game's
     order, with the belief bits of a navigation game gathered into one field per obstacle

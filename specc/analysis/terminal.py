@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import sys
 
-from specc.analysis.names import state_text
+from specc.analysis.names import hidden_cells, state_text
 
 MAX_LISTED = 60
 
@@ -35,19 +35,12 @@ def ascii_map(game, ctx, state) -> str:
         for r, c in cells:
             grid[r][c] = name[0].lower()
     if "robot" in state:
-        from specc.show.playfig import _hidden_cells
-
-        class _P:  # the play-like view _hidden_cells reads
-            pass
-
-        p = _P()
-        p.game = game
         for i, o in enumerate(game.meta.get("obstacles", [])):
             code = state.get(o["variable"])
             if code is None:
                 continue
             if code == o["not_visible"]:
-                for r, c in _hidden_cells(p, state, lay, i):
+                for r, c in hidden_cells(game, state, lay, i):
                     if grid[r][c] == ".":
                         grid[r][c] = "?"
             else:

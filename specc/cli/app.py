@@ -15,7 +15,17 @@ import sys
 from specc import __version__
 
 VERBS = (
-    "check", "compile", "synth", "why", "show", "export", "explain", "diff", "ls", "rom", "bench",
+    "check",
+    "compile",
+    "synth",
+    "why",
+    "show",
+    "export",
+    "explain",
+    "diff",
+    "ls",
+    "rom",
+    "bench",
 )
 
 

@@ -41,7 +41,7 @@ def add_arguments(parser) -> None:
 def _bad(msg: str, help_: str):
     from specc.diagnostics import Diagnostic, SpeccError
 
-    return SpeccError(Diagnostic("E0603", msg, help=help_), exit_code=2)
+    return SpeccError(Diagnostic("E0605", msg, help=help_), exit_code=2)
 
 
 def _cell(text: str, g):

@@ -11,9 +11,10 @@ Numbering (a code never changes meaning; retired codes stay reserved):
 
 - ``E00xx`` reading input files and the project configuration (``codes``, ``stage_codes``)
 - ``E01xx`` the SLUGS and TLSF readers and writers (``slugs_codes``, ``stage_codes``)
-- ``E04xx`` bit-blasting, ``E06xx`` export, ``E07xx`` artifacts, ``E08xx`` diff, verification
+- ``E04xx`` bit-blasting, ``E06xx`` export and pictures, ``E07xx`` artifacts, ``E08xx`` diff, verification
   and the navigation stage, ``E09xx`` synthesis and benchmarks (``stage_codes``)
-- ``E1xxx``/``W1xxx`` the .spec language and its warnings (``codes``)
+- ``E1xxx``/``W1xxx`` the .spec language and its warnings (``codes``); ``E16xx``/``W16xx``
+  what a spec means: cores, vacuity, well-separation (``analysis_codes``)
 - ``L01xx`` the locomotion stage (``locomotion_codes``)
 - ``R01xx`` the reduced-order model (``rom_codes``)
 
@@ -26,6 +27,7 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from specc.diagnostics.analysis_codes import CODES as ANALYSIS
 from specc.diagnostics.codes import CODES as LANGUAGE
 from specc.diagnostics.locomotion_codes import CODES as LOCOMOTION
 from specc.diagnostics.rom_codes import CODES as ROM
@@ -65,6 +67,7 @@ TABLES = {
     "stages": STAGES,
     "locomotion": LOCOMOTION,
     "rom": ROM,
+    "analysis": ANALYSIS,
 }
 REGISTRY: dict[str, CodeInfo] = build(TABLES)
 

@@ -8,28 +8,8 @@ of a navigation game on one figure, a panel per step (a lasso's loop marked in t
 
 from __future__ import annotations
 
+from specc.analysis.names import hidden_cells
 from specc.show.mapfig import OBSTACLE, REGION_COLOURS, VIEW, draw_map, draw_robot, shade_cells
-
-
-def _hidden_cells(play, state, lay, ob_index) -> set:
-    """Cells where a hidden obstacle may be: its belief regions (individual or joint) minus
-    what the robot sees; all of its hidden cells without belief."""
-    from specc.analysis.names import belief_of
-
-    ob = lay.obstacles[ob_index]
-    p = state["robot"]
-    hidden = ob.allowed - lay.vis[p]
-    bits = belief_of(play.game)
-    regions = [
-        reg for name, (owner, reg) in bits.items() if state.get(name) and owner in ("", ob.name)
-    ]
-    if not bits:
-        return {lay.cells[i] for i in hidden}
-    idx = {n: k for k, n in enumerate(lay.region_names)}
-    cells = set()
-    for reg in regions:
-        cells |= lay.region_cells[idx[reg]] & hidden
-    return {lay.cells[i] for i in cells}
 
 
 def draw_step(ax, play, k, domain, lay, title=""):
@@ -47,7 +27,7 @@ def draw_step(ax, play, k, domain, lay, title=""):
             continue
         if code == o["not_visible"]:
             colour = REGION_COLOURS[(i + 5) % len(REGION_COLOURS)]
-            shade_cells(ax, _hidden_cells(play, st, lay, i), colour, alpha=0.55, hatch="xx")
+            shade_cells(ax, hidden_cells(game, st, lay, i), colour, alpha=0.55, hatch="xx")
         else:
             r, c = o["cells"][code]
             ax.plot([c], [r], marker="s", ms=11, color=OBSTACLE, zorder=5)

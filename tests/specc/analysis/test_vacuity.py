@@ -11,7 +11,7 @@ sys.path.append(str(Path(__file__).resolve().parents[2]))
 from oracles.evaluate import compile_conj, compile_expr  # noqa: E402
 
 from specc.analysis.vacuity import check, diagnostics  # noqa: E402
-from specc.diagnostics.codes import lookup  # noqa: E402
+from specc.diagnostics.registry import lookup  # noqa: E402
 from specc.pipeline import load_games  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]

@@ -87,6 +87,7 @@ TABLE_MODULES = {
     "stages": "specc/diagnostics/stage_codes.py",
     "locomotion": "specc/diagnostics/locomotion_codes.py",
     "rom": "specc/diagnostics/rom_codes.py",
+    "analysis": "specc/diagnostics/analysis_codes.py",
 }
 
 

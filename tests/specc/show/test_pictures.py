@@ -72,9 +72,10 @@ def test_view_panel_tints_exactly_the_visible_cells():
 
 
 def test_play_frames_shade_the_hidden_obstacles_belief(tmp_path):
+    from specc.analysis.names import hidden_cells
     from specc.analysis.plays import Play
     from specc.pipeline import load_games
-    from specc.show.playfig import _hidden_cells, frames
+    from specc.show.playfig import frames
 
     domain = parse_domain(str(SPEC))
     lay = layout(domain)
@@ -85,7 +86,7 @@ def test_play_frames_shade_the_hidden_obstacles_belief(tmp_path):
     state.update(robot=start, action=4, obs_cart=game.meta["obstacles"][0]["not_visible"])
     state["belief_cart_right_north"] = 1
     play = Play(game, "play", [state], None)
-    hidden = _hidden_cells(play, state, lay, 0)
+    hidden = hidden_cells(game, state, lay, 0)
     north = {tuple(c) for c in game.meta["regions"]["right_north"]}
     assert hidden == north - {lay.cells[i] for i in lay.vis[start]}
     paths = save(frames(play, domain, lay), tmp_path / "f", formats=("png",))

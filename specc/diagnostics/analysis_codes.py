@@ -1,6 +1,5 @@
-"""Codes of the analyses of what a spec means (E16xx, W16xx): unrealizable cores, vacuity,
-well-separation. ``specc explain CODE`` prints the long help. The two the language itself emits
-(E1601 an empty spec, W1602 no guarantees) are in ``specc.diagnostics.codes``."""
+"""The codes of the analyses of what a spec means (``specc.analysis``, E16xx/W16xx):
+unrealizable cores, vacuity, well-separation: code -> (title, long help). Plain data."""
 
 CODES = {
     "E1610": (
