@@ -97,7 +97,12 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
         warnings.extend(d for d in diags if d.severity is not Severity.ERROR)
     if errors or game is None:
         raise SpeccError(errors or diags, exit_code=1)
-    if not game.variables and not any(getattr(game, s) for s in SECTIONS):
+    games = [game]
+    if unit.domain is not None and unit.domain.locomotion is not None:
+        from specc.locomotion import action_games
+
+        games.extend(action_games(unit.domain, game.name))
+    if len(games) == 1 and not game.variables and not any(getattr(game, s) for s in SECTIONS):
         # definitions only (a library): there is nothing to synthesize
         raise SpeccError(
             Diagnostic(
@@ -108,11 +113,6 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
             ),
             exit_code=1,
         )
-    games = [game]
-    if unit.domain is not None and unit.domain.locomotion is not None:
-        from specc.locomotion import action_games
-
-        games.extend(action_games(unit.domain, game.name))
     return games
 
 

@@ -122,6 +122,15 @@ def test_empty_file_is_an_error(tmp_path):
     assert r.returncode == 2 and not (tmp_path / "out" / "empty").exists()
 
 
+def test_a_library_checks_but_has_nothing_to_synthesize(tmp_path):
+    """Definitions only: clean for check (other specs import it), E1601 for synth."""
+    lib = tmp_path / "lib.spec"
+    lib.write_text("const N = 5;\ndefine adjacent(a, b) := a - b <= 1 && b - a <= 1;\n")
+    assert specc("check", str(lib)).returncode == 0
+    r = specc("synth", str(lib))
+    assert r.returncode == 2 and "E1601" in r.stderr + r.stdout
+
+
 def test_explain_knows_the_new_codes():
     for code in (
         "E1601",

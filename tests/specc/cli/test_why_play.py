@@ -2,7 +2,7 @@
 against the counterstrategy of an unrealizable spec, and the environment against the strategy
 of a realizable one.
 
-tmux is installed with apt when missing (if it cannot be, the test is skipped and says why).
+Without tmux (a system package, which pip cannot install) the tests skip and say so.
 The test types choices with ``send-keys`` and reads the screen with ``capture-pane``; what it
 expects on the screen is the game's own rules: the answers offered are those the guarantees
 allow from the state shown (checked with the explicit evaluator of tests/oracles).
@@ -29,17 +29,8 @@ VARIANT = ROOT / "tests" / "specc" / "analysis" / "variants" / "corridor_door_sh
 
 def tmux() -> str:
     path = shutil.which("tmux")
-    if path:
-        return path
-    try:
-        subprocess.run(
-            ["apt-get", "install", "-y", "-q", "tmux"], check=True, capture_output=True, timeout=300
-        )
-    except (OSError, subprocess.SubprocessError) as e:
-        pytest.skip(f"tmux is not installed and apt-get could not install it ({e})")
-    path = shutil.which("tmux")
     if not path:
-        pytest.skip("tmux is not installed and apt-get did not provide it")
+        pytest.skip("tmux is not installed (a system package: apt-get install tmux)")
     return path
 
 
