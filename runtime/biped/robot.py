@@ -127,9 +127,12 @@ def _find_root(m) -> int:
     free = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
     roots = [j for j in free if m.body_parentid[m.jnt_bodyid[j]] == 0]
     if not roots:
+        tops = [m.body(b).name or f"#{b}" for b in range(1, m.nbody) if m.body_parentid[b] == 0]
+        named = ", ".join(f"'{n}'" for n in tops) or "none"
         raise RuntimeFault(
             "RT0103",
-            "the model has no floating base (no free joint on a body of the world)",
+            "the model has no floating base (no free joint on a body of the world; the "
+            f"world's bodies: {named})",
             "the runtime walks a floating-base robot: give its base body a <freejoint/>",
         )
     return roots

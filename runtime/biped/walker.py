@@ -40,6 +40,8 @@ Contract (stable; the task-and-motion-planning loop builds on it)::
   of them, even when the closed-form placement would step out (e.g. after a push); ``[]``
   restores the closed form. Up to two half-planes are used.
 - Works with any model ``robot.load`` accepts, e.g. the simple and the Digit-fidelity models.
+- Constructing a Walker limits the process's BLAS to one thread (``threadpoolctl``): the
+  controller's matrices are small and BLAS threads cost it 5x CPU on a loaded machine.
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from runtime.errors import RuntimeFault
 
@@ -106,6 +109,10 @@ class Walker:
         use_alip: bool = True,
         springs: str | None = None,
     ):
+        # the per-tick matrices are small (nv ~ 54): BLAS threads only spin against the
+        # simulation on a busy machine (measured on the Digit-fidelity model at load 9 on 2
+        # cores: 12.9 ms of CPU per tick with OpenBLAS's default threads, 2.5 ms with one)
+        threadpool_limits(limits=1, user_api="blas")
         self.ground = ground or (lambda x, y: 0.0)
         self.robot = r = load(model, joint_map, scene=scene)
         if springs is not None:

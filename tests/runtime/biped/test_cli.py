@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from runtime.biped.robot import SIMPLE_MAP, SIMPLE_MODEL
+from runtime.biped.robot import FIDELITY_MODEL, SIMPLE_MAP, SIMPLE_MODEL
 from runtime.errors import CODES, run_cli
 from runtime.walk import main
 
@@ -51,7 +51,7 @@ def models(tmp_path):
 @pytest.mark.parametrize(
     "case, code, names",
     [
-        ("no_base", "RT0103", ["floating base", "free joint"]),
+        ("no_base", "RT0103", ["floating base", "free joint", "'torso'"]),
         ("no_feet", "RT0103", ["left foot", "'left-foot'"]),
         ("bad_map", "RT0102", ["'left_kneee'", "'left_knee'"]),
         ("not_json", "RT0102", ["broken.json", "not JSON"]),
@@ -70,6 +70,37 @@ def test_bad_input_is_a_diagnostic(capsys, models, case, code, names):
     else:
         argv = ["stand", "--model", str(models[case])]
     rc, err = _run(capsys, *argv)
+    assert rc == 2
+    assert err.startswith(f"error[{code}]"), err
+    for n in names:
+        assert n in err, err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize(
+    "case, code, names",
+    [
+        ("no_base", "RT0103", ["floating base", "free joint", "'base'"]),
+        ("no_feet", "RT0103", ["left foot", "'left-foot'", "'left-toe-roll'"]),
+        ("bad_map", "RT0102", ["'left-kneee'", "'left_knee'"]),
+    ],
+)
+def test_bad_agility_style_model_is_a_diagnostic(capsys, tmp_path, case, code, names):
+    """The same three faults on the Digit-fidelity model (feet as sites, Agility's names)."""
+    xml = FIDELITY_MODEL.read_text()
+    model, argv = tmp_path / f"{case}.xml", []
+    if case == "no_base":
+        xml = xml.replace('<freejoint name="base"/>', "")
+    elif case == "no_feet":  # no site/body named for a foot, no toe-roll joint
+        xml = xml.replace('name="left-foot"', 'name="left-sole"').replace(
+            '<joint name="left-toe-roll"', '<joint name="left-ankle-x"'
+        )
+    else:
+        bad = tmp_path / "map.json"
+        bad.write_text(json.dumps({"joints": {"left_knee": "left-kneee"}}))
+        argv = ["--map", str(bad)]
+    model.write_text(xml)
+    rc, err = _run(capsys, "stand", "--short", "--model", str(model), *argv)
     assert rc == 2
     assert err.startswith(f"error[{code}]"), err
     for n in names:

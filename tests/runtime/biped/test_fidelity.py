@@ -124,27 +124,58 @@ def _capture(w, until):
     return cap["args"]
 
 
+def _mujoco_chain_rows(m, d, scratch, eps=1e-5):
+    """MuJoCo's own equality rows at the state of d: Jacobian and residual from efc_J /
+    efc_pos (every equality row the model has, whatever the runtime loaded), and the drift
+    Jdot qd by a central difference of efc_J along qd."""
+    assert not mujoco.mj_isSparse(m)
+    ne, nv = d.ne, m.nv
+
+    def rows(h):
+        scratch.qpos[:], scratch.qvel[:] = d.qpos, d.qvel
+        mujoco.mj_integratePos(m, scratch.qpos, d.qvel, h)
+        mujoco.mj_forward(m, scratch)
+        assert scratch.ne == ne
+        return scratch.efc_J[: ne * nv].reshape(ne, nv).copy(), scratch.efc_pos[:ne].copy()
+
+    J, e = rows(0.0)
+    Jp, Jm = rows(eps)[0], rows(-eps)[0]
+    return J, e, (Jp - Jm) / (2 * eps) @ d.qvel
+
+
+def _spring_dofs(m):
+    """Dofs of passive springs, from the model alone: stiff hinges no actuator drives."""
+    driven = {int(m.jnt_dofadr[m.actuator_trnid[a, 0]]) for a in range(m.nu)}
+    dofs = [int(m.jnt_dofadr[j]) for j in range(m.njnt) if m.jnt_stiffness[j] > 0]
+    return np.array([x for x in dofs if x not in driven], int)
+
+
 @pytest.fixture(scope="module")
 def walked():
-    """2.5 s on the Digit-fidelity model: stand, shift, three steps (the QP checked each tick)."""
+    """2.5 s on the Digit-fidelity model: stand, shift, three steps, the QP's prediction
+    checked each tick against MuJoCo's chain rows and the model's spring joints."""
     w = Walker(FIDELITY_MODEL)
     for st in P.straight(4, 0.3, w.robot.params.step_width, 0.4).steps:
         w.append(st)
-    r, d, wbc = w.robot, w.data, w.ctl.wbc
+    r, m, d, wbc = w.robot, w.model, w.data, w.ctl.wbc
     chain_res, spring_acc, z = [], [], []
     z0 = w.state.com[2]
     solve = wbc.solve
-    ne, sl = r.eq.rows, slice(r.dofs[0], r.dofs[-1] + 1)
-    J, e, dr = np.zeros((ne, r.m.nv)), np.zeros(ne), np.zeros(ne)
+    sl = slice(r.dofs[0], r.dofs[-1] + 1)
+    springs = _spring_dofs(m)
+    assert len(springs) == 4 and m.neq == 6
+    scratch = mujoco.MjData(m)
 
     def checked(mode, tasks, post):
         out = solve(mode, tasks, post)
-        qdd, _ = wbc.predicted(out[1])
-        # every chain row of the model (evaluated here from the anchors), at the acceleration
-        # level with its Baumgarte feedback, in the QP's own prediction
-        r.eq.evaluate(d, J, e, dr)
-        chain_res.append(np.abs(J[:, sl] @ qdd + dr + KP_EQ * e + KD_EQ * (J @ d.qvel)).max())
-        spring_acc.append(np.abs(qdd[r.springs - r.dofs[0]]).max())
+        qdd = np.zeros(m.nv)
+        qdd[sl] = wbc.predicted(out[1])[0]
+        # every equality row MuJoCo has, at the acceleration level with the QP's Baumgarte
+        # feedback, in the QP's own prediction
+        J, e, dr = _mujoco_chain_rows(m, d, scratch)
+        assert len(e) == 18
+        chain_res.append(np.abs(J @ qdd + dr + KP_EQ * e + KD_EQ * (J @ d.qvel)).max())
+        spring_acc.append(np.abs(qdd[springs]).max())
         return out
 
     wbc.solve = checked
@@ -168,9 +199,10 @@ def test_springs_are_held_rigid_in_the_qp(walked):
     leans on their deflection: the CoM sinks and the robot falls within 1.3 s)."""
     w, _, spring_acc, z = walked
     assert spring_acc.max() < 1e-9
-    m, d, r = w.model, w.data, w.robot
-    defl = [abs(d.qpos[m.jnt_qposadr[np.nonzero(m.jnt_dofadr == s)[0][0]]]) for s in r.springs]
-    assert max(defl) < 0.05  # they do deflect, under load, a little
+    m, d = w.model, w.data
+    adr = [m.jnt_qposadr[np.nonzero(m.jnt_dofadr == s)[0][0]] for s in _spring_dofs(m)]
+    defl = np.abs(d.qpos[adr] - m.qpos_spring[adr])
+    assert 1e-4 < defl.max() < 0.05  # they do deflect, under load, a little
     assert not w.fallen and z.min() > -0.01
     for td in w.touchdowns:
         assert np.linalg.norm(td.pos[:2] - td.planned[:2]) < 0.03

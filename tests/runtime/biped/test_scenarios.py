@@ -8,6 +8,7 @@ import json
 
 import pytest
 
+from runtime.biped.robot import FIDELITY_MODEL
 from runtime.biped.scenarios import run_scenario
 
 
@@ -112,3 +113,34 @@ def test_a_renamed_model_through_a_map_walks_identically(tmp_path, walk_short):
     b, _ = run_scenario("walk", model, mp, short=True, frames=False)
     _no_fall(b)
     assert walk_short == b  # the same metrics to the last digit: the map only renames
+
+
+def _check_full(name, met):
+    _no_fall(met)
+    assert met["steps_taken"] == met["steps_planned"]
+    if name == "stand":
+        assert met["sim_time"] >= 10.0 and met["com_drift_m"] < 0.01
+    if name == "walk":
+        assert met["distance_x"] > 9.9
+    if name == "turn":
+        assert abs(met["final_torso_yaw_deg"] - 90.0) < 5.0
+    if name == "stairs":  # up 0.1 m and down again, every landing at the step's height
+        assert met["placement_height_error_max_m"] < 0.01 and met["final_com"][2] < 1.0
+    if name == "push":
+        assert met["push"]["measured_dv"] > 0.25
+
+
+def test_digit_fidelity_stairs_short():
+    """The Digit-fidelity model steps up 0.1 m and stands on the platform (default suite)."""
+    met, _ = run_scenario("stairs", FIDELITY_MODEL, short=True, frames=False)
+    _no_fall(met)
+    assert met["steps_taken"] == met["steps_planned"]
+    assert met["placement_height_error_max_m"] < 0.01
+    assert met["final_com"][2] > 1.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["stand", "walk", "turn", "stairs", "push"])
+def test_full_scenarios_on_the_digit_fidelity_model(name):
+    met, _ = run_scenario(name, FIDELITY_MODEL, short=False, frames=False)
+    _check_full(name, met)
