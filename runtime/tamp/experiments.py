@@ -1,6 +1,7 @@
 """The paper's experiments on the loop, as commands (Table II, randomized episodes, Fig. 16).
 
-    python -m runtime.tamp.experiments table2 FIG14_DIR [--planner psp|waypoints] [--out DIR]
+    python -m runtime.tamp.experiments table2 FIG14_DIR [--planner psp|waypoints]
+        [--physics rom|mujoco] [--out DIR]
     python -m runtime.tamp.experiments episodes DIR [--seeds 0-19] [--steps 150] [--out DIR]
     python -m runtime.tamp.experiments fig16 BELIEF_DIR NOBELIEF_DIR --script FILE [--out DIR]
 
@@ -45,6 +46,7 @@ def _run(args, artifacts, out: Path, **kw):
         backend=args.backend,
         planner=args.planner,
         on_infeasible=args.on_infeasible,
+        physics=args.physics,
         **kw,
     )
     plots = not args.no_plots
@@ -52,10 +54,16 @@ def _run(args, artifacts, out: Path, **kw):
     return res
 
 
-def _row(m) -> dict:
+def _row(res) -> dict:
+    m = res.metrics
     row = {k: m[k] for k in COLUMNS}
     row["stopped"] = m["stopped"]["reason"] if m["stopped"] else None
+    row["sim_time_s"] = m["sim_time_s"]  # (CPU times, not deterministic, stay in timing.json)
     return row
+
+
+def _doc(args, rows) -> dict:
+    return {"planner": args.planner, "physics": args.physics, "rows": rows}
 
 
 def _md(rows, head) -> str:
@@ -80,13 +88,13 @@ def table2(args) -> int:
     for seed, (steps, p_turns, p_corr) in enumerate(PAPER_TABLE_II):
         res = _run(args, args.artifacts, out / f"run_{steps}", steps=steps, seed=seed)
         ok &= res.ok
-        r = _row(res.metrics)
+        r = _row(res)
         r.update(paper_steps=steps, paper_turns=p_turns, paper_corrections=p_corr, seed=seed)
         rows.append(r)
     head = ("paper_steps", "steps", "paper_turns", "turns", "paper_corrections")
     head += ("waypoint_corrections", "goals_reached", "collisions", "falls", "leg_crossings")
     head += ("min_obstacle_distance_m", "completed", "stopped")
-    _write(out, "table2", {"planner": args.planner, "rows": rows}, _md(rows, head))
+    _write(out, "table2", _doc(args, rows), _md(rows, head))
     print(_md(rows, head), end="")
     return 0 if ok else 1
 
@@ -111,11 +119,11 @@ def episodes(args) -> int:
             args, args.artifacts, out / f"seed_{seed}", steps=args.steps, seed=seed, policy=policy
         )
         ok &= res.ok
-        r = _row(res.metrics)
+        r = _row(res)
         r.update(seed=seed, policy=policy)
         rows.append(r)
     head = ("seed", "policy") + COLUMNS + ("stopped",)
-    _write(out, "episodes", {"planner": args.planner, "rows": rows}, _md(rows, head))
+    _write(out, "episodes", _doc(args, rows), _md(rows, head))
     print(_md(rows, head), end="")
     return 0 if ok else 1
 
@@ -129,7 +137,7 @@ def fig16(args) -> int:
         ok &= res.ok
         results.append(res)
         m = res.metrics
-        r = _row(m)
+        r = _row(res)
         r.update(
             spec=name,
             belief=m["belief"],
@@ -140,7 +148,7 @@ def fig16(args) -> int:
         rows.append(r)
     head = ("spec", "belief", "steps", "stops", "goals_reached", "goal_times_s")
     head += ("path_length_m", "collisions", "min_obstacle_distance_m", "belief_sound", "completed")
-    _write(out, "fig16", {"planner": args.planner, "rows": rows}, _md(rows, head))
+    _write(out, "fig16", _doc(args, rows), _md(rows, head))
     if not args.no_plots:
         from runtime.tamp.plots import draw_compare
 
@@ -155,6 +163,7 @@ def parser() -> argparse.ArgumentParser:
 
     def common(p, out):
         p.add_argument("--planner", default="psp", choices=("psp", "waypoints"))
+        p.add_argument("--physics", default="rom", choices=("rom", "mujoco"))
         p.add_argument("--on-infeasible", default="stop", choices=("stop", "cross"))
         p.add_argument("--backend", default="c", choices=("c", "table", "bin"))
         p.add_argument("--out", default=out)

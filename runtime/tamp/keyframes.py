@@ -237,12 +237,21 @@ class CoarseMove:
         self.exit_offset = DELTAS[CANONICAL_EXIT[game.turn]]
         self._action = None
         self._pending = None
+        # per world and game: the geometry of a step's outcomes, the strategy's input tuples
+        caches = world.__dict__.setdefault("_move_caches", {})
+        self._outcome_cache, self._input_cache = caches.setdefault(game.game, ({}, {}))
+        self.decision_cpu = 0.0  # of the last advance(): outcome and strategy step
 
     # -- strategy I/O ------------------------------------------------------------------------
     def _inputs(self, fs: FineState, tnd: int, lat: int) -> tuple:
-        fx, fy, h = fs.canonical(self.world, self.entry)
-        named = self.codec.inputs(fx, fy, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
-        return tuple(named[n] for n in self._order)
+        """The strategy's input tuple (memoised: the fine states recur)."""
+        key = (self.entry, fs.fx, fs.fy, fs.h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
+        x = self._input_cache.get(key)
+        if x is None:
+            fx, fy, h = fs.canonical(self.world, self.entry)
+            named = self.codec.inputs(fx, fy, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
+            x = self._input_cache[key] = tuple(named[n] for n in self._order)
+        return x
 
     def _decode(self, out) -> tuple:
         return self.codec.action(dict(zip(self._out_names, out)))
@@ -283,31 +292,42 @@ class CoarseMove:
         moved by the foothold's error): the nominal cell of the game's motion table, one cell
         forward or backward (tnd), and, after a turn, the lateral shift (lat) the planner asked
         for, or the one the realised waypoint is nearest to."""
-        w, f = self.world, self.world.fine
         s0 = self.state
         wp = apex.waypoint()
         est = (wp[0] + foot_error[0], wp[1] + foot_error[1])
+        after_turn = u == 0 and s0.last_turn != 0
+        lats = (lat,) if lat or nominal else ((0, 1, 2) if after_turn else (0,))
+        key = (self.entry, s0.cell, s0.fx, s0.fy, s0.h, di, u, lats, nominal)
+        cands = self._outcome_cache.get(key)
+        if cands is None:
+            cands = self._outcome_cache[key] = self._candidates(s0, di, u, lats, nominal)
+        best = None
+        for c in cands:
+            p = c[2]
+            dist = math.hypot(p[0] - est[0], p[1] - est[1])
+            if best is None or dist < best[0] - 1e-12:
+                best = (dist, c)
+        tnd, li, centre, cx, cy, ax, ay, ah = best[1]
+        new = FineState(s0.cell, ax, ay, ah, 1 - s0.st, di, u)
+        crossed = (cy // self.world.fine.N, cx // self.world.fine.N) == self.exit_offset
+        return Outcome(tnd, li, new, centre, est, (cx, cy), crossed)
+
+    def _candidates(self, s0: FineState, di: int, u: int, lats: tuple, nominal: bool) -> list:
+        """The cells a step may lead to, in preference order: (tnd, lat, world centre,
+        canonical x, y, absolute x, y, heading)."""
+        w, f = self.world, self.world.fine
         fx, fy, h = s0.canonical(w, self.entry)
         h2 = (h + u) % f.H
         nx, ny = f.nominal[h2][di]
         ux, uy = f.unit[h2]
-        after_turn = u == 0 and s0.last_turn != 0
-        lats = (lat,) if lat or nominal else ((0, 1, 2) if after_turn else (0,))
-        best = None
+        out = []
         for li in lats:
             lx, ly = f.unit[(h2 + LAT_SIGN[li] * f.H // 4) % f.H] if li else (0, 0)
             for ti, sgn in enumerate(TND_SIGN[:1] if nominal else TND_SIGN):
                 cx, cy = fx + nx + sgn * ux + lx, fy + ny + sgn * uy + ly
-                ax, ay, _ = from_canonical(f.N, f.H, self.entry, cx, cy, h2)
-                p = w.fine_centre(s0.cell, ax, ay)
-                dist = math.hypot(p[0] - est[0], p[1] - est[1])
-                if best is None or dist < best[0] - 1e-12:
-                    best = (dist, ti, li, p, cx, cy, ax, ay)
-        _, tnd, li, centre, cx, cy, ax, ay = best
-        _, _, ah = from_canonical(f.N, f.H, self.entry, cx, cy, h2)
-        new = FineState(s0.cell, ax, ay, ah, 1 - s0.st, di, u)
-        crossed = (cy // f.N, cx // f.N) == self.exit_offset
-        return Outcome(tnd, li, new, centre, est, (cx, cy), crossed)
+                ax, ay, ah = from_canonical(f.N, f.H, self.entry, cx, cy, h2)
+                out.append((ti, li, w.fine_centre(s0.cell, ax, ay), cx, cy, ax, ay, ah))
+        return out
 
     def _next_actions(self, oc: Outcome):
         """The actions the next keyframe may carry out: the strategy's next output on the
@@ -392,6 +412,7 @@ class CoarseMove:
     def advance(self, foothold) -> KeyframeRecord:
         """The new fine state after the physics landed the swing foot at ``foothold``."""
         f = self.world.fine
+        t_dec = time.process_time()
         di, u, dz, res, lat = self._pending
         err = (foothold[0] - res.foot_n[0], foothold[1] - res.foot_n[1])
         oc = self._outcome(di, u, lat, self.psp.state, err)
@@ -404,8 +425,10 @@ class CoarseMove:
                 f"lat {LAT[oc.lat]}, waypoint {oc.canonical} canonical): {e}",
                 "strategy",
             ) from None
-        t_strategy = time.process_time() - t0
         self._action = self._decode(out)
+        t1 = time.process_time()
+        t_strategy = t1 - t0
+        self.decision_cpu = t1 - t_dec  # the record below is the trace's, not the decision's
         self.state = oc.state
         self.crossed = oc.crossed
         return KeyframeRecord(

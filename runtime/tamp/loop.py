@@ -426,9 +426,8 @@ class Episode:
             landed = rep.feet[swing]
             self.mon.landing(landed)
             self.trace.footholds.append((swing, *landed))
-            t1 = time.process_time()
             kf = move.advance(landed)
-            t_adv = time.process_time() - t1
+            t_adv = move.decision_cpu
             kf.index = self.steps
             kf.psp_cpu_s = t_psp
             kf.decision_cpu_s = pending + t_psp

@@ -38,10 +38,10 @@ def run_episode(
     from runtime.tamp.loop import Episode
     from runtime.tamp.obstacles import load_script, make_policy
 
-    phys = make_physics(physics)
     arts = open_artifacts(artifacts, backend, build_dir=build_dir)
     cells = load_script(script, arts.world) if policy == "script" else None
     pol = make_policy(policy, arts.world, seed, cells)
+    phys = make_physics(physics)  # last: bad input is reported before the biped loads
     opt = Options(
         steps=steps,
         seed=seed,
