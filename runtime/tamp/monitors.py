@@ -12,7 +12,7 @@ They measure the run against the world, independently of the strategies' own boo
 * clearance: at every keyframe, the waypoint's fine cell keeps ``b_safety`` (metres) from every
   neighbouring coarse cell that may hold an obstacle (all eight but the entry and exit cells of
   the coarse move, as the action games assume), and no foot is inside such a cell;
-* terrain: each foot lands at the height of the terrain under it.
+* terrain: each foot lands at the height of the terrain under it (within ``MISSTEP_M``).
 
 A count goes up once per episode of contact (entering the bad condition), not per tick.
 """
@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from runtime.tamp.world import DELTAS, World
 
 EPS = 1e-9
+MISSTEP_M = 0.02  # m between a landed sole and the terrain (a stair rises 0.1 m)
 
 
 @dataclass
@@ -119,7 +120,9 @@ class Monitors:
         return gap
 
     def landing(self, foot) -> None:
-        if abs(foot[2] - self.world.terrain(foot[0], foot[1])) > 1e-6:
+        """A foot that lands off the terrain's height under it (on a stair's edge, a step
+        planned for the wrong level) is a misstep; physics lands within millimetres."""
+        if abs(foot[2] - self.world.terrain(foot[0], foot[1])) > MISSTEP_M:
             self.missteps += 1
 
     # ---- every navigation turn -------------------------------------------------------------
