@@ -4,7 +4,7 @@ FILE] [--physics rom|mujoco] [--backend c|table|bin] [--out DIR]``
 Runs the whole loop on one artifact folder (``specc compile SPEC -o DIR`` of a spec with a map
 and a robot block) and writes ``metrics.json`` (deterministic), ``timing.json`` (CPU times,
 real-time factor), ``trace.json`` (every keyframe and turn) and the pictures (``map.png``,
-``belief.png``, ``tracking.png``) to ``--out`` (default ``tamp_out``). Exit status: 0 iff the run completed without a collision
+``belief.png``, ``tracking.png``; with MuJoCo also ``frames/`` and ``walk.gif``) to ``--out`` (default ``tamp_out``). Exit status: 0 iff the run completed without a collision
 or a fall; 1 when it did not (the reason is in ``metrics.json`` and on stderr); 2 on bad input
 (a clear message, never a traceback).
 """
@@ -143,8 +143,18 @@ def write_outputs(res, out: Path, plots: bool = True) -> None:
         from runtime.tamp import plots as P
 
         P.draw_all(res, out)
+        if res.snapshots is not None:
+            from runtime.tamp.render import write_frames
+
+            print(f"frames: {write_frames(res.snapshots, out)}", file=sys.stderr)
+
+
+def headless() -> None:
+    """Render without a display: MuJoCo picks its GL platform when it is first imported."""
+    os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
+    headless()
     return run_cli(lambda: run(args))

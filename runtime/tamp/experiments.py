@@ -187,7 +187,10 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from runtime.tamp.cli import headless
+
     args = parser().parse_args(argv)
+    headless()
     return run_cli(lambda: {"table2": table2, "episodes": episodes, "fig16": fig16}[args.cmd](args))
 
 

@@ -74,6 +74,7 @@ class Result:
     timing: dict
     trace: Trace
     world: object = None
+    snapshots: object = None  # the physics' frames to render (runtime.tamp.render), if any
 
     @property
     def ok(self) -> bool:

@@ -24,6 +24,7 @@ import numpy as np
 from runtime.errors import RuntimeFault
 from runtime.tamp.keyframes import StopRun
 from runtime.tamp.physics import Physics, StepReport, Tick
+from runtime.tamp.render import SNAPSHOT_DT, Snapshots
 from runtime.tamp.scene import Scene, obstacle_mocap_ids
 
 T_MIN, T_MAX = 0.3, 0.8  # single-support times (s) the walker is given (clipped to these)
@@ -68,6 +69,8 @@ class MujocoPhysics(Physics):
         )
         self.mocap = obstacle_mocap_ids(w.model, world)
         self._place([(x, y) for x, y, _r in obstacles])
+        self._snaps = Snapshots(w.model, w.robot.torso)
+        self._next_snap = 0.0
 
     def _place(self, xy) -> None:
         pos = self.walker.data.mocap_pos
@@ -85,6 +88,9 @@ class MujocoPhysics(Physics):
         com = tuple(float(v) for v in d.subtree_com[w.robot.root])
         support = w.gait.mode
         self._place(on_tick(Tick(float(d.time), com, self._feet(), support)))
+        if d.time >= self._next_snap - 1e-9:
+            self._snaps.frames.append((float(d.time), d.qpos.copy(), d.mocap_pos.copy()))
+            self._next_snap += SNAPSHOT_DT
         return events
 
     def _report(self) -> StepReport:
@@ -133,3 +139,6 @@ class MujocoPhysics(Physics):
 
     def fallen(self) -> bool:
         return bool(self.walker is not None and self.walker.fallen)
+
+    def snapshots(self):
+        return self._snaps if self.walker is not None else None

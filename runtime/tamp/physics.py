@@ -83,6 +83,10 @@ class Physics:
     def fallen(self) -> bool:
         return False
 
+    def snapshots(self):
+        """What ``runtime.tamp.render`` replays into frames (None: nothing to render)."""
+        return None
+
     def close(self) -> None:
         pass
 

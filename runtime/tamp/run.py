@@ -51,6 +51,8 @@ def run_episode(
         planner=planner,
     )
     try:
-        return Episode(arts, phys, pol, opt).run()
+        res = Episode(arts, phys, pol, opt).run()
+        res.snapshots = phys.snapshots()
+        return res
     finally:
         phys.close()

@@ -2,12 +2,14 @@
 here when it is absent), and a compile cache for the big scenes of the slow tests
 (``tamp_helpers.cached``)."""
 
+import os
 import sys
 from pathlib import Path
 
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))  # tamp_helpers
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless frames, if MuJoCo is not imported yet
 
 from tamp_helpers import ROOT, SPECS, compile_spec  # noqa: E402
 

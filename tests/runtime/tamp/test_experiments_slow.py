@@ -1,5 +1,7 @@
 """The paper's experiments on the loop (slow: the Fig. 14 scene compiles in about 110 CPU s,
-cached per spec version): Table II, 20 randomized episodes, the Fig. 16 belief comparison."""
+cached per spec version): Table II, 20 randomized episodes, the Fig. 16 belief comparison, in
+ROM physics and with the MuJoCo biped (about 1.5 CPU s per step: the MuJoCo episodes take
+about 4 CPU minutes each, Table II about 25)."""
 
 import json
 
@@ -102,3 +104,41 @@ def test_fig16_belief_gets_there_first(tmp_path):
     assert with_b["goals_reached"] >= 2 and without["goals_reached"] >= 2
     assert with_b["goal_times_s"][1] < without["goal_times_s"][1] - 30  # B, a minute earlier
     assert (tmp_path / "fig16.png").is_file()
+
+
+def _safe_episode(m):
+    assert m["completed"] and m["collisions"] == 0 and m["falls"] == 0, m["stopped"]
+    assert m["belief_sound"] and m["belief_consistent"]
+    assert m["goals_reached"] >= 1
+    assert m["min_waypoint_clearance_m"] >= m["b_safety_m"] - 1e-9
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_randomized_mujoco_episode(fig14, seed):
+    """The biped walks the games' footholds (the waypoint planner: the phase-space planner stops
+    within the first moves, see above) over the stairs, among random or greedy obstacles."""
+    policy = "random" if seed % 2 == 0 else "greedy"
+    m = run_episode(
+        fig14,
+        steps=150,
+        seed=seed,
+        policy=policy,
+        backend="bin",
+        planner="waypoints",
+        physics="mujoco",
+    ).metrics
+    _safe_episode(m)
+    assert m["missteps"] == 0  # every foot landed on the terrain height under it
+
+
+def test_table2_in_mujoco(fig14, tmp_path):
+    rc = experiments(
+        ["table2", str(fig14), "--physics", "mujoco", "--planner", "waypoints"]
+        + ["--backend", "bin", "--no-plots", "--out", str(tmp_path)]
+    )
+    rows = json.loads((tmp_path / "table2.json").read_text())["rows"]
+    assert rc == 0
+    for r in rows:
+        assert r["completed"] and r["steps"] == r["paper_steps"]
+        assert r["collisions"] == 0 and r["falls"] == 0 and r["belief_sound"]
+    assert rows[-1]["goals_reached"] >= 4
