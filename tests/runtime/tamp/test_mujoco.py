@@ -7,6 +7,7 @@ against the mocap bodies the simulator holds."""
 
 import math
 
+import numpy as np
 import pytest
 
 from runtime.tamp import run_episode
@@ -83,7 +84,7 @@ def test_rendered_frames(runs, tmp_path):
         pytest.skip(msg)
     stills = sorted((tmp_path / "frames").glob("frame_*.png"))
     assert len(stills) == STILLS
-    first, last = (Image.open(p).convert("L") for p in (stills[0], stills[-1]))
-    assert first.size == last.size and list(first.getdata()) != list(last.getdata())
+    first, last = (np.asarray(Image.open(p).convert("L")) for p in (stills[0], stills[-1]))
+    assert first.shape == last.shape and (first != last).any()  # the robot walked
     gif = Image.open(tmp_path / "walk.gif")
     assert gif.n_frames == -(-len(snaps.frames) // GIF_SPEEDUP)
