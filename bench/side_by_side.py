@@ -152,9 +152,9 @@ def _slugs_file_verdict(stderr: str) -> str | None:
     return verdict("slugs", "", stderr)
 
 
-def export_nav(work: Path) -> list[Path]:
+def export_nav(work: Path, names=NAV_SPECS) -> list[Path]:
     out = []
-    for name in NAV_SPECS:
+    for name in names:
         dst = work / f"{name}.slugsin"
         if not dst.exists():
             cmd = [sys.executable, "-m", "specc", "export", "--format", "slugsin"]
@@ -251,6 +251,7 @@ def main(argv=None) -> int:
     ap.add_argument("files", nargs="*", type=Path)
     ap.add_argument("--suite", action="append", default=[], choices=("nav", "gen", "shared"))
     ap.add_argument("--gen", default=None, help=f"generator sizes (default {GEN_DEFAULT})")
+    ap.add_argument("--nav", default=",".join(NAV_SPECS), help="specs/ stems for --suite nav")
     ap.add_argument("--modes", default="real", help="comma separated: real,symbolic,explicit")
     ap.add_argument("--tools", default="slugs,specc,plain")
     ap.add_argument("--repeat", type=int, default=3)
@@ -261,7 +262,7 @@ def main(argv=None) -> int:
     a.workdir.mkdir(parents=True, exist_ok=True)
     files = list(a.files)
     if "nav" in a.suite:
-        files += export_nav(a.workdir)
+        files += export_nav(a.workdir, a.nav.split(","))
     if "gen" in a.suite or a.gen:
         files += generate(a.gen or GEN_DEFAULT, a.workdir)
     if "shared" in a.suite:
