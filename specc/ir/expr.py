@@ -160,8 +160,10 @@ def disj(args) -> Expr:
     return Or(args)
 
 
-def postorder(root: Expr) -> Iterator[Expr]:
-    """Yield each distinct node (by identity) once, children before parents, without recursion."""
+def postorder(root: Expr, done=()) -> Iterator[Expr]:
+    """Yield each distinct node (by identity) once, children before parents, without recursion.
+    Nodes whose ``id`` is in ``done`` (e.g. a memo of nodes already processed) are skipped with
+    everything below them."""
     seen: set[int] = set()
     stack: list[tuple[Expr, bool]] = [(root, False)]
     while stack:
@@ -169,15 +171,42 @@ def postorder(root: Expr) -> Iterator[Expr]:
         if expanded:
             yield node
             continue
-        if id(node) in seen:
+        if id(node) in seen or id(node) in done:
             continue
         seen.add(id(node))
         stack.append((node, True))
         for c in reversed(node.children()):
-            if id(c) not in seen:
+            if id(c) not in seen and id(c) not in done:
                 stack.append((c, False))
 
 
 def variables(root: Expr) -> set[tuple[str, bool]]:
     """The ``(name, primed)`` pairs that occur in ``root``."""
     return {(n.name, n.primed) for n in postorder(root) if isinstance(n, Var)}
+
+
+def dag_size(roots) -> int:
+    """The number of distinct nodes (by identity) of ``roots`` together."""
+    seen: set[int] = set()
+    for root in roots:
+        for n in postorder(root, seen):
+            seen.add(id(n))
+    return len(seen)
+
+
+def variables_of(roots) -> set[tuple[str, bool]]:
+    """The ``(name, primed)`` pairs that occur in any of ``roots``, each shared node visited
+    once (linear in the DAG of all roots together, not in the sum of their trees)."""
+    out: set[tuple[str, bool]] = set()
+    seen: set[int] = set()
+    stack = list(roots)
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, Var):
+            out.add((node.name, node.primed))
+        else:
+            stack.extend(node.children())
+    return out

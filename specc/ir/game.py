@@ -27,7 +27,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from specc.diagnostics.span import Span
-from specc.ir.expr import Expr, variables
+from specc.ir.expr import Expr, variables, variables_of
 from specc.ir.origin import Origin
 from specc.ir.types import Owner, Variable
 
@@ -95,21 +95,32 @@ class Game:
                 problems.append(f"variable {v.name!r} declared twice")
             owners[v.name] = v.owner
         for section, clauses in self.sections():
-            for i, c in enumerate(clauses):
-                for name, primed in variables(c.expr):
+            # one walk over the section's shared formula DAG (a file's clauses share their
+            # sub-formulas); only a section with a problem is walked clause by clause, to say where
+            if any(
+                _problems(section, owners, name, primed)
+                for name, primed in variables_of([c.expr for c in clauses])
+            ):
+                for i, c in enumerate(clauses):
                     where = f"{section}[{i}]" + (f" ({c.label})" if c.label else "")
-                    if name not in owners:
-                        problems.append(f"{where}: unknown variable {name!r}")
-                        continue
-                    if primed and section in ("env_init", "sys_init"):
-                        problems.append(f"{where}: next-state {name!r} in an initial condition")
-                    if section == "env_init" and owners[name] is Owner.SYS:
-                        problems.append(f"{where}: system variable {name!r} in env_init")
-                    if section == "env_safety" and primed and owners[name] is Owner.SYS:
-                        problems.append(
-                            f"{where}: environment safety mentions the system's next state {name!r}"
-                        )
+                    for name, primed in variables(c.expr):
+                        problems += [
+                            f"{where}: {m}" for m in _problems(section, owners, name, primed)
+                        ]
         return problems
+
+
+def _problems(section: str, owners: dict, name: str, primed: bool) -> list[str]:
+    if name not in owners:
+        return [f"unknown variable {name!r}"]
+    out = []
+    if primed and section in ("env_init", "sys_init"):
+        out.append(f"next-state {name!r} in an initial condition")
+    if section == "env_init" and owners[name] is Owner.SYS:
+        out.append(f"system variable {name!r} in env_init")
+    if section == "env_safety" and primed and owners[name] is Owner.SYS:
+        out.append(f"environment safety mentions the system's next state {name!r}")
+    return out
 
 
 def semantics_text(mode: InitMode = InitMode.SLUGS) -> str:

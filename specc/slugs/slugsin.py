@@ -30,6 +30,7 @@ from specc.slugs._common import (
     read_text,
     span,
 )
+from specc.slugs.prefix_fast import Interner, parse_tokens
 
 _TOKEN = re.compile(r"\S+")
 _RESERVED = {"!", "&", "|", "^", "$", "?", "0", "1"}
@@ -254,8 +255,11 @@ class PrefixParser:
         return f"the buffer '$ {fr[1]}' needs {need} more element{'s' if need > 1 else ''}"
 
 
-def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) -> Game:
-    """Parse the text of a ``.slugsin`` file into a Game (SpeccError on malformed input)."""
+def parse_slugsin(
+    text: str, path: str = "<string>", name: str | None = None, fast: bool = True
+) -> Game:
+    """Parse the text of a ``.slugsin`` file into a Game (SpeccError on malformed input).
+    ``fast=False`` parses every line with the full parser (the fast path's test oracle)."""
     decls: list[tuple[str, Owner, int, int]] = []
     formula_lines: list[tuple[str, int, str]] = []
     for section, lineno, line in scan_sections(text, path):
@@ -289,14 +293,20 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
     var_nodes: dict[tuple[str, bool], Var] = {}
     current = {"section": None}
 
+    def node_of(vname, primed):
+        key = (vname, primed)
+        node = var_nodes.get(key)
+        if node is None:
+            node = var_nodes[key] = Var(vname, primed)
+        return node
+
     def lookup(vname, primed, lineno, col, text_):
-        sp = span(path, lineno, col, col + len(text_))
         owner = owners.get(vname)
         if owner is None:
             raise error(
                 "E0102",
                 f"unknown variable {vname!r}",
-                sp,
+                span(path, lineno, col, col + len(text_)),
                 "declare it under [INPUT] or [OUTPUT] (prefix formulas use only "
                 "! & | ^ $ ? 1 0 and variable names)",
             )
@@ -305,26 +315,43 @@ def parse_slugsin(text: str, path: str = "<string>", name: str | None = None) ->
             kind = ("next " if primed else "current ") + (
                 "input" if owner is Owner.ENV else "output"
             )
-            raise error("E0103", f"{SECTION_WORDS[sec]} may not mention the {kind} {text_!r}", sp)
-        key = (vname, primed)
-        node = var_nodes.get(key)
-        if node is None:
-            node = var_nodes[key] = Var(vname, primed)
-        return node
+            raise error(
+                "E0103",
+                f"{SECTION_WORDS[sec]} may not mention the {kind} {text_!r}",
+                span(path, lineno, col, col + len(text_)),
+            )
+        return node_of(vname, primed)
 
+    # the fast path (specc.slugs.prefix_fast) gets, per section, the tokens it may mention;
+    # a line it declines goes to the full parser, which reports what is wrong with it
+    leaves_of = {}
+    for sec, allowed in ALLOWED.items():
+        lv = {"1": TRUE, "0": FALSE}
+        for vname, owner in owners.items():
+            for primed in (False, True):
+                if (owner, primed) in allowed:
+                    lv[vname + "'" if primed else vname] = node_of(vname, primed)
+        leaves_of[sec] = lv
+    intern = Interner()
     parser = PrefixParser(path, lookup)
     clauses: dict[str, list[Clause]] = {k: [] for k in ALLOWED}
     for section, lineno, line in formula_lines:
-        toks = tokens_of(line)
-        if not toks:
-            continue
-        current["section"] = section
-        expr = parser.parse(toks, lineno)
-        end = toks[-1][1] + len(toks[-1][0])
+        expr = None
+        if fast and "#" not in line:
+            toks = line.split()
+            if not toks:
+                continue
+            expr = parse_tokens(toks, leaves_of[section], intern)
+            start, end = len(line) - len(line.lstrip()) + 1, len(line) + 1
+        if expr is None:
+            toks = tokens_of(line)
+            if not toks:
+                continue
+            current["section"] = section
+            expr = parser.parse(toks, lineno)
+            start, end = toks[0][1], toks[-1][1] + len(toks[-1][0])
         clauses[section].append(
-            Clause(
-                expr, span(path, lineno, toks[0][1], end), f"{SECTION_WORDS[section]} line {lineno}"
-            )
+            Clause(expr, span(path, lineno, start, end), f"{SECTION_WORDS[section]} line {lineno}")
         )
     return Game(
         name=name or Path(path).stem,

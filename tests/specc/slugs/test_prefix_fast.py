@@ -14,7 +14,7 @@ from specc.slugs.prefix_fast import Interner, parse_tokens
 from specc.slugs.slugsin import PrefixParser
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))
-from oracles.bench import bench_dir  # noqa: E402
+from oracles.bench import BENCH, needs_bench  # noqa: E402
 
 NAMES = ["a", "b", "c", "d"]
 
@@ -115,40 +115,28 @@ def test_declines_what_the_full_parser_must_report(line):
     assert parse_tokens(line.split(), _leaves(), Interner()) is None
 
 
-BENCH = bench_dir(__file__)
-
-
-@pytest.mark.skipif(BENCH is None, reason="../shared/bench is absent")
+@needs_bench
 def test_shared_slugsin_files_parse_alike():
+    """Every shared .slugsin reads to the same formulas with and without the fast path."""
     from specc.diagnostics import SpeccError
-    from specc.slugs.slugsin import ALLOWED, parse_slugsin, scan_sections, tokens_of
+    from specc.slugs.slugsin import parse_slugsin
 
     files = sorted((BENCH / "specs").rglob("*.slugsin"))
     assert files
+    read = 0
     for f in files:
         text = f.read_text()
         try:
-            game = parse_slugsin(text, str(f))
+            want = parse_slugsin(text, str(f), fast=False)
         except SpeccError:  # sections specc does not support (--IROSfastslow)
             continue
-        owners = {v.name: v.owner for v in game.variables}
-        intern = Interner()
-        leaves_of = {}
-        for sec, allowed in ALLOWED.items():
-            lv = {"1": TRUE, "0": FALSE}
-            for n, o in owners.items():
-                for p in (False, True):
-                    if (o, p) in allowed:
-                        lv[n + ("'" if p else "")] = Var(n, p)
-            leaves_of[sec] = lv
-        k = {s: 0 for s in ALLOWED}
-        for section, _, line in scan_sections(text, str(f)):
-            if section in ("input", "output"):
-                continue
-            if "#" in line:  # a trailing comment: the full parser's business
-                k[section] += bool(tokens_of(line))
-                continue
-            got = parse_tokens(line.split(), leaves_of[section], intern)
-            want = getattr(game, section)[k[section]].expr
-            k[section] += 1
-            assert got is not None and same(got, want), (f.name, line[:80])
+        got = parse_slugsin(text, str(f))
+        read += 1
+        assert got.variables == want.variables
+        for section, clauses in want.sections():
+            mine = dict(got.sections())[section]
+            assert len(mine) == len(clauses), (f.name, section)
+            for a, b in zip(mine, clauses, strict=True):
+                assert a.span == b.span and a.label == b.label, (f.name, section)
+                assert same(a.expr, b.expr), (f.name, section, b.label)
+    assert read
