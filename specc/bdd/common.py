@@ -215,6 +215,9 @@ class DDManager:
         self._bdd.configure(reordering=bool(on))
         return True
 
+    def reorder_at(self, nodes: int) -> bool:
+        return False
+
     def reorderings(self) -> int:
         return 0
 

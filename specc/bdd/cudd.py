@@ -76,6 +76,12 @@ class CuddManager(DDManager):
             cudd_capi.set_reorder_method(self._ptr, method)
         return True
 
+    def reorder_at(self, nodes: int) -> bool:
+        if not self._cudd_ptr():
+            return False
+        cudd_capi.set_next_reordering(self._ptr, nodes)
+        return True
+
     def reorderings(self) -> int:
         if self._cudd_ptr():
             return cudd_capi.reorderings(self._ptr)

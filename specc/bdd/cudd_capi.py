@@ -30,6 +30,8 @@ def library():
         lib.Cudd_ReadSize.argtypes = [ctypes.c_void_p]
         lib.Cudd_AutodynEnable.restype = None
         lib.Cudd_AutodynEnable.argtypes = [ctypes.c_void_p, ctypes.c_int]
+        lib.Cudd_SetNextReordering.restype = None
+        lib.Cudd_SetNextReordering.argtypes = [ctypes.c_void_p, ctypes.c_uint]
         lib.Cudd_ReadReorderings.restype = ctypes.c_uint
         lib.Cudd_ReadReorderings.argtypes = [ctypes.c_void_p]
         for f in ("Cudd_ReadKeys", "Cudd_ReadDead"):
@@ -67,6 +69,11 @@ def live_nodes(ptr: int) -> int:
 
 def reorderings(ptr: int) -> int:
     return int(library().Cudd_ReadReorderings(ptr))
+
+
+def set_next_reordering(ptr: int, nodes: int) -> None:
+    """CUDD reorders next when the manager holds ``nodes`` nodes (its default starts at 4004)."""
+    library().Cudd_SetNextReordering(ptr, nodes)
 
 
 def set_reorder_method(ptr: int, method: str) -> None:

@@ -112,6 +112,10 @@ class Manager(Protocol):
     def set_reordering(self, on: bool, method: str = "group-sift") -> bool:
         """Dynamic reordering on or off; False when ``method`` could not be set."""
 
+    def reorder_at(self, nodes: int) -> bool:
+        """Under dynamic reordering, reorder first when the manager holds ``nodes`` nodes; False
+        where the backend cannot (it reorders at its own threshold then)."""
+
     def reorderings(self) -> int:
         """How many times the variables were reordered so far."""
 

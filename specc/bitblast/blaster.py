@@ -21,8 +21,9 @@ Variable order
 ``bench/NOTES.md`` compares them) keeps each variable's bits contiguous in declaration order,
 each bit followed directly by its primed copy (``v#0 v#0' v#1 v#1' ...``). ``"env_first"`` is the
 same with all environment variables before the system's, ``"interleave"`` interleaves the
-bits of related words (``specc.bitblast.order``), ``"split"`` puts all current-state bits
-above all next-state bits (the naive order, kept for measurements).
+bits of related words (``specc.bitblast.order``), ``"words"`` blocks SLUGS' bit groups as words,
+the system's first (``specc.bitblast.order.system_first_words``), ``"split"`` puts all
+current-state bits above all next-state bits (the naive order, kept for measurements).
 
 Lowering is iterative (``specc.ir.postorder``), linear in the size of the formula DAG and
 memoised by node identity, so shared sub-formulas (SLUGS ``$`` buffers) are lowered once.
@@ -35,7 +36,7 @@ from dataclasses import dataclass
 
 from specc.bdd import Manager
 from specc.bitblast.encoding import bits_cube, nbits, var_range, width
-from specc.bitblast.order import ORDERS, interleaved_words, word_groups
+from specc.bitblast.order import ORDERS, interleaved_words, system_first_words, word_groups
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir.expr import (
     And,
@@ -120,6 +121,13 @@ class BitBlaster:
                     for c in cols:
                         if k < len(c):
                             self.mgr.declare(*c[k])
+            return
+        if order == "words":
+            groups = word_groups(vs)
+            for w in system_first_words(vs, formulas):
+                for v in reversed(groups[w]):  # most significant bit first
+                    for a, b in zip(reversed(self.bits[v.name]), reversed(self.pbits[v.name])):
+                        self.mgr.declare(a, b)
             return
         if order == "env_first":
             vs = [v for v in vs if v.owner.value == "env"] + [
@@ -212,12 +220,11 @@ class BitBlaster:
         """Lower several roots with one shared memo (shared sub-DAGs lowered once)."""
         memo: dict[int, object] = {}
         out = []
+        lower = self._node
         for root in roots:
             if id(root) not in memo:
-                for node in postorder(root):
-                    if id(node) in memo:
-                        continue
-                    memo[id(node)] = self._node(node, memo, what)
+                for node in postorder(root, memo):  # what an earlier root shares is done
+                    memo[id(node)] = lower(node, memo, what)
             r = memo[id(root)]
             if isinstance(r, IntVec):
                 raise SpeccError(
@@ -284,10 +291,11 @@ class BitBlaster:
             return IntVec([], int(n.value), 0, 0)
         if isinstance(n, Not):
             return ~self._bool(memo[id(n.arg)], what)
-        if isinstance(n, And):
-            return m.conj(self._bool(memo[id(a)], what) for a in n.args)
-        if isinstance(n, Or):
-            return m.disj(self._bool(memo[id(a)], what) for a in n.args)
+        if isinstance(n, (And, Or)):
+            args = [self._bool(memo[id(a)], what) for a in n.args]
+            if len(args) == 2:  # the common case (SLUGS' binary operators)
+                return args[0] & args[1] if isinstance(n, And) else args[0] | args[1]
+            return m.conj(args) if isinstance(n, And) else m.disj(args)
         if isinstance(n, Implies):
             return ~self._bool(memo[id(n.lhs)], what) | self._bool(memo[id(n.rhs)], what)
         if isinstance(n, (Iff, Xor)):

@@ -20,17 +20,17 @@ from __future__ import annotations
 import re
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
+from itertools import combinations
 
 from specc.bitblast.encoding import var_bits
-from specc.ir.expr import Cmp, Expr, Var
+from specc.ir.expr import Cmp, Expr, Var, postorder
 from specc.ir.types import BoolType, Variable
 
-__all__ = ["ORDERS", "word_groups", "relations", "interleaved_words"]
+__all__ = ["ORDERS", "word_groups", "relations", "interleaved_words", "system_first_words"]
 
 # the static orders the engine can start from (specc.bitblast.blaster documents each)
-ORDERS = ("blocked", "blocked_msb", "interleave", "env_first", "split")
+ORDERS = ("blocked", "blocked_msb", "interleave", "words", "env_first", "split")
 
-_MANY = frozenset((" 1", " 2", " 3"))  # stands for any support of 3+ words
 _ORDER_OPS = frozenset(("<", "<=", ">", ">="))
 _SLUGS_BIT = re.compile(r"^(.*)@(\d+)(?:\.-?\d+\.-?\d+)?$")
 
@@ -49,33 +49,34 @@ def word_groups(variables: Sequence[Variable]) -> dict[str, list[Variable]]:
 
 def relations(formulas: Iterable[Expr], word_of: dict[str, str]) -> dict[tuple[str, str], int]:
     """(word, word) -> number of distinct formula nodes whose support is exactly those two."""
-    support: dict[int, frozenset] = {}
+    # a node's support: a sorted tuple of at most two words, or None for three or more (only 1-
+    # and 2-word supports matter; tuples keep the walk cheap on files of 100,000s of nodes)
+    support: dict[int, tuple | None] = {}
     weight: dict[tuple[str, str], int] = defaultdict(int)
     for root in formulas:
-        stack = [(root, False)]
-        while stack:  # iterative postorder, shared nodes once
-            node, done = stack.pop()
-            if id(node) in support:
-                continue
-            if not done:
-                stack.append((node, True))
-                stack.extend((c, False) for c in node.children() if id(c) not in support)
-                continue
+        for node in postorder(root, support):
             if isinstance(node, Var):
                 w = word_of.get(node.name)
-                s = frozenset((w,)) if w is not None else frozenset()
-            else:
-                s = frozenset().union(*(support[id(c)] for c in node.children()))
-                if len(s) > 2:  # only 1- and 2-word supports matter: keep the sets small
-                    s = _MANY
-                elif len(s) == 2 and _relates(node, s):
-                    a, b = sorted(s)
-                    weight[(a, b)] += 1
+                support[id(node)] = (w,) if w is not None else ()
+                continue
+            s: tuple | None = ()
+            for c in node.children():
+                t = support[id(c)]
+                if t is None:
+                    s = None
+                    break
+                if t != s and t:
+                    s = t if not s else tuple(sorted(set(s) | set(t)))
+                    if len(s) > 2:
+                        s = None
+                        break
+            if s is not None and len(s) == 2 and _relates(node, s):
+                weight[s] += 1
             support[id(node)] = s
     return dict(weight)
 
 
-def _relates(node: Expr, words: frozenset) -> bool:
+def _relates(node: Expr, words: tuple) -> bool:
     """Whether a node over exactly two words relates them. Between SLUGS bit groups any node
     does (their comparisons arrive compiled to Boolean formulas); between word-level variables
     only an order comparison does (``robx < obsx + 2``): the regions such constraints carve
@@ -89,13 +90,21 @@ def _relates(node: Expr, words: frozenset) -> bool:
 
 
 def interleaved_words(
-    variables: Sequence[Variable], formulas: Iterable[Expr], width
+    variables: Sequence[Variable], formulas: Iterable[Expr], width, same_owner: bool = False
 ) -> tuple[list[list[str]], list[str]]:
     """Units of words in order (a unit is one word, or two words to interleave) and the paired
-    words. ``width(word)`` is the word's number of bits."""
+    words. ``width(word)`` is the word's number of bits; ``same_owner`` pairs only words of one
+    player."""
     groups = word_groups(variables)
     word_of = {v.name: w for w, vs in groups.items() for v in vs}
-    if max((width(w) for w in groups), default=0) < 2:
+    owner = {w: vs[0].owner for w, vs in groups.items()}
+    wide = [w for w in groups if width(w) >= 2]
+
+    def can_pair(a, b):
+        return abs(width(a) - width(b)) <= 1 and (owner[a] is owner[b] or not same_owner)
+
+    if not any(can_pair(a, b) for a, b in combinations(wide, 2)):
+        # no two words could pair: nothing to learn from the formulas
         return [[w] for w in groups], []
     weight = relations(formulas, word_of)
     rank = {w: k for k, w in enumerate(groups)}
@@ -103,12 +112,7 @@ def interleaved_words(
     for (a, b), _ in sorted(
         weight.items(), key=lambda kv: (-kv[1], rank[kv[0][0]], rank[kv[0][1]])
     ):
-        if (
-            a in partner
-            or b in partner
-            or min(width(a), width(b)) < 2
-            or abs(width(a) - width(b)) > 1
-        ):
+        if a in partner or b in partner or min(width(a), width(b)) < 2 or not can_pair(a, b):
             continue
         partner[a], partner[b] = b, a
     # an unpaired word goes right after the pair it is most related to (movx after the
@@ -131,7 +135,9 @@ def interleaved_words(
     return out, sorted(partner, key=rank.__getitem__)
 
 
-def paired_share(variables: Sequence[Variable], formulas: Sequence[Expr]) -> float:
+def paired_share(
+    variables: Sequence[Variable], formulas: Sequence[Expr], same_owner: bool = False
+) -> float:
     """Share of the state bits that ``interleaved_words`` pairs with a partner."""
 
     groups = word_groups(variables)
@@ -140,5 +146,60 @@ def paired_share(variables: Sequence[Variable], formulas: Sequence[Expr]) -> flo
         return sum(var_bits(v) for v in groups[w])
 
     total = sum(width(w) for w in groups)
-    _, paired = interleaved_words(variables, formulas, width)
+    _, paired = interleaved_words(variables, formulas, width, same_owner)
     return sum(width(w) for w in paired) / total if total else 0.0
+
+
+def system_first_words(variables: Sequence[Variable], formulas: Sequence[Expr]) -> list[str]:
+    """A blocked word order for SLUGS' bit-level games: the system's words of 2+ bits, then the
+    environment's (each in declaration order), and every one-bit word right after the word it
+    is constrained with most often (clauses mentioning both; twice when both are primed there,
+    e.g. a belief flag updated from the obstacle's next position), so that a flag sits beside
+    the word it describes.
+
+    Why (CPU s of the fixpoint, reordering off, same run): a ``.slugsin`` must list its inputs
+    first, and its declaration order put the obstacles above the robot: nav_two_rooms 1.5 vs 0.5
+    s, nav_two_rooms_2obs 106 vs 1.4 s; system words first alone (flags among them) gave 6.6
+    s on the latter (numbers in specc.synth.solver's note)."""
+    groups = word_groups(variables)
+    word_of = {v.name: w for w, vs in groups.items() for v in vs}
+    width = {w: len(vs) for w, vs in groups.items()}
+    owner = {w: vs[0].owner.value for w, vs in groups.items()}
+    main = [w for w in groups if width[w] > 1 and owner[w] == "sys"]
+    main += [w for w in groups if width[w] > 1 and owner[w] != "sys"]
+    flags = [w for w in groups if width[w] == 1]
+    if not main or not flags:
+        return main + flags
+    score: dict[tuple[str, str], int] = defaultdict(int)
+    for cur, nxt in _word_supports(formulas, word_of):
+        for a in cur:
+            if width[a] == 1:
+                for b in cur:
+                    if width[b] > 1:
+                        score[(a, b)] += 1 + (a in nxt and b in nxt)
+    after: dict[str, list[str]] = defaultdict(list)
+    for a in flags:
+        best = max(main, key=lambda b: (score[(a, b)], -main.index(b)))
+        after[best].append(a)
+    return [x for w in main for x in [w] + after[w]]
+
+
+def _word_supports(formulas: Iterable[Expr], word_of: dict[str, str]):
+    """Per formula: (words it mentions, words it mentions primed); shared nodes computed once."""
+    memo: dict[int, tuple[frozenset, frozenset]] = {}
+    empty = frozenset()
+    out = []
+    for root in formulas:
+        for node in postorder(root, memo):
+            if isinstance(node, Var):
+                w = word_of.get(node.name)
+                cur = frozenset((w,)) if w is not None else empty
+                memo[id(node)] = (cur, cur if node.primed else empty)
+            else:
+                kids = [memo[id(c)] for c in node.children()]
+                memo[id(node)] = (
+                    frozenset().union(*(k[0] for k in kids)),
+                    frozenset().union(*(k[1] for k in kids)),
+                )
+        out.append(memo[id(root)])
+    return out

@@ -19,6 +19,38 @@ from specc.synth.solver import Relations, env_fixpoint, gr1_fixpoint
 from specc.synth.strategy import build_counter, build_explicit, build_symbolic
 
 
+def _build(game: Game, opts: SynthOptions):
+    """A fresh manager under ``opts``' reordering policy, and the game's relations in it."""
+    try:
+        mgr = new_manager(opts.backend)
+    except ImportError as e:  # pragma: no cover - depends on the installation
+        raise SpeccError(
+            Diagnostic(
+                "E0907",
+                f"BDD backend {opts.backend!r} unavailable: {e}",
+                help="install dd with CUDD, or use --backend autoref",
+            )
+        ) from None
+    cudd = opts.backend == "cudd"
+    method = reorder_method(game, opts)
+    mgr.set_reordering(opts.reorder == "dynamic" and cudd, method)
+    if opts.reorder == "off" and opts.reorder_at > 0 and cudd:
+        # a static order, sifted only once the manager outgrows it (SynthOptions.reorder_at)
+        mgr.set_reordering(mgr.reorder_at(opts.reorder_at), method)
+    sift_once = opts.reorder == "sift-once-then-freeze" and cudd
+    if sift_once:
+        mgr.set_reordering(True, method)  # sifting while building keeps conjunctions small
+    rel = Relations(game, mgr, opts)
+    if sift_once:
+        mgr.reorder()
+        mgr.set_reordering(False)
+    if opts.non_blocking:
+        from specc.synth.nonblocking import restrict
+
+        restrict(rel)
+    return mgr, rel
+
+
 def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     opts = options or SynthOptions()
     check_options(opts)
@@ -32,34 +64,20 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         )
     t0 = time.perf_counter()
     c0 = time.process_time()
-    try:
-        mgr = new_manager(opts.backend)
-    except ImportError as e:  # pragma: no cover - depends on the installation
-        raise SpeccError(
-            Diagnostic(
-                "E0907",
-                f"BDD backend {opts.backend!r} unavailable: {e}",
-                help="install dd with CUDD, or use --backend autoref",
-            )
-        ) from None
-    lim = Limits(opts, mgr, t0)
     secs = {"parse": game.meta.get("parse_seconds", 0.0)}
-    opts = resolve_auto(game, opts)
+    asked = opts
+    opts = resolve_auto(game, asked)
+    mgr, rel = _build(game, opts)
+    if opts.reorder_at > 0 and asked.reorder == "auto" and mgr.reorderings() > 0:
+        # the static order outgrew its formulas while the relations were built: abandoned for
+        # the general policy (specc.synth.options.resolve_auto)
+        del rel
+        opts = resolve_auto(game, asked, words=False)
+        mgr, rel = _build(game, opts)
     cudd = opts.backend == "cudd"
     method = reorder_method(game, opts)
-    mgr.set_reordering(opts.reorder == "dynamic" and cudd, method)
+    lim = Limits(opts, mgr, t0)
     try:
-        sift_once = opts.reorder == "sift-once-then-freeze" and cudd
-        if sift_once:
-            mgr.set_reordering(True, method)  # sifting while building keeps conjunctions small
-        rel = Relations(game, mgr, opts)
-        if sift_once:
-            mgr.reorder()
-            mgr.set_reordering(False)
-        if opts.non_blocking:
-            from specc.synth.nonblocking import restrict
-
-            restrict(rel)
         if opts.reorder == "dynamic" and opts.reorder_settle > 0 and mgr.cheap_polls():
             lim.settle = Settle(mgr, rel.XY, method, opts.reorder_settle, SETTLE_REGROW)
         c1 = time.process_time()

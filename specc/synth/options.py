@@ -15,9 +15,17 @@ from specc.bitblast import var_bits
 from specc.bitblast.order import paired_share, word_groups
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Game, InitMode
+from specc.ir.expr import dag_size
 
 STRATEGIES = ("none", "symbolic", "explicit")
 REORDER = ("auto", "sift-once-then-freeze", "dynamic", "off")
+# the blocked word order of bit-level games (``"words"``) is kept while the manager holds fewer
+# than this many nodes per distinct formula node (and at least the floor), and sifted
+# dynamically past it: an order under which the BDDs outgrow the formulas that much is a bad one
+# (bench/NOTES.md: navigation games peak at 3-13 nodes per formula node under it, and sifting
+# them costs 4-9x; the adders of cinderella_stepmother explode under it)
+WORDS_REORDER_PER_NODE = 64
+WORDS_REORDER_FLOOR = 1 << 15
 
 
 @dataclass
@@ -40,6 +48,9 @@ class SynthOptions:
     # accept only strategies that never take from the environment the possibility to meet its
     # assumptions (specc.synth.nonblocking; `--non-blocking`)
     non_blocking: bool = False
+    # with reorder="off": switch dynamic reordering on once the manager holds this many nodes
+    # (0: never). A static order that fits never pays for sifting; one that explodes is sifted.
+    reorder_at: int = 0
 
 
 def check_options(o: SynthOptions) -> None:
@@ -71,14 +82,28 @@ def word_level_share(game: Game) -> float:
     return wide / total if total else 0.0
 
 
-def resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
+def bit_group_share(game: Game) -> float:
+    """Share of the state bits of a bit-level game that belong to SLUGS bit groups (``x@0.0.23``,
+    ``x@1``, ...: the integers of a compiled ``.structuredslugs``) of 3 or more bits."""
+    groups = word_groups(game.variables)
+    total = sum(len(vs) for vs in groups.values())
+    wide = sum(len(vs) for w, vs in groups.items() if w.endswith("@") and len(vs) >= 3)
+    return wide / total if total else 0.0
+
+
+def resolve_auto(game: Game, opts: SynthOptions, words: bool = True) -> SynthOptions:
     """``reorder="auto"``: the policy and static order for this game.
 
     Word-level games (half the state bits or more in words of 3+ bits) keep a static order with
     reordering off: most significant bit first, or interleaved when most bits are words related
-    by order comparisons (``robx < obsx + 2``). SLUGS' bit-level games whose bit groups
-    (``x@0.0.23``, ``x@1``, ...) are mostly compared with a partner keep the interleaved order
-    with reordering off. Every other game gets dynamic reordering."""
+    by order comparisons (``robx < obsx + 2``). SLUGS' bit-level games whose bits are mostly in
+    bit groups of 3+ bits (``x@0.0.23``, ``x@1``, ...) keep the interleaved order when most
+    bits pair with a word of the same player; otherwise they try ``"words"``, the system's words
+    first (``specc.bitblast.order.system_first_words``), with dynamic reordering once the
+    manager holds ``WORDS_REORDER_PER_NODE`` nodes per formula node. An order that outgrows its
+    formulas that much while the relations are built is abandoned (``words=False``, the engine
+    rebuilds): then words related by any formulas are interleaved when most bits pair, as
+    between the players' words of an adder. Every other game gets dynamic reordering."""
     if opts.reorder != "auto":
         return opts
     formulas = [c.expr for c in game.env_safety + game.sys_safety]
@@ -87,6 +112,12 @@ def resolve_auto(game: Game, opts: SynthOptions) -> SynthOptions:
         if opts.order == "blocked" and paired_share(game.variables, formulas) >= 0.5:
             order = "interleave"
         return dataclasses.replace(opts, reorder="off", order=order)
+    if opts.order == "blocked" and bit_group_share(game) >= 0.5:
+        if paired_share(game.variables, formulas, same_owner=True) >= 0.5:
+            return dataclasses.replace(opts, reorder="off", order="interleave")
+        if words:
+            at = max(WORDS_REORDER_FLOOR, WORDS_REORDER_PER_NODE * dag_size(formulas))
+            return dataclasses.replace(opts, reorder="off", order="words", reorder_at=at)
     if (
         opts.order == "blocked"
         and any(w.endswith("@") for w in word_groups(game.variables))

@@ -44,6 +44,10 @@ The fixpoint (``gr1_fixpoint``), and why each step is sound
   - The mu Y loop stops once Y covers Z: later layers only add states outside Z, which neither
     Z & Y nor the strategy (played inside Z) can use. Recycling then starts from S the layers
     that the cut loop never reached.
+  - An assumption ``A_i`` over the current state only factors out of the X step: ``exists y'``
+    and ``forall x'`` leave a current-state case split alone, so the step is
+    ``ite(~A_i, CPre0(A | E(X')), CPre0(A))`` with ``A = E(G_j & Z' | Y')`` and ``CPre0(A)``
+    computed once per Y layer: the universal step never sees ``~A_i``.
   - A goal that is TRUE costs one ``Z & CPre(Z')`` per round; an assumption that is TRUE makes
     the X loop one CPre (waiting on it never helps).
   - Early exit: Z only shrinks, so once an initial condition fails against Z the game is
@@ -83,7 +87,7 @@ class Relations:
         self.mgr = mgr
         formulas = (
             [c.expr for c in game.env_safety + game.sys_safety]
-            if opts.order == "interleave"
+            if opts.order in ("interleave", "words")
             else ()
         )
         bb = self.bb = BitBlaster(mgr, game.variables, opts.order, formulas)
@@ -318,6 +322,10 @@ def gr1_fixpoint(
         if g == mgr.true:
             last_Z[j] = Z
             layers[j] = [] if record else None
+    # an assumption over the current state only (no primed variable) factors out of the X step:
+    # exists y' and forall x' do not touch it (module note)
+    primed_bits = set(rel.Xp) | set(rel.Yp)
+    factored = [not (mgr.support(a) & primed_bits) for a in rel.env_live]
     it = 0
     round_steps = []
     while True:
@@ -347,6 +355,7 @@ def gr1_fixpoint(
             while True:
                 Yp = rel.primed(Y)
                 A = rel.esys0(GZ | Yp)  # exists y' distributes over the disjunction
+                CA = None  # cpre0(A): the step where the assumption holds (factored steps)
                 Ynew = mgr.false
                 for i in range(n_asm):
                     key = (j, i)
@@ -361,22 +370,29 @@ def gr1_fixpoint(
                     if nA == mgr.false:
                         # an assumption that always holds: waiting never helps, one step
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, Y step {r + 1}")
-                        X = rel.cpre0(A)
+                        X = CA = rel.cpre0(A) if CA is None else CA
                         E = None
                         steps += 1
                     else:
+                        fac = factored[i]
+                        if fac and CA is None:
+                            CA = rel.cpre0(A)
                         while True:
                             lim.check(
                                 f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
                                 f"Y step {r + 1}, assumption {i + 1}/{n_asm}"
                             )
-                            # E = exists y'. SYS & ~A_i & X' depends on X alone: the first
-                            # step from a recycled X (or from top) reuses the E computed with it
+                            # E = exists y'. SYS & ~A_i & X' (factored: of X' alone)
+                            # depends on X alone: the first step from a recycled X (or from
+                            # top) reuses the E computed with it
                             if E is None:
-                                E = rel.esys0(nA & rel.primed(X))
+                                E = rel.esys0(rel.primed(X) if fac else nA & rel.primed(X))
                                 if X is top:
                                     E_top[i] = E
-                            Xn = rel.cpre0(A | E)
+                            if fac:
+                                Xn = mgr.ite(nA, rel.cpre0(A | E), CA)
+                            else:
+                                Xn = rel.cpre0(A | E)
                             steps += 1
                             if Xn == X:
                                 break

@@ -94,7 +94,7 @@ def teardown_module(module):
 )
 @given(seed=st.integers(min_value=0, max_value=2**31 - 1))
 def test_options_keep_strategies_correct(seed):
-    """--bias-for-action, the autoref backend, the interleaved static order and the symbolic
+    """--bias-for-action, the autoref backend, the interleaved and word static orders and the symbolic
     strategy (unrolled by the oracle and checked) on random games; verdicts equal the brute
     force's."""
     from oracles.checker import unroll_symbolic
@@ -106,6 +106,7 @@ def test_options_keep_strategies_correct(seed):
         SynthOptions(strategy="explicit", bias_for_action=True, progress=False),
         SynthOptions(strategy="explicit", backend="autoref", progress=False),
         SynthOptions(strategy="explicit", order="interleave", reorder="off", progress=False),
+        SynthOptions(strategy="explicit", order="words", reorder="off", progress=False),
     ):
         res = solve(game, opts)
         assert res.realizable == want, (game.name, opts)
