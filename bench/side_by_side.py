@@ -36,22 +36,12 @@ import sys
 import time
 from pathlib import Path
 
+from bench import navgen
+from bench.harness import SHARED_FILES
+
 ROOT = Path(__file__).resolve().parents[1]
 SLUGS = os.environ.get("SLUGS_BIN", str(Path.home() / ".cache/specc-slugs/src/slugs"))
 NAV_SPECS = ("nav_two_rooms", "nav_occlusion", "nav_two_rooms_2obs", "nav_hardware")
-SHARED = (
-    "amba_gr1/amba_gr1_3.slugsin",
-    "amba_gr1/amba_gr1_4.slugsin",
-    "amba_gr1/amba_gr1_5.slugsin",
-    "robot_grid_gr/robot_grid_gr_1.slugsin",
-    "robot_grid_gr/robot_grid_gr_2.slugsin",
-    "robot_grid_gr/robot_grid_gr_3.slugsin",
-    "slugs_generated/moving_obstacle_24x24_7glitches.slugsin",
-    "slugs_generated/moving_obstacle_24x24_8glitches.slugsin",
-    "slugs_generated/moving_obstacle_32x32_11glitches.slugsin",
-    "slugs_generated/moving_obstacle_32x32_12glitches.slugsin",
-    "slugs_generated/factory_assembly_5x5_2_0errors.slugsin",
-)
 GEN_DEFAULT = "5x5:1,8x8:1,10x12:1,6x8:2,8x10:2,10x12:2,8x8:1b,10x12:1b,8x10:2b"
 
 
@@ -171,9 +161,6 @@ def export_nav(work: Path, names=NAV_SPECS) -> list[Path]:
 
 
 def generate(spec: str, work: Path) -> list[Path]:
-    sys.path.insert(0, str(ROOT / "bench"))
-    import navgen
-
     out = []
     for item in spec.split(","):
         m = re.fullmatch(r"(\d+)x(\d+):([12])(b?)", item.strip())
@@ -193,7 +180,7 @@ def shared() -> list[Path]:
     if not root.is_dir():
         sys.stderr.write("side_by_side: ../shared/bench is absent, shared suite skipped\n")
         return []
-    return [root / f for f in SHARED]
+    return [root / f for f in SHARED_FILES]
 
 
 def fmt(x, spec="{:.2f}") -> str:
