@@ -13,6 +13,7 @@ Levers (each adds to the one before; the last is the production controller):
   tau-only   joint accelerations and contact wrenches eliminated: a QP over the torques
   no-refine  Clarabel without iterative refinement
   shortcut   the unconstrained optimum is used when it satisfies every row (exact)
+  active-set a few working-set steps from it, used when they certify the KKT conditions (exact)
   rebuild    (shown apart) the production QP but a new Clarabel solver every tick
 """
 
@@ -35,7 +36,8 @@ LEVERS = {
     "reduced": lambda r: FullWBC(r, reduced=True, iterative_refinement_enable=True),
     "tau-only": lambda r: WBC(r, fast=False, iterative_refinement_enable=True),
     "no-refine": lambda r: WBC(r, fast=False),
-    "shortcut": lambda r: WBC(r),
+    "shortcut": lambda r: WBC(r, max_steps=0),
+    "active-set": lambda r: WBC(r),
     "rebuild": lambda r: WBC(r, rebuild=True),
 }
 MODELS = {"simple": SIMPLE_MODEL, "fidelity": FIDELITY_MODEL}

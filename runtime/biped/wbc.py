@@ -21,8 +21,8 @@ keeps only what the inequalities act on, the joint torques, by eliminating the r
    (joint torques: gear x gain x ctrlrange). Commands are written back in actuator units.
 
 One Clarabel solver per contact mode is built once with a fixed dense pattern; each tick
-updates the values in place (``solver.update``); when the unconstrained minimiser already
-satisfies every row, Clarabel is not called. ``python -m runtime.biped.bench`` measures this
+updates the values in place (``solver.update``); when the unconstrained minimiser, or a few
+working-set steps from it, satisfy the KKT conditions of every row, Clarabel is not called. ``python -m runtime.biped.bench`` measures this
 against the full formulation (``wbc_full.py``: qdd, tau, friction-cone coefficients and chain
 forces as variables), lever by lever.
 """
@@ -36,6 +36,8 @@ import mujoco
 import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import lapack, qr
+
+from .active_set import certified_qp
 
 MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 KP_EQ, KD_EQ = 400.0, 40.0  # Baumgarte feedback on the chain residuals (1/s^2, 1/s)
@@ -187,14 +189,15 @@ class Reduction:
 class _ModeQP:
     """The QP of one contact mode over tau: ``min 1/2 tau' P tau + q' tau, A tau <= b``.
 
-    ``fast``: first the unconstrained minimiser ``-P^-1 q``; when it satisfies every row it
-    is the QP's solution (convex QP, all multipliers zero) and Clarabel is not called.
-    Otherwise Clarabel, on a fixed dense pattern built once, values updated in place. (Tried
-    and dropped: certifying the previous tick's active set by its KKT system; on the
-    Digit-fidelity model it held in 3% of the ticks: the sole's cone rows are active in
-    degenerate groups, rank <= 6 in wrench space, and the set changes from tick to tick.)"""
+    ``fast``: first the unconstrained minimiser ``-P^-1 q`` and, when it violates rows, a few
+    working-set steps (``active_set.certified_qp``); either is used only with a KKT
+    certificate for every row (then it is the QP's unique solution). Otherwise Clarabel, on a
+    fixed dense pattern built once, values updated in place. (Tried and dropped: certifying the
+    previous tick's active set; on the Digit-fidelity model it held in 3% of the ticks: the
+    sole's cone rows are active in degenerate groups, rank <= 6 in wrench space, and the set
+    changes from tick to tick.)"""
 
-    def __init__(self, r, feet, mu, s, fast=True, rebuild=False):
+    def __init__(self, r, feet, mu, s, fast=True, rebuild=False, max_steps=6):
         self.feet = feet
         nu = r.nu
         self.nc = 16 * len(feet)
@@ -218,6 +221,8 @@ class _ModeQP:
         self._Ar, self._Ac = np.nonzero(mask.T)[::-1]  # column-major order
         self.settings = s
         self.fast = fast
+        self.max_steps = max_steps  # working-set steps before Clarabel (0: unconstrained only)
+        self.steps = 0
         self.rebuild = rebuild  # a new Clarabel solver every call (a lever of bench.py)
         self.solver = None
         self.cones = [clarabel.NonnegativeConeT(self.nrow)]
@@ -225,17 +230,10 @@ class _ModeQP:
         self.calls = 0  # Clarabel calls
         self.ticks = 0
 
-    def _unconstrained(self):
-        """-P^-1 q if it satisfies every row (then it is the QP's solution), else None."""
-        x, info = lapack.dposv(self.P, -self.q)[1:]
-        if info or np.any(self.A @ x > self.b):
-            return None
-        return x
-
     def solve(self):
         self.ticks += 1
         if self.fast:
-            x = self._unconstrained()
+            x, self.steps = certified_qp(self.P, self.q, self.A, self.b, self.max_steps)
             if x is not None:
                 self.iters = 0
                 return x
@@ -266,13 +264,16 @@ class WBC:
         springs: str | None = None,
         fast: bool = True,
         rebuild: bool = False,
+        max_steps: int = 6,
         **solver_kw,
     ):
         self.r = r
         mu = r.params.mu if mu is None else mu
         self.red = Reduction(r, springs or r.params.springs)
         s = settings(**solver_kw)
-        self.qps = {k: _ModeQP(r, feet, mu, s, fast, rebuild) for k, feet in MODES.items()}
+        self.qps = {
+            k: _ModeQP(r, feet, mu, s, fast, rebuild, max_steps) for k, feet in MODES.items()
+        }
         m = r.m
         self.n = len(r.dofs)
         self.off = int(r.dofs[0])

@@ -233,8 +233,21 @@ def test_torque_qp_equals_the_full_formulation():
     w = Walker(FIDELITY_MODEL)
     for st in P.straight(4, 0.3, w.robot.params.step_width, 0.4).steps:
         w.append(st)
-    for t in (0.5, 1.45):
+    steps = []
+    for t in (0.5, 1.2, 1.45, 1.7):
         mode, tasks, post = _capture(w, t)
         _, a = WBC(w.robot, fast=False).solve(mode, tasks, post)
-        _, b = FullWBC(w.robot).solve(mode, tasks, post)
-        assert np.abs(a - b).max() < 0.2 + 2e-3 * np.abs(a).max(), mode
+        if t in (0.5, 1.45):
+            _, b = FullWBC(w.robot).solve(mode, tasks, post)
+            assert np.abs(a - b).max() < 0.2 + 2e-3 * np.abs(a).max(), mode
+        # the production path (unconstrained or certified working set, else Clarabel):
+        # feasible and at least as good as Clarabel's answer (the objective is nearly flat
+        # along the feet's internal forces in double support, so torques may differ there)
+        fast = WBC(w.robot)
+        _, c = fast.solve(mode, tasks, post)
+        qp = fast.qps[mode]
+        fc, fa = (0.5 * x @ qp.P @ x + qp.q @ x for x in (c, a))
+        assert np.all(qp.A @ c <= qp.b + 1e-7 * (1 + np.abs(qp.b)))
+        assert fc <= fa + 1e-7 * (1 + abs(fa)), mode
+        steps.append(qp.steps)
+    assert max(steps) > 0  # some of these states have binding rows
