@@ -5,8 +5,9 @@ minimiser; take the rows it violates as the working set W, solve the equality-co
 problem on W (range-space form: ``S lam = A_W x0 - b_W``, ``S = A_W P^-1 A_W'``,
 ``x = x0 - P^-1 A_W' lam``), drop the row with the most negative multiplier or add the most
 violated row, and repeat a few times. The answer is returned only when it satisfies the KKT
-conditions of the whole problem (every row within ``tol``, every multiplier ``>= -tol``): it
-is then the QP's unique solution, whatever path led to it. Otherwise (degenerate working sets,
+conditions of the whole problem (every row within ``tol``, the working rows met with
+equality, every multiplier ``>= -tol``; stationarity holds by construction): it is then the
+QP's unique solution, whatever path led to it. Otherwise (degenerate working sets,
 too many changes) the caller falls back to the interior-point solver.
 
 Why: on the Digit-fidelity model the sole's centre of pressure sits at an edge in about half
@@ -47,6 +48,8 @@ def certified_qp(P, q, A, b, max_iter: int = 6, tol: float = 1e-9):
                 return None, step
             continue
         viol = A @ x - b
+        if np.any(np.abs(viol[W]) > scale[W]):  # ill-conditioned S: the rows are not met
+            return None, step
         worst = int(np.argmax(viol - scale))
         if viol[worst] <= scale[worst]:
             return x, step

@@ -79,17 +79,30 @@ def test_metrics_are_deterministic(tmp_path):
     assert (tmp_path / "a" / "velocity_tracking.png").exists()
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", ["walk", "turn", "stairs", "stop"])
-def test_full_scenarios(name):
-    met, _ = run_scenario(name, short=False)
+def _check_full(name, met):
     _no_fall(met)
+    assert met["steps_taken"] == met["steps_planned"]
+    if name == "stand":
+        assert met["sim_time"] >= 10.0 and met["com_drift_m"] < 0.01
+    if name == "walk":
+        assert met["distance_x"] > 9.9
+    if name == "turn":
+        assert abs(met["final_torso_yaw_deg"] - 90.0) < 5.0
+    if name == "stairs":  # up 0.1 m and down again, every landing at the step's height
+        assert met["placement_height_error_max_m"] < 0.01 and met["final_com"][2] < 1.0
+    if name == "push":
+        assert met["push"]["measured_dv"] > 0.25
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["stand", "walk", "turn", "stairs", "stop", "push"])
+def test_full_scenarios(name):
+    met, _ = run_scenario(name, short=False, frames=False)
+    _check_full(name, met)
     if name in ("walk", "turn"):
         pe = met["placement_error_vs_plan_m"]
         assert pe["median"] < 0.02 and pe["max"] < 0.05
         assert met["apex_velocity"]["max_abs_err"] < 0.1
-    if name == "walk":
-        assert met["distance_x"] > 9.9
 
 
 def _renamed(tmp_path):
@@ -113,21 +126,6 @@ def test_a_renamed_model_through_a_map_walks_identically(tmp_path, walk_short):
     b, _ = run_scenario("walk", model, mp, short=True, frames=False)
     _no_fall(b)
     assert walk_short == b  # the same metrics to the last digit: the map only renames
-
-
-def _check_full(name, met):
-    _no_fall(met)
-    assert met["steps_taken"] == met["steps_planned"]
-    if name == "stand":
-        assert met["sim_time"] >= 10.0 and met["com_drift_m"] < 0.01
-    if name == "walk":
-        assert met["distance_x"] > 9.9
-    if name == "turn":
-        assert abs(met["final_torso_yaw_deg"] - 90.0) < 5.0
-    if name == "stairs":  # up 0.1 m and down again, every landing at the step's height
-        assert met["placement_height_error_max_m"] < 0.01 and met["final_com"][2] < 1.0
-    if name == "push":
-        assert met["push"]["measured_dv"] > 0.25
 
 
 def test_digit_fidelity_stairs_short():
