@@ -519,6 +519,7 @@ class Episode:
             }
 
         run = cpu - self.setup_cpu
+        phys = self.physics.cpu_s
         return {
             "backend": self.arts.backend,
             "physics": self.physics.name,
@@ -526,13 +527,16 @@ class Episode:
             "physics_setup_cpu_s": round(self.setup_cpu, 4),
             "sim_time_s": round(self.sim_t, 4),
             "real_time_factor": round(self.sim_t / run, 2) if run > 0 else None,
+            "physics_cpu_s": round(phys, 4),
+            "physics_real_time_factor": round(self.sim_t / phys, 2) if phys > 0 else None,
             "keyframe_decision": stats(self.kf_cpu),
             "action_strategy_step": stats(self.strategy_cpu),
             "psp_step": stats(self.psp_cpu),
             "navigation_decision": stats(self.nav_cpu),
             "note": "CPU time (process_time); the real-time factor is the simulated time over "
             "the loop's CPU time without the physics' setup (scene compilation, standing "
-            "pose); a keyframe decision is the action strategy's step "
+            "pose), the physics' one its time over the simulator's and controller's CPU time "
+            "alone (MuJoCo: Walker.tick); a keyframe decision is the action strategy's step "
             "on the last realised state, the phase-space planner (Algorithm 1, the plan, "
             "Proposition V.1) and the tnd/lat choice, plus, on the first keyframe of a coarse "
             "move, the observation, the navigation step and the action game's start",

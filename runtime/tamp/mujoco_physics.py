@@ -18,6 +18,7 @@ the monitors and the fall check see every tick.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -55,6 +56,7 @@ class MujocoPhysics(Physics):
         self.walker = None
         self.n_steps = 0
         self.clipped = 0
+        self.cpu_s = 0.0
 
     def start(self, world, feet, heading, com, obstacles) -> None:
         self.world = world
@@ -79,15 +81,16 @@ class MujocoPhysics(Physics):
 
     def _feet(self) -> dict:
         r = self.walker.robot
-        return {s: tuple(float(v) for v in r.sole_point(s)) for s in ("left", "right")}
+        return {s: tuple(r.sole_point(s).tolist()) for s in ("left", "right")}
 
     def _tick(self, on_tick):
         w = self.walker
+        t0 = time.process_time()
         events = w.tick()
+        self.cpu_s += time.process_time() - t0
         d = w.data
-        com = tuple(float(v) for v in d.subtree_com[w.robot.root])
-        support = w.gait.mode
-        self._place(on_tick(Tick(float(d.time), com, self._feet(), support)))
+        com = tuple(d.subtree_com[w.robot.root].tolist())
+        self._place(on_tick(Tick(float(d.time), com, self._feet(), w.gait.mode)))
         if d.time >= self._next_snap - 1e-9:
             self._snaps.frames.append((float(d.time), d.qpos.copy(), d.mocap_pos.copy()))
             self._next_snap += SNAPSHOT_DT

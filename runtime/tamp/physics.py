@@ -65,6 +65,7 @@ class Physics:
     """The interface the loop drives (see the module docstring)."""
 
     name = ""
+    cpu_s = 0.0  # CPU seconds spent simulating (the robot's own cost inside the loop's)
 
     def start(self, world, feet: dict, heading: float, com: tuple, obstacles: list) -> None:
         """Place the robot (feet: side -> (x, y, z); heading in radians; CoM) in the world's
