@@ -63,7 +63,6 @@ class MujocoPhysics(Physics):
         self.obstacle_radius = obstacle_radius
         self.walker = None
         self.n_steps = 0
-        self.clipped = 0
         self.cpu_s = 0.0
 
     def start(self, world, feet, heading, com, obstacles) -> None:
@@ -118,7 +117,6 @@ class MujocoPhysics(Physics):
     def walk(self, cmd, on_tick) -> StepReport:
         w = self.walker
         T = min(max(float(cmd.t_alip), T_MIN), T_MAX)
-        self.clipped += T != cmd.t_alip
         w.append(self.Footstep(cmd.swing, np.asarray(cmd.foothold, float), cmd.heading, T))
         index = self.n_steps
         self.n_steps += 1
@@ -139,7 +137,8 @@ class MujocoPhysics(Physics):
             feet = dict(rep.feet)
             feet[cmd.swing] = tuple(float(v) for v in landed.pos)
             miss = math.dist(landed.pos[:2], cmd.foothold[:2])
-            rep = StepReport(rep.t, rep.com, rep.com_vel, feet, rep.fallen, {"miss_m": miss})
+            info = {"miss_m": miss, "T_s": T}
+            rep = StepReport(rep.t, rep.com, rep.com_vel, feet, rep.fallen, info)
         return rep
 
     def stand(self, duration: float, on_tick) -> StepReport:
