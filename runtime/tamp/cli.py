@@ -4,9 +4,10 @@ FILE] [--physics rom|mujoco] [--backend c|table|bin] [--out DIR]``
 Runs the whole loop on one artifact folder (``specc compile SPEC -o DIR`` of a spec with a map
 and a robot block) and writes ``metrics.json`` (deterministic), ``timing.json`` (CPU times,
 real-time factor), ``trace.json`` (every keyframe and turn) and the pictures (``map.png``,
-``belief.png``, ``tracking.png``; with MuJoCo also ``frames/`` and ``walk.gif``) to ``--out`` (default ``tamp_out``). Exit status: 0 iff the run completed without a collision
-or a fall; 1 when it did not (the reason is in ``metrics.json`` and on stderr); 2 on bad input
-(a clear message, never a traceback).
+``belief.png``, ``tracking.png``; with MuJoCo also ``frames/`` and ``walk.gif``) to ``--out``
+(default ``tamp_out``). Exit status: 0 iff the run completed without a collision or a fall; 1
+when it did not (the reason is in ``metrics.json`` and on stderr); 2 on bad input (a clear
+message, never a traceback).
 """
 
 from __future__ import annotations
