@@ -12,7 +12,8 @@ feet.
 The loop decides a step at the apex before it, and the walker needs a footstep before its
 liftoff, so each step is walked from a stop: the walker shifts its weight onto the stance foot
 (``SHIFT_S``), swings, lands and (its queue empty) starts to come back between its feet. That
-costs time, not safety: the monitors and the fall check see every tick.
+costs time, not safety: the monitors and the fall check see every tick. A navigation stop first
+closes the feet side by side (two steps), then stands.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ T_MIN, T_MAX = 0.3, 0.8  # single-support times (s) the walker is given (clipped
 # a walk's first step; 0.2 s measured: 20 steps of tamp_small and 75 of tamp_fig14 over its
 # stairs without a fall, 39% less CPU per step than 0.5 s)
 SHIFT_S = 0.2
+CLOSE_T = 0.4  # single-support time of the steps that close the feet for a stop (s)
+STANCE_MIN, STANCE_MAX = 0.15, 0.35  # lateral distance of closed feet (m), from the last step
 TOUCHDOWN_WAIT = 3.0  # s after the step's nominal end before a missing touchdown stops the run
 
 
@@ -81,6 +84,8 @@ class MujocoPhysics(Physics):
         self._place([(x, y) for x, y, _r in obstacles])
         self._snaps = Snapshots(w.model, w.robot.torso)
         self._next_snap = 0.0
+        self.heading = heading
+        self.last_swing = None  # the foot that landed last, None while the stance is square
 
     def _place(self, xy) -> None:
         pos = self.walker.data.mocap_pos
@@ -115,35 +120,54 @@ class MujocoPhysics(Physics):
         )
 
     def walk(self, cmd, on_tick) -> StepReport:
-        w = self.walker
         T = min(max(float(cmd.t_alip), T_MIN), T_MAX)
-        w.append(self.Footstep(cmd.swing, np.asarray(cmd.foothold, float), cmd.heading, T))
-        index = self.n_steps
-        self.n_steps += 1
-        t_end = w.data.time + T + TOUCHDOWN_WAIT
-        landed = None
-        while landed is None and not w.fallen:
-            for td in self._tick(on_tick):
-                if td.index == index:
-                    landed = td
-            if w.data.time > t_end:
-                raise StopRun(
-                    f"the biped did not touch down with its {cmd.swing} foot within "
-                    f"{T + TOUCHDOWN_WAIT:.1f} s of step {cmd.index}",
-                    "physics",
-                )
+        self.heading = cmd.heading
+        self._step_to(cmd.swing, cmd.foothold, T, on_tick)
+        self.last_swing = cmd.swing
         rep = self._report()
-        if landed is not None:
+        if not rep.fallen:
+            td = self.walker.touchdowns[-1]
             feet = dict(rep.feet)
-            feet[cmd.swing] = tuple(float(v) for v in landed.pos)
-            miss = math.dist(landed.pos[:2], cmd.foothold[:2])
-            info = {"miss_m": miss, "T_s": T}
+            feet[cmd.swing] = tuple(float(v) for v in td.pos)
+            info = {"miss_m": math.dist(td.pos[:2], cmd.foothold[:2]), "T_s": T}
             rep = StepReport(rep.t, rep.com, rep.com_vel, feet, rep.fallen, info)
         return rep
 
+    def _step_to(self, side: str, pos, T: float, on_tick) -> None:
+        """Append one footstep and tick to its touchdown (or a fall)."""
+        w = self.walker
+        w.append(self.Footstep(side, np.asarray(pos, float), self.heading, T))
+        index = self.n_steps
+        self.n_steps += 1
+        t_end = w.data.time + T + TOUCHDOWN_WAIT
+        while not w.fallen and not any(td.index == index for td in self._tick(on_tick)):
+            if w.data.time > t_end:
+                raise StopRun(f"the biped did not touch down its {side} foot", "physics")
+
+    def _close_feet(self, on_tick) -> None:
+        """Bring the rear foot beside the front one (the foot that landed last), then step
+        that one in place, so the stance is square and the sides still alternate."""
+        front = self.last_swing
+        rear = "left" if front == "right" else "right"
+        feet = self._feet()
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        fx, fy, fz = feet[front]
+        dx, dy = feet[rear][0] - fx, feet[rear][1] - fy
+        lat = -s * dx + c * dy  # the rear foot's offset to the left of the front one
+        lat = math.copysign(min(max(abs(lat), STANCE_MIN), STANCE_MAX), lat)
+        beside = (fx - s * lat, fy + c * lat)
+        self._step_to(rear, (*beside, self.world.terrain(*beside)), CLOSE_T, on_tick)
+        self._step_to(front, (fx, fy, fz), CLOSE_T, on_tick)
+
     def stand(self, duration: float, on_tick) -> StepReport:
+        """A navigation stop: the feet closed side by side (standing in a split stance the
+        walker's feet slide apart, 15 cm in 10 s after a 0.38 m step), then standing still
+        for the rest of ``duration``."""
         w = self.walker
         t_end = w.data.time + duration - 0.5 * w.ctrl_dt
+        if self.last_swing is not None:
+            self._close_feet(on_tick)
+            self.last_swing = None
         while w.data.time < t_end and not w.fallen:
             self._tick(on_tick)
         return self._report()
