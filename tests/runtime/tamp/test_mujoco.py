@@ -88,3 +88,38 @@ def test_rendered_frames(runs, tmp_path):
     assert first.shape == last.shape and (first != last).any()  # the robot walked
     gif = Image.open(tmp_path / "walk.gif")
     assert gif.n_frames == -(-len(snaps.frames) // GIF_SPEEDUP)
+
+
+def _cmd(i, side, pos, T=0.6):
+    from runtime.tamp.physics import StepCommand
+
+    return StepCommand(i, side, pos, 0.0, 0.5 * T, 0.5 * T, T, 0.4, pos, (0.0, 0.0))
+
+
+def test_a_stop_closes_the_feet_and_the_sides_still_alternate(small_dir):
+    """After three 0.38 m steps a 2 s stop leaves the feet side by side (two closing steps,
+    MuJoCo's soles as the oracle), and the next step, with the other foot, walks on."""
+    from runtime.tamp.world import load_world
+
+    w = load_world(small_dir / "world.json")
+    x0, y0 = w.centre(tuple(w.start))
+    phys = MujocoPhysics()
+    phys.start(w, {"left": (x0, y0 + 0.15, 0.0), "right": (x0, y0 - 0.15, 0.0)}, 0.0, None, [])
+    ticks = []
+
+    def on_tick(tk):
+        ticks.append(tk)
+        return []
+
+    for i, side in enumerate(("left", "right", "left")):
+        y = y0 + (0.15 if side == "left" else -0.15)
+        phys.walk(_cmd(i, side, (x0 + 0.38 * (i + 1), y, 0.0)), on_tick)
+    t0 = ticks[-1].t
+    rep = phys.stand(2.0, on_tick)
+    assert not rep.fallen and rep.t >= t0 + 2.0 - 1e-9
+    left, right = rep.feet["left"], rep.feet["right"]
+    assert abs(left[0] - right[0]) < 0.03  # beside each other along the heading (east)
+    assert 0.12 <= left[1] - right[1] <= 0.38
+    assert len(phys.walker.touchdowns) == 5  # three steps and two closing steps
+    rep = phys.walk(_cmd(3, "right", (x0 + 0.38 * 4, y0 - 0.15, 0.0)), on_tick)
+    assert not rep.fallen and math.dist(rep.feet["right"][:2], (x0 + 1.52, y0 - 0.15)) < 0.04
