@@ -39,7 +39,6 @@ import time
 from pathlib import Path
 
 from specc.cli import flags
-from specc.cli.engine import add_non_blocking
 
 HELP = "synthesize and write strategy artifacts (tables, C code, report), or check them"
 
@@ -63,7 +62,7 @@ def add_arguments(parser) -> None:
     flags.add_init(parser)
     flags.add_backend(parser)
     flags.add_limits(parser)
-    add_non_blocking(parser)
+    flags.add_non_blocking(parser)
     flags.add_jobs(parser)
     flags.add_skip_foreign(parser)
     parser.add_argument(

@@ -31,12 +31,3 @@ def engine_options(args) -> dict:
     if args.order:
         kw["order"] = args.order
     return kw
-
-
-def add_non_blocking(parser) -> None:
-    parser.add_argument(
-        "--non-blocking",
-        action="store_true",
-        help="accept only strategies that never keep the environment from meeting its "
-        "assumptions (specc why warns W1620 when a spec lets the system do that)",
-    )

@@ -13,6 +13,7 @@ specc's own default.
 | ``--output-format full|concise|json|github|sarif`` | what the verb prints (diff: its report; ``human`` is ``full``; alias ``--format`` on diff) | check, compile, synth, export, diff |
 | ``--backend cudd|autoref`` | BDD backend | compile, synth, diff, export |
 | ``--timeout S``, ``--node-limit N`` | solver limits (exit 2) | compile, synth |
+| ``--non-blocking`` | only strategies that never keep the environment from its assumptions | compile, synth |
 | ``--skip-foreign`` | skip named ``.spec`` files that are not specc's (RPM, PyInstaller) | check, compile, diff, ls |
 | ``-j, --jobs N`` | parallel processes | compile |
 """
@@ -96,6 +97,15 @@ def add_limits(p) -> None:
         default=None,
         metavar="N",
         help="stop with exit 2 when the BDD manager holds more than N nodes",
+    )
+
+
+def add_non_blocking(p) -> None:
+    p.add_argument(
+        "--non-blocking",
+        action="store_true",
+        help="accept only strategies that never keep the environment from meeting its "
+        "assumptions (specc why warns W1620 when a spec lets the system do that)",
     )
 
 

@@ -19,7 +19,7 @@ import sys
 import time
 
 from specc.cli import flags
-from specc.cli.engine import add_engine_arguments, add_non_blocking, engine_options
+from specc.cli.engine import add_engine_arguments, engine_options
 
 HELP = "solve a GR(1) game; first line REALIZABLE/UNREALIZABLE; exit 0 / 1 / 2 (error)"
 
@@ -46,7 +46,7 @@ def add_arguments(parser) -> None:
     )
     flags.add_backend(parser)
     flags.add_limits(parser)
-    add_non_blocking(parser)
+    flags.add_non_blocking(parser)
     parser.add_argument(
         "--json-strategy",
         action="store_true",

@@ -193,9 +193,20 @@ def draw_robot(ax, cell, heading, action=None):
         )
 
 
+def panel_grid(n: int, cols: int, w: float, h: float):
+    """A figure of ``n`` panels of ``w`` x ``h`` inches, ``cols`` to a row; the spare ones off."""
+    import matplotlib.pyplot as plt
+
+    cols = min(cols, n)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.axis("off")
+    return fig, axes
+
+
 def overview(domain: DomainSpec, view_from=None):
     """The figure of ``specc show``: map, regions, each obstacle, the sensor's view."""
-    import matplotlib.pyplot as plt
 
     g = domain.map
     panels = ["map"]
@@ -205,13 +216,9 @@ def overview(domain: DomainSpec, view_from=None):
     if domain.sensor is not None:
         panels.append("view")
     n = len(panels)
-    cols = min(n, 2)
-    rows = (n + cols - 1) // cols
     w = max(3.0, 0.42 * g.cols + 0.8)
     h = max(2.4, 0.42 * g.rows + 0.9)
-    fig, axes = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
-    for ax in axes.flat[n:]:
-        ax.axis("off")
+    fig, axes = panel_grid(n, 2, w, h)
     cell = view_from or g.start or g.free_cells()[0]
     for ax, p in zip(axes.flat, panels):
         if p == "map":

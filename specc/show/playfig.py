@@ -9,7 +9,15 @@ of a navigation game on one figure, a panel per step (a lasso's loop marked in t
 from __future__ import annotations
 
 from specc.analysis.names import hidden_cells
-from specc.show.mapfig import OBSTACLE, REGION_COLOURS, VIEW, draw_map, draw_robot, shade_cells
+from specc.show.mapfig import (
+    OBSTACLE,
+    REGION_COLOURS,
+    VIEW,
+    draw_map,
+    draw_robot,
+    panel_grid,
+    shade_cells,
+)
 
 
 def draw_step(ax, play, k, domain, lay, title=""):
@@ -39,17 +47,12 @@ def draw_step(ax, play, k, domain, lay, title=""):
 
 def frames(play, domain, lay, max_frames: int = 12, cols: int = 4):
     """The play's first steps, one panel each (a long play: its first ``max_frames``)."""
-    import matplotlib.pyplot as plt
 
     g = domain.map
     n = min(len(play.states), max_frames)
-    cols = min(cols, n)
-    rows = (n + cols - 1) // cols
     w = max(2.2, 0.32 * g.cols + 0.5)
     h = max(1.8, 0.32 * g.rows + 0.8)
-    fig, axes = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
-    for ax in axes.flat[n:]:
-        ax.axis("off")
+    fig, axes = panel_grid(n, cols, w, h)
     goals = [name for name, _ in g.goals]
     for k, ax in zip(range(n), axes.flat):
         st = play.states[k]
