@@ -77,7 +77,7 @@ class Analysis:
         sep = self.separation
         game = self.game
         sp = self.file_span()
-        what = "break its safety (leave it without a legal move)"
+        what = "leave the environment without a legal move (its safety assumptions break)"
         if sep.assumption is not None:
             cid = ("env_liveness", sep.assumption)
             c = game.env_liveness[sep.assumption]
@@ -88,12 +88,12 @@ class Analysis:
                 )
                 or sp
             )
-            what = f"meet {c.label or 'its liveness assumption'} ever again"
+            asm = f"its assumption '{c.label}'" if c.label else "its liveness assumption"
+            what = f"keep the environment from ever again meeting {asm}"
         where = "from an initial state" if sep.from_initial else "from a reachable state"
         return Diagnostic(
             "W1620",
-            f"not well-separated: {where} the system can keep the environment from being able to "
-            f"{what}",
+            f"not well-separated: {where} the system can {what}",
             sp,
             help="a strategy may win by blocking the environment instead of meeting its goals (the "
             "play below shows how); `--non-blocking` (synth, compile) refuses such strategies",

@@ -110,6 +110,20 @@ def test_realizable_spec_exit_zero_and_separation_warning(tmp_path):
     assert r.returncode == 0 and "W1620" in r.stdout and "blocking play" in r.stdout
 
 
+def test_separation_warning_says_how_the_system_blocks(tmp_path):
+    """By safety (the environment is left without a legal move) or by liveness (the
+    assumption named, from its label)."""
+    p = tmp_path / "trap.spec"
+    p.write_text(
+        "spec trap;\nenv x: bool;\nsys y: bool;\nassume stuck: always y -> (x' && !x');\n"
+        "guarantee always eventually true;\n"
+    )
+    r = specc("why", str(p))
+    assert "W1620" in r.stdout and "leave the environment without a legal move" in r.stdout
+    r = specc("why", "tests/specc/analysis/specs/closet_doorway.spec")
+    assert "ever again meeting its assumption 'the obstacles eventually get out" in r.stdout
+
+
 def test_empty_file_is_an_error(tmp_path):
     p = tmp_path / "empty.spec"
     p.write_text("// nothing here\n")
