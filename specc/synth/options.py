@@ -115,7 +115,7 @@ def resolve_auto(game: Game, opts: SynthOptions, words: bool = True) -> SynthOpt
     if opts.order == "blocked" and bit_group_share(game) >= 0.5:
         if paired_share(game.variables, formulas, same_owner=True) >= 0.5:
             return dataclasses.replace(opts, reorder="off", order="interleave")
-        if words:
+        if words and opts.backend == "cudd":  # the fallback needs CUDD's reordering count
             at = max(WORDS_REORDER_FLOOR, WORDS_REORDER_PER_NODE * dag_size(formulas))
             return dataclasses.replace(opts, reorder="off", order="words", reorder_at=at)
     if (

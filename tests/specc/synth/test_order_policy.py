@@ -58,3 +58,9 @@ def test_an_order_that_explodes_in_the_build_is_abandoned(monkeypatch):
     res = solve(read_slugsin(BENCH / "specs" / name), SynthOptions(progress=False))
     assert calls == [True, False]
     assert ("realizable" if res.realizable else "unrealizable") == want
+
+
+def test_without_cudd_the_word_order_is_not_tried():
+    """The fallback reads CUDD's reordering count; another backend keeps the old rule."""
+    game = _nav(navgen.Params(5, 5))
+    assert resolve_auto(game, SynthOptions(backend="autoref")).order != "words"
