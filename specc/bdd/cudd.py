@@ -7,13 +7,32 @@ enough to poll after every fixpoint step (``specc.bdd.cudd_capi``).
 
 from __future__ import annotations
 
+import sys
 import warnings
 from collections.abc import Iterable, Sequence
 
-import dd.cudd as _dd
-
 from specc.bdd import cudd_capi
 from specc.bdd.common import DDManager, names_set
+
+
+def _import_dd_cudd():
+    """``dd.cudd`` without networkx. dd imports networkx if it can, for its graph export only
+    (``dd._utils.import_module``), which specc never calls; it costs every process about 0.28
+    CPU s (measured: ``import dd.cudd`` 0.35 s over a bare interpreter, 0.07 s without it).
+    A ``None`` entry in ``sys.modules`` makes that import fail, as if networkx were absent."""
+    if "networkx" in sys.modules:
+        import dd.cudd
+
+        return dd.cudd
+    sys.modules["networkx"] = None  # type: ignore[assignment]
+    try:
+        import dd.cudd
+    finally:
+        del sys.modules["networkx"]
+    return dd.cudd
+
+
+_dd = _import_dd_cudd()
 
 
 class CuddManager(DDManager):
