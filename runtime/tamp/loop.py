@@ -42,6 +42,7 @@ from runtime.tamp.waypoints import WaypointPlanner
 from runtime.tamp.world import OPPOSITE
 
 ROUND = 6
+MIN_REF = 0.1  # of a cell: how far from its exit cell a move must have been to count progress
 
 
 @dataclass
@@ -140,10 +141,13 @@ class Episode:
     def _on_tick(self, tick, move):
         """Per control tick: obstacle progress, monitors, trace; returns obstacle positions."""
         if move is not None and self._exit_cell is not None:
+            # the last half cell of the way to the exit cell, measured from the farthest the
+            # robot has been from it in this move: a U-turn starts next to its exit cell, and
+            # its first sway towards it is no progress (the obstacles would arrive a loop early)
             d = self.world.dist_to_cell(tick.com[0], tick.com[1], self._exit_cell)
-            ref = self._d_ref
-            s = 1.0 if ref <= 0 else min(max(1.0 - d / ref, 0.0), 1.0)
-            self.progress = max(self.progress, s)
+            ref = self._d_ref = min(max(self._d_ref, d), 0.5 * self.world.L)
+            if ref >= MIN_REF * self.world.L:
+                self.progress = max(self.progress, min(max(1.0 - d / ref, 0.0), 1.0))
         elif move is None:
             self.progress = max(self.progress, min(1.0, (tick.t - self._t_turn) / self._t_stop))
         obs = self._obstacle_xy()
@@ -395,7 +399,7 @@ class Episode:
         entry_cell, exit_cell = entry_exit_cells(cell, entry, direction)
         self._exit_cell = exit_cell
         com = self.psp.state.com(w.robot["h_apex"])
-        self._d_ref = min(0.5 * w.L, w.dist_to_cell(com[0], com[1], exit_cell))
+        self._d_ref = min(0.5 * w.L, w.dist_to_cell(com[0], com[1], exit_cell))  # grows
         guard = (cell, entry_cell, exit_cell)
         self.coarse_moves += 1
         if game.turn != "straight":
