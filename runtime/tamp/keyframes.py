@@ -14,8 +14,10 @@ terms (``FineState``); for the game in charge it is rotated into the canonical f
 3. the physics walks the step; the realised foothold moves the waypoint estimate, and the
    forward/backward transition (``tnd``) is the one whose fine cell is nearest to it;
 4. the strategy steps on the new state (a refused input stops the run: it is an assumption
-   violation), and the PSP's waypoint line is re-anchored at the new fine cell's centre, so the
-   continuous plan tracks the discrete waypoint the game reasons about.
+   violation). The PSP keeps its own waypoint line (``dy1`` is propagated by its plan, not
+   re-anchored at the new fine cell's centre: ``PhaseSpacePlanner.set_waypoint`` exists for
+   that but the loop does not call it), so the lateral offset the game sees through the fine
+   cell and the one Proposition V.1 checks can drift apart over straight steps.
 """
 
 from __future__ import annotations
