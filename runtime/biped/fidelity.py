@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .mjcf import box_inertial, num, vec
 from .model import arm_xml
 
 MODEL_PATH = Path(__file__).with_name("digit_fidelity.xml")
@@ -101,15 +102,6 @@ PARAMS = {
 }
 
 
-def _f(x: float) -> str:
-    s = f"{x:.6f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def _v(*xs) -> str:
-    return " ".join(_f(float(x)) for x in xs)
-
-
 def _dir(deg: float, forward: bool) -> np.ndarray:
     a = math.radians(deg)
     return np.array([math.sin(a) * (1 if forward else -1), 0.0, -math.cos(a)])
@@ -142,19 +134,9 @@ def leg_points() -> dict:
     return P
 
 
-def _inertial(mass, pos, half):
-    hx, hy, hz = half
-    ix = mass * ((2 * hy) ** 2 + (2 * hz) ** 2) / 12.0
-    iy = mass * ((2 * hx) ** 2 + (2 * hz) ** 2) / 12.0
-    iz = mass * ((2 * hx) ** 2 + (2 * hy) ** 2) / 12.0
-    return f'<inertial pos="{_v(*pos)}" mass="{_f(mass)}" diaginertia="{_v(ix, iy, iz)}"/>'
-
-
 def _rod_inertial(mass, length):
     i = mass * length**2 / 12.0
-    return (
-        f'<inertial pos="0 0 {_f(-length / 2)}" mass="{_f(mass)}" diaginertia="{_v(i, i, 1e-5)}"/>'
-    )
+    return f'<inertial pos="0 0 {num(-length / 2)}" mass="{num(mass)}" diaginertia="{vec(i, i, 1e-5)}"/>'
 
 
 class _Leg:
@@ -169,7 +151,7 @@ class _Leg:
         return np.array([v[0], self.m * v[1], v[2]])
 
     def axis(self, a):
-        return _v(a[0], self.m * a[1], a[2])
+        return vec(a[0], self.m * a[1], a[2])
 
     def rng(self, k):
         lo, hi = RANGE[k]
@@ -182,12 +164,14 @@ class _Leg:
         lo, hi = self.rng(k)
         extra = ""
         if k in MOTOR:
-            extra = f' armature="{_f(MOTOR[k][2])}" damping="1"'
+            extra = f' armature="{num(MOTOR[k][2])}" damping="1"'
         elif k in SPRING:
-            extra = f' stiffness="{_f(SPRING[k][0])}" damping="{_f(SPRING[k][1])}" armature="0.002"'
+            extra = (
+                f' stiffness="{num(SPRING[k][0])}" damping="{num(SPRING[k][1])}" armature="0.002"'
+            )
         else:
             extra = ' damping="0.1" armature="0.002"'
-        return f'{ind}<joint name="{s}-{k}" axis="{self.axis(axis)}" range="{_f(lo)} {_f(hi)}"{extra}/>'
+        return f'{ind}<joint name="{s}-{k}" axis="{self.axis(axis)}" range="{num(lo)} {num(hi)}"{extra}/>'
 
     def build(self, ind0: str) -> list[str]:
         P = {k: self.p(v) for k, v in leg_points().items()}
@@ -197,18 +181,18 @@ class _Leg:
         blue = 'rgba="0.2 0.4 0.7 1"'
 
         def body(name, parent, ind):
-            a(f'{ind}<body name="{s}-{name}" pos="{_v(*(P[name] - P[parent]))}">')
+            a(f'{ind}<body name="{s}-{name}" pos="{vec(*(P[name] - P[parent]))}">')
 
         i1 = ind0
-        a(f'{i1}<body name="{s}-hip-roll" pos="{_v(*P["hip-roll"])}">')
+        a(f'{i1}<body name="{s}-hip-roll" pos="{vec(*P["hip-roll"])}">')
         i2 = i1 + "  "
         a(self.joint("hip-roll", (1, 0, 0), i2))
-        a(i2 + _inertial(MASS["hip-roll"], (0, 0, -0.03), (0.05, 0.05, 0.05)))
+        a(i2 + box_inertial(MASS["hip-roll"], (0, 0, -0.03), (0.05, 0.05, 0.05)))
         a(f'{i2}<geom type="cylinder" size="0.05 0.04" euler="0 90 0" {col}/>')
         body("hip-yaw", "hip-roll", i2)
         i3 = i2 + "  "
         a(self.joint("hip-yaw", (0, 0, 1), i3))
-        a(i3 + _inertial(MASS["hip-yaw"], (0, 0, -0.03), (0.05, 0.05, 0.05)))
+        a(i3 + box_inertial(MASS["hip-yaw"], (0, 0, -0.03), (0.05, 0.05, 0.05)))
         a(f'{i3}<geom type="cylinder" size="0.045 0.03" {col}/>')
         body("hip-pitch", "hip-yaw", i3)
         i4 = i3 + "  "
@@ -216,77 +200,77 @@ class _Leg:
         k_rel = P["knee"] - P["hip-pitch"]
         a(
             i4
-            + _inertial(
+            + box_inertial(
                 MASS["hip-pitch"], 0.5 * k_rel + self.p((-0.02, 0, 0.02)), (0.07, 0.07, 0.09)
             )
         )
-        a(f'{i4}<geom type="capsule" fromto="0 0 0 {_v(*k_rel)}" size="0.065" {blue}/>')
+        a(f'{i4}<geom type="capsule" fromto="0 0 0 {vec(*k_rel)}" size="0.065" {blue}/>')
         # achilles rod: ball joint on the thigh, closed on the heel spring
         rod = P["achilles-end"] - P["achilles-rod"]
         rl = float(np.linalg.norm(rod)) * ACHILLES_STRETCH
         a(
-            f'{i4}<body name="{s}-achilles-rod" pos="{_v(*(P["achilles-rod"] - P["hip-pitch"]))}" zaxis="{_v(*(-rod))}">'
+            f'{i4}<body name="{s}-achilles-rod" pos="{vec(*(P["achilles-rod"] - P["hip-pitch"]))}" zaxis="{vec(*(-rod))}">'
         )
         a(self.joint("achilles-rod", None, i4 + "  ", "ball"))
         a(i4 + "  " + _rod_inertial(MASS["achilles-rod"], rl))
-        a(f'{i4}  <geom type="capsule" fromto="0 0 0 0 0 {_f(-rl)}" size="0.008" {col}/>')
+        a(f'{i4}  <geom type="capsule" fromto="0 0 0 0 0 {num(-rl)}" size="0.008" {col}/>')
         a(f"{i4}</body>")
         body("knee", "hip-pitch", i4)
         i5 = i4 + "  "
         a(self.joint("knee", (0, 1, 0), i5))
-        a(i5 + _inertial(MASS["knee"], 0.5 * (P["shin"] - P["knee"]), (0.03, 0.03, 0.04)))
+        a(i5 + box_inertial(MASS["knee"], 0.5 * (P["shin"] - P["knee"]), (0.03, 0.03, 0.04)))
         a(
-            f'{i5}<geom type="capsule" fromto="0 0 0 {_v(*(P["shin"] - P["knee"]))}" size="0.035" {col}/>'
+            f'{i5}<geom type="capsule" fromto="0 0 0 {vec(*(P["shin"] - P["knee"]))}" size="0.035" {col}/>'
         )
         body("shin", "knee", i5)
         i6 = i5 + "  "
         a(self.joint("shin", (0, 1, 0), i6))
         t_rel = P["tarsus"] - P["shin"]
-        a(i6 + _inertial(MASS["shin"], 0.5 * t_rel, (0.03, 0.03, 0.19)))
-        a(f'{i6}<geom type="capsule" fromto="0 0 0 {_v(*t_rel)}" size="0.03" {col}/>')
+        a(i6 + box_inertial(MASS["shin"], 0.5 * t_rel, (0.03, 0.03, 0.19)))
+        a(f'{i6}<geom type="capsule" fromto="0 0 0 {vec(*t_rel)}" size="0.03" {col}/>')
         body("tarsus", "shin", i6)
         i7 = i6 + "  "
         a(self.joint("tarsus", (0, 1, 0), i7))
         a_rel = P["toe-pitch"] - P["tarsus"]
-        a(i7 + _inertial(MASS["tarsus"], 0.3 * a_rel, (0.03, 0.03, 0.18)))
-        a(f'{i7}<geom type="capsule" fromto="0 0 0 {_v(*a_rel)}" size="0.025" {blue}/>')
+        a(i7 + box_inertial(MASS["tarsus"], 0.3 * a_rel, (0.03, 0.03, 0.18)))
+        a(f'{i7}<geom type="capsule" fromto="0 0 0 {vec(*a_rel)}" size="0.025" {blue}/>')
         body("heel-spring", "tarsus", i7)
         a(self.joint("heel-spring", (0, 1, 0), i7 + "  "))
         e_rel = P["achilles-end"] - P["heel-spring"]
-        a(i7 + "  " + _inertial(MASS["heel-spring"], 0.5 * e_rel, (0.04, 0.01, 0.01)))
-        a(f'{i7}  <geom type="capsule" fromto="0 0 0 {_v(*e_rel)}" size="0.01" {col}/>')
+        a(i7 + "  " + box_inertial(MASS["heel-spring"], 0.5 * e_rel, (0.04, 0.01, 0.01)))
+        a(f'{i7}  <geom type="capsule" fromto="0 0 0 {vec(*e_rel)}" size="0.01" {col}/>')
         a(f"{i7}</body>")
         for k in ("toe-A", "toe-B"):
             body(k, "tarsus", i7)
             i8 = i7 + "  "
             a(self.joint(k, (0, 1, 0), i8))
             c_rel = P[f"{k}-rod"] - P[k]
-            a(i8 + _inertial(MASS[k], 0.5 * c_rel, (0.02, 0.01, 0.01)))
-            a(f'{i8}<geom type="capsule" fromto="0 0 0 {_v(*c_rel)}" size="0.008" {col}/>')
+            a(i8 + box_inertial(MASS[k], 0.5 * c_rel, (0.02, 0.01, 0.01)))
+            a(f'{i8}<geom type="capsule" fromto="0 0 0 {vec(*c_rel)}" size="0.008" {col}/>')
             rod = P[f"{k}-end"] - P[f"{k}-rod"]
             rl = float(np.linalg.norm(rod))
-            a(f'{i8}<body name="{s}-{k}-rod" pos="{_v(*c_rel)}" zaxis="{_v(*(-rod))}">')
+            a(f'{i8}<body name="{s}-{k}-rod" pos="{vec(*c_rel)}" zaxis="{vec(*(-rod))}">')
             a(self.joint(f"{k}-rod", None, i8 + "  ", "ball"))
             a(i8 + "  " + _rod_inertial(MASS[f"{k}-rod"], rl))
-            a(f'{i8}  <geom type="capsule" fromto="0 0 0 0 0 {_f(-rl)}" size="0.005" {col}/>')
+            a(f'{i8}  <geom type="capsule" fromto="0 0 0 0 0 {num(-rl)}" size="0.005" {col}/>')
             a(f"{i8}</body>")
             a(f"{i7}</body>")
         body("toe-pitch", "tarsus", i7)
         i8 = i7 + "  "
         a(self.joint("toe-pitch", (0, 1, 0), i8))
-        a(i8 + _inertial(MASS["toe-pitch"], (0, 0, 0), (0.02, 0.02, 0.02)))
+        a(i8 + box_inertial(MASS["toe-pitch"], (0, 0, 0), (0.02, 0.02, 0.02)))
         a(f'{i8}<body name="{s}-toe-roll" pos="0 0 0">')
         i9 = i8 + "  "
         a(self.joint("toe-roll", (1, 0, 0), i9))
         hx, hy, hz = FOOT_HALF
         zc = -ANKLE_H + hz
-        a(i9 + _inertial(MASS["toe-roll"], (FOOT_X, 0, zc), (hx, hy, 0.02)))
+        a(i9 + box_inertial(MASS["toe-roll"], (FOOT_X, 0, zc), (hx, hy, 0.02)))
         a(
-            f'{i9}<geom name="{s}-foot" type="box" size="{_v(*FOOT_HALF)}" pos="{_v(FOOT_X, 0, zc)}" '
+            f'{i9}<geom name="{s}-foot" type="box" size="{vec(*FOOT_HALF)}" pos="{vec(FOOT_X, 0, zc)}" '
             'contype="1" conaffinity="1" condim="3" friction="1 0.02 0.01" rgba="0.15 0.15 0.15 1"/>'
         )
         a(
-            f'{i9}<site name="{s}-foot" type="box" size="{_v(hx, hy, 0.002)}" pos="{_v(FOOT_X, 0, -ANKLE_H)}" rgba="0 0 0 0"/>'
+            f'{i9}<site name="{s}-foot" type="box" size="{vec(hx, hy, 0.002)}" pos="{vec(FOOT_X, 0, -ANKLE_H)}" rgba="0 0 0 0"/>'
         )
         a(f"{i8}</body>")
         a(f"{i7}</body>")
@@ -301,12 +285,12 @@ class _Leg:
         rod = P["achilles-end"] - P["achilles-rod"]
         rl = float(np.linalg.norm(rod)) * ACHILLES_STRETCH
         out.append(
-            f'    <connect name="{s}-achilles" body1="{s}-achilles-rod" body2="{s}-heel-spring" anchor="0 0 {_f(-rl)}" solref="0.004 1"/>'
+            f'    <connect name="{s}-achilles" body1="{s}-achilles-rod" body2="{s}-heel-spring" anchor="0 0 {num(-rl)}" solref="0.004 1"/>'
         )
         for k in ("toe-A", "toe-B"):
             rl = float(np.linalg.norm(P[f"{k}-end"] - P[f"{k}-rod"]))
             out.append(
-                f'    <connect name="{s}-{k}-rod" body1="{s}-{k}-rod" body2="{s}-toe-roll" anchor="0 0 {_f(-rl)}" solref="0.004 1"/>'
+                f'    <connect name="{s}-{k}-rod" body1="{s}-{k}-rod" body2="{s}-toe-roll" anchor="0 0 {num(-rl)}" solref="0.004 1"/>'
             )
         return out
 
@@ -315,10 +299,10 @@ def _arm_joint(side: str, kind: str, axis) -> str:
     k = kind.replace("_", "-")
     m = 1.0 if side == "left" else -1.0
     lo, hi = RANGE[k] if m > 0 else (-RANGE[k][1], -RANGE[k][0])
-    ax = _v(axis[0], m * axis[1], axis[2])
+    ax = vec(axis[0], m * axis[1], axis[2])
     return (
-        f'<joint name="{side}-{k}" axis="{ax}" range="{_f(lo)} {_f(hi)}" '
-        f'armature="{_f(MOTOR[k][2])}" damping="1"/>'
+        f'<joint name="{side}-{k}" axis="{ax}" range="{num(lo)} {num(hi)}" '
+        f'armature="{num(MOTOR[k][2])}" damping="1"/>'
     )
 
 
@@ -344,9 +328,9 @@ def build_xml() -> str:
         '    <geom name="floor" type="plane" size="0 0 0.05" material="grid" condim="3" friction="1 0.02 0.01"/>'
     )
     base_z = -leg_points()["sole"][2]  # soles on the ground at qpos0
-    a(f'    <body name="base" pos="0 0 {_f(base_z)}" childclass="robot">')
+    a(f'    <body name="base" pos="0 0 {num(base_z)}" childclass="robot">')
     a('      <freejoint name="base"/>')
-    a("      " + _inertial(MASS["base"], (0.0, 0, 0.14), (0.1, 0.15, 0.22)))
+    a("      " + box_inertial(MASS["base"], (0.0, 0, 0.14), (0.1, 0.15, 0.22)))
     a('      <geom type="box" size="0.09 0.15 0.2" pos="0 0 0.17" rgba="0.7 0.7 0.72 1"/>')
     a('      <geom type="box" size="0.06 0.13 0.04" pos="0 0 -0.01" rgba="0.3 0.3 0.35 1"/>')
     a('      <geom type="sphere" size="0.08" pos="0.02 0 0.45" rgba="0.3 0.3 0.35 1"/>')
@@ -361,7 +345,7 @@ def build_xml() -> str:
     a('  <contact><exclude body1="left-toe-roll" body2="right-toe-roll"/></contact>')
     a("  <custom>")
     for k, v in PARAMS.items():
-        a(f'    <numeric name="specc:{k}" data="{_f(v)}"/>')
+        a(f'    <numeric name="specc:{k}" data="{num(v)}"/>')
     a("  </custom>")
     a("  <equality>")
     for s in ("left", "right"):
@@ -372,13 +356,13 @@ def build_xml() -> str:
         for k in LEG_MOTORS:
             g, c, _ = MOTOR[k]
             a(
-                f'    <motor name="{s}-{k}" joint="{s}-{k}" gear="{g}" ctrlrange="{_f(-c)} {_f(c)}"/>'
+                f'    <motor name="{s}-{k}" joint="{s}-{k}" gear="{g}" ctrlrange="{num(-c)} {num(c)}"/>'
             )
     for s in ("left", "right"):
         for k in ARM_MOTORS:
             g, c, _ = MOTOR[k]
             a(
-                f'    <motor name="{s}-{k}" joint="{s}-{k}" gear="{g}" ctrlrange="{_f(-c)} {_f(c)}"/>'
+                f'    <motor name="{s}-{k}" joint="{s}-{k}" gear="{g}" ctrlrange="{num(-c)} {num(c)}"/>'
             )
     a("  </actuator>")
     a("  <sensor>")

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .mjcf import box_inertial, num, vec
+
 # Segment lengths (m). Thigh / shin / tarsus follow the issue's 0.12 / 0.435 / 0.41 m.
 HIP_Y = 0.10  # lateral offset of each hip from the pelvis centre
 HIP_ROLL_Z = 0.05  # pelvis origin -> hip roll joint (down)
@@ -93,29 +95,11 @@ PARAMS = {
 }
 
 
-def _f(x: float) -> str:
-    s = f"{x:.6f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def _v(*xs: float) -> str:
-    return " ".join(_f(x) for x in xs)
-
-
-def _inertial(mass: float, pos, half) -> str:
-    # solid box inertia
-    hx, hy, hz = half
-    ix = mass * ((2 * hy) ** 2 + (2 * hz) ** 2) / 12.0
-    iy = mass * ((2 * hx) ** 2 + (2 * hz) ** 2) / 12.0
-    iz = mass * ((2 * hx) ** 2 + (2 * hy) ** 2) / 12.0
-    return f'<inertial pos="{_v(*pos)}" mass="{_f(mass)}" diaginertia="{_v(ix, iy, iz)}"/>'
-
-
 def _joint(name: str, kind: str, axis) -> str:
     lo, hi = RANGE[kind]
     return (
-        f'<joint name="{name}" axis="{_v(*axis)}" range="{_f(lo)} {_f(hi)}" '
-        f'armature="{_f(ARMATURE[kind])}" damping="0.5"/>'
+        f'<joint name="{name}" axis="{vec(*axis)}" range="{num(lo)} {num(hi)}" '
+        f'armature="{num(ARMATURE[kind])}" damping="0.5"/>'
     )
 
 
@@ -123,51 +107,51 @@ def _leg(side: str, sign: float, ind: str) -> list[str]:
     s = side
     L = []
     a = L.append
-    a(f'{ind}<body name="{s}_hip_roll" pos="{_v(0, sign * HIP_Y, -HIP_ROLL_Z)}">')
+    a(f'{ind}<body name="{s}_hip_roll" pos="{vec(0, sign * HIP_Y, -HIP_ROLL_Z)}">')
     a(f"{ind}  " + _joint(f"{s}_hip_roll", "hip_roll", (1, 0, 0)))
-    a(f"{ind}  " + _inertial(MASS["hip_roll"], (0, 0, -0.03), (0.04, 0.04, 0.04)))
+    a(f"{ind}  " + box_inertial(MASS["hip_roll"], (0, 0, -0.03), (0.04, 0.04, 0.04)))
     a(f'{ind}  <geom type="cylinder" size="0.045 0.04" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}  <body name="{s}_hip_yaw" pos="{_v(0, 0, -HIP_YAW_Z)}">')
+    a(f'{ind}  <body name="{s}_hip_yaw" pos="{vec(0, 0, -HIP_YAW_Z)}">')
     a(f"{ind}    " + _joint(f"{s}_hip_yaw", "hip_yaw", (0, 0, 1)))
-    a(f"{ind}    " + _inertial(MASS["hip_yaw"], (0, 0, -0.03), (0.04, 0.04, 0.04)))
+    a(f"{ind}    " + box_inertial(MASS["hip_yaw"], (0, 0, -0.03), (0.04, 0.04, 0.04)))
     a(f'{ind}    <geom type="cylinder" size="0.04 0.03" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}    <body name="{s}_hip_pitch" pos="{_v(0, 0, -HIP_PITCH_Z)}">')
+    a(f'{ind}    <body name="{s}_hip_pitch" pos="{vec(0, 0, -HIP_PITCH_Z)}">')
     a(f"{ind}      " + _joint(f"{s}_hip_pitch", "hip_pitch", (0, 1, 0)))
-    a(f"{ind}      " + _inertial(MASS["hip_pitch"], (0, 0, -0.05), (0.06, 0.06, 0.08)))
+    a(f"{ind}      " + box_inertial(MASS["hip_pitch"], (0, 0, -0.05), (0.06, 0.06, 0.08)))
     a(
-        f'{ind}      <geom type="capsule" fromto="0 0 0 0 0 {_f(-THIGH)}" size="0.06" '
+        f'{ind}      <geom type="capsule" fromto="0 0 0 0 0 {num(-THIGH)}" size="0.06" '
         'rgba="0.2 0.4 0.7 1"/>'
     )
-    a(f'{ind}      <body name="{s}_knee" pos="{_v(0, 0, -THIGH)}">')
+    a(f'{ind}      <body name="{s}_knee" pos="{vec(0, 0, -THIGH)}">')
     a(f"{ind}        " + _joint(f"{s}_knee", "knee", (0, 1, 0)))
-    a(f"{ind}        " + _inertial(MASS["knee"], (0, 0, -0.15), (0.03, 0.03, 0.2)))
+    a(f"{ind}        " + box_inertial(MASS["knee"], (0, 0, -0.15), (0.03, 0.03, 0.2)))
     a(
-        f'{ind}        <geom type="capsule" fromto="0 0 0 0 0 {_f(-SHIN)}" size="0.03" '
+        f'{ind}        <geom type="capsule" fromto="0 0 0 0 0 {num(-SHIN)}" size="0.03" '
         'rgba="0.25 0.25 0.3 1"/>'
     )
-    a(f'{ind}        <body name="{s}_tarsus" pos="{_v(0, 0, -SHIN)}">')
+    a(f'{ind}        <body name="{s}_tarsus" pos="{vec(0, 0, -SHIN)}">')
     a(f"{ind}          " + _joint(f"{s}_tarsus", "tarsus", (0, 1, 0)))
-    a(f"{ind}          " + _inertial(MASS["tarsus"], (0, 0, -0.18), (0.02, 0.02, 0.2)))
+    a(f"{ind}          " + box_inertial(MASS["tarsus"], (0, 0, -0.18), (0.02, 0.02, 0.2)))
     a(
-        f'{ind}          <geom type="capsule" fromto="0 0 0 0 0 {_f(-TARSUS)}" size="0.022" '
+        f'{ind}          <geom type="capsule" fromto="0 0 0 0 0 {num(-TARSUS)}" size="0.022" '
         'rgba="0.2 0.4 0.7 1"/>'
     )
-    a(f'{ind}          <body name="{s}_toe_pitch" pos="{_v(0, 0, -TARSUS)}">')
+    a(f'{ind}          <body name="{s}_toe_pitch" pos="{vec(0, 0, -TARSUS)}">')
     a(f"{ind}            " + _joint(f"{s}_toe_pitch", "toe_pitch", (0, 1, 0)))
-    a(f"{ind}            " + _inertial(MASS["toe_pitch"], (0, 0, 0), (0.02, 0.02, 0.02)))
+    a(f"{ind}            " + box_inertial(MASS["toe_pitch"], (0, 0, 0), (0.02, 0.02, 0.02)))
     a(f'{ind}            <body name="{s}_foot" pos="0 0 0">')
     a(f"{ind}              " + _joint(f"{s}_toe_roll", "toe_roll", (1, 0, 0)))
     hx, hy, hz = FOOT_HALF
     zc = -ANKLE_H + hz
-    a(f"{ind}              " + _inertial(MASS["toe_roll"], (FOOT_X, 0, zc), FOOT_HALF))
+    a(f"{ind}              " + box_inertial(MASS["toe_roll"], (FOOT_X, 0, zc), FOOT_HALF))
     a(
-        f'{ind}              <geom name="{s}_foot" type="box" size="{_v(*FOOT_HALF)}" '
-        f'pos="{_v(FOOT_X, 0, zc)}" contype="1" conaffinity="1" condim="3" friction="1 0.02 0.01" '
+        f'{ind}              <geom name="{s}_foot" type="box" size="{vec(*FOOT_HALF)}" '
+        f'pos="{vec(FOOT_X, 0, zc)}" contype="1" conaffinity="1" condim="3" friction="1 0.02 0.01" '
         'rgba="0.15 0.15 0.15 1"/>'
     )
     a(
-        f'{ind}              <site name="{s}_sole" type="box" size="{_v(hx, hy, 0.01)}" '
-        f'pos="{_v(FOOT_X, 0, -ANKLE_H)}" rgba="0 0 0 0"/>'
+        f'{ind}              <site name="{s}_sole" type="box" size="{vec(hx, hy, 0.01)}" '
+        f'pos="{vec(FOOT_X, 0, -ANKLE_H)}" rgba="0 0 0 0"/>'
     )
     a(f"{ind}            </body>")
     a(f"{ind}          </body>")
@@ -189,21 +173,21 @@ def arm_xml(side: str, sign: float, ind: str, joint, sep: str = "_") -> list[str
 
     L = []
     a = L.append
-    a(f'{ind}<body name="{nm("shoulder_roll")}" pos="{_v(-0.01, sign * 0.2, 0.32)}">')
+    a(f'{ind}<body name="{nm("shoulder_roll")}" pos="{vec(-0.01, sign * 0.2, 0.32)}">')
     a(f"{ind}  " + joint("shoulder_roll", (1, 0, 0)))
-    a(f"{ind}  " + _inertial(MASS["shoulder_roll"], (0, 0, 0), (0.03, 0.03, 0.03)))
+    a(f"{ind}  " + box_inertial(MASS["shoulder_roll"], (0, 0, 0), (0.03, 0.03, 0.03)))
     a(f'{ind}  <geom type="sphere" size="0.045" rgba="0.3 0.3 0.35 1"/>')
-    a(f'{ind}  <body name="{nm("shoulder_pitch")}" pos="{_v(0, sign * 0.03, 0)}">')
+    a(f'{ind}  <body name="{nm("shoulder_pitch")}" pos="{vec(0, sign * 0.03, 0)}">')
     a(f"{ind}    " + joint("shoulder_pitch", (0, 1, 0)))
-    a(f"{ind}    " + _inertial(MASS["shoulder_pitch"], (0, 0, -0.1), (0.03, 0.03, 0.12)))
+    a(f"{ind}    " + box_inertial(MASS["shoulder_pitch"], (0, 0, -0.1), (0.03, 0.03, 0.12)))
     a(f'{ind}    <geom type="capsule" fromto="0 0 0 0 0 -0.2" size="0.035" rgba="0.2 0.4 0.7 1"/>')
     a(f'{ind}    <body name="{nm("shoulder_yaw")}" pos="0 0 -0.2">')
     a(f"{ind}      " + joint("shoulder_yaw", (0, 0, 1)))
-    a(f"{ind}      " + _inertial(MASS["shoulder_yaw"], (0, 0, -0.04), (0.03, 0.03, 0.05)))
+    a(f"{ind}      " + box_inertial(MASS["shoulder_yaw"], (0, 0, -0.04), (0.03, 0.03, 0.05)))
     a(f'{ind}      <geom type="cylinder" size="0.035 0.04" pos="0 0 -0.04" rgba="0.3 0.3 0.35 1"/>')
     a(f'{ind}      <body name="{nm("elbow")}" pos="0 0 -0.09">')
     a(f"{ind}        " + joint("elbow", (0, 1, 0)))
-    a(f"{ind}        " + _inertial(MASS["elbow"], (0.1, 0, 0), (0.12, 0.03, 0.03)))
+    a(f"{ind}        " + box_inertial(MASS["elbow"], (0.1, 0, 0), (0.12, 0.03, 0.03)))
     a(
         f'{ind}        <geom type="capsule" fromto="0 0 0 0.24 0 0" size="0.03" rgba="0.2 0.4 0.7 1"/>'
     )
@@ -234,9 +218,9 @@ def build_xml() -> str:
         '    <geom name="floor" type="plane" size="0 0 0.05" material="grid" condim="3" '
         'friction="1 0.02 0.01"/>'
     )
-    a(f'    <body name="torso" pos="{_v(0, 0, NOMINAL_PELVIS_Z)}" childclass="robot">')
+    a(f'    <body name="torso" pos="{vec(0, 0, NOMINAL_PELVIS_Z)}" childclass="robot">')
     a('      <freejoint name="base"/>')
-    a("      " + _inertial(MASS["torso"], (0.0, 0, 0.15), (0.1, 0.15, 0.22)))
+    a("      " + box_inertial(MASS["torso"], (0.0, 0, 0.15), (0.1, 0.15, 0.22)))
     a(
         '      <geom type="box" size="0.09 0.15 0.2" pos="0 0 0.17" contype="0" conaffinity="0" '
         'rgba="0.7 0.7 0.72 1"/>'
@@ -256,7 +240,7 @@ def build_xml() -> str:
     a('  <contact><exclude body1="left_foot" body2="right_foot"/></contact>')
     a("  <custom>")
     for k, v in PARAMS.items():
-        a(f'    <numeric name="specc:{k}" data="{_f(v)}"/>')
+        a(f'    <numeric name="specc:{k}" data="{num(v)}"/>')
     a("  </custom>")
     a("  <equality>")
     for s in ("left", "right"):
@@ -269,11 +253,11 @@ def build_xml() -> str:
     for s in ("left", "right"):
         for j in ACTUATED_LEG:
             t = TORQUE[j]
-            a(f'    <motor name="{s}_{j}" joint="{s}_{j}" ctrlrange="{_f(-t)} {_f(t)}"/>')
+            a(f'    <motor name="{s}_{j}" joint="{s}_{j}" ctrlrange="{num(-t)} {num(t)}"/>')
     for s in ("left", "right"):
         for j in ARM_JOINTS:
             t = TORQUE[j]
-            a(f'    <motor name="{s}_{j}" joint="{s}_{j}" ctrlrange="{_f(-t)} {_f(t)}"/>')
+            a(f'    <motor name="{s}_{j}" joint="{s}_{j}" ctrlrange="{num(-t)} {num(t)}"/>')
     a("  </actuator>")
     a("  <sensor>")
     for s in ("left", "right"):
