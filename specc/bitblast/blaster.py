@@ -25,7 +25,7 @@ bits of related words (``specc.bitblast.order``), ``"words"`` blocks SLUGS' bit 
 the system's first (``specc.bitblast.order.system_first_words``), ``"split"`` puts all
 current-state bits above all next-state bits (the naive order, kept for measurements).
 
-Lowering is iterative (``specc.ir.postorder``), linear in the size of the formula DAG and
+Lowering is iterative (an explicit stack, children first), linear in the size of the formula DAG and
 memoised by node identity, so shared sub-formulas (SLUGS ``$`` buffers) are lowered once.
 """
 
@@ -51,7 +51,6 @@ from specc.ir.expr import (
     Or,
     Var,
     Xor,
-    postorder,
 )
 from specc.ir.types import BoolType, Variable
 
@@ -217,14 +216,41 @@ class BitBlaster:
         return r
 
     def lower_many(self, roots: Sequence[Expr], what: str = "formula") -> list:
-        """Lower several roots with one shared memo (shared sub-DAGs lowered once)."""
+        """Lower several roots with one shared memo (shared sub-DAGs lowered once).
+
+        The walk is inlined, and the binary ``&``/``|`` and ``!`` of Boolean operands that make
+        up SLUGS' formulas are lowered in place: a ``.slugsin`` of thousands of clauses has
+        tens of thousands of such nodes, and a call per node was most of the build's time."""
         memo: dict[int, object] = {}
         out = []
         lower = self._node
         for root in roots:
             if id(root) not in memo:
-                for node in postorder(root, memo):  # what an earlier root shares is done
-                    memo[id(node)] = lower(node, memo, what)
+                stack = [root]
+                while stack:
+                    n = stack[-1]
+                    key = id(n)
+                    if key in memo:
+                        stack.pop()
+                        continue
+                    kids = n.children()
+                    todo = [c for c in kids if id(c) not in memo]
+                    if todo:
+                        stack += reversed(todo)
+                        continue
+                    stack.pop()
+                    t = type(n)
+                    if t is Not:
+                        a = memo[id(kids[0])]
+                        if type(a) is not IntVec:
+                            memo[key] = ~a
+                            continue
+                    elif (t is And or t is Or) and len(kids) == 2:
+                        a, b = memo[id(kids[0])], memo[id(kids[1])]
+                        if type(a) is not IntVec and type(b) is not IntVec:
+                            memo[key] = a & b if t is And else a | b
+                            continue
+                    memo[key] = lower(n, memo, what)
             r = memo[id(root)]
             if isinstance(r, IntVec):
                 raise SpeccError(
