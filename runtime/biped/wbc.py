@@ -159,13 +159,17 @@ class Reduction:
         self.ind = np.concatenate([*ind, np.array(free, int)]).astype(int)
         self.dep = dep
         self.nr = len(self.ind)
-        self.G = np.zeros((n, self.nr))
-        self.G[self.ind, np.arange(self.nr)] = 1.0
-        self.qdd_p = np.zeros(n)
+        # Gx = [G | qdd_p]; Gd = Gx[dep] (the only rows that change), written every tick
+        self.Gx = np.zeros((n, self.nr + 1))
+        self.Gx[self.ind, np.arange(self.nr)] = 1.0
+        self.G = self.Gx[:, : self.nr]
+        self.qdd_p = self.Gx[:, self.nr]
+        self.Gd = np.zeros((len(dep), self.nr + 1))
         pos = {int(x): i for i, x in enumerate(self.ind)}
         self.ucol = np.array([pos[int(x)] for x in rel(r.act_dof)], int)  # u of each actuator
         self._dep_abs = self.dep + self.off
         self._ind_abs = self.ind + self.off
+        self._B = np.zeros((ne, self.nr + 1))
 
     def update(self, d) -> None:
         if not len(self.dep):
@@ -173,17 +177,16 @@ class Reduction:
         r = self.r
         E = self.E
         r.eq.per_tick(d, E, self._e, self._drift)
-        rhs = -self._drift - KP_EQ * self._e - KD_EQ * (E @ d.qvel)
-        B = np.empty((len(rhs), self.nr + 1))
+        B = self._B
         B[:, : self.nr] = E[:, self._ind_abs]
-        B[:, -1] = rhs
+        B[:, -1] = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)  # minus the rhs
         CD = E[:, self._dep_abs]
         if self.redundant:  # more rows than the chains' rank: least squares (consistent)
             X = np.linalg.lstsq(CD, B, rcond=None)[0]
         else:
             X = lapack.dgesv(CD, B)[2]
-        self.G[self.dep] = -X[:, : self.nr]
-        self.qdd_p[self.dep] = X[:, -1]
+        np.negative(X, out=self.Gd)
+        self.Gx[self.dep] = self.Gd
 
 
 class _ModeQP:
@@ -275,16 +278,33 @@ class WBC:
             k: _ModeQP(r, feet, mu, s, fast, rebuild, max_steps) for k, feet in MODES.items()
         }
         m = r.m
+        red = self.red
+        nr, nu = red.nr, r.nu
         self.n = len(r.dofs)
         self.off = int(r.dofs[0])
-        self.sl = slice(self.off, self.off + self.n)
         self.M = np.zeros((m.nv, m.nv))
-        self.S = np.zeros((self.red.nr, r.nu))  # u rows driven by each actuator
-        self.S[self.red.ucol, np.arange(r.nu)] = 1.0
-        self._Jc = {k: np.zeros((6 * len(f), m.nv)) for k, f in MODES.items()}
-        self._diag = np.diag_indices(r.nu)
+        # the robot's dofs the QP keeps, in the order [ind, dep] (G = [I; Gd] there)
+        self._perm = np.concatenate([red.ind, red.dep]) + self.off
+        self._ixM = np.ix_(self._perm, self._perm)
+        self._T = np.zeros((len(self._perm), nr + 2))  # [M[:, dep] Gx_dep | h]
+        self._rhs = {}  # per mode: [S | -hr | Jcr'] (S: the u rows each actuator drives)
+        self._HR = {}  # per mode: sole cones (block diagonal) times the sole rotations'
+        self._R = {}
+        for k, f in MODES.items():
+            nc = 6 * len(f)
+            rhs = np.zeros((nr, nu + 1 + nc))
+            rhs[red.ucol, np.arange(nu)] = 1.0
+            self._rhs[k] = rhs
+            self._R[k] = np.zeros((nc, nc))
+            H = np.zeros((16 * len(f), nc))
+            for i, side in enumerate(f):
+                H[16 * i : 16 * i + 16, 6 * i : 6 * i + 6] = self.qps[k].H[side]
+            self._HR[k] = H
+        self._J = np.zeros((12 + 12, m.nv))  # stance-sole rows, then the task rows
+        self._L = np.zeros((12 + 2 * r.nu, nr + 1))  # task and posture rows [in u | offset]
+        self._dc = np.zeros(12)
+        self._diag = np.diag_indices(nu)
         self._jd6 = np.zeros((6, m.nv))
-        self._Hw = np.zeros((16, 6))
         self._rel = {}
         self.solve_times: list[float] = []
         self.fail = 0
@@ -295,85 +315,100 @@ class WBC:
     # --- the QP --------------------------------------------------------------------------
     def solve(self, mode, tasks, posture):
         """tasks: ``Tasks`` (rows J qdd + jd -> a, weights w); posture: (dofs, a_des, weights)
-        joint accelerations. Returns (ctrl in actuator units, tau in joint N m)."""
+        joint accelerations. Returns (ctrl in actuator units, tau in joint N m).
+
+        Every matrix product below acts on the coordinates that are not identity rows of
+        ``G`` (in the order ``[ind, dep]``, ``G = [I; Gd]``, locked springs dropped), and the
+        products that share a factor are done as one (an extra column carries the offsets)."""
         r = self.r
         m, d = r.m, r.d
-        sl = self.sl
         red = self.red
         qp = self.qps[mode]
-        nu = r.nu
+        nu, nr = r.nu, red.nr
         red.update(d)
-        G, qdd_p = red.G, red.qdd_p
+        Gd, perm = red.Gd, self._perm  # Gd = [G_dep | qdd_p_dep]
+        # dynamics projected on u: Mr = G'MG, hr = G'(h + M qdd_p), h = bias - passive
         mujoco.mj_fullM(m, d, self.M)
-        M = self.M[sl, sl]
-        passive = d.qfrc_passive[sl] if self.passive_fn is None else self.passive_fn(d)[sl]
-        Mr = G.T @ (M @ G)
-        hr = G.T @ (d.qfrc_bias[sl] - passive + M @ qdd_p)
-        # stance soles: 6 rows each (world-frame point and rotation), not accelerating
+        Mp = self.M[self._ixM]
+        passive = d.qfrc_passive if self.passive_fn is None else self.passive_fn(d)
+        T = self._T
+        np.matmul(Mp[:, nr:], Gd, out=T[:, : nr + 1])
+        T[:, -1] = d.qfrc_bias[perm] - passive[perm]
+        Q = Gd[:, :nr].T @ T[nr:]
+        K = T[:nr, :nr]
+        Mr = Mp[:nr, :nr] + K + K.T + Q[:, :nr]
+        hr = T[:nr, -1] + T[:nr, nr] + Q[:, nr] + Q[:, -1]
+        # stance soles (6 rows each: world-frame point and rotation) and task rows, on u
         nc = 6 * len(qp.feet)
-        Jc = self._Jc[mode]
-        dc = np.empty(nc)
-        soles = [r.sole(f) for f in qp.feet]
-        for i, f in enumerate(qp.feet):
-            J = Jc[6 * i : 6 * i + 6]
-            b = r.feet[f].body
-            mujoco.mj_jac(m, d, J[:3], J[3:], soles[i][0], b)
-            mujoco.mj_jacDot(m, d, self._jd6[:3], self._jd6[3:], soles[i][0], b)
-            dc[6 * i : 6 * i + 6] = self._jd6 @ d.qvel
-        Jcs = Jc[:, sl]
-        dc += Jcs @ qdd_p + K_CONTACT * (Jc @ d.qvel)
-        Jcr = Jcs @ G
-        rhs = np.empty((red.nr, nu + nc + 1))
-        rhs[:, :nu] = self.S
-        rhs[:, nu : nu + nc] = Jcr.T
-        rhs[:, -1] = hr
-        _, X, _ = lapack.dposv(Mr, rhs)  # Mr^-1 [S, Jr^T, hr]
-        MiS, MiJ, Mih = X[:, :nu], X[:, nu : nu + nc], X[:, -1]
-        rhs2 = np.empty((nc, nu + 1))
-        rhs2[:, :nu] = Jcr @ MiS
-        rhs2[:, -1] = dc - Jcr @ Mih
-        _, Y, _ = lapack.dposv(Jcr @ MiJ, rhs2)
-        W, w0 = -Y[:, :nu], -Y[:, -1]
-        U = MiS + MiJ @ W
-        u0 = MiJ @ w0 - Mih
-        GU = G @ U
-        g0 = G @ u0 + qdd_p
-        # tasks and posture as rows R tau + res with weights w
         k = tasks.k
-        Jt = tasks.J[:k, sl]
+        if nc + k > len(self._J):
+            self._J = np.zeros((nc + k, m.nv))
+        J = self._J[: nc + k]
+        dc = self._dc[:nc]
+        Rb = self._R[mode]
+        for i, f in enumerate(qp.feet):
+            p, Rs = r.sole(f)
+            b = r.feet[f].body
+            i6 = 6 * i
+            mujoco.mj_jac(m, d, J[i6 : i6 + 3], J[i6 + 3 : i6 + 6], p, b)
+            mujoco.mj_jacDot(m, d, self._jd6[:3], self._jd6[3:], p, b)
+            dc[i6 : i6 + 6] = self._jd6 @ d.qvel
+            Rb[i6 : i6 + 3, i6 : i6 + 3] = Rs.T
+            Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rs.T
+        J[nc:] = tasks.J[:k]
+        Jp = J[:, perm]
+        Z = Jp[:, nr:] @ Gd  # [J_dep G_dep | J qdd_p]
+        Jr = Jp[:, :nr] + Z[:, :nr]
+        Jcr = Jr[:nc]
+        # udd = Mr^-1 (S tau - hr + Jcr' w) = X_S tau + X_h + X_J w
+        rhs = self._rhs[mode]
+        rhs[:, nu] = -hr
+        rhs[:, nu + 1 :] = Jcr.T
+        _, X, info = lapack.dposv(Mr.T, rhs)
+        # stance soles do not accelerate: (Jcr X_J) w = -(Jcr X_S tau + Jcr X_h + dc) = -Y
+        JX = Jcr @ X
+        JX[:, nu] += dc + Z[:nc, nr] + K_CONTACT * (J[:nc] @ d.qvel)
+        _, Y, info2 = lapack.dposv(JX[:, nu + 1 :], JX[:, : nu + 1])
+        Ux = X[:, : nu + 1] - X[:, nu + 1 :] @ Y  # [U | u0]; [W | w0] = -Y
+        # task rows and posture rows as R tau + res with weights w
         dofs, a_post, w_post = posture
         rel = self._rel.get(id(dofs))
         if rel is None:
             rel = self._rel[id(dofs)] = np.asarray(dofs) - self.off
-        R = np.vstack([Jt @ GU, GU[rel]])
-        res = np.concatenate([Jt @ g0 + tasks.jd[:k] - tasks.a[:k], g0[rel] - a_post])
-        Rw = R * np.concatenate([tasks.w[:k], w_post])[:, None]
-        P = R.T @ Rw
-        P[self._diag] += TAU_REG
-        q = Rw.T @ res
-        qp.P[:] = P
-        qp.q[:] = q
-        Hw = self._Hw
-        for i, f in enumerate(qp.feet):  # the sole's cone, rotated into the world frame
-            Rt = soles[i][1].T
-            H = qp.H[f]
-            Hw[:, :3] = H[:, :3] @ Rt
-            Hw[:, 3:] = H[:, 3:] @ Rt
-            qp.A[16 * i : 16 * i + 16] = Hw @ W[6 * i : 6 * i + 6]
-            qp.b[16 * i : 16 * i + 16] = -Hw @ w0[6 * i : 6 * i + 6]
+        npost = len(rel)
+        if k + npost > len(self._L):
+            self._L = np.zeros((k + npost, nr + 1))
+        L = self._L[: k + npost]
+        L[:k, :nr] = Jr[nc:]
+        L[:k, nr] = Z[nc:, nr] + tasks.jd[:k] - tasks.a[:k]
+        L[k:] = red.Gx[rel]
+        L[k:, nr] -= a_post
+        Rx = L[:, :nr] @ Ux
+        Rx[:, nu] += L[:, nr]
+        Rw = Rx[:, :nu] * np.concatenate([tasks.w[:k], w_post])[:, None]
+        PQ = Rw.T @ Rx
+        qp.P[:] = PQ[:, :nu]
+        qp.P[self._diag] += TAU_REG
+        qp.q[:] = PQ[:, nu]
+        # the soles' cones (sole frame) on the world-frame wrench: A tau <= b
+        C = (self._HR[mode] @ Rb) @ Y
+        nh = 16 * len(qp.feet)
+        np.negative(C[:, :nu], out=qp.A[:nh])
+        qp.b[:nh] = C[:, nu]
         t0 = time.perf_counter()
-        tau = qp.solve()
+        tau = qp.solve() if not (info or info2) else None
         self.solve_times.append(time.perf_counter() - t0)
         if tau is None:
             self.fail += 1
             return self.last_tau / r.gain, self.last_tau
         self.last_tau = tau
-        self.last = {"W": W, "w0": w0, "U": U, "u0": u0, "G": G, "qdd_p": qdd_p, "iters": qp.iters}
+        self.last = {"Y": Y, "Ux": Ux, "G": red.G, "qdd_p": red.qdd_p, "iters": qp.iters}
         return tau / r.gain, tau
 
     def predicted(self, tau):
         """Joint accelerations (robot dofs) and contact wrenches the QP model predicts for tau
         at the last solved state."""
         L = self.last
-        udd = L["U"] @ tau + L["u0"]
-        return L["G"] @ udd + L["qdd_p"], L["W"] @ tau + L["w0"]
+        nu = len(tau)
+        udd = L["Ux"][:, :nu] @ tau + L["Ux"][:, nu]
+        return L["G"] @ udd + L["qdd_p"], -(L["Y"][:, :nu] @ tau + L["Y"][:, nu])
