@@ -159,17 +159,13 @@ class Reduction:
         self.ind = np.concatenate([*ind, np.array(free, int)]).astype(int)
         self.dep = dep
         self.nr = len(self.ind)
-        # Gx = [G | qdd_p]; Gd = Gx[dep] (the only rows that change), written every tick
-        self.Gx = np.zeros((n, self.nr + 1))
-        self.Gx[self.ind, np.arange(self.nr)] = 1.0
-        self.G = self.Gx[:, : self.nr]
-        self.qdd_p = self.Gx[:, self.nr]
-        self.Gd = np.zeros((len(dep), self.nr + 1))
+        self.G = np.zeros((n, self.nr))
+        self.G[self.ind, np.arange(self.nr)] = 1.0
+        self.qdd_p = np.zeros(n)
         pos = {int(x): i for i, x in enumerate(self.ind)}
         self.ucol = np.array([pos[int(x)] for x in rel(r.act_dof)], int)  # u of each actuator
         self._dep_abs = self.dep + self.off
         self._ind_abs = self.ind + self.off
-        self._B = np.zeros((ne, self.nr + 1))
 
     def update(self, d) -> None:
         if not len(self.dep):
@@ -177,16 +173,17 @@ class Reduction:
         r = self.r
         E = self.E
         r.eq.per_tick(d, E, self._e, self._drift)
-        B = self._B
+        rhs = -self._drift - KP_EQ * self._e - KD_EQ * (E @ d.qvel)
+        B = np.empty((len(rhs), self.nr + 1))
         B[:, : self.nr] = E[:, self._ind_abs]
-        B[:, -1] = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)  # minus the rhs
+        B[:, -1] = rhs
         CD = E[:, self._dep_abs]
         if self.redundant:  # more rows than the chains' rank: least squares (consistent)
             X = np.linalg.lstsq(CD, B, rcond=None)[0]
         else:
             X = lapack.dgesv(CD, B)[2]
-        np.negative(X, out=self.Gd)
-        self.Gx[self.dep] = self.Gd
+        self.G[self.dep] = -X[:, : self.nr]
+        self.qdd_p[self.dep] = X[:, -1]
 
 
 class _ModeQP:
@@ -271,44 +268,53 @@ class WBC:
         **solver_kw,
     ):
         self.r = r
+        m = r.m
         mu = r.params.mu if mu is None else mu
-        self.red = Reduction(r, springs or r.params.springs)
+        springs = springs or r.params.springs
+        if springs not in ("rigid", "model"):
+            raise ValueError(f"springs must be 'rigid' or 'model', not {springs!r}")
         s = settings(**solver_kw)
         self.qps = {
             k: _ModeQP(r, feet, mu, s, fast, rebuild, max_steps) for k, feet in MODES.items()
         }
-        m = r.m
-        red = self.red
-        nr, nu = red.nr, r.nu
-        self.n = len(r.dofs)
+        nv, nu = m.nv, r.nu
         self.off = int(r.dofs[0])
-        self.M = np.zeros((m.nv, m.nv))
-        # the robot's dofs the QP keeps, in the order [ind, dep] (G = [I; Gd] there)
-        self._perm = np.concatenate([red.ind, red.dep]) + self.off
-        self._ixM = np.ix_(self._perm, self._perm)
-        self._T = np.zeros((len(self._perm), nr + 2))  # [M[:, dep] Gx_dep | h]
-        self._rhs = {}  # per mode: [S | -hr | Jcr'] (S: the u rows each actuator drives)
-        self._HR = {}  # per mode: sole cones (block diagonal) times the sole rotations'
-        self._R = {}
-        for k, f in MODES.items():
-            nc = 6 * len(f)
-            rhs = np.zeros((nr, nu + 1 + nc))
-            rhs[red.ucol, np.arange(nu)] = 1.0
-            self._rhs[k] = rhs
+        self.sl = slice(self.off, self.off + len(r.dofs))
+        locked = np.asarray(r.springs, int) if springs == "rigid" else np.zeros(0, int)
+        # chain rows: all of them, or a maximal independent subset when they are redundant
+        ne = r.eq.rows
+        self._E, self._e, self._drift = np.zeros((ne, nv)), np.zeros(ne), np.zeros(ne)
+        self._rows = np.arange(ne)
+        if ne:
+            d0 = mujoco.MjData(m)
+            mujoco.mj_forward(m, d0)
+            r.eq.evaluate(d0, self._E, self._e, self._drift)
+            _, R, piv = qr(self._E[:, r.dofs].T, mode="economic", pivoting=True)
+            diag = np.abs(np.diag(R))
+            rank = int(np.sum(diag > 1e-9 * max(diag[0], 1.0)))
+            self._rows = np.sort(piv[:rank])
+        self._all_rows = len(self._rows) == ne
+        self.ne = len(self._rows)
+        # per mode: Z = [K; B'; -h'] (K: sole rows, chain rows, spring locks), Yt = Z M^-1
+        self._Z, self._Yt, self._kd, self._R, self._HR = {}, {}, {}, {}, {}
+        for k, feet in MODES.items():
+            nc = 6 * len(feet)
+            nk = nc + self.ne + len(locked)
+            Z = np.zeros((nk + nu + 1, nv))
+            Z[nc + self.ne + np.arange(len(locked)), locked] = 1.0
+            Z[nk + np.arange(nu), r.act_dof] = 1.0
+            self._Z[k], self._Yt[k], self._kd[k] = Z, np.zeros_like(Z), np.zeros(nk)
             self._R[k] = np.zeros((nc, nc))
-            H = np.zeros((16 * len(f), nc))
-            for i, side in enumerate(f):
+            H = np.zeros((16 * len(feet), nc))
+            for i, side in enumerate(feet):
                 H[16 * i : 16 * i + 16, 6 * i : 6 * i + 6] = self.qps[k].H[side]
             self._HR[k] = H
-        self._J = np.zeros((12 + 12, m.nv))  # stance-sole rows, then the task rows
-        self._L = np.zeros((12 + 2 * r.nu, nr + 1))  # task and posture rows [in u | offset]
-        self._dc = np.zeros(12)
-        self._diag = np.diag_indices(nu)
-        self._jd6 = np.zeros((6, m.nv))
-        self._rel = {}
+        self._Rx = np.zeros((12 + 2 * nu, nu + 1))  # task and posture rows [on tau | offset]
+        self._wv = np.zeros(12 + 2 * nu)
+        self._jd6 = np.zeros((6, nv))
         self.solve_times: list[float] = []
         self.fail = 0
-        self.last_tau = np.zeros(r.nu)
+        self.last_tau = np.zeros(nu)
         self.last = {}
         self.passive_fn = None  # override of the passive forces the QP sees (tests)
 
@@ -317,92 +323,72 @@ class WBC:
         """tasks: ``Tasks`` (rows J qdd + jd -> a, weights w); posture: (dofs, a_des, weights)
         joint accelerations. Returns (ctrl in actuator units, tau in joint N m).
 
-        Every matrix product below acts on the coordinates that are not identity rows of
-        ``G`` (in the order ``[ind, dep]``, ``G = [I; Gd]``, locked springs dropped), and the
-        products that share a factor are done as one (an extra column carries the offsets)."""
+        ``M qdd + h = B tau + K' f`` with the rigid rows ``K qdd = -kd`` (stance soles, closed
+        chains with Baumgarte feedback, locked springs): with ``Yt = [K; B'; -h'] M^-1``
+        (MuJoCo's sparse factor of M, one call), ``(K M^-1 K') f = -(K M^-1 (B tau - h) + kd)``
+        and ``qdd = M^-1 (B tau - h + K' f)``, both affine in tau."""
         r = self.r
         m, d = r.m, r.d
-        red = self.red
         qp = self.qps[mode]
-        nu, nr = r.nu, red.nr
-        red.update(d)
-        Gd, perm = red.Gd, self._perm  # Gd = [G_dep | qdd_p_dep]
-        # dynamics projected on u: Mr = G'MG, hr = G'(h + M qdd_p), h = bias - passive
-        mujoco.mj_fullM(m, d, self.M)
-        Mp = self.M[self._ixM]
-        passive = d.qfrc_passive if self.passive_fn is None else self.passive_fn(d)
-        T = self._T
-        np.matmul(Mp[:, nr:], Gd, out=T[:, : nr + 1])
-        T[:, -1] = d.qfrc_bias[perm] - passive[perm]
-        Q = Gd[:, :nr].T @ T[nr:]
-        K = T[:nr, :nr]
-        Mr = Mp[:nr, :nr] + K + K.T + Q[:, :nr]
-        hr = T[:nr, -1] + T[:nr, nr] + Q[:, nr] + Q[:, -1]
-        # stance soles (6 rows each: world-frame point and rotation) and task rows, on u
-        nc = 6 * len(qp.feet)
-        k = tasks.k
-        if nc + k > len(self._J):
-            self._J = np.zeros((nc + k, m.nv))
-        J = self._J[: nc + k]
-        dc = self._dc[:nc]
-        Rb = self._R[mode]
-        for i, f in enumerate(qp.feet):
+        nu = r.nu
+        Z, Yt, kd, Rb = self._Z[mode], self._Yt[mode], self._kd[mode], self._R[mode]
+        nc, ne = 6 * len(qp.feet), self.ne
+        nk = len(kd)
+        for i, f in enumerate(qp.feet):  # stance soles: world-frame point and rotation rows
             p, Rs = r.sole(f)
             b = r.feet[f].body
             i6 = 6 * i
-            mujoco.mj_jac(m, d, J[i6 : i6 + 3], J[i6 + 3 : i6 + 6], p, b)
+            mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], p, b)
             mujoco.mj_jacDot(m, d, self._jd6[:3], self._jd6[3:], p, b)
-            dc[i6 : i6 + 6] = self._jd6 @ d.qvel
+            kd[i6 : i6 + 6] = self._jd6 @ d.qvel
             Rb[i6 : i6 + 3, i6 : i6 + 3] = Rs.T
             Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rs.T
-        J[nc:] = tasks.J[:k]
-        Jp = J[:, perm]
-        Z = Jp[:, nr:] @ Gd  # [J_dep G_dep | J qdd_p]
-        Jr = Jp[:, :nr] + Z[:, :nr]
-        Jcr = Jr[:nc]
-        # udd = Mr^-1 (S tau - hr + Jcr' w) = X_S tau + X_h + X_J w
-        rhs = self._rhs[mode]
-        rhs[:, nu] = -hr
-        rhs[:, nu + 1 :] = Jcr.T
-        _, X, info = lapack.dposv(Mr.T, rhs)
-        # stance soles do not accelerate: (Jcr X_J) w = -(Jcr X_S tau + Jcr X_h + dc) = -Y
-        JX = Jcr @ X
-        JX[:, nu] += dc + Z[:nc, nr] + K_CONTACT * (J[:nc] @ d.qvel)
-        _, Y, info2 = lapack.dposv(JX[:, nu + 1 :], JX[:, : nu + 1])
-        Ux = X[:, : nu + 1] - X[:, nu + 1 :] @ Y  # [U | u0]; [W | w0] = -Y
+        kd[:nc] += K_CONTACT * (Z[:nc] @ d.qvel)
+        if ne:
+            E = Z[nc : nc + ne] if self._all_rows else self._E
+            r.eq.per_tick(d, E, self._e, self._drift)
+            rows = kd[nc : nc + ne]
+            rows[:] = (self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel))[self._rows]
+            if not self._all_rows:
+                Z[nc : nc + ne] = E[self._rows]
+        passive = d.qfrc_passive if self.passive_fn is None else self.passive_fn(d)
+        np.subtract(passive, d.qfrc_bias, out=Z[-1])
+        mujoco.mj_solveM(m, d, Yt, Z)
+        G2 = Yt @ Z[:nk].T  # [K M^-1 K'; B' M^-1 K'; -h' M^-1 K']
+        G2[-1] += kd
+        _, Fn, info = lapack.dposv(G2[:nk].T, G2[nk:].T)  # f = -Fn [tau; 1]
+        QDt = Yt[nk:] - Fn.T @ Yt[:nk]  # qdd = QDt' [tau; 1]
         # task rows and posture rows as R tau + res with weights w
+        k = tasks.k
         dofs, a_post, w_post = posture
-        rel = self._rel.get(id(dofs))
-        if rel is None:
-            rel = self._rel[id(dofs)] = np.asarray(dofs) - self.off
-        npost = len(rel)
-        if k + npost > len(self._L):
-            self._L = np.zeros((k + npost, nr + 1))
-        L = self._L[: k + npost]
-        L[:k, :nr] = Jr[nc:]
-        L[:k, nr] = Z[nc:, nr] + tasks.jd[:k] - tasks.a[:k]
-        L[k:] = red.Gx[rel]
-        L[k:, nr] -= a_post
-        Rx = L[:, :nr] @ Ux
-        Rx[:, nu] += L[:, nr]
-        Rw = Rx[:, :nu] * np.concatenate([tasks.w[:k], w_post])[:, None]
+        nr = k + len(dofs)
+        if nr > len(self._Rx):
+            self._Rx, self._wv = np.zeros((nr, nu + 1)), np.zeros(nr)
+        Rx, wv = self._Rx[:nr], self._wv[:nr]
+        np.matmul(tasks.J[:k], QDt.T, out=Rx[:k])
+        Rx[:k, nu] += tasks.jd[:k] - tasks.a[:k]
+        Rx[k:] = QDt[:, dofs].T
+        Rx[k:, nu] -= a_post
+        wv[:k] = tasks.w[:k]
+        wv[k:] = w_post
+        Rw = Rx[:, :nu] * wv[:, None]
         PQ = Rw.T @ Rx
         qp.P[:] = PQ[:, :nu]
-        qp.P[self._diag] += TAU_REG
+        qp.P.flat[:: nu + 1] += TAU_REG
         qp.q[:] = PQ[:, nu]
-        # the soles' cones (sole frame) on the world-frame wrench: A tau <= b
-        C = (self._HR[mode] @ Rb) @ Y
+        # the soles' cones (sole frame) on the world-frame wrench w = -Fn[:nc] [tau; 1]
+        C = (self._HR[mode] @ Rb) @ Fn[:nc]
         nh = 16 * len(qp.feet)
         np.negative(C[:, :nu], out=qp.A[:nh])
         qp.b[:nh] = C[:, nu]
         t0 = time.perf_counter()
-        tau = qp.solve() if not (info or info2) else None
+        tau = qp.solve() if not info else None
         self.solve_times.append(time.perf_counter() - t0)
         if tau is None:
             self.fail += 1
             return self.last_tau / r.gain, self.last_tau
         self.last_tau = tau
-        self.last = {"Y": Y, "Ux": Ux, "G": red.G, "qdd_p": red.qdd_p, "iters": qp.iters}
+        self.last = {"QDt": QDt, "Fn": Fn[:nc], "iters": qp.iters}
         return tau / r.gain, tau
 
     def predicted(self, tau):
@@ -410,5 +396,5 @@ class WBC:
         at the last solved state."""
         L = self.last
         nu = len(tau)
-        udd = L["Ux"][:, :nu] @ tau + L["Ux"][:, nu]
-        return L["G"] @ udd + L["qdd_p"], -(L["Y"][:, :nu] @ tau + L["Y"][:, nu])
+        qdd = L["QDt"][:nu].T @ tau + L["QDt"][nu]
+        return qdd[self.sl], -(L["Fn"][:, :nu] @ tau + L["Fn"][:, nu])

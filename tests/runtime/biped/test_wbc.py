@@ -10,7 +10,7 @@ from scipy.optimize import nnls
 
 from runtime.biped.pose import standing_pose
 from runtime.biped.robot import FIDELITY_MODEL, load
-from runtime.biped.wbc import WBC, Tasks, cwc
+from runtime.biped.wbc import WBC, Reduction, Tasks, cwc
 
 
 def test_cwc_is_the_image_of_the_corner_pyramids():
@@ -103,7 +103,7 @@ def test_reduced_coordinates_respect_the_chain(model):
     anchors' residual only to second order, while moving one dependent joint alone opens the
     chain to first order (simple model: a joint coupling; Digit-fidelity: six connects)."""
     r = _standing(model)
-    red = WBC(r).red
+    red = Reduction(r, r.params.springs)
     red.update(r.d)
     assert r.eq.rows and len(red.dep)
     sl = slice(red.off, red.off + red.n)
