@@ -28,30 +28,31 @@ def certified_qp(P, q, A, b, max_iter: int = 6, tol: float = 1e-9):
         return None, 0
     x0 = lapack.dpotrs(L, -q, lower=1)[0]
     scale = tol * (1.0 + np.abs(b))
-    viol = A @ x0 - b
-    if np.all(viol <= scale):
+    slack = A @ x0 - b - scale  # > 0: violated
+    worst = int(slack.argmax())
+    if slack[worst] <= 0.0:
         return x0, 0
-    W = [int(np.argmax(viol - scale))]
+    W = [worst]
     for step in range(1, max_iter + 1):
         Aw = A[W]
         Y = lapack.dpotrs(L, Aw.T, lower=1)[0]  # P^-1 A_W'
-        S = Aw @ Y
-        C, info = lapack.dpotrf(S, lower=1)
+        C, info = lapack.dpotrf(Aw @ Y, lower=1)
         if info:  # dependent rows in the working set
             return None, step
         lam = lapack.dpotrs(C, Aw @ x0 - b[W], lower=1)[0]
-        x = x0 - Y @ lam
-        neg = int(np.argmin(lam))
+        neg = int(lam.argmin())
         if lam[neg] < -tol * (1.0 + np.abs(lam).max()):
             W.pop(neg)
             if not W:
                 return None, step
             continue
+        x = x0 - Y @ lam
         viol = A @ x - b
-        if np.any(np.abs(viol[W]) > scale[W]):  # ill-conditioned S: the rows are not met
+        if (np.abs(viol[W]) > scale[W]).any():  # ill-conditioned S: the rows are not met
             return None, step
-        worst = int(np.argmax(viol - scale))
-        if viol[worst] <= scale[worst]:
+        slack = viol - scale
+        worst = int(slack.argmax())
+        if slack[worst] <= 0.0:
             return x, step
         if worst in W:
             return None, step
