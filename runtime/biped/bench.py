@@ -11,9 +11,12 @@ Levers (each adds to the one before; the last is the production controller):
   full       qdd, tau, corner-pyramid coefficients and chain forces as variables
   reduced    closed chains eliminated (reduced coordinates), contacts/torques still variables
   tau-only   joint accelerations and contact wrenches eliminated: a QP over the torques
+             (reduced coordinates, dense Cholesky of G'MG: ``wbc_reduced.py``)
   no-refine  Clarabel without iterative refinement
   shortcut   the unconstrained optimum is used when it satisfies every row (exact)
   active-set a few working-set steps from it, used when they certify the KKT conditions (exact)
+  sparse-M   the same QP assembled through MuJoCo's sparse factor of M (``wbc.py``): every
+             constraint force eliminated in one Schur complement, no reduced coordinates
   rebuild    (shown apart) the production QP but a new Clarabel solver every tick
 """
 
@@ -30,14 +33,16 @@ from .robot import FIDELITY_MODEL, SIMPLE_MODEL
 from .walker import Walker
 from .wbc import WBC
 from .wbc_full import FullWBC
+from .wbc_reduced import ReducedWBC
 
 LEVERS = {
     "full": lambda r: FullWBC(r, iterative_refinement_enable=True),
     "reduced": lambda r: FullWBC(r, reduced=True, iterative_refinement_enable=True),
-    "tau-only": lambda r: WBC(r, fast=False, iterative_refinement_enable=True),
-    "no-refine": lambda r: WBC(r, fast=False),
-    "shortcut": lambda r: WBC(r, max_steps=0),
-    "active-set": lambda r: WBC(r),
+    "tau-only": lambda r: ReducedWBC(r, fast=False, iterative_refinement_enable=True),
+    "no-refine": lambda r: ReducedWBC(r, fast=False),
+    "shortcut": lambda r: ReducedWBC(r, max_steps=0),
+    "active-set": lambda r: ReducedWBC(r),
+    "sparse-M": lambda r: WBC(r),
     "rebuild": lambda r: WBC(r, rebuild=True),
 }
 MODELS = {"simple": SIMPLE_MODEL, "fidelity": FIDELITY_MODEL}

@@ -1,30 +1,31 @@
 """Whole-body control: a QP over the joint torques alone, solved with Clarabel.
 
-The robot's dynamics ``M qdd + h = B tau + Jc^T w + E^T lam`` carry closed chains (rows
-``E qdd = -Edot qd``, see ``equality.py``), passive springs and stance-foot contacts. The QP
+The robot's dynamics ``M qdd + h = B tau + K' f`` carry rigid rows ``K qdd = -kd``: the
+stance soles (6 rows each, not accelerating, with velocity damping), the closed chains (rows
+``E qdd = -Edot qd`` with Baumgarte feedback on the residual, see ``equality.py``) and, with
+``springs="rigid"`` (the default, chosen by measurement, see README), one row per passive
+spring holding it at its present deflection (its torque carried by the structure). The QP
 keeps only what the inequalities act on, the joint torques, by eliminating the rest exactly:
 
-1. **Closed chains -> reduced coordinates** (``Reduction``): the base, the actuated joints (and,
-   with ``springs="model"``, the springs), the dofs no chain row touches and the chains' own
-   internal mobility are the coordinates ``u``; every other joint follows from the chain rows,
-   ``qd = G(q) u`` and ``qdd = G udd + qdd_p`` (``qdd_p`` the chains' drift, with Baumgarte
-   feedback on the residual). With ``springs="rigid"`` (the default, chosen by measurement,
-   see README) each spring is held at its current deflection (zero rows of G): its torque is
-   carried by the structure. Projecting with ``G^T`` removes the chain forces ``lam``:
-   ``Mr udd + hr = Sr tau + Jr^T w``.
-2. **Contacts -> wrench as a function of torque**: each stance sole must not accelerate
-   (``Jr udd = -drift``), which fixes the contact wrench ``w = W tau + w0`` and then
-   ``udd = U tau + u0``.
-3. **QP over tau** (nu variables): weighted task accelerations + a small torque regulariser;
+1. **Accelerations and constraint forces -> affine in tau.** One call of MuJoCo's solve with
+   its sparse (tree-structured) factor of M gives ``Yt = [K; B'; -h'] M^-1``; then
+   ``(K M^-1 K') f = -(K M^-1 (B tau - h) + kd)`` (one Cholesky) and
+   ``qdd = M^-1 (B tau - h + K' f)``, both affine in tau. The contact wrench is the soles'
+   part of f.
+2. **QP over tau** (nu variables): weighted task accelerations + a small torque regulariser;
    inequalities: the contact wrench cone of each rectangular sole (16 rows per foot, the exact
    image of four corner friction pyramids, Caron et al. 2015) and ``tau_lo <= tau <= tau_hi``
    (joint torques: gear x gain x ctrlrange). Commands are written back in actuator units.
 
-One Clarabel solver per contact mode is built once with a fixed dense pattern; each tick
-updates the values in place (``solver.update``); when the unconstrained minimiser, or a few
-working-set steps from it, satisfy the KKT conditions of every row, Clarabel is not called. ``python -m runtime.biped.bench`` measures this
-against the full formulation (``wbc_full.py``: qdd, tau, friction-cone coefficients and chain
-forces as variables), lever by lever.
+``wbc_reduced.py`` computes the same QP another way (reduced coordinates ``qd = G u`` from
+``Reduction`` below, a dense Cholesky of ``G' M G``, then the contact wrench): it was the
+production assembly before and is now the tests' second computation and a lever of
+``bench.py``. One Clarabel solver per contact mode is built once with a fixed dense pattern;
+each tick updates the values in place (``solver.update``); when the unconstrained minimiser,
+or a few working-set steps from it, satisfy the KKT conditions of every row, Clarabel is not
+called. ``python -m runtime.biped.bench`` measures this against the full formulation
+(``wbc_full.py``: qdd, tau, friction-cone coefficients and chain forces as variables), lever
+by lever.
 """
 
 from __future__ import annotations
