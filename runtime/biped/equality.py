@@ -119,6 +119,7 @@ class Equalities:
             self._fb = np.array([b for _, _, b, _ in fast], int)
             self._fo = np.array([o for _, _, _, o in fast], float)
             self._fbuf = np.zeros((len(fast), 3, m.nv))
+            self._fjobs = [(self._fbuf[i], int(b)) for i, b in enumerate(self._fb)]
             self._fsign = np.zeros((self.rows, 3 * len(fast)))
             for i, (it, w, _, _) in enumerate(fast):
                 for c in range(3):
@@ -203,10 +204,9 @@ class Equalities:
                 return
             b = self._fb
             pts = d.xpos[b] + np.einsum("kij,kj->ki", d.xmat[b].reshape(-1, 3, 3), self._fo)
-            buf = self._fbuf
-            for i in range(len(b)):
-                mujoco.mj_jacDot(m, d, buf[i], None, pts[i], int(b[i]))
-            drift += self._fsign @ (buf.reshape(-1, m.nv) @ d.qvel)
+            for (rows, body), p in zip(self._fjobs, pts, strict=True):
+                mujoco.mj_jacDot(m, d, rows, None, p, body)
+            drift += self._fsign @ (self._fbuf.reshape(-1, m.nv) @ d.qvel)
             return
         for it, which, body, site, off in self._anch:
             p = self._point(d, body, site, off)

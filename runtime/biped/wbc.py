@@ -348,16 +348,24 @@ class WBC:
         if ne:
             E = Z[nc : nc + ne] if self._all_rows else self._E
             r.eq.per_tick(d, E, self._e, self._drift)
-            rows = kd[nc : nc + ne]
-            rows[:] = (self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel))[self._rows]
-            if not self._all_rows:
+            rows = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)
+            if self._all_rows:
+                kd[nc : nc + ne] = rows
+            else:
+                kd[nc : nc + ne] = rows[self._rows]
                 Z[nc : nc + ne] = E[self._rows]
         passive = d.qfrc_passive if self.passive_fn is None else self.passive_fn(d)
         np.subtract(passive, d.qfrc_bias, out=Z[-1])
         mujoco.mj_solveM(m, d, Yt, Z)
         G2 = Yt @ Z[:nk].T  # [K M^-1 K'; B' M^-1 K'; -h' M^-1 K']
         G2[-1] += kd
-        _, Fn, info = lapack.dposv(G2[:nk].T, G2[nk:].T)  # f = -Fn [tau; 1]
+        # f = -Fn [tau; 1], Fn = (K M^-1 K')^-1 [K M^-1 B | K M^-1 (-h) + kd]: Cholesky and the
+        # inverse of its factor (two products are cheaper than OpenBLAS's triangular solves
+        # with many right-hand sides at these sizes, measured)
+        Lk, info = lapack.dpotrf(G2[:nk], lower=1)
+        Li, info2 = lapack.dtrtri(Lk, lower=1)
+        info += info2
+        Fn = Li.T @ (Li @ G2[nk:].T)
         QDt = Yt[nk:] - Fn.T @ Yt[:nk]  # qdd = QDt' [tau; 1]
         # task rows and posture rows as R tau + res with weights w
         k = tasks.k

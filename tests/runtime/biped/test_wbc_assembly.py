@@ -49,3 +49,35 @@ def test_assembly_equals_the_reduced_coordinate_assembly(model):
         w.tick()
     assert not w.fallen
     assert seen == {"double", "left", "right"}
+
+
+def test_a_redundant_chain_row_changes_nothing():
+    """The simple model with its left tarsus coupling written twice: the QP keeps one copy
+    (the rows' rank) and gives the same matrices as the model without the copy."""
+    import mujoco
+
+    from runtime.biped.pose import standing_pose
+    from runtime.biped.robot import SIMPLE_MAP, load
+    from runtime.biped.wbc import Tasks
+
+    xml = SIMPLE_MODEL.read_text()
+    line = next(x for x in xml.splitlines() if 'name="left_tarsus_coupling"' in x)
+    twice = xml.replace(line, line + "\n" + line.replace("left_tarsus_coupling", "copy"))
+    qps, state = [], None
+    for text in (xml, twice):  # the same state in both (the standing pose of the first)
+        r = load(xml=text, joint_map=SIMPLE_MAP)
+        if state is None:
+            standing_pose(r)
+            r.d.qvel[:] = np.random.default_rng(1).normal(0, 0.2, r.m.nv)
+            state = r.d.qpos.copy(), r.d.qvel.copy()
+        r.d.qpos[:], r.d.qvel[:] = state
+        mujoco.mj_forward(r.m, r.d)
+        w = WBC(r, fast=False)
+        tasks = Tasks.of(r.m.nv, [(r.com_jac(), np.zeros(3), np.array([0.3, 0.0, 0.5]), 10.0)])
+        post = (np.sort(r.act_dof), np.zeros(r.nu), np.full(r.nu, 1e-2))
+        w.solve("double", tasks, post)
+        qps.append((w, w.qps["double"]))
+    (w1, a), (w2, b) = qps
+    assert w2.r.eq.rows == w1.r.eq.rows + 1 and w2.ne == w1.ne
+    for x, y in ((a.P, b.P), (a.q, b.q), (a.A, b.A), (a.b, b.b)):
+        assert _rel(x, y) < 1e-9
