@@ -33,10 +33,11 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from runtime.psp import csweep, sweep
 from specc.rom import omega_from_h
 
 
@@ -67,6 +68,13 @@ class DecisionParams:  # frozen and hashable: decide() caches its samples per pa
     @functools.cached_property
     def omega(self) -> float:  # cached: a frozen dataclass keeps it in its __dict__
         return float(omega_from_h(self.h_apex, self.g))
+
+    def __hash__(self) -> int:  # cached: every decision looks its parameters up a few times
+        h = self.__dict__.get("_hash")
+        if h is None:
+            h = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            object.__setattr__(self, "_hash", h)
+        return h
 
     def samples(self) -> np.ndarray:
         n = int(math.floor((self.v_max - self.v_min) / self.v_inc + 1e-9)) + 1
@@ -137,6 +145,26 @@ class Decision:
     violation: float = 0.0  # metres outside Proposition V.1's ranges (with ``track`` only)
 
 
+def positional(cls):
+    """A constructor of the frozen dataclass ``cls`` from all its fields in order that skips the
+    generated ``__init__`` (one ``object.__setattr__`` per field: most of what building a
+    decision or a plan costs); the object is the same (equality, repr, hash)."""
+    names = tuple(f.name for f in fields(cls))
+    new = object.__new__
+
+    def make(*values):
+        if len(values) != len(names):
+            raise TypeError(f"{cls.__name__}: {len(names)} fields, {len(values)} values")
+        o = new(cls)
+        o.__dict__.update(zip(names, values))
+        return o
+
+    return make
+
+
+new_decision = positional(Decision)
+
+
 def initial_state(v_c, dy1_c, dy2_c, dtheta, stance):
     """The CoM at the start of a step in its step frame, ``(x0, xdot0, y0, ydot0)``, and the
     lateral position of the waypoint line ``y_w`` (``dtheta`` in radians)."""
@@ -162,15 +190,25 @@ def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
     return v_c <= dy2_c * w / t
 
 
-_CONSTS: dict = {}
+_SAMPLES: dict = {}
 
 
-def _consts(p: DecisionParams):
-    c = _CONSTS.get(p)
+def _samples(p: DecisionParams) -> tuple:
+    """The ``v_apex,n`` samples and their reciprocals."""
+    c = _SAMPLES.get(p)
     if c is None:
         vn = p.samples()
-        c = _CONSTS[p] = (vn, vn * vn, 1.0 / vn, p.omega)
+        c = _SAMPLES[p] = (vn, 1.0 / vn)
     return c
+
+
+def prepare(*params: DecisionParams) -> None:
+    """Build the generated sweeps these parameter sets use now (the first build compiles C),
+    not in the first decision."""
+    c = csweep.kernel()
+    for p in params:
+        if c is not None and p.c3 == 0.0:
+            c.prepare(p, *_samples(p), TRACK_PENALTY)
 
 
 _SWEEPS: dict = {}  # the last few sweeps: a lookahead's sweep is the next keyframe's
@@ -191,71 +229,44 @@ def _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p: DecisionParams, cross=Fa
     return out
 
 
-def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
-    vn, vn2, ivn, w = _consts(p)
+def _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, w):
+    """The sample-independent part of a sweep, ``(x0, xd0, y0, yd0, yw, X, ec)``, or None when
+    no sample can be safe (Theorem IV.2, or no switch before the step's end)."""
     dth = math.radians(dtheta_deg) if dtheta_deg else 0.0
     x0, xd0, y0, yd0, yw = initial_state(v_c, dy1_c, dy2_c, dth, stance)
     if not _scalar_gate(x0, xd0, w, dth, dy2_c, v_c, stance):
         return None
     X = x0 + d
-    w2 = w * w
-    ec = xd0 * xd0 - w2 * x0 * x0
+    ec = xd0 * xd0 - w * w * x0 * x0
     if x0 < 0.0 and ec <= 0.0:
         return None
-    k = 1.0 / (2.0 * w2 * X)
-    xs = vn2 * k + (0.5 * X - ec * k)
-    wxs = w * xs
-    vs = np.sqrt(np.abs(ec + wxs * wxs))
-    e1 = (wxs + vs) * (1.0 / (w * x0 + xd0))  # e^{w t1}
-    e2 = (vs - wxs + w * X) * ivn  # e^{w t2}
-    ie1 = 1.0 / e1
-    sh1 = (e1 - ie1) * 0.5
-    if yd0 == 0.0:
-        yds = sh1 * (y0 * w)
-        ys = (e1 + ie1) * (0.5 * y0)
-    else:
-        ch1 = (e1 + ie1) * 0.5
-        ys = y0 * ch1 + (yd0 / w) * sh1
-        yds = (y0 * w) * sh1 + yd0 * ch1
-    e2s = e2 * e2
-    q = yds / (e2s - 1.0)
-    # y_foot_n = ys + yds / (w tanh(w t2)); y_foot_n - y_apex_n = 2 yds / (w (e2 - 1/e2))
-    yfn = ys + q * (e2s + 1.0) * (1.0 / w)
-    gap = q * e2 * (2.0 / w)  # y_foot_n - y_apex_n
-    s = float(stance)
-    dy2n = gap * -s
-    dy1n = (yfn - gap - yw) * -s
-    cost = np.abs(dy1n - p.dy1_d) * p.c1
-    if p.c2:
-        cost += np.abs(dy2n - p.dy2_d) * p.c2
-    if p.c3:
-        cost += np.abs(np.log(e1 * e2) * (1.0 / w) - p.T_d) * p.c3
-    if p.c4:
-        cost += np.abs(np.abs(yfn) - p.W_d) * p.c4
-    if p.v_band is not None:
-        lo_v, hi_v = p.v_band
-        cost += (np.maximum(lo_v - vn, 0.0) + np.maximum(vn - hi_v, 0.0)) * p.c_band
-    viol = None
-    if p.track is not None:
-        b, lo, hi = p.track
-        sn = dy1n + dy2n
-        viol = np.maximum(sn - b, 0.0) + np.maximum(lo - dy2n, 0.0) + np.maximum(dy2n - hi, 0.0)
-        viol += np.maximum(-sn, 0.0)
-        cost += viol * TRACK_PENALTY
-    ok = (xs >= x0) & (xs <= X) & (vs <= p.v_switch_max)
-    if yd0 != 0.0 and not cross:
-        ok &= s * yds < 0.0
-    if p.track is not None:  # two feet b_safety either side of the waypoint line at most
-        ok &= np.abs(yfn) <= 2.0 * p.track[0]
-    cost[~ok] = np.inf
-    return (vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol)
+    return x0, xd0, y0, yd0, yw, X, ec
 
 
-def _decision(sw, i: int) -> Decision:
+def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
+    w = p.omega
+    st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, w)
+    if st is None:
+        return None
+    if p.c3 == 0.0 and (c := csweep.kernel()) is not None:
+        return c.sweep(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
+    return _numpy_sweep(st, stance, p, cross)
+
+
+def _numpy_sweep(st, stance, p, cross):
+    vn, ivn = _samples(p)
+    step = sweep.step_values(st, stance, p.omega)
+    v = sweep.variant(p, st[3], cross)
+    rows = sweep.formulas(sweep.NUMPY, vn, ivn, step, sweep.par_values(p, TRACK_PENALTY), v)
+    cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol = rows
+    return (vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, p.omega, viol)
+
+
+def _decision(sw, i: int, n_ok: int | None = None) -> Decision:
     vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
     w_inv = 1.0 / w
     y = yfn.item(i)
-    return Decision(
+    return new_decision(
         vn.item(i),
         cost.item(i),
         i,
@@ -267,41 +278,73 @@ def _decision(sw, i: int) -> Decision:
         dy1n.item(i),
         dy2n.item(i),
         abs(y),
-        int(ok.sum()),
+        int(ok.sum()) if n_ok is None else n_ok,
         ys.item(i),
         yds.item(i),
         viol.item(i) if viol is not None else 0.0,
     )
 
 
-def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
-    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
-    ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
-    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p)
+def _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross) -> Decision | None:
+    """Algorithm 1's argmin, if it is safe: from a memoised sweep, else from the C kernel
+    (``specc_psp_best``: the sweep never leaves C), else from the numpy sweep."""
+    key = (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    if key not in _SWEEPS and p.c3 == 0.0 and (c := csweep.kernel()) is not None:
+        st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p.omega)
+        if st is None:
+            return None
+        b = c.best(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
+        if b is None:
+            return None
+        i, (cost, _, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol), n_ok, q = b
+        w_inv = q.w_inv
+        return new_decision(
+            q.values[i],
+            cost,
+            i,
+            xs,
+            vs,
+            math.log(e1) * w_inv,
+            math.log(e2) * w_inv,
+            yfn,
+            dy1n,
+            dy2n,
+            abs(yfn),
+            n_ok,
+            ys,
+            yds,
+            viol if q.tracked else 0.0,
+        )
+    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
     if sw is None:
         return None
     i = int(sw[1].argmin())
     return _decision(sw, i) if sw[2][i] else None
 
 
+def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
+    """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
+    ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
+    return _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, False)
+
+
 def ranked(
     d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III, cross=False
 ):
     """Every safe sample's decision, cheapest first (ties by sample order), lazily: the
-    candidates a decision with lookahead walks through; the first is ``decide(...)``.
+    candidates a decision with lookahead walks through; the first is ``decide(...)`` (the
+    whole sweep is computed only when a second one is asked for).
     ``cross``: samples whose lateral velocity at the switch points at the stance foot count as
     safe too (their next foot crosses the stance leg), for a replay that must go on."""
+    first = _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    if first is None:
+        return
+    yield first
     sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    if sw is None:
-        return
     cost, ok = sw[1], sw[2]
-    first = int(cost.argmin())
-    if not ok[first]:
-        return
-    yield _decision(sw, first)
     for i in np.argsort(cost, kind="stable").tolist():
-        if i != first and ok[i]:
-            yield _decision(sw, i)
+        if i != first.index and ok[i]:
+            yield _decision(sw, i, first.n_viable)
 
 
 def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):

@@ -23,7 +23,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from runtime.psp.decision import TABLE_III, DecisionParams, initial_state, params_for, ranked
+from runtime.psp.decision import (
+    TABLE_III,
+    DecisionParams,
+    initial_state,
+    params_for,
+    positional,
+    prepare,
+    ranked,
+)
 from runtime.psp.tracking import TrackingResult, check_tracking
 
 
@@ -135,6 +143,11 @@ class OWSResult:
     leg_crossing: bool = False  # planned without the lateral leg-crossing condition
 
 
+_apex_state = positional(ApexState)
+_step_geometry = positional(StepGeometry)
+_ows_result = positional(OWSResult)
+
+
 class InfeasibleStep(Exception):
     """No safe next apex velocity exists for this action (the action planner must not send it)."""
 
@@ -161,6 +174,7 @@ class PhaseSpacePlanner:
         self.b_safety = b_safety
         self.fine_cell = fine_cell
         self.history: list = []
+        prepare(params, self._params(1.0))  # the generated sweeps, before the first decision
 
     def _params(self, dtheta_deg) -> DecisionParams:
         if dtheta_deg != 0 and self.steering is not None:
@@ -196,13 +210,11 @@ class PhaseSpacePlanner:
         slope = dz_foot / X
         heading_n = st.heading + dth
         c, s = math.cos(heading_n), math.sin(heading_n)
+        dth_next = math.radians(dtheta_next_deg)
+        ox, oy, oz = st.foot
         for dec in ranked(d, st.v_apex, st.dy1, st.dy2, st.stance, dtheta_deg, p, cross):
             fx, fy = X, dec.y_foot_n
-            foot_n = (
-                st.foot[0] + c * fx - s * fy,
-                st.foot[1] + s * fx + c * fy,
-                st.foot[2] + dz_foot,
-            )
+            foot_n = (ox + c * fx - s * fy, oy + s * fx + c * fy, oz + dz_foot)
             trk = check_tracking(
                 dec.dy1_n,
                 dec.dy2_n,
@@ -213,31 +225,27 @@ class PhaseSpacePlanner:
                 stance_n=-st.stance,
                 fine_cell=self.fine_cell,
                 omega=p.omega,
-                dtheta_next=math.radians(dtheta_next_deg),
+                dtheta_next=dth_next,
                 v_min=p.v_min,
                 v_max=p.v_max,
             )
-            nxt = ApexState(
-                foot=foot_n,
-                heading=heading_n,
-                stance=-st.stance,
-                v_apex=dec.v_apex_n,
-                dy1=dec.dy1_n,
-                dy2=dec.dy2_n,
-                t=st.t + dec.t_fhws + dec.t_shws,
-                t_shws_prev=dec.t_shws,
+            nxt = _apex_state(
+                foot_n,
+                heading_n,
+                -st.stance,
+                dec.v_apex_n,
+                dec.dy1_n,
+                dec.dy2_n,
+                st.t + dec.t_fhws + dec.t_shws,
+                dec.t_shws,
             )
             sx, sy = dec.x_switch, dec.y_switch
-            com_sw = (
-                st.foot[0] + c * sx - s * sy,
-                st.foot[1] + s * sx + c * sy,
-                st.foot[2] + p.h_apex + slope * sx,
-            )
+            com_sw = (ox + c * sx - s * sy, oy + s * sx + c * sy, oz + p.h_apex + slope * sx)
             vel_sw = (
                 c * dec.v_switch - s * dec.ydot_switch,
                 s * dec.v_switch + c * dec.ydot_switch,
             )
-            geo = StepGeometry(
+            geo = _step_geometry(
                 st.foot,
                 heading_n,
                 p.omega,
@@ -256,7 +264,7 @@ class PhaseSpacePlanner:
                 slope,
                 p.h_apex,
             )
-            yield OWSResult(
+            yield _ows_result(
                 dec.v_apex_n,
                 dec.x_switch,
                 dec.v_switch,
