@@ -12,6 +12,7 @@ import hashlib
 import json
 import os
 import shlex
+import struct
 import subprocess
 import tempfile
 from pathlib import Path
@@ -19,6 +20,7 @@ from pathlib import Path
 from runtime.strategy.controller import Controller
 from runtime.strategy.errors import (
     BY_CODE,
+    SPECC_E_DOMAIN,
     SPECC_OK,
     ArtifactError,
     StrategyError,
@@ -141,16 +143,36 @@ class CController(Controller):
         self._init_f, self._step_f = getattr(lib, p + "init"), getattr(lib, p + "step")
         self._node_f, self._goal_f = getattr(lib, p + "node"), getattr(lib, p + "goal")
         words = ctypes.c_uint32.in_dll(lib, p + "state_words").value
-        self._state = (ctypes.c_uint32 * words)()
-        self._saved = (ctypes.c_uint32 * words)()
-        self._in = (ctypes.c_int32 * max(ni, 1))()
-        self._out = (ctypes.c_int32 * max(no, 1))()
+        # the C arrays live in bytearrays: struct packs the inputs and unpacks the outputs, a
+        # slice saves and restores the state (a peek), each far cheaper than ctypes indexing
+        self._state_bytes = bytearray(4 * words)
+        self._state = (ctypes.c_uint32 * words).from_buffer(self._state_bytes)
+        self._in_bytes = bytearray(4 * max(ni, 1))
+        self._in = (ctypes.c_int32 * max(ni, 1)).from_buffer(self._in_bytes)
+        self._out_bytes = bytearray(4 * max(no, 1))
+        self._out = (ctypes.c_int32 * max(no, 1)).from_buffer(self._out_bytes)
+        self._pack = struct.Struct(f"{ni}i").pack_into
+        self._unpack = struct.Struct(f"{no}i").unpack_from
+        self._addr = (
+            ctypes.addressof(self._state),
+            ctypes.addressof(self._in),
+            ctypes.addressof(self._out),
+        )
 
     def _call(self, f, inputs) -> tuple[int, ...]:
-        x = self._coerce(inputs)
-        self._in[: len(x)] = list(x)
-        rc = f(self._state, self._in, self._out)
+        """One call of init/step. The C code checks every input's domain itself, so an integer
+        tuple goes straight in; anything else, and a refused domain, goes through ``_coerce``
+        (the table's conversions and its error message)."""
+        try:
+            if type(inputs) is not tuple:
+                raise TypeError
+            self._pack(self._in_bytes, 0, *inputs)
+        except (TypeError, struct.error):
+            self._pack(self._in_bytes, 0, *self._coerce(inputs))
+        rc = f(*self._addr)
         if rc != SPECC_OK:
+            if rc == SPECC_E_DOMAIN:
+                self._coerce(inputs)  # raises InputDomainError naming the variable
             exc = BY_CODE.get(rc, StrategyError)
             e = exc(
                 f"{self.game!r}: specc_{self.cname}_{f.__name__.rsplit('_', 1)[-1]} "
@@ -158,15 +180,15 @@ class CController(Controller):
             )
             e.code = rc
             raise e
-        return tuple(self._out[: self._no])
+        return self._unpack(self._out_bytes)
 
     def call_raw(self, which: str, values) -> tuple[int, tuple[int, ...]]:
         """Call init/step with raw int32 values (no domain check in Python): (code, outputs)."""
         for i, v in enumerate(values):
             self._in[i] = v
         f = self._init_f if which == "init" else self._step_f
-        rc = f(self._state, self._in, self._out)
-        return rc, tuple(self._out[i] for i in range(self._no))
+        rc = f(*self._addr)
+        return rc, self._unpack(self._out_bytes)
 
     def init(self, inputs) -> tuple[int, ...]:
         return self._call(self._init_f, inputs)
@@ -175,12 +197,11 @@ class CController(Controller):
         return self._call(self._step_f, inputs)
 
     def _peek(self, f, inputs) -> tuple[int, ...]:
-        n = ctypes.sizeof(self._state)
-        ctypes.memmove(self._saved, self._state, n)
+        saved = bytes(self._state_bytes)
         try:
             return self._call(f, inputs)
         finally:
-            ctypes.memmove(self._state, self._saved, n)
+            self._state_bytes[:] = saved
 
     def peek(self, inputs) -> tuple[int, ...]:
         return self._peek(self._step_f, inputs)
@@ -189,7 +210,7 @@ class CController(Controller):
         return self._peek(self._init_f, inputs)
 
     def reset(self) -> None:
-        ctypes.memset(self._state, 0, ctypes.sizeof(self._state))
+        self._state_bytes[:] = bytes(len(self._state_bytes))
 
     @property
     def state_words(self) -> tuple[int, ...]:

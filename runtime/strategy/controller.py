@@ -111,15 +111,26 @@ class TableController(Controller):
         self._out = [tuple(r) for r in table.node_outputs.tolist()]
         self._goal = table.goal.tolist()
         self._node: int | None = None
+        self._domains = tuple((v.lo, v.hi, v.size) for v in self.inputs)
 
-    def _key(self, x: tuple[int, ...]) -> int:
+    def _key(self, inputs) -> int:
+        """The mixed-radix key of ``inputs`` (``input_keys``' order); an integer tuple inside the
+        domains is checked and keyed in one pass, anything else goes through ``_coerce``."""
+        if type(inputs) is tuple and len(inputs) == len(self._domains):
+            k = 0
+            for (lo, hi, size), x in zip(self._domains, inputs):
+                if type(x) is not int or not lo <= x <= hi:
+                    break
+                k = k * size + (x - lo)
+            else:
+                return k
         k = 0
-        for v, xi in zip(self.inputs, x):
-            k = k * v.size + (xi - v.lo)
+        for (lo, _, size), x in zip(self._domains, self._coerce(inputs)):
+            k = k * size + (x - lo)
         return k
 
     def _initial(self, inputs) -> int:
-        key = self._key(self._coerce(inputs))
+        key = self._key(inputs)
         node = self._init.get(key)
         if node is None:
             raise AssumptionViolation(f"no initial state of {self.game!r} has inputs {inputs!r}")
@@ -135,7 +146,7 @@ class TableController(Controller):
     def _successor(self, inputs) -> int:
         if self._node is None:
             raise NotInitialised(f"{self.game!r}: step before init")
-        key = self._key(self._coerce(inputs))
+        key = self._key(inputs)
         lo, hi = self._start[self._node], self._start[self._node + 1]
         i = bisect.bisect_left(self._succ_key, key, lo, hi)
         if i == hi or self._succ_key[i] != key:

@@ -98,6 +98,23 @@ def test_interface(door_dir, backend):
     assert ctl.step({"door": 1, "bump": 0}) == (0, 0) and ctl.node == 1
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_domain_errors_name_the_variable(door_dir, backend):
+    """The C binding passes integer tuples straight to the C code, which checks the domains;
+    a refused value is still reported by name, as the table reports it."""
+    kw = {"build_dir": door_dir / "build"} if backend == "c" else {}
+    ctl = open_game(door_dir, "door", backend, **kw)
+    ctl.init(("closed", 0))
+    for bad, msg in [((0, 2), "input bump = 2 outside"), ((-1, 0), "input door = -1 outside")]:
+        with pytest.raises(InputDomainError, match=msg):
+            ctl.step(bad)
+        with pytest.raises(InputDomainError, match=msg):
+            ctl.peek(bad)
+    assert ctl.node == 1
+    with pytest.raises(InputDomainError):
+        ctl.step((2**40, 0))  # beyond int32: never truncated into the domain
+
+
 def test_node_zero_step_semantics(door_dir):
     ctl = load(door_dir / "door.strategy.json")
     ctl.init(("open", 0))
