@@ -41,9 +41,10 @@ def _median_us(fn, args_list, repeat):
     return statistics.median(times) / 1000.0
 
 
-def bench_decision(repeat):
-    rng = np.random.default_rng(0)
-    cases = [
+def decision_cases(n=50, seed=0) -> list:
+    """Straight steps ``(d, v_c, dy1_c, dy2_c, stance, dtheta_deg)`` around Table III."""
+    rng = np.random.default_rng(seed)
+    return [
         (
             float(rng.choice([0.21, 0.31, 0.42, 0.52])),
             float(rng.uniform(0.25, 0.65)),
@@ -52,8 +53,12 @@ def bench_decision(repeat):
             int(rng.choice([-1, 1])),
             0.0,
         )
-        for _ in range(50)
+        for _ in range(n)
     ]
+
+
+def bench_decision(repeat):
+    cases = decision_cases()
     for c in cases[:5]:
         decide(*c), decide_loop(*c)  # warm up
     vec = _median_us(decide, cases, repeat)
