@@ -10,6 +10,9 @@ then the fine abstraction the action games use. An infeasible model is explained
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+from specc import rom
 from specc.diagnostics import SpeccError
 from specc.domain.model import CELL_SIZE, DomainSpec
 from specc.locomotion.model import build_model, rom_analysis
@@ -60,6 +63,7 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
             f"({r.case}): step lengths {_fmt(r.step_lengths)} m"
         )
     out.append(f"step heights (no ROM restriction in this model): {_fmt(loco.step_heights)} m")
+    out.extend(_speed_lines(loco, allowed))
     out.append("")
     try:
         m = build_model(loco, cell_size, strict=False)
@@ -93,6 +97,33 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     for i, d in enumerate(m.step_lengths):
         out.append(f"    {m.step_names[i]} = {d:g} m: {m.nominal[(0, i)]}, {m.nominal[(1, i)]}")
     return "\n".join(out) + "\n"
+
+
+def _speed_lines(loco, turns) -> list:
+    """Per apex-velocity class, the keyframes the phase-space planner can execute from every
+    velocity of it (``specc.rom.classes``: Algorithm 1's full safety, dy2 over its band)."""
+    if not (0 < loco.v_apex_min <= loco.v_apex_max):
+        return []
+    model = replace(loco, heading_changes=tuple(sorted(set(turns) | {0.0})))
+    classes = rom.speed_classes(loco.v_apex_min, loco.v_apex_max)
+    trans = rom.class_transitions(model, classes)
+    lo, hi = rom.dy2_band(model)
+    out = [
+        f"apex-velocity classes (keyframes Algorithm 1 can execute from every velocity of the "
+        f"class, dy2 in [{lo:.3f}, {hi:.3f}] m):"
+    ]
+    for c, (vlo, vhi) in enumerate(classes):
+        parts = []
+        for h in sorted(model.heading_changes):
+            for st, foot in ((1, "left"), (-1, "right")):
+                if h == 0.0 and st == -1:
+                    continue
+                ds = [d for d in model.step_lengths if trans[(float(d), float(h), st, c)]]
+                side = "left" if h > 0 else "right"
+                what = "straight" if h == 0.0 else f"{side} {abs(h):g} on the {foot} foot"
+                parts.append(f"{what} {_fmt(ds)}")
+        out.append(f"  {vlo:.2f}..{vhi:.2f} m/s: " + "; ".join(parts))
+    return out
 
 
 def _fmt(xs) -> str:

@@ -33,10 +33,14 @@ deciding bound), ``steps_for_turn, min_steps_for_turn, velocity_grid, transition
 viable_step_transitions, step_velocity_ranges, turning_library -> [TurnRule], analyze,
 check_model`` (raises ``RomError``, codes R0101-R0105, explained by ``specc explain``).
 
+Apex-velocity classes (:mod:`specc.rom.classes`): ``speed_classes, class_of, dy2_band,
+safe_plans, class_transitions`` (which keyframes Algorithm 1 can execute from which speeds).
+
 Scalar convenience (:mod:`specc.rom.step`): :class:`Keyframe`, :func:`plan_step` ->
 :class:`StepPlan`.
 """
 
+from specc.rom.classes import class_of, class_transitions, dy2_band, safe_plans, speed_classes
 from specc.rom.errors import RomError
 from specc.rom.limits import (
     HeadingLimit,
@@ -88,6 +92,11 @@ from specc.rom.theorems import (
 
 __all__ = [
     "RomError",
+    "class_of",
+    "class_transitions",
+    "dy2_band",
+    "safe_plans",
+    "speed_classes",
     "G",
     "H_APEX",
     "Keyframe",
