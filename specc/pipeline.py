@@ -21,14 +21,18 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from specc.diagnostics import Diagnostic, Severity, Span, SpeccError
-from specc.domain import model as M
 from specc.ir import SECTIONS, Game
-from specc.lang import Unit
 
-# The stages below the language are imported where they are used: `specc check` of a spec
-# without a map or a robot block does not pay for them (the locomotion stage pulls in numpy).
+if TYPE_CHECKING:
+    from specc.domain import model as M
+    from specc.lang import Unit
+
+# The stages are imported where they are used: reading a SLUGS file does not pay for the
+# language, `specc check` of a spec without a map or a robot block not for the navigation
+# stage (and the locomotion stage pulls in numpy).
 
 SUFFIXES = (".spec", ".structuredslugs", ".structureslugs", ".slugsin", ".txt", ".tlsf")
 
@@ -82,6 +86,9 @@ def check_files(paths) -> list:
 
 def parse_domain(path: str) -> M.DomainSpec:
     """The domain blocks of ``path`` (and its imports) as a ``DomainSpec``."""
+    from specc.domain import model as M
+    from specc.lang import Unit
+
     unit = Unit(str(path))
     errors = unit.errors()
     if errors:
@@ -119,6 +126,8 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
 def _analyse(path: str, with_games: bool) -> tuple[Unit, Game | None]:
     """Every check of one root file; its core (navigation) game when ``with_games`` and the
     file has no errors."""
+    from specc.lang import Unit
+
     unit = Unit(path)
     if not unit.loaded:
         return unit, None

@@ -36,11 +36,16 @@ layer of the attractor to A_i; i advances when A_i holds on the transition.
 
 from __future__ import annotations
 
-import numpy as np
+from typing import TYPE_CHECKING
 
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import ExplicitStrategy, InitMode, Node
-from specc.synth.walk import Graph, row_keys
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy (and ``specc.synth.walk``, written with it) is imported by the explicit construction
+# only: a realizability check or a symbolic strategy never loads it (0.1-0.2 s of start-up)
 
 
 def lexmin(rel, S, var_list, primed: bool):
@@ -59,51 +64,93 @@ def lexmin(rel, S, var_list, primed: bool):
     return S
 
 
+def _targets(rel, rec, Zp, j: int, bias: bool) -> list:
+    """The candidate targets of goal j in priority order (module note)."""
+    mgr = rel.mgr
+    targets = [rel.sys_live[j] & Zp]
+    last_r = -1
+    for r, i, X, Yprev in rec:
+        Yp = rel.primed(Yprev)
+        wait = ~rel.env_live[i] & rel.primed(X)
+        if bias:
+            if r != last_r and Yprev != mgr.false:
+                targets.append(Yp)
+            targets.append(wait)
+        else:
+            targets.append(Yp | wait)
+        last_r = r
+    return targets
+
+
 def build_symbolic(rel, fp, bias: bool):
+    """The strategy in ranked form: per goal, the targets t_k with the (x, y, x') they are first
+    to answer, ``new_k = exists y'. SYS_TRANS & t_k, minus the earlier ones``. Each ``new_k`` is
+    one relational product of the fixpoint's kind (the partitioned relation, early
+    quantification): the product SYS_TRANS & t_k and its lexicographic determinisation are
+    left to the consumers that need them as BDDs (``SymbolicStrategy.strategies``)."""
     mgr = rel.mgr
     Zp = rel.primed(fp.Z)
-    T = rel.sys_trans
-    strategies = []
+    ranked = []
     for j, rec in enumerate(fp.layers):
-        GZ = rel.sys_live[j] & Zp
-        targets = [GZ]
-        last_r = -1
-        for r, i, X, Yprev in rec:
-            Yp = rel.primed(Yprev)
-            wait = ~rel.env_live[i] & rel.primed(X)
-            if bias:
-                if r != last_r and Yprev != mgr.false:
-                    targets.append(Yp)
-                targets.append(wait)
-            else:
-                targets.append(Yp | wait)
-            last_r = r
         covered = mgr.false
-        strat = mgr.false
-        for t in targets:
-            cand = T & t & ~covered
-            if cand == mgr.false:
+        goal = []
+        for t in _targets(rel, rec, Zp, j, bias):
+            e = rel.esys(t)
+            new = e & ~covered
+            if new == mgr.false:
                 continue
-            strat = strat | cand
-            covered = covered | mgr.exist(rel.Yp, cand)
-        # not conjoined with Z: inside Z the choice is the same, and Z(x, y) over bits
-        # interleaved with the targets' (x', y') multiplied the BDD (action game: 10.9k -> 1.37M)
-        strategies.append(lexmin(rel, strat, rel.outputs, primed=True))
-    init = lexmin(rel, rel.sys_init & fp.Z, rel.outputs, primed=False)
-    return SymbolicStrategy(rel, strategies, init, fp.Z)
+            goal.append((new, t))
+            covered = covered | e
+        ranked.append(goal)
+    return SymbolicStrategy(rel, ranked, rel.sys_init & fp.Z, fp.Z)
 
 
 class SymbolicStrategy:
-    """The strategy as BDDs, with the goal counter as memory (specc/CONTRACTS.md)."""
+    """The strategy as BDDs, with the goal counter as memory (specc/CONTRACTS.md).
 
-    def __init__(self, rel, strategies, init, Z):
+    Held in ranked form (``build_symbolic``), as SLUGS holds its strategy: a permissive
+    relation, from which the determinism rule picks the lexicographically smallest answer
+    when a move is asked for (``step``). ``strategies`` (per goal, the determinised relation
+    ``S_j(x, y, x', y')``) and ``init_bdd`` are built on first use, for the explicit table and
+    the BDD form of the C code; ``step`` and ``initial`` give the same answers as those BDDs.
+    """
+
+    def __init__(self, rel, ranked, init_rel, Z):
         self.rel = rel
         self.inputs = rel.inputs
         self.outputs = rel.outputs
-        self.n_goals = len(strategies)
-        self.strategies = strategies
-        self.init_bdd = init
+        self.n_goals = len(ranked)
+        self.ranked = ranked
+        self.init_rel = init_rel  # SYS_INIT & Z: the allowed initial outputs
         self.Z = Z
+        self._strategies = None
+        self._init_bdd = None
+        self._msb_y = _msb_order(rel, rel.outputs, False)
+        self._msb_yp = _msb_order(rel, rel.outputs, True)
+
+    @property
+    def strategies(self) -> list:
+        """Per goal, SYS_TRANS & (the first target answering each (x, y, x')), determinised
+        (lexmin over the outputs). Not conjoined with Z: inside Z the choice is the same,
+        and Z(x, y) over bits interleaved with the targets' (x', y') multiplied the BDD
+        (action game: 10.9k -> 1.37M nodes)."""
+        if self._strategies is None:
+            rel, mgr = self.rel, self.rel.mgr
+            T = rel.sys_trans
+            out = []
+            for goal in self.ranked:
+                strat = mgr.false
+                for new, t in goal:
+                    strat = strat | (T & t & new)
+                out.append(lexmin(rel, strat, rel.outputs, primed=True))
+            self._strategies = out
+        return self._strategies
+
+    @property
+    def init_bdd(self):
+        if self._init_bdd is None:
+            self._init_bdd = lexmin(self.rel, self.init_rel, self.outputs, primed=False)
+        return self._init_bdd
 
     def _assign(self, vars_, vals, primed):
         return self.rel.bb.assignment({v.name: int(x) for v, x in zip(vars_, vals)}, primed)
@@ -118,8 +165,7 @@ class SymbolicStrategy:
         a = self._assign(self.inputs, inputs, False)
         if mgr.let(a, rel.env_init) != mgr.true:
             return None
-        u = mgr.let(a, self.init_bdd)
-        pick = mgr.pick_min(u, rel.Y)
+        pick = mgr.pick_min(mgr.let(a, self.init_rel), self._msb_y)
         if pick is None:
             return None
         return rel.bb.decode(pick, self.outputs, False), 0
@@ -137,8 +183,13 @@ class SymbolicStrategy:
         a.update(self._assign(self.inputs, next_inputs, True))
         if mgr.let(a, rel.env_trans) != mgr.true:
             return None
-        u = mgr.let(a, self.strategies[memory])
-        pick = mgr.pick_min(u, rel.Yp)
+        for new, t in self.ranked[memory]:
+            if mgr.let(a, new) == mgr.true:
+                u = mgr.let(a, rel.sys_trans) & mgr.let(a, t)
+                break
+        else:
+            return None
+        pick = mgr.pick_min(u, self._msb_yp)
         if pick is None:
             return None
         y2 = rel.bb.decode(pick, self.outputs, True)
@@ -148,7 +199,14 @@ class SymbolicStrategy:
         return y2, mem
 
     def nodes(self) -> int:
-        return self.rel.mgr.shared_size(self.strategies + [self.init_bdd])
+        """BDD nodes of the determinised strategy once built, else of the ranked form."""
+        if self._strategies is not None:
+            return self.rel.mgr.shared_size(self._strategies + [self.init_bdd])
+        parts = [self.rel.sys_trans, self.init_rel]
+        for goal in self.ranked:
+            for new, t in goal:
+                parts += [new, t]
+        return self.rel.mgr.shared_size(parts)
 
 
 # ---- explicit construction ----------------------------------------------------------------
@@ -157,7 +215,9 @@ class SymbolicStrategy:
 class _Layout:
     """Levels and value decoding for the explicit search."""
 
-    def __init__(self, rel, graph: Graph):
+    def __init__(self, rel, graph):
+        import numpy as np
+
         bb = rel.bb
         lv = graph.level_of
         self.rel = rel
@@ -179,6 +239,8 @@ class _Layout:
 
     @staticmethod
     def decode(bits: np.ndarray, w) -> np.ndarray:
+        import numpy as np
+
         out = np.zeros((bits.shape[0], len(w)), dtype=np.int64)
         c = 0
         for n, (k, lo) in enumerate(w):
@@ -195,6 +257,8 @@ def _keys(*arrays) -> list:
 
 
 def _packed(*arrays) -> np.ndarray:
+    import numpy as np
+
     if arrays[0].shape[0] == 0:
         return np.zeros((0, 1), dtype=np.uint8)
     m = np.concatenate([a.astype(np.uint8).reshape(a.shape[0], -1) for a in arrays], axis=1)
@@ -207,6 +271,10 @@ def _packed(*arrays) -> np.ndarray:
 def _intern(ids: dict, packed: np.ndarray):
     """Map each row of ``packed`` to a node id; unseen rows get new ids in order of first
     occurrence. Returns (child ids per row, row indices of the new nodes in id order)."""
+    import numpy as np
+
+    from specc.synth.walk import row_keys
+
     E = packed.shape[0]
     if E == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
@@ -235,6 +303,8 @@ JOINT_BRANCHING = 32
 def _lex_weights(w) -> np.ndarray:
     """Per bit column (variables in order, each LSB first) the weight that makes the integer
     order of the weighted sum the lexicographic order of the variables' values."""
+    import numpy as np
+
     cols = []
     shift = sum(k for k, _ in w)
     for k, _ in w:
@@ -255,6 +325,8 @@ def _not_total() -> SpeccError:
 
 def _sort_rows(values: np.ndarray, first: np.ndarray | None = None) -> np.ndarray:
     """Row order sorted by ``first``, then the columns of ``values`` (lexicographic, stable)."""
+    import numpy as np
+
     keys = [values[:, c] for c in reversed(range(values.shape[1]))]
     if first is not None:
         keys.append(first)
@@ -276,6 +348,10 @@ def _sort_rows(values: np.ndarray, first: np.ndarray | None = None) -> np.ndarra
 
 
 def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
+    import numpy as np
+
+    from specc.synth.walk import Graph
+
     mgr = rel.mgr
     n = sym.n_goals
     roots = [rel.env_trans] + sym.strategies + list(rel.sys_live)
@@ -407,6 +483,10 @@ def build_explicit(rel, sym: SymbolicStrategy, mode: InitMode, lim, max_nodes) -
 
 
 def build_counter(rel, efp, mode: InitMode, lim, max_nodes) -> ExplicitStrategy:
+    import numpy as np
+
+    from specc.synth.walk import Graph
+
     mgr = rel.mgr
     n_goals, n_asm = len(rel.sys_live), len(rel.env_live)
     W = efp.W
