@@ -129,6 +129,10 @@ class DDManager:
     def support(self, u) -> set[str]:
         return set(self._bdd.support(u))
 
+    def depends_on(self, nodes: Sequence, names: Iterable[str]) -> list[bool]:
+        names = set(names)
+        return [bool(self.support(u) & names) for u in nodes]
+
     # ---- models ----------------------------------------------------------------------------
     def count(self, u, care: Sequence[str]) -> int:
         if u == self.false:

@@ -59,6 +59,15 @@ class CuddManager(DDManager):
             return u | v
         return _dd.or_forall(u, v, names)
 
+    def depends_on(self, nodes: Sequence, names: Iterable[str]) -> list[bool]:
+        """``exists names. u != u`` in CUDD (one C call per node): building each clause's
+        support as a set of names was a tenth of the build of a 13,000-clause ``.slugsin``."""
+        names = names_set(names)
+        if not self._cudd_ptr() or not names:
+            return super().depends_on(nodes, names)
+        cube = self._bdd.cube(names)  # held (referenced) while the calls run
+        return cudd_capi.depends_on(self._ptr, [int(u) - 2 for u in nodes], int(cube) - 2)
+
     def shared_size(self, nodes: Iterable) -> int:
         nodes = list(nodes)
         return _dd.count_nodes(nodes) if nodes else 0

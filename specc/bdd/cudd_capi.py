@@ -34,6 +34,12 @@ def library():
         lib.Cudd_SetNextReordering.argtypes = [ctypes.c_void_p, ctypes.c_uint]
         lib.Cudd_ReadReorderings.restype = ctypes.c_uint
         lib.Cudd_ReadReorderings.argtypes = [ctypes.c_void_p]
+        lib.Cudd_bddExistAbstract.restype = ctypes.c_void_p
+        lib.Cudd_bddExistAbstract.argtypes = [ctypes.c_void_p] * 3
+        lib.Cudd_Ref.restype = None
+        lib.Cudd_Ref.argtypes = [ctypes.c_void_p]
+        lib.Cudd_RecursiveDeref.restype = None
+        lib.Cudd_RecursiveDeref.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
         for f in ("Cudd_ReadKeys", "Cudd_ReadDead"):
             getattr(lib, f).restype = ctypes.c_uint
             getattr(lib, f).argtypes = [ctypes.c_void_p]
@@ -65,6 +71,23 @@ def live_nodes(ptr: int) -> int:
     """Keys minus dead nodes: no side effects (``len(bdd)`` first empties the death row)."""
     lib = library()
     return int(lib.Cudd_ReadKeys(ptr)) - int(lib.Cudd_ReadDead(ptr))
+
+
+def depends_on(ptr: int, nodes: list[int], cube: int) -> list[bool]:
+    """Per node (``DdNode *``, referenced by the caller): whether abstracting ``cube``'s
+    variables changes it. Each result is referenced while compared, then released, as CUDD's
+    protocol asks of every result."""
+    lib = library()
+    exist, ref, deref = lib.Cudd_bddExistAbstract, lib.Cudd_Ref, lib.Cudd_RecursiveDeref
+    out = []
+    for u in nodes:
+        r = exist(ptr, u, cube)
+        if r is None:  # pragma: no cover - CUDD out of memory
+            raise MemoryError("Cudd_bddExistAbstract failed")
+        ref(r)
+        out.append(r != u)
+        deref(ptr, r)
+    return out
 
 
 def reorderings(ptr: int) -> int:

@@ -75,6 +75,9 @@ class Manager(Protocol):
         """Substitute Boolean constants or nodes for variables."""
 
     def support(self, u: Node) -> set[str]: ...
+    def depends_on(self, nodes: Sequence[Node], names: Iterable[str]) -> list[bool]:
+        """Per node, whether it depends on any of ``names`` (``support(u) & names``, for
+        thousands of clauses at once)."""
 
     # models
     def count(self, u: Node, care: Sequence[str]) -> int:

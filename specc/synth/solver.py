@@ -141,7 +141,7 @@ class Relations:
 
     def _split(self, parts):
         mgr = self.mgr
-        moves = [bool(mgr.support(p) & self._primed) for p in parts]
+        moves = mgr.depends_on(parts, self._primed)
         inv = [p for p, m in zip(parts, moves) if not m]
         return mgr.conj(inv), [p for p, m in zip(parts, moves) if m]
 

@@ -198,3 +198,28 @@ def test_every_backend_implements_the_protocol(mgr):
     assert {"and_exists", "set_reordering", "export", "copy_to"} <= set(members)
     for m in members:
         assert hasattr(mgr, m), m
+
+
+def test_depends_on_matches_the_truth_table(mgr):
+    """``depends_on`` against its definition: a node depends on a set of variables iff
+    flipping one of them changes its truth table (enumerated by substitution), for every
+    Boolean function of three variables and every set of them; complemented nodes included."""
+    names = ("a", "b", "c")
+    nodes = []
+    for rows in itertools.product((False, True), repeat=8):
+        u = mgr.false
+        for vals, on in zip(itertools.product((False, True), repeat=3), rows):
+            if on:
+                u = u | mgr.conj(mgr.var(n) if v else ~mgr.var(n) for n, v in zip(names, vals))
+        nodes.append(u)
+    for k in range(len(names) + 1):
+        for qs in itertools.combinations(names, k):
+            expect = []
+            for u in nodes:
+                t = truth(mgr, u)
+                dep = False
+                for q in qs:
+                    i = 3 - names.index(q)  # bit of q in the row index (a is the most significant)
+                    dep |= any(t[r] != t[r ^ (1 << i)] for r in range(16))
+                expect.append(dep)
+            assert mgr.depends_on(nodes, qs) == expect
