@@ -16,7 +16,10 @@ or with ``SPECC_PSP_KERNEL=numpy``, :func:`kernel` is None and the numpy sweep r
 from __future__ import annotations
 
 import ctypes
+import functools
+import hashlib
 import os
+import shutil
 import struct
 import tempfile
 from pathlib import Path
@@ -76,20 +79,45 @@ def _write_if_changed(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+@functools.cache
+def _formulas_version() -> bytes:
+    """What the generated code is made from: the formulas and this module (a library built
+    from them stays valid when casadi changes: it computes the same doubles, tested)."""
+    from runtime.psp import sweep
+
+    return b"\0".join([Path(sweep.__file__).read_bytes(), Path(__file__).read_bytes(), b""])
+
+
+def _library(v: Variant, n: int, name: str) -> Path:
+    """The shared library of one variant, generated and built once per machine and version of
+    the formulas (keyed by this module's and ``sweep.py``'s text): a process that finds it
+    neither imports casadi nor generates code."""
+    from runtime.strategy.cbinding import build_shared, default_build_dir
+
+    key = hashlib.sha256(_formulas_version() + name.encode()).hexdigest()[:16]
+    folder = default_build_dir() / "psp"
+    so = folder / f"lib{name}-{key}.so"
+    if so.exists():
+        return so
+    folder.mkdir(parents=True, exist_ok=True)
+    src, hdr = generate(v, n, name)
+    c_path = folder / f"{name}.c"
+    _write_if_changed(c_path.with_suffix(".h"), hdr)
+    _write_if_changed(c_path, src)
+    built = build_shared(c_path)
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{so.name}.", suffix=".tmp")
+    os.close(fd)
+    shutil.copyfile(built, tmp)
+    os.replace(tmp, so)
+    return so
+
+
 class _Function:
     """One built variant: a ctypes call with fixed argument and work arrays."""
 
     def __init__(self, v: Variant, n: int):
-        from runtime.strategy.cbinding import build_shared, default_build_dir
-
         name = "specc_psp_sweep_" + "".join("1" if f else "0" for f in v) + f"_{n}"
-        src, hdr = generate(v, n, name)
-        folder = default_build_dir() / "psp"
-        folder.mkdir(parents=True, exist_ok=True)
-        c_path = folder / f"{name}.c"
-        _write_if_changed(c_path.with_suffix(".h"), hdr)
-        _write_if_changed(c_path, src)
-        lib = self._lib = ctypes.CDLL(str(build_shared(c_path)))
+        lib = self._lib = ctypes.CDLL(str(_library(v, n, name)))
         sizes = [ctypes.c_longlong() for _ in range(4)]
         getattr(lib, f"{name}_work")(*[ctypes.byref(s) for s in sizes])
         n_arg, n_res, n_iw, n_w = (max(int(s.value), 1) for s in sizes)
