@@ -154,6 +154,7 @@ class _Params:
         self.w_inv = 1.0 / p.omega
         self.out = np.empty((self.n, 12))  # best()'s: read before the next call
         self.out_address = self.out.ctypes.data
+        self.functions: dict = {}  # (turning, cross) -> _Function
 
 
 class CSweep:
@@ -171,21 +172,24 @@ class CSweep:
         """Build the variants a parameter set's steps use (straight and turning, with and
         without the leg-crossing relaxation) before the first decision needs them."""
         for yd0, cross in ((0.0, False), (1.0, False), (1.0, True)):
-            self._function(p, vn, ivn, penalty, variant(p, yd0, cross))
+            self._function(p, vn, ivn, penalty, yd0, cross)
 
-    def _function(self, p, vn, ivn, penalty, v):
+    def _function(self, p, vn, ivn, penalty, yd0, cross):
         q = self._params.get(p)
         if q is None:
             q = self._params[p] = _Params(p, vn, ivn, penalty)
-        key = (v, q.n)
-        f = self._functions.get(key)
+        f = q.functions.get((yd0 != 0.0, cross))
         if f is None:
-            f = self._functions[key] = _Function(v, q.n)
+            v = variant(p, yd0, cross)
+            f = self._functions.get((v, q.n))
+            if f is None:
+                f = self._functions[(v, q.n)] = _Function(v, q.n)
+            q.functions[(yd0 != 0.0, cross)] = f
         return q, f
 
     def _run(self, st, stance, p, cross, vn, ivn, penalty, out=None):
         """Evaluate one step's samples into ``out`` (default: the parameter set's buffer)."""
-        q, f = self._function(p, vn, ivn, penalty, variant(p, st[3], cross))
+        q, f = self._function(p, vn, ivn, penalty, st[3], cross)
         PACK.pack_into(self._step, 0, *step_values(st, stance, q.omega))
         a = f.arg
         a[0], a[1], a[2], a[3] = q.vn_address, q.ivn_address, self._step_address, q.par_address

@@ -262,59 +262,49 @@ def _numpy_sweep(st, stance, p, cross):
     return (vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, p.omega, viol)
 
 
-def _decision(sw, i: int, n_ok: int | None = None) -> Decision:
-    vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
-    w_inv = 1.0 / w
-    y = yfn.item(i)
+def _from_row(v: float, i: int, row, n_ok: int, w_inv: float, tracked: bool) -> Decision:
+    """The Decision of sample ``i`` (value ``v``) from its row of sweep values (cost, ok,
+    x_switch, v_switch, e^{w t1}, e^{w t2}, y_foot_n, dy1_n, dy2_n, y_switch, ydot_switch,
+    violation)."""
+    cost, _, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol = row
     return new_decision(
-        vn.item(i),
-        cost.item(i),
+        v,
+        cost,
         i,
-        xs.item(i),
-        vs.item(i),
-        math.log(e1.item(i)) * w_inv,
-        math.log(e2.item(i)) * w_inv,
-        y,
-        dy1n.item(i),
-        dy2n.item(i),
-        abs(y),
-        int(ok.sum()) if n_ok is None else n_ok,
-        ys.item(i),
-        yds.item(i),
-        viol.item(i) if viol is not None else 0.0,
+        xs,
+        vs,
+        math.log(e1) * w_inv,
+        math.log(e2) * w_inv,
+        yfn,
+        dy1n,
+        dy2n,
+        abs(yfn),
+        n_ok,
+        ys,
+        yds,
+        viol if tracked else 0.0,
     )
 
 
+def _decision(sw, i: int, n_ok: int | None = None) -> Decision:
+    vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
+    rows = (cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds)
+    row = [r.item(i) for r in rows] + [viol.item(i) if viol is not None else 0.0]
+    n = int(ok.sum()) if n_ok is None else n_ok
+    return _from_row(vn.item(i), i, row, n, 1.0 / w, viol is not None)
+
+
 def _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross) -> Decision | None:
-    """Algorithm 1's argmin, if it is safe: from a memoised sweep, else from the C kernel
-    (``specc_psp_best``: the sweep never leaves C), else from the numpy sweep."""
+    """Algorithm 1's argmin, if it is safe: from a memoised sweep, else from the generated C
+    (only the argmin's row leaves it), else from the numpy sweep."""
     key = (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
     if key not in _SWEEPS and p.c3 == 0.0 and (c := csweep.kernel()) is not None:
         st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p.omega)
-        if st is None:
-            return None
-        b = c.best(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
+        b = None if st is None else c.best(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
         if b is None:
             return None
-        i, (cost, _, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol), n_ok, q = b
-        w_inv = q.w_inv
-        return new_decision(
-            q.values[i],
-            cost,
-            i,
-            xs,
-            vs,
-            math.log(e1) * w_inv,
-            math.log(e2) * w_inv,
-            yfn,
-            dy1n,
-            dy2n,
-            abs(yfn),
-            n_ok,
-            ys,
-            yds,
-            viol if q.tracked else 0.0,
-        )
+        i, row, n_ok, q = b
+        return _from_row(q.values[i], i, row, n_ok, q.w_inv, q.tracked)
     sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
     if sw is None:
         return None
