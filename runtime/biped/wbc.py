@@ -224,6 +224,7 @@ class _ModeQP:
         self.fast = fast
         self.max_steps = max_steps  # working-set steps before Clarabel (0: unconstrained only)
         self.steps = 0
+        self.active: list[int] = []  # the last certified working set: the next tick's start
         self.rebuild = rebuild  # a new Clarabel solver every call (a lever of bench.py)
         self.solver = None
         self.cones = [clarabel.NonnegativeConeT(self.nrow)]
@@ -234,7 +235,9 @@ class _ModeQP:
     def solve(self):
         self.ticks += 1
         if self.fast:
-            x, self.steps = certified_qp(self.P, self.q, self.A, self.b, self.max_steps)
+            x, self.steps, self.active = certified_qp(
+                self.P, self.q, self.A, self.b, self.max_steps, start=self.active
+            )
             if x is not None:
                 self.iters = 0
                 return x
