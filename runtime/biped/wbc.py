@@ -196,7 +196,8 @@ class _ModeQP:
     fixed dense pattern built once, values updated in place. (Tried and dropped: certifying the
     previous tick's active set; on the Digit-fidelity model it held in 3% of the ticks: the
     sole's cone rows are active in degenerate groups, rank <= 6 in wrench space, and the set
-    changes from tick to tick.)"""
+    changes from tick to tick. As the *start* of the working-set steps, in contrast, it cut the
+    Clarabel fallbacks by a third: ``active``.)"""
 
     def __init__(self, r, feet, mu, s, fast=True, rebuild=False, max_steps=6):
         self.feet = feet
@@ -211,6 +212,7 @@ class _ModeQP:
         self.b[self.nc : self.nc + nu] = r.tau_hi
         self.b[self.nc + nu :] = -r.tau_lo
         self.P = np.zeros((nu, nu))
+        self.Pdiag = self.P.reshape(-1)[:: nu + 1]  # a view of P's diagonal
         self.q = np.zeros(nu)
         i, j = np.triu_indices(nu)
         order = np.lexsort((i, j))  # CSC: column-major
@@ -379,14 +381,14 @@ class WBC:
         Rx, wv = self._Rx[:nr], self._wv[:nr]
         np.matmul(tasks.J[:k], QDt.T, out=Rx[:k])
         Rx[:k, nu] += tasks.jd[:k] - tasks.a[:k]
-        Rx[k:] = QDt[:, dofs].T
+        Rx[k:] = QDt.take(dofs, axis=1).T
         Rx[k:, nu] -= a_post
         wv[:k] = tasks.w[:k]
         wv[k:] = w_post
         Rw = Rx[:, :nu] * wv[:, None]
         PQ = Rw.T @ Rx
         qp.P[:] = PQ[:, :nu]
-        qp.P.flat[:: nu + 1] += TAU_REG
+        qp.Pdiag += TAU_REG
         qp.q[:] = PQ[:, nu]
         # the soles' cones (sole frame) on the world-frame wrench w = -Fn[:nc] [tau; 1]
         C = (self._HR[mode] @ Rb) @ Fn[:nc]
