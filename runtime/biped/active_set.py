@@ -21,44 +21,40 @@ import numpy as np
 from scipy.linalg import lapack
 
 
-def certified_qp(P, q, A, b, max_iter: int = 6, tol: float = 1e-9, start=()):
-    """(x, steps, W): x the certified minimiser and W its working set, or (None, steps, []).
-
-    ``start``: rows to begin with (the previous control tick's working set); those the
-    unconstrained minimiser violates form the first working set, else its most violated row.
-    Any start gives the same answer (the certificate decides); a good one saves steps."""
+def certified_qp(P, q, A, b, max_iter: int = 6, tol: float = 1e-9):
+    """(x, steps) with x the certified minimiser, or (None, steps)."""
     L, info = lapack.dpotrf(P, lower=1)
     if info:
-        return None, 0, []
+        return None, 0
     x0 = lapack.dpotrs(L, -q, lower=1)[0]
     scale = tol * (1.0 + np.abs(b))
     slack = A @ x0 - b - scale  # > 0: violated
     worst = int(slack.argmax())
     if slack[worst] <= 0.0:
-        return x0, 0, []
-    W = [i for i in start if slack[i] > 0.0] or [worst]
+        return x0, 0
+    W = [worst]
     for step in range(1, max_iter + 1):
         Aw = A[W]
         Y = lapack.dpotrs(L, Aw.T, lower=1)[0]  # P^-1 A_W'
         C, info = lapack.dpotrf(Aw @ Y, lower=1)
         if info:  # dependent rows in the working set
-            return None, step, []
+            return None, step
         lam = lapack.dpotrs(C, Aw @ x0 - b[W], lower=1)[0]
         neg = int(lam.argmin())
         if lam[neg] < -tol * (1.0 + np.abs(lam).max()):
             W.pop(neg)
             if not W:
-                return None, step, []
+                return None, step
             continue
         x = x0 - Y @ lam
         viol = A @ x - b
         if (np.abs(viol[W]) > scale[W]).any():  # ill-conditioned S: the rows are not met
-            return None, step, []
+            return None, step
         slack = viol - scale
         worst = int(slack.argmax())
         if slack[worst] <= 0.0:
-            return x, step, W
+            return x, step
         if worst in W:
-            return None, step, []
+            return None, step
         W.append(worst)
-    return None, max_iter, []
+    return None, max_iter

@@ -226,7 +226,6 @@ class _ModeQP:
         self.fast = fast
         self.max_steps = max_steps  # working-set steps before Clarabel (0: unconstrained only)
         self.steps = 0
-        self.active: list[int] = []  # the last certified working set: the next tick's start
         self.rebuild = rebuild  # a new Clarabel solver every call (a lever of bench.py)
         self.solver = None
         self.cones = [clarabel.NonnegativeConeT(self.nrow)]
@@ -237,9 +236,7 @@ class _ModeQP:
     def solve(self):
         self.ticks += 1
         if self.fast:
-            x, self.steps, self.active = certified_qp(
-                self.P, self.q, self.A, self.b, self.max_steps, start=self.active
-            )
+            x, self.steps = certified_qp(self.P, self.q, self.A, self.b, self.max_steps)
             if x is not None:
                 self.iters = 0
                 return x

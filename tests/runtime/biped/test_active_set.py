@@ -30,15 +30,8 @@ def test_certified_answers_are_the_qp_solution(seed):
         q = rng.normal(size=n) * 3
         A = rng.normal(size=(m, n))
         b = rng.uniform(0.1, 1.0, m)  # x = 0 is strictly feasible
+        x, steps = certified_qp(P, q, A, b, max_iter=12)
         ref = _clarabel(P, q, A, b)
-        # any start gives the same answer (random rows, or the solution's own active rows)
-        active = [int(i) for i in np.nonzero(A @ ref - b > -1e-7)[0]]
-        for start in (rng.choice(m, 3, replace=False).tolist(), active):
-            xs, _, W = certified_qp(P, q, A, b, max_iter=12, start=start)
-            if xs is not None:
-                assert np.abs(xs - ref).max() < 1e-6 * (1 + np.abs(ref).max())
-                assert set(W) <= set(np.nonzero(np.abs(A @ xs - b) < 1e-9)[0].tolist())
-        x, steps, _ = certified_qp(P, q, A, b, max_iter=12)
         if x is None:
             continue
         answered += 1
@@ -50,12 +43,12 @@ def test_certified_answers_are_the_qp_solution(seed):
 
 def test_unconstrained_and_refused_cases():
     P, q = np.diag([2.0, 1.0]), np.array([-2.0, -1.0])  # minimiser (1, 1)
-    x, steps, _ = certified_qp(P, q, np.array([[1.0, 0.0]]), np.array([5.0]))
+    x, steps = certified_qp(P, q, np.array([[1.0, 0.0]]), np.array([5.0]))
     assert steps == 0 and x == pytest.approx([1.0, 1.0])
     # x1 <= 0.5 binds: the answer moves onto the row, with a positive multiplier
-    x, steps, W = certified_qp(P, q, np.array([[1.0, 0.0]]), np.array([0.5]))
-    assert steps == 1 and x == pytest.approx([0.5, 1.0]) and W == [0]
+    x, steps = certified_qp(P, q, np.array([[1.0, 0.0]]), np.array([0.5]))
+    assert steps == 1 and x == pytest.approx([0.5, 1.0])
     # the same row twice: a degenerate working set is refused, never guessed
     A2 = np.array([[1.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
-    x, _, _ = certified_qp(P, q, A2, np.array([0.5, 0.5, 0.2]), max_iter=6)
+    x, _ = certified_qp(P, q, A2, np.array([0.5, 0.5, 0.2]), max_iter=6)
     assert x is None or (x == pytest.approx([0.5, 0.2]))
