@@ -84,6 +84,14 @@ def cwc(half, mu) -> np.ndarray:
     return np.array(rows, float)
 
 
+def _pivoted_rank(A):
+    """(rank, column order) of A by column-pivoted QR: the first ``rank`` columns of the
+    order are independent."""
+    _, R, piv = qr(A, mode="economic", pivoting=True)
+    diag = np.abs(np.diag(R))
+    return int(np.sum(diag > 1e-9 * max(diag[0], 1.0))), piv
+
+
 class Tasks:
     """Task rows ``J qdd + jd -> a`` with weights ``w``, stacked in preallocated arrays that
     the controller fills every tick (``clear`` then ``rows(k)`` per task)."""
@@ -151,9 +159,7 @@ class Reduction:
         self.redundant = False
         dep = cand
         if len(cand):
-            _, R, piv = qr(self.E[:, cand + self.off], mode="economic", pivoting=True)
-            diag = np.abs(np.diag(R))
-            rank = int(np.sum(diag > 1e-9 * max(diag[0], 1.0)))
+            rank, piv = _pivoted_rank(self.E[:, cand + self.off])
             dep = np.sort(cand[piv[:rank]])
             free += sorted(cand[piv[rank:]].tolist())  # the chains' internal mobility
             self.redundant = rank < ne
@@ -196,8 +202,9 @@ class _ModeQP:
     fixed dense pattern built once, values updated in place. (Tried and dropped: certifying the
     previous tick's active set; on the Digit-fidelity model it held in 3% of the ticks: the
     sole's cone rows are active in degenerate groups, rank <= 6 in wrench space, and the set
-    changes from tick to tick. As the *start* of the working-set steps, in contrast, it cut the
-    Clarabel fallbacks by a third: ``active``.)"""
+    changes from tick to tick. As the *start* of the working-set steps it cut the Clarabel
+    fallbacks by a third, but the torques of those ticks then differ within Clarabel's
+    tolerance where the double-support QP is nearly flat, and the walks moved: see README.)"""
 
     def __init__(self, r, feet, mu, s, fast=True, rebuild=False, max_steps=6):
         self.feet = feet
@@ -292,9 +299,7 @@ class WBC:
             d0 = mujoco.MjData(m)
             mujoco.mj_forward(m, d0)
             r.eq.evaluate(d0, self._E, self._e, self._drift)
-            _, R, piv = qr(self._E[:, r.dofs].T, mode="economic", pivoting=True)
-            diag = np.abs(np.diag(R))
-            rank = int(np.sum(diag > 1e-9 * max(diag[0], 1.0)))
+            rank, piv = _pivoted_rank(self._E[:, r.dofs].T)
             self._rows = np.sort(piv[:rank])
         self._all_rows = len(self._rows) == ne
         self.ne = len(self._rows)
