@@ -19,8 +19,9 @@ from specc.synth.solver import Relations, env_fixpoint, gr1_fixpoint
 from specc.synth.strategy import build_counter, build_explicit, build_symbolic
 
 
-def _build(game: Game, opts: SynthOptions):
-    """A fresh manager under ``opts``' reordering policy, and the game's relations in it."""
+def _build(game: Game, opts: SynthOptions, method: str):
+    """A fresh manager under ``opts``' reordering policy (CUDD heuristic ``method``), and the
+    game's relations in it."""
     try:
         mgr = new_manager(opts.backend)
     except ImportError as e:  # pragma: no cover - depends on the installation
@@ -32,7 +33,6 @@ def _build(game: Game, opts: SynthOptions):
             )
         ) from None
     cudd = opts.backend == "cudd"
-    method = reorder_method(game, opts)
     mgr.set_reordering(opts.reorder == "dynamic" and cudd, method)
     if opts.reorder == "off" and opts.reorder_at > 0 and cudd:
         # a static order, sifted only once the manager outgrows it (SynthOptions.reorder_at)
@@ -67,15 +67,16 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
     secs = {"parse": game.meta.get("parse_seconds", 0.0)}
     asked = opts
     opts = resolve_auto(game, asked)
-    mgr, rel = _build(game, opts)
+    # depends on the game and the asked heuristic only, not on what "auto" resolved to
+    method = reorder_method(game, opts)
+    mgr, rel = _build(game, opts, method)
     if opts.reorder_at > 0 and asked.reorder == "auto" and mgr.reorderings() > 0:
         # the static order outgrew its formulas while the relations were built: abandoned for
         # the general policy (specc.synth.options.resolve_auto)
         del rel
         opts = resolve_auto(game, asked, words=False)
-        mgr, rel = _build(game, opts)
+        mgr, rel = _build(game, opts, method)
     cudd = opts.backend == "cudd"
-    method = reorder_method(game, opts)
     lim = Limits(opts, mgr, t0)
     try:
         if opts.reorder == "dynamic" and opts.reorder_settle > 0 and mgr.cheap_polls():
