@@ -6,10 +6,16 @@ TRUE, Z narrowed once per round (Jacobi), a stop once the initial condition fail
 switched on before the first clause is built. None of the engine's levers (state invariants out
 of the products, recycling, safety start, skipping, static orders): what a plain loop does on the
 same bit-blasting, so the ratio the bench prints is the engine's contribution.
+
+As a process, for side-by-side runs (``bench/side_by_side.py``) on any input ``specc synth``
+reads; the first stdout line is the verdict, the phase times go to stderr:
+
+    python -m bench.baseline FILE
 """
 
 from __future__ import annotations
 
+import sys
 import time
 
 from specc.bdd import new_manager
@@ -100,3 +106,26 @@ def solve_plain(game: Game, timeout: float | None = None) -> dict:
         "cpre_steps": steps,
         "iterations": rounds,
     }
+
+
+def main(argv=None) -> int:
+    from specc.pipeline import load_games
+
+    argv = sys.argv[1:] if argv is None else argv
+    c0 = time.process_time()
+    games = load_games(argv[0])
+    parse = time.process_time() - c0
+    stats = [solve_plain(g) for g in games]
+    ok = all(s["realizable"] for s in stats)
+    print("REALIZABLE" if ok else "UNREALIZABLE")
+    for g, s in zip(games, stats):
+        sec = s["seconds"]
+        sys.stderr.write(
+            f"plain {g.name}: parse {parse:.2f} s, build {sec['build']:.2f} s, fixpoint "
+            f"{sec['fixpoint']:.2f} s, {s['cpre_steps']} CPre steps, peak {s['peak_nodes']} nodes\n"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

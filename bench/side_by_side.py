@@ -6,7 +6,8 @@ parsing included. The tools alternate within every repeat (the order rotates), s
 machine's load falls on all of them alike; the table shows the median of the repeats and the
 ratios of the medians. Modes, like for like:
 
-- ``real``: ``slugs FILE`` / ``specc synth --strategy none FILE`` / ``bench/plain_gr1.py FILE``
+- ``real``: ``slugs FILE`` / ``specc synth --strategy none FILE`` / ``python -m bench.baseline
+  FILE`` (the plain textbook fixpoint, ``bench/baseline.py``)
 - ``symbolic``: ``slugs --symbolicStrategy FILE OUT`` / ``specc synth --strategy symbolic FILE``
 - ``explicit``: ``slugs --explicitStrategy --jsonOutput FILE`` (stdout to a file) /
   ``specc synth -o OUT.json FILE`` (SLUGS' JSON; a counterstrategy when unrealizable)
@@ -70,7 +71,7 @@ def commands(tool: str, mode: str, path: Path, out: Path) -> list[str] | None:
             }[mode]
         )
     if tool == "plain":
-        return py + [str(ROOT / "bench" / "plain_gr1.py"), str(path)] if mode == "real" else None
+        return py + ["-m", "bench.baseline", str(path)] if mode == "real" else None
     raise ValueError(tool)
 
 

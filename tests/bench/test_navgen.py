@@ -1,4 +1,4 @@
-"""bench/navgen.py writes navigation games clause by clause; bench/plain_gr1.py is the plain
+"""bench/navgen.py writes navigation games clause by clause; bench/baseline.py is the plain
 baseline. Their games must be the games described, and both specc and the plain solver must give
 SLUGS' verdict on them (run when the SLUGS binary is present, skipped with the reason otherwise).
 """
@@ -28,7 +28,7 @@ def _load(name):
 
 
 navgen = _load("navgen")
-plain_gr1 = _load("plain_gr1")
+baseline = _load("baseline")
 
 SLOW = pytest.mark.slow
 SMALL = [
@@ -98,7 +98,7 @@ def test_verdicts_agree_with_slugs(p, tmp_path, capsys):
     want = _slugs_verdict(path)
     got = solve(parse_slugsin(path.read_text()), SynthOptions(strategy="none", progress=False))
     assert got.realizable == want
-    plain_gr1.main([str(path)])
+    baseline.main([str(path)])
     assert capsys.readouterr().out.splitlines()[0] == ("REALIZABLE" if want else "UNREALIZABLE")
 
 
