@@ -22,6 +22,7 @@ Suites (files are made in ``--workdir``; nothing is copied into the project):
 - ``shared``: the ``.slugsin`` files of ``../shared/bench`` (read in place, skipped if absent).
 
     python bench/side_by_side.py --suite nav --modes real,symbolic --repeat 3
+    python bench/side_by_side.py --suite shared --min-slugs 5 --modes real,symbolic,explicit
     python bench/side_by_side.py --gen 10x12:1,10x12:1b some.slugsin
 """
 
@@ -39,6 +40,7 @@ from pathlib import Path
 
 from bench import navgen
 from bench.harness import SHARED_FILES
+from bench.shared import expected, shared_bench_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 SLUGS = os.environ.get("SLUGS_BIN", str(Path.home() / ".cache/specc-slugs/src/slugs"))
@@ -176,12 +178,15 @@ def generate(spec: str, work: Path) -> list[Path]:
     return out
 
 
-def shared() -> list[Path]:
-    root = ROOT.parent / "shared" / "bench" / "specs"
-    if not root.is_dir():
+def shared(min_slugs: float = 0.0) -> list[Path]:
+    """The shared suite's files whose SLUGS time in ``expected.json`` is at least
+    ``min_slugs`` CPU seconds (the issue's ratios are asked where SLUGS needs >= 5 s)."""
+    root = shared_bench_dir()
+    if root is None:
         sys.stderr.write("side_by_side: ../shared/bench is absent, shared suite skipped\n")
         return []
-    return [root / f for f in SHARED_FILES]
+    secs = {e["file"]: e.get("slugs_cpu_s_loaded_machine") or 0.0 for e in expected(root)}
+    return [root / "specs" / f for f in SHARED_FILES if secs.get(f, 0.0) >= min_slugs]
 
 
 def fmt(x, spec="{:.2f}") -> str:
@@ -241,6 +246,12 @@ def main(argv=None) -> int:
     ap.add_argument("--gen", default=None, help=f"generator sizes (default {GEN_DEFAULT})")
     ap.add_argument("--nav", default=",".join(NAV_SPECS), help="specs/ stems for --suite nav")
     ap.add_argument("--modes", default="real", help="comma separated: real,symbolic,explicit")
+    ap.add_argument(
+        "--min-slugs",
+        type=float,
+        default=0.0,
+        help="--suite shared: only files SLUGS needs at least this many CPU s for",
+    )
     ap.add_argument("--tools", default="slugs,specc,plain")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=1800.0, help="per process, seconds")
@@ -254,7 +265,7 @@ def main(argv=None) -> int:
     if "gen" in a.suite or a.gen:
         files += generate(a.gen or GEN_DEFAULT, a.workdir)
     if "shared" in a.suite:
-        files += shared()
+        files += shared(a.min_slugs)
     tools = a.tools.split(",")
     rows = []
     t0 = time.time()
