@@ -83,50 +83,63 @@ def _targets(rel, rec, Zp, j: int, bias: bool) -> list:
 
 
 def build_symbolic(rel, fp, bias: bool):
-    """The strategy in ranked form: per goal, the targets t_k with the (x, y, x') they are first
-    to answer, ``new_k = exists y'. SYS_TRANS & t_k, minus the earlier ones``. Each ``new_k`` is
-    one relational product of the fixpoint's kind (the partitioned relation, early
-    quantification): the product SYS_TRANS & t_k and its lexicographic determinisation are
-    left to the consumers that need them as BDDs (``SymbolicStrategy.strategies``)."""
-    mgr = rel.mgr
+    """The strategy of goal j answers each (x, y, x') from the first of its targets t_k
+    (``_targets``) that has an answer there. Kept as the targets; ``SymbolicStrategy`` derives
+    the ranked form or the determinised relations from them, whichever is asked for first."""
     Zp = rel.primed(fp.Z)
-    ranked = []
-    for j, rec in enumerate(fp.layers):
-        covered = mgr.false
-        goal = []
-        for t in _targets(rel, rec, Zp, j, bias):
-            e = rel.esys(t)
-            new = e & ~covered
-            if new == mgr.false:
-                continue
-            goal.append((new, t))
-            covered = covered | e
-        ranked.append(goal)
-    return SymbolicStrategy(rel, ranked, rel.sys_init & fp.Z, fp.Z)
+    targets = [_targets(rel, rec, Zp, j, bias) for j, rec in enumerate(fp.layers)]
+    return SymbolicStrategy(rel, targets, rel.sys_init & fp.Z, fp.Z)
 
 
 class SymbolicStrategy:
     """The strategy as BDDs, with the goal counter as memory (specc/CONTRACTS.md).
 
-    Held in ranked form (``build_symbolic``), as SLUGS holds its strategy: a permissive
-    relation, from which the determinism rule picks the lexicographically smallest answer
-    when a move is asked for (``step``). ``strategies`` (per goal, the determinised relation
-    ``S_j(x, y, x', y')``) and ``init_bdd`` are built on first use, for the explicit table and
-    the BDD form of the C code; ``step`` and ``initial`` give the same answers as those BDDs.
+    Two forms of the same strategy, each built on first use:
+
+    - ranked (``ranked``): per goal the targets t_k with the (x, y, x') each is first to
+      answer, ``new_k = exists y'. SYS_TRANS & t_k``, minus the earlier ones: one relational
+      product per target through the partitioned relation, as SLUGS holds its strategy (a
+      permissive relation). ``step`` and ``initial`` pick the lexicographically smallest
+      answer from it (the determinism rule).
+    - determinised (``strategies``, ``init_bdd``): per goal ``S_j(x, y, x', y')``, the union
+      of SYS_TRANS & t_k & new_k with lexmin applied, for the explicit table and the BDD form
+      of the C code. Built this way first, the ranked form comes with it at no cost.
+
+    ``step`` and ``initial`` give the answers of the determinised BDDs
+    (tests/specc/synth/test_strategy_ranked.py).
     """
 
-    def __init__(self, rel, ranked, init_rel, Z):
+    def __init__(self, rel, targets, init_rel, Z):
         self.rel = rel
         self.inputs = rel.inputs
         self.outputs = rel.outputs
-        self.n_goals = len(ranked)
-        self.ranked = ranked
+        self.n_goals = len(targets)
         self.init_rel = init_rel  # SYS_INIT & Z: the allowed initial outputs
         self.Z = Z
+        self._targets = targets
+        self._ranked = None
         self._strategies = None
         self._init_bdd = None
         self._msb_y = _msb_order(rel, rel.outputs, False)
         self._msb_yp = _msb_order(rel, rel.outputs, True)
+
+    @property
+    def ranked(self) -> list:
+        if self._ranked is None:
+            rel, mgr = self.rel, self.rel.mgr
+            out = []
+            for targets in self._targets:
+                covered = mgr.false
+                goal = []
+                for t in targets:
+                    e = rel.esys(t)
+                    new = e & ~covered
+                    if new != mgr.false:
+                        goal.append((new, t))
+                        covered = covered | e
+                out.append(goal)
+            self._ranked = out
+        return self._ranked
 
     @property
     def strategies(self) -> list:
@@ -137,13 +150,24 @@ class SymbolicStrategy:
         if self._strategies is None:
             rel, mgr = self.rel, self.rel.mgr
             T = rel.sys_trans
-            out = []
-            for goal in self.ranked:
+            out, ranked = [], []
+            for targets in self._targets:
+                covered = mgr.false
                 strat = mgr.false
-                for new, t in goal:
-                    strat = strat | (T & t & new)
+                goal = []
+                for t in targets:
+                    cand = T & t & ~covered
+                    if cand == mgr.false:
+                        continue
+                    strat = strat | cand
+                    new = mgr.exist(rel.Yp, cand)  # = exists y'. SYS & t, minus covered
+                    goal.append((new, t))
+                    covered = covered | new
                 out.append(lexmin(rel, strat, rel.outputs, primed=True))
+                ranked.append(goal)
             self._strategies = out
+            if self._ranked is None:
+                self._ranked = ranked
         return self._strategies
 
     @property
@@ -199,10 +223,11 @@ class SymbolicStrategy:
         return y2, mem
 
     def nodes(self) -> int:
-        """BDD nodes of the determinised strategy once built, else of the ranked form."""
+        """BDD nodes of the determinised strategy once built, else of the ranked form (its
+        targets and their cases; SYS_TRANS, the game's own, not counted)."""
         if self._strategies is not None:
             return self.rel.mgr.shared_size(self._strategies + [self.init_bdd])
-        parts = [self.rel.sys_trans, self.init_rel]
+        parts = [self.init_rel]
         for goal in self.ranked:
             for new, t in goal:
                 parts += [new, t]
