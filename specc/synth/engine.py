@@ -95,7 +95,9 @@ def solve(game: Game, options: SynthOptions | None = None) -> SynthResult:
         if fp.realizable and want_strategy:
             if cudd:
                 mgr.set_reordering(False)
-            symbolic = build_symbolic(rel, fp, opts.bias_for_action)
+            symbolic = build_symbolic(
+                rel, fp, opts.bias_for_action, determinise=opts.strategy == "explicit"
+            )
             if opts.strategy == "explicit":
                 strategy = build_explicit(rel, symbolic, opts.init, lim, opts.max_explicit_nodes)
         elif not fp.realizable and want_strategy:

@@ -82,19 +82,26 @@ def _targets(rel, rec, Zp, j: int, bias: bool) -> list:
     return targets
 
 
-def build_symbolic(rel, fp, bias: bool):
+def build_symbolic(rel, fp, bias: bool, determinise: bool = False):
     """The strategy of goal j answers each (x, y, x') from the first of its targets t_k
-    (``_targets``) that has an answer there. Kept as the targets; ``SymbolicStrategy`` derives
-    the ranked form or the determinised relations from them, whichever is asked for first."""
+    (``_targets``) that has an answer there. Built in ranked form, or with ``determinise``
+    (an explicit table follows) as the determinised relations, the ranked form coming with
+    them (``SymbolicStrategy``)."""
     Zp = rel.primed(fp.Z)
     targets = [_targets(rel, rec, Zp, j, bias) for j, rec in enumerate(fp.layers)]
-    return SymbolicStrategy(rel, targets, rel.sys_init & fp.Z, fp.Z)
+    sym = SymbolicStrategy(rel, targets, rel.sys_init & fp.Z, fp.Z)
+    if determinise:
+        sym.strategies  # noqa: B018 - built now, inside the engine's strategy phase
+    else:
+        sym.ranked  # noqa: B018
+    return sym
 
 
 class SymbolicStrategy:
     """The strategy as BDDs, with the goal counter as memory (specc/CONTRACTS.md).
 
-    Two forms of the same strategy, each built on first use:
+    Two forms of the same strategy (``build_symbolic`` builds one, the other is built on
+    first use):
 
     - ranked (``ranked``): per goal the targets t_k with the (x, y, x') each is first to
       answer, ``new_k = exists y'. SYS_TRANS & t_k``, minus the earlier ones: one relational
