@@ -64,6 +64,7 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
         )
     out.append(f"step heights (no ROM restriction in this model): {_fmt(loco.step_heights)} m")
     out.extend(_speed_lines(loco, allowed))
+    out.extend(_band_lines(loco, allowed))
     out.append("")
     try:
         m = build_model(loco, cell_size, strict=False)
@@ -123,6 +124,32 @@ def _speed_lines(loco, turns) -> list:
                 what = "straight" if h == 0.0 else f"{side} {abs(h):g} on the {foot} foot"
                 parts.append(f"{what} {_fmt(ds)}")
         out.append(f"  {vlo:.2f}..{vhi:.2f} m/s: " + "; ".join(parts))
+    return out
+
+
+def _band_lines(loco, turns) -> list:
+    """The slow and fast apex-speed bands (``specc.rom.band``) and, per keyframe kind, stance
+    foot and band the robot is in, the step lengths sound into the keyframe's target band."""
+    if not (0 < loco.v_apex_min <= loco.v_apex_max):
+        return []
+    model = replace(loco, heading_changes=tuple(sorted(set(turns) | {0.0})))
+    b = rom.speed_bands(model)
+    if b is None:
+        return ["speed bands: none keeps a straight step and a turn of each direction (R0106)"]
+    out = [
+        f"speed bands: slow {b.slow[0]:.2f}..{b.slow[1]:.2f} m/s, fast "
+        f"{b.fast[0]:.2f}..{b.fast[1]:.2f} m/s (straight steps and turns away from the stance "
+        "foot end in the fast band, turns towards it in the slow band; start "
+        f"{b.v_start:.2f} m/s):"
+    ]
+    for h in sorted(model.heading_changes):
+        for st, foot in ((1, "left"), (-1, "right")):
+            side = "left" if h > 0 else "right"
+            what = "straight" if h == 0.0 else f"{side} {abs(h):g} on the {foot} foot"
+            if h == 0.0:
+                what += f" ({foot} foot)"
+            parts = [f"from {x} {_fmt(b.lengths(h, st, x))}" for x in (rom.SLOW, rom.FAST)]
+            out.append(f"  {what} -> {rom.band_target(h, st)}: " + ", ".join(parts))
     return out
 
 

@@ -34,12 +34,18 @@ viable_step_transitions, step_velocity_ranges, turning_library -> [TurnRule], an
 check_model`` (raises ``RomError``, codes R0101-R0105, explained by ``specc explain``).
 
 Apex-velocity classes (:mod:`specc.rom.classes`): ``speed_classes, class_of, dy2_band,
-safe_plans, class_transitions`` (which keyframes Algorithm 1 can execute from which speeds).
+safe_plans, class_transitions`` (which keyframes Algorithm 1 can execute from which speeds);
+:mod:`specc.rom.band`: ``speed_bands -> SpeedBands`` (the slow and fast apex-velocity bands and
+the keyframe successions sound between them, which the action games and the runtime's decision
+maker share).
 
 Scalar convenience (:mod:`specc.rom.step`): :class:`Keyframe`, :func:`plan_step` ->
 :class:`StepPlan`.
 """
 
+from specc.rom.band import FAST, SLOW, SpeedBands, speed_bands
+from specc.rom.band import kind as band_kind
+from specc.rom.band import target as band_target
 from specc.rom.classes import class_of, class_transitions, dy2_band, safe_plans, speed_classes
 from specc.rom.errors import RomError
 from specc.rom.limits import (
@@ -93,6 +99,12 @@ from specc.rom.theorems import (
 __all__ = [
     "RomError",
     "class_of",
+    "FAST",
+    "SLOW",
+    "SpeedBands",
+    "band_kind",
+    "band_target",
+    "speed_bands",
     "class_transitions",
     "dy2_band",
     "safe_plans",

@@ -49,3 +49,19 @@ def test_explain_without_robot_block(tmp_path):
     p = tmp_path / "plain.spec"
     p.write_text("spec plain;\nenv a: bool;\nguarantee always eventually a || !a;\n")
     assert "no robot/locomotion block" in explain(str(p))
+
+
+def test_explain_lists_the_speed_bands():
+    """The bands section names both bands and, per keyframe kind and band, the sound lengths
+    of ``specc.rom.speed_bands`` (checked against Algorithm 1 in tests/specc/rom)."""
+    from specc import rom
+
+    d = parse_domain(str(PAPER))
+    b = rom.speed_bands(d.locomotion)
+    text = explain(str(PAPER))
+    assert (
+        f"speed bands: slow {b.slow[0]:.2f}..{b.slow[1]:.2f} m/s, fast "
+        f"{b.fast[0]:.2f}..{b.fast[1]:.2f} m/s"
+    ) in text
+    towards = ", ".join(f"{x:g}" for x in b.lengths(22.5, 1, rom.FAST))
+    assert f"  left 22.5 on the left foot -> slow: from slow [], from fast [{towards}]" in text
