@@ -46,4 +46,17 @@ bounds v_n^2 - (v_c cos dth)^2. No step length of the model satisfies it, with v
 v_max, for every admissible apex velocity. Add shorter step lengths or reduce the heading
 change.""",
     ),
+    "R0106": (
+        "no slow apex-speed band keeps a straight step and a turn each way",
+        """\
+Whether the phase-space planner can execute a keyframe (step length, heading change, stance
+foot) depends on the apex velocity it starts from. `specc rom explain` looks for two bands of
+Algorithm 1's apex-velocity grid: a slow band S where turns towards the stance foot end and a
+fast band F where straight steps and turns away from it end, each keyframe sound from band to
+band (a safe next apex velocity in the target band from every velocity of the source band and
+every dy2 of Definition V.2's band). No band S keeps a straight step and a turn of each
+direction for this robot. Shorter or more step lengths, a wider apex-velocity range or smaller
+heading changes help. The action games do not use the bands yet: this is advice, not an
+error.""",
+    ),
 }
