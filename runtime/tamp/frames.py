@@ -46,6 +46,25 @@ def from_canonical(N: int, H: int, entry: str, fx: int, fy: int, h: int):
     return fx, fy, (h + q * H // 4) % H
 
 
+def quarter_turns(N: int, H: int, q: int):
+    """The map ``(fx, fy, h) -> `` the same turned clockwise by ``q`` quarter turns, as one
+    closed form (the loop rotates at every keyframe; ``to_canonical`` iterates the turns)."""
+    n, dh, q = N - 1, (q % 4) * H // 4, q % 4
+    if q == 0:
+        return lambda fx, fy, h: (fx, fy, (h + dh) % H)
+    if q == 1:
+        return lambda fx, fy, h: (n - fy, fx, (h + dh) % H)
+    if q == 2:
+        return lambda fx, fy, h: (n - fx, n - fy, (h + dh) % H)
+    return lambda fx, fy, h: (fy, n - fx, (h + dh) % H)
+
+
+def canonical_maps(N: int, H: int, entry: str):
+    """(``to_canonical``, ``from_canonical``) for ``entry`` as closed-form maps of (fx, fy, h)."""
+    q = rotations(entry)
+    return quarter_turns(N, H, q), quarter_turns(N, H, 4 - q)
+
+
 def shift_into(N: int, fx: int, fy: int, side: str):
     """Absolute fine coordinates of a point of the neighbour on ``side``, given in the current
     cell's coordinates (they lie beyond that edge)."""

@@ -23,14 +23,17 @@ terms (``FineState``); for the game in charge it is rotated into the canonical f
 from __future__ import annotations
 
 import math
+import operator
 import time
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 from runtime.psp import ApexState, PhaseSpacePlanner
 from runtime.strategy import StrategyError
-from runtime.tamp.frames import from_canonical, to_canonical
+from runtime.tamp.frames import canonical_maps, from_canonical, to_canonical
 from runtime.tamp.world import DELTAS, OPPOSITE, World
 
+INPUTS = ("h", "fx", "fy", "tnd", "lat", "st", "last_d", "last_turn")  # an action game's inputs
 TND = ("nominal", "forward", "backward")
 TND_SIGN = (0, 1, -1)
 LAT = ("none", "left", "right")
@@ -73,7 +76,7 @@ class ActionCodec:
             n: {lab: t[n]["lo"] + k for k, lab in enumerate(t[n]["labels"])}
             for n in ("tnd", "lat", "st")
         }
-        self.outputs = None
+        self._actions: dict = {}  # output names -> {output tuple: action} (the outputs recur)
 
     def inputs(self, fx, fy, h, tnd, lat, st, last_d, last_turn) -> dict:
         e = self.enum
@@ -88,16 +91,41 @@ class ActionCodec:
             "last_turn": self.last_turn_value[last_turn],
         }
 
+    def packer(self, order: tuple):
+        """``inputs`` as a tuple in the strategy's input ``order``, by value-indexed tables:
+        ``(fx, fy, h, tnd, lat, st, last_d, last_turn) -> tuple`` (canonical frame)."""
+        e, ld, lt = self.enum, self.last_d_value, self.last_turn_value
+        tnd = tuple(e["tnd"][x] for x in TND)
+        lat = tuple(e["lat"][x] for x in LAT)
+        st = tuple(e["st"][x] for x in STANCE)
+        pick = operator.itemgetter(*(INPUTS.index(n) for n in order))
+
+        def pack(fx, fy, h, t, la, s, d, u):
+            return pick((h, fx, fy, tnd[t], lat[la], st[s], ld[d], lt[u]))
+
+        return pack
+
     def action(self, named: dict) -> tuple:
         """(step-length index, turn units + clockwise, step height m) of an output."""
         return self.d_index[named["d"]], self.turn_units[named["dth"]], self.dz_m[named["dz"]]
 
+    def decoded(self, names: tuple) -> dict:
+        """The memo {output tuple: ``action``} of a strategy whose outputs are ``names``."""
+        return self._actions.setdefault(names, {})
 
-@dataclass(frozen=True)
-class FineState:
+    def decode(self, names: tuple, out: tuple) -> tuple:
+        """``action`` of the output tuple ``out`` of the variables ``names`` (memoised)."""
+        memo = self.decoded(names)
+        a = memo.get(out)
+        if a is None:
+            a = memo[out] = self.action(dict(zip(names, out)))
+        return a
+
+
+class FineState(NamedTuple):
     """The action game's state in absolute terms: fine cell ``(fx, fy)`` of coarse ``cell``
     (fx east, fy south), heading ``h`` (compass units), stance (0 left, 1 right), last step
-    length index and last turn (units, + clockwise)."""
+    length index and last turn (units, + clockwise). A named tuple: one is built per keyframe."""
 
     cell: tuple
     fx: int
@@ -183,8 +211,7 @@ class KeyframeRecord:
     clearance: float = math.nan
 
 
-@dataclass(frozen=True)
-class Outcome:
+class Outcome(NamedTuple):
     """The fine state a step leads to: the game's transition flags and the new cell."""
 
     tnd: int
@@ -239,24 +266,25 @@ class CoarseMove:
         self.exit_offset = DELTAS[CANONICAL_EXIT[game.turn]]
         self._action = None
         self._pending = None
-        # per world and game: the geometry of a step's outcomes, the strategy's input tuples
+        self._corner = world.corner(state.cell)  # the move stays in this coarse cell
+        self._decoded = self.codec.decoded(self._out_names)
+        self._pack = self.codec.packer(self._order)
+        self._to_c, self._from_c = canonical_maps(world.fine.N, world.fine.H, entry)
+        # per world, game and entry side: the displacements of a step's candidate cells
         caches = world.__dict__.setdefault("_move_caches", {})
-        self._outcome_cache, self._input_cache = caches.setdefault(game.game, ({}, {}))
+        self._moves_cache = caches.setdefault((game.game, entry), {})
         self.decision_cpu = 0.0  # of the last advance(): outcome and strategy step
 
     # -- strategy I/O ------------------------------------------------------------------------
     def _inputs(self, fs: FineState, tnd: int, lat: int) -> tuple:
-        """The strategy's input tuple (memoised: the fine states recur)."""
-        key = (self.entry, fs.fx, fs.fy, fs.h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
-        x = self._input_cache.get(key)
-        if x is None:
-            fx, fy, h = fs.canonical(self.world, self.entry)
-            named = self.codec.inputs(fx, fy, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
-            x = self._input_cache[key] = tuple(named[n] for n in self._order)
-        return x
+        """The strategy's input tuple."""
+        _, fx, fy, h, st, last_d, last_turn = fs
+        fx, fy, h = self._to_c(fx, fy, h)
+        return self._pack(fx, fy, h, tnd, lat, st, last_d, last_turn)
 
     def _decode(self, out) -> tuple:
-        return self.codec.action(dict(zip(self._out_names, out)))
+        a = self._decoded.get(out)
+        return a if a is not None else self.codec.decode(self._out_names, out)
 
     def first(self) -> float:
         """Initialise the game at the entry state; returns the CPU seconds it took."""
@@ -287,48 +315,57 @@ class CoarseMove:
         shift = self.world.fine.c * (1 if LAT[lat] == "left" else -1)
         return replace(apex, dy1=apex.dy1 - apex.stance * shift)
 
-    def _outcome(
-        self, di: int, u: int, lat: int, apex: ApexState, foot_error=(0.0, 0.0), nominal=False
-    ):
+    def _outcome(self, di: int, u: int, lat: int, apex: ApexState, foot_error=(0.0, 0.0)):
         """The outcome nearest to where the step put the waypoint (the planner's next waypoint,
         moved by the foothold's error): the nominal cell of the game's motion table, one cell
         forward or backward (tnd), and, after a turn, the lateral shift (lat) the planner asked
         for, or the one the realised waypoint is nearest to."""
-        s0 = self.state
+        cell, fx, fy, h, st, _, last_turn = self.state
         wp = apex.waypoint()
-        est = (wp[0] + foot_error[0], wp[1] + foot_error[1])
-        after_turn = u == 0 and s0.last_turn != 0
-        lats = (lat,) if lat or nominal else ((0, 1, 2) if after_turn else (0,))
-        key = (self.entry, s0.cell, s0.fx, s0.fy, s0.h, di, u, lats, nominal)
-        cands = self._outcome_cache.get(key)
-        if cands is None:
-            cands = self._outcome_cache[key] = self._candidates(s0, di, u, lats, nominal)
-        best = None
-        for c in cands:
-            p = c[2]
-            dist = math.hypot(p[0] - est[0], p[1] - est[1])
-            if best is None or dist < best[0] - 1e-12:
-                best = (dist, c)
-        tnd, li, centre, cx, cy, ax, ay, ah = best[1]
-        new = FineState(s0.cell, ax, ay, ah, 1 - s0.st, di, u)
-        crossed = (cy // self.world.fine.N, cx // self.world.fine.N) == self.exit_offset
-        return Outcome(tnd, li, new, centre, est, (cx, cy), crossed)
+        ex, ey = est = (wp[0] + foot_error[0], wp[1] + foot_error[1])
+        x0, y0 = self._corner
+        c = self.world.fine.c
+        lats = (lat,) if lat else ((0, 1, 2) if u == 0 and last_turn != 0 else (0,))
+        best = bd = centre = None
+        for m in self._moves(h, di, u, lats, False):
+            p = (x0 + (fx + m[4] + 0.5) * c, y0 - (fy + m[5] + 0.5) * c)
+            dist = math.hypot(p[0] - ex, p[1] - ey)
+            if best is None or dist < bd - 1e-12:
+                best, bd, centre = m, dist, p
+        tnd, li, dcx, dcy, dax, day, ah = best
+        cx, cy, _ = self._to_c(fx, fy, h)
+        cx, cy, N = cx + dcx, cy + dcy, self.world.fine.N
+        new = FineState(cell, fx + dax, fy + day, ah, 1 - st, di, u)
+        return Outcome(tnd, li, new, centre, est, (cx, cy), (cy // N, cx // N) == self.exit_offset)
 
-    def _candidates(self, s0: FineState, di: int, u: int, lats: tuple, nominal: bool) -> list:
-        """The cells a step may lead to, in preference order: (tnd, lat, world centre,
-        canonical x, y, absolute x, y, heading)."""
-        w, f = self.world, self.world.fine
-        fx, fy, h = s0.canonical(w, self.entry)
-        h2 = (h + u) % f.H
+    def _nominal_centre(self, di: int, u: int) -> tuple:
+        """World (x, y) of the nominal cell of the game's motion table for action (di, u)."""
+        _, fx, fy, h, _, _, _ = self.state
+        m = self._moves(h, di, u, (0,), True)[0]
+        c = self.world.fine.c
+        return (self._corner[0] + (fx + m[4] + 0.5) * c, self._corner[1] - (fy + m[5] + 0.5) * c)
+
+    def _moves(self, h: int, di: int, u: int, lats: tuple, nominal: bool) -> tuple:
+        """The cells a step from absolute heading ``h`` may lead to, in preference order, as
+        displacements (rotations are affine, so they hold from every fine cell): (tnd, lat,
+        canonical dx, dy, absolute dx, dy, new absolute heading). Memoised per game and entry."""
+        key = (h, di, u, lats, nominal)
+        out = self._moves_cache.get(key)
+        if out is not None:
+            return out
+        f = self.world.fine
+        h2 = (self._to_c(0, 0, h)[2] + u) % f.H
         nx, ny = f.nominal[h2][di]
         ux, uy = f.unit[h2]
+        x0, y0, _ = self._from_c(0, 0, h2)
         out = []
         for li in lats:
             lx, ly = f.unit[(h2 + LAT_SIGN[li] * f.H // 4) % f.H] if li else (0, 0)
             for ti, sgn in enumerate(TND_SIGN[:1] if nominal else TND_SIGN):
-                cx, cy = fx + nx + sgn * ux + lx, fy + ny + sgn * uy + ly
-                ax, ay, ah = from_canonical(f.N, f.H, self.entry, cx, cy, h2)
-                out.append((ti, li, w.fine_centre(s0.cell, ax, ay), cx, cy, ax, ay, ah))
+                dx, dy = nx + sgn * ux + lx, ny + sgn * uy + ly
+                ax, ay, ah = self._from_c(dx, dy, h2)
+                out.append((ti, li, dx, dy, ax - x0, ay - y0, ah))
+        out = self._moves_cache[key] = tuple(out)
         return out
 
     def _next_actions(self, oc: Outcome):
@@ -349,7 +386,7 @@ class CoarseMove:
                 out = ctl.peek_init(codec.inputs(x, y, h, 0, 0, fs.st, fs.last_d, fs.last_turn))
             except StrategyError:
                 continue  # outside the entry contract: the loop's monitor counts it
-            yield codec.action(dict(zip([v.name for v in ctl.outputs], out)))
+            yield codec.decode(tuple(v.name for v in ctl.outputs), out)
 
     def _next_feasible(self, res, di: int, u: int, lat: int) -> tuple:
         """(executable, tracking-viable) for every keyframe that may follow ``res``, planned
@@ -378,7 +415,7 @@ class CoarseMove:
         dtheta = -u * f.g_deg  # the game turns clockwise for u > 0, the PSP counter-clockwise
         chosen = fallback = first = None
         if hasattr(self.psp, "target"):  # the waypoint planner walks to the nominal cell
-            self.psp.target = self._outcome(di, u, 0, self.psp.state, nominal=True).centre
+            self.psp.target = self._nominal_centre(di, u)
         for n, res in enumerate(self.psp.candidates(d, dtheta, dz)):
             lat = self._lat(res, u)
             if first is None:
@@ -469,7 +506,7 @@ def hand_over(world: World, s: FineState, exit_: str) -> tuple:
     dr, dc = DELTAS[exit_]
     N = world.fine.N
     cell = (s.cell[0] + dr, s.cell[1] + dc)
-    return cell, OPPOSITE[exit_], replace(s, cell=cell, fx=s.fx - dc * N, fy=s.fy - dr * N)
+    return cell, OPPOSITE[exit_], s._replace(cell=cell, fx=s.fx - dc * N, fy=s.fy - dr * N)
 
 
 def codec_for(world: World, game: str) -> ActionCodec:

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 from runtime.psp import ApexState
+from runtime.psp.decision import positional
 from runtime.psp.tracking import TrackingResult
 
 OK = TrackingResult(True, (), 0.0, 0, "none", True)
@@ -58,6 +59,11 @@ class WaypointPlan:
     leg_crossing: bool = False
 
 
+_apex_state = positional(ApexState)
+_line_path = positional(LinePath)
+_waypoint_plan = positional(WaypointPlan)
+
+
 class WaypointPlanner:
     """Steps along the discrete waypoints at ``speed`` m/s. ``resolve(d, dtheta, dz)``, set by
     the loop for each step, gives the world (x, y) of the fine cell the step leads to."""
@@ -86,22 +92,15 @@ class WaypointPlanner:
         com0 = (w0[0], w0[1], st.foot[2] + self.h_apex)
         com1 = (wx, wy, foot[2] + self.h_apex)
         T = max(math.dist(com0[:2], com1[:2]) / self.speed, 0.2)
-        nxt = ApexState(
-            foot=foot,
-            heading=heading,
-            stance=stance_n,
-            v_apex=self.speed,
-            dy1=0.0,  # the waypoint is where the CoM is
-            dy2=st.dy2,
-            t=st.t + T,
-            t_shws_prev=0.5 * T,
-        )
-        mid = tuple(0.5 * (a + b) for a, b in zip(com0, com1))
+        # ApexState's fields in order: foot, heading, stance, v_apex, dy1 (0: the waypoint is
+        # where the CoM is), dy2, t, t_shws_prev
+        nxt = _apex_state(foot, heading, stance_n, self.speed, 0.0, st.dy2, st.t + T, 0.5 * T)
+        mid = (0.5 * (com0[0] + com1[0]), 0.5 * (com0[1] + com1[1]), 0.5 * (com0[2] + com1[2]))
         vel = ((com1[0] - com0[0]) / T, (com1[1] - com0[1]) / T)
-        yield WaypointPlan(
+        yield _waypoint_plan(
             foot,
             nxt,
-            LinePath(com0, com1, T),
+            _line_path(com0, com1, T),
             0.5 * T,
             0.5 * T,
             st.t_shws_prev + 0.5 * T,
@@ -110,6 +109,8 @@ class WaypointPlanner:
             vel,
             0.0,
             st.dy2,
+            OK,
+            False,
         )
 
     def commit(self, res):

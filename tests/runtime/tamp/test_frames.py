@@ -80,3 +80,16 @@ def test_select_game_serves_what_the_compiler_would(small_dir):
             assert w.action_games.index(g) == C.select_game(keys, entry, ex, 0.0)
     with pytest.raises(KeyError):
         F.select_game(w, "S", "N", 0.1)  # the small scene is flat
+
+
+@pytest.mark.parametrize("N,H", [(16, 16), (7, 8), (5, 4)])
+def test_closed_form_rotations_equal_the_iterated_quarter_turns(N, H):
+    """canonical_maps (the loop's per-keyframe rotations) against to_/from_canonical, inside
+    the cell and beyond its edges."""
+    rng = random.Random(N * H)
+    for entry in SIDES:
+        to_c, from_c = F.canonical_maps(N, H, entry)
+        for _ in range(200):
+            fx, fy, h = rng.randrange(-2 * N, 3 * N), rng.randrange(-2 * N, 3 * N), rng.randrange(H)
+            assert to_c(fx, fy, h) == F.to_canonical(N, H, entry, fx, fy, h)
+            assert from_c(fx, fy, h) == F.from_canonical(N, H, entry, fx, fy, h)
