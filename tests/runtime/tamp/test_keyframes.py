@@ -21,9 +21,11 @@ def arts(small_dir):
     return open_artifacts(small_dir, "table")
 
 
-def _move(arts, rng, game, entry):
+def _move(arts, rng):
+    """A move of a random action game entered through a random side, at a random fine state."""
     w = arts.world
     f = w.fine
+    game, entry = rng.choice(w.action_games), rng.choice(SIDES)
     cell = (rng.randrange(w.rows), rng.randrange(w.cols))
     fs = FineState(
         cell,
@@ -65,9 +67,7 @@ def test_outcomes_equal_the_direct_rotation_of_every_candidate(arts):
     w = arts.world
     f = w.fine
     for _ in range(400):
-        game = rng.choice(w.action_games)
-        entry = rng.choice(SIDES)
-        move, fs = _move(arts, rng, game, entry)
+        move, fs = _move(arts, rng)
         di, u = rng.randrange(len(f.step_lengths)), rng.choice(f.turn_units)
         lat = rng.choice((0, 0, 1, 2))
         centre = w.fine_centre(fs.cell, fs.fx, fs.fy)
@@ -109,11 +109,9 @@ def test_input_tuples_equal_the_codecs_named_inputs(arts):
     w = arts.world
     f = w.fine
     for _ in range(300):
-        game = rng.choice(w.action_games)
-        entry = rng.choice(SIDES)
-        move, fs = _move(arts, rng, game, entry)
+        move, fs = _move(arts, rng)
         tnd, lat = rng.randrange(3), rng.randrange(3)
-        codec = codec_for(w, game.game)
-        x, y, h = F.to_canonical(f.N, f.H, entry, fs.fx, fs.fy, fs.h)
+        codec = codec_for(w, move.game.game)
+        x, y, h = F.to_canonical(f.N, f.H, move.entry, fs.fx, fs.fy, fs.h)
         named = codec.inputs(x, y, h, tnd, lat, fs.st, fs.last_d, fs.last_turn)
         assert move._inputs(fs, tnd, lat) == tuple(named[v.name] for v in move.ctl.inputs)
