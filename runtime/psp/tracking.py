@@ -32,6 +32,9 @@ class TrackingResult:
     ok_after_shift: bool
 
 
+TRACKED = TrackingResult(True, (), 0.0, 0, "none", True)  # every candidate that tracks (immutable)
+
+
 def conditions(
     dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega=None, dtheta_next=0.0, v_min=0.2, v_max=0.7
 ):
@@ -73,7 +76,7 @@ def check_tracking(
 ) -> TrackingResult:
     bad = conditions(dy1_n, dy2_n, dy1_c, dy2_c, b_safety, omega, dtheta_next, v_min, v_max)
     if not bad:
-        return TrackingResult(True, (), 0.0, 0, "none", True)
+        return TRACKED
     shift = stance_n * (dy1_n - dy1_d)
     if fine_cell is None:
         cells, q = 0, shift

@@ -16,9 +16,7 @@ from dataclasses import dataclass
 
 from runtime.psp import ApexState
 from runtime.psp.decision import positional
-from runtime.psp.tracking import TrackingResult
-
-OK = TrackingResult(True, (), 0.0, 0, "none", True)
+from runtime.psp.tracking import TRACKED, TrackingResult
 
 
 @dataclass(frozen=True)
@@ -55,7 +53,7 @@ class WaypointPlan:
     vel_switch: tuple
     dy1_n: float
     dy2_n: float
-    tracking: TrackingResult = OK
+    tracking: TrackingResult = TRACKED
     leg_crossing: bool = False
 
 
@@ -109,7 +107,7 @@ class WaypointPlanner:
             vel,
             0.0,
             st.dy2,
-            OK,
+            TRACKED,
             False,
         )
 
