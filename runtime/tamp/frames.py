@@ -47,8 +47,8 @@ def from_canonical(N: int, H: int, entry: str, fx: int, fy: int, h: int):
 
 
 def quarter_turns(N: int, H: int, q: int):
-    """The map ``(fx, fy, h) -> `` the same turned clockwise by ``q`` quarter turns, as one
-    closed form (the loop rotates at every keyframe; ``to_canonical`` iterates the turns)."""
+    """The map turning ``(fx, fy, h)`` clockwise by ``q`` quarter turns, in closed form (the
+    loop rotates at every keyframe; ``to_canonical`` iterates the turns and is its oracle)."""
     n, dh, q = N - 1, (q % 4) * H // 4, q % 4
     if q == 0:
         return lambda fx, fy, h: (fx, fy, (h + dh) % H)
