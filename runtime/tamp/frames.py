@@ -11,7 +11,7 @@ exact, so no state is lost.
 
 from __future__ import annotations
 
-from runtime.tamp.world import DELTAS, DIRECTIONS, OPPOSITE, ActionGameInfo, World
+from runtime.tamp.world import DIRECTIONS, OPPOSITE, ActionGameInfo, World
 
 RELATIVE = ("straight", "right", "back", "left")
 
@@ -63,13 +63,6 @@ def canonical_maps(N: int, H: int, entry: str):
     """(``to_canonical``, ``from_canonical``) for ``entry`` as closed-form maps of (fx, fy, h)."""
     q = rotations(entry)
     return quarter_turns(N, H, q), quarter_turns(N, H, 4 - q)
-
-
-def shift_into(N: int, fx: int, fy: int, side: str):
-    """Absolute fine coordinates of a point of the neighbour on ``side``, given in the current
-    cell's coordinates (they lie beyond that edge)."""
-    dr, dc = DELTAS[side]
-    return fx - dc * N, fy - dr * N
 
 
 def region(N: int, fx: int, fy: int):
