@@ -19,11 +19,22 @@ Suites (files are made in ``--workdir``; nothing is copied into the project):
 - ``nav``: every ``specs/nav_*.spec`` exported with ``specc export --format slugsin``;
 - ``gen``: ``bench/navgen.py`` games (``--gen 10x12:2,8x8:1b``: rows x cols, obstacles, ``b`` for
   the belief-collision variant);
-- ``shared``: the ``.slugsin`` files of ``../shared/bench`` (read in place, skipped if absent).
+- ``shared``: the ``.slugsin`` files of ``../shared/bench`` (read in place, skipped if absent);
+- ``grid``: that folder's ``gridgame.py`` at ``--grid 16,24`` (exported to ``.slugsin``).
+
+Options for a reproducible table: ``--repeat N`` (median of N), ``--cpu-limit S`` (RLIMIT_CPU on
+every tool alike; a run stopped by it shows as "> S" and bounds the ratio), ``--only REGEX``
+(files by stem), ``--specc-root DIR`` (another checkout's specc, e.g. main, its commit printed
+per row), ``--out FILE.md`` (the markdown table, rewritten after every row), ``--json FILE`` (one
+line per row). Each row carries the 1-min load average before and after it, the sizes of the
+explicit tables (nodes/moves) and a flag where specc needs more than 1/10 of SLUGS or more than
+the plain loop (the rows issue 16 asks to fix).
 
     python bench/side_by_side.py --suite nav --modes real,symbolic --repeat 3
     python bench/side_by_side.py --suite shared --min-slugs 5 --modes real,symbolic,explicit
     python bench/side_by_side.py --gen 10x12:1,10x12:1b some.slugsin
+    python bench/side_by_side.py --suite shared --only 'robot_grid_gr_1' --modes explicit \\
+        --cpu-limit 300 --repeat 1 --out explicit.md
 """
 
 from __future__ import annotations
@@ -33,6 +44,7 @@ import json
 import os
 import re
 import resource
+import signal
 import subprocess
 import sys
 import time
@@ -48,9 +60,12 @@ NAV_SPECS = ("nav_two_rooms", "nav_occlusion", "nav_two_rooms_2obs", "nav_hardwa
 GEN_DEFAULT = "5x5:1,8x8:1,10x12:1,6x8:2,8x10:2,10x12:2,8x8:1b,10x12:1b,8x10:2b"
 
 
+CODE_ROOT = ROOT  # the checkout whose specc (and baseline) the children run: --specc-root
+
+
 def env() -> dict:
     e = dict(os.environ)
-    e["PYTHONPATH"] = str(ROOT) + os.pathsep + e.get("PYTHONPATH", "")
+    e["PYTHONPATH"] = str(CODE_ROOT) + os.pathsep + e.get("PYTHONPATH", "")
     e["SPECC_NO_PROGRESS"] = "1"
     return e
 
@@ -85,25 +100,47 @@ def verdict(tool: str, stdout: str, stderr: str) -> str | None:
     return {"REALIZABLE": "realizable", "UNREALIZABLE": "unrealizable"}.get(first)
 
 
-def run_one(cmd: list[str], stdout_file: Path | None, timeout: float) -> tuple[float, str, str]:
-    """CPU seconds (user+sys of the child), stdout, stderr; a timed-out run counts as inf."""
+def _limits(cpu_limit: float | None):
+    """For the child: RLIMIT_CPU, so a tool past the limit is stopped by the kernel (SIGXCPU,
+    then SIGKILL at the hard limit) after using exactly that much CPU time, whatever the load."""
+    if cpu_limit is None:
+        return None
+    soft = max(1, int(cpu_limit))
+
+    def set_limit():
+        resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + 5))
+
+    return set_limit
+
+
+def run_one(
+    cmd: list[str], stdout_file: Path | None, timeout: float, cpu_limit: float | None = None
+) -> tuple[float, str, str]:
+    """CPU seconds (user+sys of the child), stdout, stderr. A run stopped by the CPU limit or
+    the wall-clock timeout counts as inf (shown as "> limit")."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = open(stdout_file, "w") if stdout_file else subprocess.PIPE  # noqa: SIM115
+    stopped = False
     try:
         p = subprocess.run(
-            cmd, stdout=out, stderr=subprocess.PIPE, text=True, timeout=timeout, env=env()
+            cmd,
+            stdout=out,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=timeout,
+            env=env(),
+            preexec_fn=_limits(cpu_limit),
         )
         so, se = (p.stdout or ""), p.stderr
+        stopped = p.returncode in (-signal.SIGXCPU, -signal.SIGKILL)
     except subprocess.TimeoutExpired:
-        so, se = "", "timeout"
+        so, se, stopped = "", "timeout", True
     finally:
         if stdout_file:
             out.close()
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    if se == "timeout":
-        cpu = float("inf")
-    return cpu, so, se
+    return (float("inf") if stopped else cpu), so, se
 
 
 def median(xs: list[float]) -> float:
@@ -111,9 +148,31 @@ def median(xs: list[float]) -> float:
     return xs[(len(xs) - 1) // 2]
 
 
-def measure(path: Path, mode: str, repeat: int, tools: list[str], timeout: float, work: Path):
+def table_size(path: Path, max_bytes: float = 3e8) -> str | None:
+    """``nodes/moves`` of a SLUGS-JSON explicit strategy (the table's size, to compare the
+    tools' cost per move); None when absent, unreadable or larger than ``max_bytes``."""
+    try:
+        if path.stat().st_size > max_bytes:
+            return f">{max_bytes / 1e6:.0f} MB"
+        nodes = json.loads(path.read_text())["nodes"]
+    except (OSError, ValueError, KeyError):
+        return None
+    return f"{len(nodes)}/{sum(len(n.get('trans', ())) for n in nodes.values())}"
+
+
+def measure(
+    path: Path,
+    mode: str,
+    repeat: int,
+    tools: list[str],
+    timeout: float,
+    work: Path,
+    cpu_limit: float | None = None,
+):
     times = {t: [] for t in tools}
     verdicts = {t: set() for t in tools}
+    sizes = {t: set() for t in tools}
+    load0 = os.getloadavg()[0]
     for rep in range(repeat):
         order = tools[rep % len(tools) :] + tools[: rep % len(tools)]
         for tool in order:
@@ -121,24 +180,49 @@ def measure(path: Path, mode: str, repeat: int, tools: list[str], timeout: float
             cmd = commands(tool, mode, path, out)
             if cmd is None:
                 continue
-            so_file = Path(str(out) + ".json") if (tool, mode) == ("slugs", "explicit") else None
-            cpu, so, se = run_one(cmd, so_file, timeout)
-            if so_file:
-                so = ""
+            table = Path(str(out) + ".json")
+            table.unlink(missing_ok=True)
+            so_file = table if (tool, mode) == ("slugs", "explicit") else None
+            cpu, so, se = run_one(cmd, so_file, timeout, cpu_limit)
             times[tool].append(cpu)
             v = verdict(tool, so, se) if not so_file else _slugs_file_verdict(se)
-            verdicts[tool].add(v if cpu != float("inf") else "timeout")
-    row = {"spec": path.stem, "mode": mode}
+            verdicts[tool].add(v if cpu != float("inf") else "stopped")
+            if mode == "explicit" and cpu != float("inf"):
+                sizes[tool].add(table_size(table))
+    row = {"spec": path.stem, "mode": mode, "commit": commit(CODE_ROOT)}
+    row["load"] = [round(load0, 2), round(os.getloadavg()[0], 2)]
+    if cpu_limit is not None:
+        row["cpu_limit"] = cpu_limit
     for t in tools:
         if times[t]:
             row[t] = median(times[t])
             row[t + "_runs"] = [round(x, 3) for x in times[t]]
             row[t + "_verdict"] = "/".join(sorted(str(v) for v in verdicts[t]))
-    if "specc" in row and "slugs" in row and row["slugs"]:
-        row["specc/slugs"] = row["specc"] / row["slugs"]
-    if "specc" in row and "plain" in row and row["plain"]:
-        row["specc/plain"] = row["specc"] / row["plain"]
+            if sizes[t]:
+                row[t + "_table"] = "|".join(sorted(str(x) for x in sizes[t]))
+    for a, b in (("specc", "slugs"), ("specc", "plain")):
+        if a in row and b in row and row[b] and row[a] != float("inf"):
+            row[f"{a}/{b}"] = row[a] / row[b]  # 0 when only the other side hit the limit
     return row
+
+
+def commit(root: Path) -> str:
+    """The checkout's commit (``+`` when it has uncommitted changes): which engine a row used."""
+    try:
+        h = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "?"
+    return h + ("+" if dirty else "")
 
 
 def _slugs_file_verdict(stderr: str) -> str | None:
@@ -146,20 +230,32 @@ def _slugs_file_verdict(stderr: str) -> str | None:
 
 
 def export_nav(work: Path, names=NAV_SPECS) -> list[Path]:
+    return [export(ROOT / "specs" / f"{n}.spec", work / f"{n}.slugsin") for n in names]
+
+
+def export(src: Path, dst: Path) -> Path:
+    """``specc export --format slugsin`` of ``src`` into ``dst`` (made once per workdir)."""
+    if not dst.exists():
+        cmd = [sys.executable, "-m", "specc", "export", "--format", "slugsin", str(src)]
+        text = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env()).stdout
+        dst.write_text(text)
+    return dst
+
+
+def gridgames(sizes: str, work: Path) -> list[Path]:
+    """The shared suite's parametric grid game (``gridgame.py``, run in place) at each size,
+    exported to ``.slugsin`` so that SLUGS reads the same bits as specc."""
+    root = shared_bench_dir()
+    if root is None:
+        sys.stderr.write("side_by_side: ../shared/bench is absent, grid suite skipped\n")
+        return []
     out = []
-    for name in names:
-        dst = work / f"{name}.slugsin"
-        if not dst.exists():
-            cmd = [sys.executable, "-m", "specc", "export", "--format", "slugsin"]
-            text = subprocess.run(
-                cmd + [str(ROOT / "specs" / f"{name}.spec")],
-                check=True,
-                capture_output=True,
-                text=True,
-                env=env(),
-            ).stdout
-            dst.write_text(text)
-        out.append(dst)
+    for n in sizes.split(","):
+        src = work / f"gridgame_{int(n)}.structuredslugs"
+        if not src.exists():
+            cmd = [sys.executable, str(root / "gridgame.py"), "--format", "slugs", "--size", n]
+            src.write_text(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+        out.append(export(src, src.with_suffix(".slugsin")))
     return out
 
 
@@ -189,62 +285,108 @@ def shared(min_slugs: float = 0.0) -> list[Path]:
     return [root / "specs" / f for f in SHARED_FILES if secs.get(f, 0.0) >= min_slugs]
 
 
-def fmt(x, spec="{:.2f}") -> str:
+def fmt(x, limit=None, spec="{:.2f}") -> str:
     if x is None:
         return "-"
     if x == float("inf"):
-        return "timeout"
+        return f"> {limit:g}" if limit else "stopped"
     return spec.format(x)
 
 
-def table(rows: list[dict]) -> str:
-    head = [
-        "spec",
-        "mode",
-        "slugs s",
-        "specc s",
-        "specc/slugs",
-        "plain s",
-        "specc/plain",
-        "verdict",
+def ratio(r: dict, a: str, b: str) -> str:
+    if f"{a}/{b}" not in r:
+        return "-"
+    if r[b] == float("inf"):  # only the other side hit the limit: an upper bound
+        return f"< {r[a] / r['cpu_limit']:.3f}" if r.get("cpu_limit") else "-"
+    return f"{r[f'{a}/{b}']:.3f}"
+
+
+def target(r: dict) -> str:
+    """The rows issue 16 asks to fix: specc above 1/10 of SLUGS, or slower than the plain loop."""
+    why = []
+    if r.get("specc/slugs", 0.0) > 0.1 or (r.get("specc") == float("inf") != r.get("slugs")):
+        why.append("> 0.1 of SLUGS" + (" (SLUGS < 5 s)" if r.get("slugs", 0.0) < 5 else ""))
+    if r.get("specc/plain", 0.0) > 1.0:
+        why.append("slower than plain")
+    return "TARGET: " + ", ".join(why) if why else ""
+
+
+HEAD = ("spec", "mode", "SLUGS s", "specc s", "plain s", "specc/SLUGS", "specc/plain")
+HEAD += ("runs (SLUGS; specc; plain)", "verdict", "load", "engine", "table nodes/moves", "flag")
+
+
+def cells(r: dict) -> list[str]:
+    tools = [t for t in ("slugs", "specc", "plain") if t + "_verdict" in r]
+    vs = {v for t in tools for v in r[t + "_verdict"].split("/")} - {"stopped"}
+    v = (
+        vs.pop()
+        if len(vs) == 1
+        else "stopped"
+        if not vs
+        else "DISAGREE " + " ".join(f"{t}={r[t + '_verdict']}" for t in tools)
+    )
+    lim = r.get("cpu_limit")
+    runs = "; ".join(
+        " ".join(fmt(x, lim, "{:.1f}") for x in r.get(t + "_runs", [])) or "-"
+        for t in ("slugs", "specc", "plain")
+    )
+    sizes = ", ".join(f"{t} {r[t + '_table']}" for t in tools if r.get(t + "_table"))
+    return [
+        r["spec"],
+        r["mode"],
+        fmt(r.get("slugs"), lim),
+        fmt(r.get("specc"), lim),
+        fmt(r.get("plain"), lim),
+        ratio(r, "specc", "slugs"),
+        ratio(r, "specc", "plain"),
+        runs,
+        v,
+        "-".join(f"{x:.1f}" for x in r.get("load", [])),
+        r.get("commit", "?"),
+        sizes or "-",
+        target(r),
     ]
-    body = []
-    for r in rows:
-        vs = {r.get(t + "_verdict") for t in ("slugs", "specc", "plain") if r.get(t + "_verdict")}
-        v = (
-            vs.pop()
-            if len(vs) == 1
-            else "DISAGREE "
-            + " ".join(
-                f"{t}={r[t + '_verdict']}"
-                for t in ("slugs", "specc", "plain")
-                if t + "_verdict" in r
-            )
-        )
-        body.append(
-            [
-                r["spec"],
-                r["mode"],
-                fmt(r.get("slugs")),
-                fmt(r.get("specc")),
-                fmt(r.get("specc/slugs"), "{:.3f}"),
-                fmt(r.get("plain")),
-                fmt(r.get("specc/plain"), "{:.3f}"),
-                v,
-            ]
-        )
-    widths = [max(len(x) for x in col) for col in zip(head, *body)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(head, widths))]
+
+
+def table(rows: list[dict], markdown: bool = False) -> str:
+    body = [cells(r) for r in rows]
+    if markdown:
+        lines = ["| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
+        return "\n".join(lines + ["| " + " | ".join(line) + " |" for line in body])
+    widths = [max(len(x) for x in col) for col in zip(HEAD, *body)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(HEAD, widths))]
     lines += ["  ".join(x.ljust(w) for x, w in zip(line, widths)) for line in body]
-    return "\n".join(lines)
+    return "\n".join(line.rstrip() for line in lines)
+
+
+def footer(a) -> str:
+    lim = f"; CPU limit {a.cpu_limit:g} s per process" if a.cpu_limit else ""
+    return (
+        f"CPU s (user+sys of each whole process), median of {a.repeat} runs, tools alternating "
+        f"(the order rotates each repeat){lim}; load: 1-min load average before-after each row "
+        f"on {os.cpu_count()} cores; engine: commit of the specc that ran."
+    )
+
+
+def write_markdown(path: Path, rows: list[dict], a) -> None:
+    """The table so far, rewritten after every row (atomically), so a long run can be read."""
+    text = f"`{' '.join(['python', 'bench/side_by_side.py', *a.argv])}`\n\n"
+    text += table(rows, markdown=True) + "\n\n" + footer(a) + "\n"
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
 
 
 def main(argv=None) -> int:
+    global CODE_ROOT
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("files", nargs="*", type=Path)
-    ap.add_argument("--suite", action="append", default=[], choices=("nav", "gen", "shared"))
+    ap.add_argument(
+        "--suite", action="append", default=[], choices=("nav", "gen", "shared", "grid")
+    )
     ap.add_argument("--gen", default=None, help=f"generator sizes (default {GEN_DEFAULT})")
     ap.add_argument("--nav", default=",".join(NAV_SPECS), help="specs/ stems for --suite nav")
+    ap.add_argument("--grid", default="16,24", help="gridgame sizes for --suite grid")
     ap.add_argument("--modes", default="real", help="comma separated: real,symbolic,explicit")
     ap.add_argument(
         "--min-slugs",
@@ -252,12 +394,30 @@ def main(argv=None) -> int:
         default=0.0,
         help="--suite shared: only files SLUGS needs at least this many CPU s for",
     )
+    ap.add_argument("--only", help="regular expression: keep the files whose stem matches")
     ap.add_argument("--tools", default="slugs,specc,plain")
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--timeout", type=float, default=1800.0, help="per process, seconds")
+    ap.add_argument("--timeout", type=float, default=1800.0, help="per process, wall seconds")
+    ap.add_argument(
+        "--cpu-limit",
+        type=float,
+        default=None,
+        help="per process, CPU seconds (RLIMIT_CPU, the same for every tool); a run stopped "
+        "by it shows as '> LIMIT'",
+    )
+    ap.add_argument(
+        "--specc-root",
+        type=Path,
+        default=ROOT,
+        help="the checkout whose specc and baseline run (default this one); its commit is "
+        "printed per row",
+    )
     ap.add_argument("--workdir", type=Path, default=Path("/tmp/specc-side-by-side"))
     ap.add_argument("--json", type=Path, help="append one JSON line per row to this file")
+    ap.add_argument("--out", type=Path, help="write the table as markdown to this file")
     a = ap.parse_args(argv)
+    a.argv = list(sys.argv[1:] if argv is None else argv)
+    CODE_ROOT = a.specc_root.resolve()
     a.workdir.mkdir(parents=True, exist_ok=True)
     files = list(a.files)
     if "nav" in a.suite:
@@ -266,22 +426,25 @@ def main(argv=None) -> int:
         files += generate(a.gen or GEN_DEFAULT, a.workdir)
     if "shared" in a.suite:
         files += shared(a.min_slugs)
+    if "grid" in a.suite:
+        files += gridgames(a.grid, a.workdir)
+    if a.only:
+        files = [f for f in files if re.search(a.only, f.stem)]
     tools = a.tools.split(",")
     rows = []
     t0 = time.time()
     for f in files:
         for mode in a.modes.split(","):
-            row = measure(f, mode, a.repeat, tools, a.timeout, a.workdir)
+            row = measure(f, mode, a.repeat, tools, a.timeout, a.workdir, a.cpu_limit)
             rows.append(row)
             sys.stderr.write(f"[{time.time() - t0:7.0f} s] {json.dumps(row)}\n")
             if a.json:
                 with open(a.json, "a") as fh:
                     fh.write(json.dumps(row) + "\n")
+            if a.out:
+                write_markdown(a.out, rows, a)
     print(table(rows))
-    print(
-        f"CPU s (user+sys of each process), median of {a.repeat} runs, tools alternating; "
-        f"load average at the end: {os.getloadavg()[0]:.2f}"
-    )
+    print(footer(a))
     return 0
 
 
