@@ -50,21 +50,38 @@ def _casadi_namespace():
     )
 
 
+def argmin_fold(cost, n: int):
+    """``numpy.argmin`` of the casadi column ``cost`` (n entries) as a chain of comparisons:
+    the first minimum, or the first NaN (numpy's rule: ``!(c >= best)`` takes a smaller or a
+    NaN entry, and a NaN best is kept; ``|best| <= inf`` is false only for NaN)."""
+    import casadi as ca
+
+    best, idx = cost[0], ca.SX(0)
+    for i in range(1, n):
+        c = cost[i]
+        take = ca.logic_and(ca.fabs(best) <= ca.inf, ca.logic_not(c >= best))
+        best = ca.if_else(take, c, best)  # costs are >= +0, inf or NaN: the sum with 0 is exact
+        idx = ca.if_else(take, i, idx)
+    return idx
+
+
 def generate(v: Variant, n: int, name: str) -> tuple[str, str]:
     """The C source and header of one variant over ``n`` samples: ``name(arg, res, iw, w,
-    mem)`` with inputs (samples 1 x n, their reciprocals 1 x n, ``STEP``, ``PAR``), output
-    12 x n (column-major: a sample's 12 values are adjacent)."""
+    mem)`` with inputs (samples n, their reciprocals n, ``STEP``, ``PAR``) and outputs the
+    rows 12 x n (column-major: a sample's 12 values are adjacent) and (argmin of the cost
+    row, number of safe samples). The formulas are evaluated on the n-vector of samples, so
+    the code is straight-line (a map over one sample spends most of its time copying)."""
     import casadi as ca
 
     M = _casadi_namespace()
-    x, ix = ca.SX.sym("v"), ca.SX.sym("iv")
+    x, ix = ca.SX.sym("v", n), ca.SX.sym("iv", n)
     step, par = ca.SX.sym("step", len(STEP)), ca.SX.sym("par", len(PAR))
     rows = formulas(M, x, ix, ca.vertsplit(step), ca.vertsplit(par), v)
-    rows = [r if r is not None else ca.SX(0) for r in rows]
-    one = ca.Function(f"{name}_one", [x, ix, step, par], [ca.vertcat(*rows)])
-    many = one.map(name, "serial", n, [2, 3], [])
+    rows = [r if r is not None else ca.SX.zeros(n) for r in rows]
+    head = ca.vertcat(argmin_fold(rows[0], n), ca.sum1(rows[1]))
+    f = ca.Function(name, [x, ix, step, par], [ca.horzcat(*rows).T, head])
     cg = ca.CodeGenerator(f"{name}.c", {"with_header": True, "casadi_int": "long long int"})
-    cg.add(many)
+    cg.add(f)
     with tempfile.TemporaryDirectory() as d:
         cg.generate(d + os.sep)
         return (Path(d) / f"{name}.c").read_text(), (Path(d) / f"{name}.h").read_text()
@@ -113,95 +130,119 @@ def _library(v: Variant, n: int, name: str) -> Path:
 
 
 class _Function:
-    """One built variant: a ctypes call with fixed argument and work arrays."""
+    """One built variant: the ctypes function and its work arrays (shared by every parameter
+    set: a call's work is done before the next one starts)."""
 
     def __init__(self, v: Variant, n: int):
         name = "specc_psp_sweep_" + "".join("1" if f else "0" for f in v) + f"_{n}"
         lib = self._lib = ctypes.CDLL(str(_library(v, n, name)))
         sizes = [ctypes.c_longlong() for _ in range(4)]
         getattr(lib, f"{name}_work")(*[ctypes.byref(s) for s in sizes])
-        n_arg, n_res, n_iw, n_w = (max(int(s.value), 1) for s in sizes)
-        self.arg = (ctypes.c_void_p * n_arg)()
-        self.res = (ctypes.c_void_p * n_res)()
+        self.n_arg, self.n_res, n_iw, n_w = (max(int(s.value), 1) for s in sizes)
         self._iw = (ctypes.c_longlong * n_iw)()
         self._w = (ctypes.c_double * n_w)()
+        self.work = (ctypes.addressof(self._iw), ctypes.addressof(self._w))
         f = getattr(lib, name)
         f.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_int]
         f.restype = ctypes.c_int
-        self._call = f
-        self._args = (self.arg, self.res, self._iw, self._w, 0)
+        self.call = f
+
+
+ROW = struct.Struct("12d")  # one sample's values in the rows output
+HEAD = struct.Struct("2d")  # (argmin, number of safe samples)
+
+
+class _Params:
+    """One ``DecisionParams`` as the kernel sees it: the par buffer, the samples, and the
+    output buffers every call writes (bytearrays: ``struct`` reads them cheaply)."""
+
+    def __init__(self, p, vn, ivn, penalty):
+        par = par_values(p, penalty)
+        self.p = p  # kept alive: the kernel finds its _Params by the identity of ``p``
+        self.par = (ctypes.c_double * len(par))(*par)
+        self.vn = np.ascontiguousarray(vn, dtype=np.float64)
+        self.ivn = np.ascontiguousarray(ivn, dtype=np.float64)
+        self.n = len(self.vn)
+        self.tracked = p.track is not None
+        self.omega = p.omega
+        self.rows = bytearray(ROW.size * self.n)
+        self.head = bytearray(HEAD.size)
+        self._rows_c = (ctypes.c_double * (12 * self.n)).from_buffer(self.rows)
+        self._head_c = (ctypes.c_double * 2).from_buffer(self.head)
+
+
+class _Bound:
+    """A variant bound to one parameter set: argument and result pointer arrays filled once,
+    so a call is one ctypes call on integers."""
+
+    __slots__ = ("p", "q", "_call", "_args", "_keep")
+
+    def __init__(self, f: _Function, q: _Params, step_address: int):
+        arg = (ctypes.c_void_p * f.n_arg)(
+            q.vn.ctypes.data, q.ivn.ctypes.data, step_address, ctypes.addressof(q.par)
+        )
+        res = (ctypes.c_void_p * f.n_res)(ctypes.addressof(q._rows_c), ctypes.addressof(q._head_c))
+        self.p, self.q, self._call = q.p, q, f.call
+        self._keep = (arg, res, f)
+        self._args = (ctypes.addressof(arg), ctypes.addressof(res), *f.work, 0)
 
     def __call__(self) -> None:
         if self._call(*self._args):
             raise RuntimeError("the generated sweep failed")
 
 
-class _Params:
-    """One ``DecisionParams`` as the kernel sees it: the par buffer, the samples."""
-
-    def __init__(self, p, vn, ivn, penalty):
-        par = par_values(p, penalty)
-        self.par = (ctypes.c_double * len(par))(*par)
-        self.par_address = ctypes.addressof(self.par)
-        self.vn = np.ascontiguousarray(vn, dtype=np.float64)
-        self.vn_address = self.vn.ctypes.data
-        self.ivn = np.ascontiguousarray(ivn, dtype=np.float64)
-        self.ivn_address = self.ivn.ctypes.data
-        self.values = self.vn.tolist()
-        self.n = len(self.values)
-        self.tracked = p.track is not None
-        self.omega = p.omega
-        self.w_inv = 1.0 / p.omega
-        self.out = np.empty((self.n, 12))  # best()'s: read before the next call
-        self.out_address = self.out.ctypes.data
-        self.functions: dict = {}  # (turning, cross) -> _Function
-
-
 class CSweep:
-    """The kernel: :meth:`sweep` (every sample: the rows of the numpy sweep) and :meth:`best`
-    (Algorithm 1's argmin only, read straight from the output)."""
+    """The kernel: :meth:`evaluate` (every sample's values and Algorithm 1's argmin) and
+    :meth:`sweep` (the rows of the numpy sweep)."""
 
     def __init__(self):
         self._step = bytearray(PACK.size)
         self._step_c = (ctypes.c_double * len(STEP)).from_buffer(self._step)
         self._step_address = ctypes.addressof(self._step_c)
-        self._params: dict = {}
-        self._functions: dict = {}
+        self._params: dict = {}  # id(p) -> _Params (by identity: equal sets compare slowly)
+        self._bound: dict = {}  # (id(p), turning, cross) -> _Bound
+        self._functions: dict = {}  # (Variant, n) -> _Function
 
     def prepare(self, p, vn, ivn, penalty) -> None:
         """Build the variants a parameter set's steps use (straight and turning, with and
         without the leg-crossing relaxation) before the first decision needs them."""
-        for yd0, cross in ((0.0, False), (1.0, False), (1.0, True)):
-            self._function(p, vn, ivn, penalty, yd0, cross)
+        for turning, cross in ((False, False), (True, False), (True, True)):
+            self._bind(p, vn, ivn, penalty, turning, cross)
 
-    def _function(self, p, vn, ivn, penalty, yd0, cross):
-        q = self._params.get(p)
-        if q is None:
-            q = self._params[p] = _Params(p, vn, ivn, penalty)
-        f = q.functions.get((yd0 != 0.0, cross))
+    def _bind(self, p, vn, ivn, penalty, turning: bool, cross: bool) -> _Bound:
+        q = self._params.get(id(p))
+        if q is None or q.p is not p:
+            if len(self._params) >= 64:  # parameter sets of finished runs
+                self._params.clear()
+                self._bound.clear()
+            q = self._params[id(p)] = _Params(p, vn, ivn, penalty)
+        v = variant(p, 1.0 if turning else 0.0, cross)
+        f = self._functions.get((v, q.n))
         if f is None:
-            v = variant(p, yd0, cross)
-            f = self._functions.get((v, q.n))
-            if f is None:
-                f = self._functions[(v, q.n)] = _Function(v, q.n)
-            q.functions[(yd0 != 0.0, cross)] = f
-        return q, f
+            f = self._functions[(v, q.n)] = _Function(v, q.n)
+        b = self._bound[(id(p), turning, cross)] = _Bound(f, q, self._step_address)
+        return b
 
-    def _run(self, st, stance, p, cross, vn, ivn, penalty, out=None):
-        """Evaluate one step's samples into ``out`` (default: the parameter set's buffer)."""
-        q, f = self._function(p, vn, ivn, penalty, st[3], cross)
+    def evaluate(self, st, stance, p, cross, vn, ivn, penalty) -> tuple:
+        """One step's samples: ``(rows, argmin, n_safe)``, ``rows`` the bytes of an n x 12
+        array (a sample's ``formulas`` rows side by side, ok as 1.0 / 0.0, violation 0.0
+        without tracking), ``argmin`` numpy's argmin of the cost row."""
+        turning = st[3] != 0.0
+        b = self._bound.get((id(p), turning, cross))
+        if b is None or b.p is not p:
+            b = self._bind(p, vn, ivn, penalty, turning, cross)
+        q = b.q
         PACK.pack_into(self._step, 0, *step_values(st, stance, q.omega))
-        a = f.arg
-        a[0], a[1], a[2], a[3] = q.vn_address, q.ivn_address, self._step_address, q.par_address
-        f.res[0] = q.out_address if out is None else out.ctypes.data
-        f()
-        return q
+        b()
+        i, n_ok = HEAD.unpack_from(q.head)
+        return bytes(q.rows), int(i), int(n_ok)
 
     def sweep(self, st, stance, p, cross, vn, ivn, penalty):
         """The tuple of ``decision._numpy_sweep`` (the same doubles), from C."""
-        out = np.empty((len(vn), 12))
-        q = self._run(st, stance, p, cross, vn, ivn, penalty, out)
-        cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol = out.T
+        rows, _, _ = self.evaluate(st, stance, p, cross, vn, ivn, penalty)
+        out = np.frombuffer(rows).reshape(-1, 12)
+        cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, viol = out.T.copy()
+        q = self._params[id(p)]
         return (
             q.vn,
             cost,
@@ -218,17 +259,6 @@ class CSweep:
             q.omega,
             viol if q.tracked else None,
         )
-
-    def best(self, st, stance, p, cross, vn, ivn, penalty):
-        """(index, the sample's 12 values, number of safe samples, its _Params) of the argmin
-        (numpy.argmin's choice on the cost row), or None if that sample is unsafe."""
-        q = self._run(st, stance, p, cross, vn, ivn, penalty)
-        rows = q.out.T
-        i = int(rows[0].argmin())
-        r = q.out[i].tolist()
-        if not r[1]:
-            return None
-        return i, r, int(np.count_nonzero(rows[1])), q
 
 
 def kernel() -> CSweep | None:

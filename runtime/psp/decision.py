@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import functools
 import math
+import struct
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
@@ -190,15 +191,14 @@ def _scalar_gate(x0, xd0, w, dtheta, dy2_c, v_c, stance):
     return v_c <= dy2_c * w / t
 
 
-_SAMPLES: dict = {}
-
-
 def _samples(p: DecisionParams) -> tuple:
-    """The ``v_apex,n`` samples and their reciprocals."""
-    c = _SAMPLES.get(p)
+    """The ``v_apex,n`` samples, their reciprocals and their values as floats (kept on the
+    parameter set: a dictionary keyed by equal parameter sets would compare every field)."""
+    c = p.__dict__.get("_samples")
     if c is None:
         vn = p.samples()
-        c = _SAMPLES[p] = (vn, 1.0 / vn)
+        c = (vn, 1.0 / vn, vn.tolist())
+        object.__setattr__(p, "_samples", c)
     return c
 
 
@@ -208,23 +208,57 @@ def prepare(*params: DecisionParams) -> None:
     c = csweep.kernel()
     for p in params:
         if c is not None and p.c3 == 0.0:
-            c.prepare(p, *_samples(p), TRACK_PENALTY)
+            c.prepare(p, *_samples(p)[:2], TRACK_PENALTY)
 
 
-_SWEEPS: dict = {}  # the last few sweeps: a lookahead's sweep is the next keyframe's
+_ROW = struct.Struct("12d")
 
 
-def _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p: DecisionParams, cross=False):
-    """Every sample's plan and cost (infinite where unsafe), or None if no sample can be.
-    ``cross`` drops the lateral leg-crossing condition (the relaxed plan of ``ranked``).
-    Memoised on its arguments (the arrays are never written after they are returned)."""
+class _Evaluated:
+    """One step's samples evaluated: ``rows`` (the bytes of an n x 12 array, one row per
+    sample: cost (infinite where unsafe), ok, x_switch, v_switch, e^{w t1}, e^{w t2}, y_foot_n,
+    dy1_n, dy2_n, y_switch, ydot_switch, violation (0 without tracking)) and Algorithm 1's
+    choice ``first`` (numpy's argmin of the cost row; None if unsafe)."""
+
+    __slots__ = ("rows", "values", "w_inv", "tracked", "first")
+
+    def __init__(self, rows: bytes, i: int, n_ok: int, p: DecisionParams):
+        self.rows = rows
+        self.values = _samples(p)[2]
+        self.w_inv = 1.0 / p.omega
+        self.tracked = p.track is not None
+        row = _ROW.unpack_from(rows, _ROW.size * i)
+        self.first = self.decision(i, row, n_ok) if row[1] else None
+
+    def decision(self, i: int, row, n_ok: int) -> Decision:
+        return _from_row(self.values[i], i, row, n_ok, self.w_inv, self.tracked)
+
+    def ranked(self):
+        """The safe samples' decisions after ``first``, cheapest first (ties by sample order)."""
+        first = self.first
+        out = np.frombuffer(self.rows).reshape(-1, 12)
+        ok = out[:, 1].tolist()
+        for i in np.argsort(out[:, 0], kind="stable").tolist():
+            if i != first.index and ok[i]:
+                yield self.decision(i, _ROW.unpack_from(self.rows, _ROW.size * i), first.n_viable)
+
+
+MEMO = 64  # evaluated steps kept: a plan's lookahead steps include the next keyframe's step
+_SWEEPS: dict = {}  # (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross) -> _Evaluated | None
+
+
+def _evaluated(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross) -> _Evaluated | None:
+    """Every sample of a step, evaluated (None if no sample can be safe), memoised on the exact
+    arguments (a lookahead's step is often the next keyframe's; the arrays are never written
+    after they are stored). ``cross`` drops the lateral leg-crossing condition."""
     key = (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
     hit = _SWEEPS.get(key, False)
     if hit is not False:
         return hit
-    out = _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    if len(_SWEEPS) >= 8:
-        _SWEEPS.pop(next(iter(_SWEEPS)))
+    st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p.omega)
+    out = None if st is None else _Evaluated(*_rows(st, stance, p, cross), p)
+    if len(_SWEEPS) >= MEMO:
+        del _SWEEPS[next(iter(_SWEEPS))]
     _SWEEPS[key] = out
     return out
 
@@ -243,18 +277,19 @@ def _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, w):
     return x0, xd0, y0, yd0, yw, X, ec
 
 
-def _compute_sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross):
-    w = p.omega
-    st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, w)
-    if st is None:
-        return None
+def _rows(st, stance, p, cross) -> tuple:
+    """``(rows, argmin, n_safe)`` of a step (see ``_Evaluated``): the generated C where it is
+    built, else numpy (the same doubles)."""
     if p.c3 == 0.0 and (c := csweep.kernel()) is not None:
-        return c.sweep(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
-    return _numpy_sweep(st, stance, p, cross)
+        return c.evaluate(st, stance, p, cross, *_samples(p)[:2], TRACK_PENALTY)
+    sw = _numpy_sweep(st, stance, p, cross)
+    viol = sw[13] if sw[13] is not None else np.zeros_like(sw[0])
+    out = np.column_stack(sw[1:12] + (viol,))
+    return out.tobytes(), int(sw[1].argmin()), int(np.count_nonzero(sw[2]))
 
 
 def _numpy_sweep(st, stance, p, cross):
-    vn, ivn = _samples(p)
+    vn, ivn, _ = _samples(p)
     step = sweep.step_values(st, stance, p.omega)
     v = sweep.variant(p, st[3], cross)
     rows = sweep.formulas(sweep.NUMPY, vn, ivn, step, sweep.par_values(p, TRACK_PENALTY), v)
@@ -286,55 +321,25 @@ def _from_row(v: float, i: int, row, n_ok: int, w_inv: float, tracked: bool) -> 
     )
 
 
-def _decision(sw, i: int, n_ok: int | None = None) -> Decision:
-    vn, cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds, w, viol = sw
-    rows = (cost, ok, xs, vs, e1, e2, yfn, dy1n, dy2n, ys, yds)
-    row = [r.item(i) for r in rows] + [viol.item(i) if viol is not None else 0.0]
-    n = int(ok.sum()) if n_ok is None else n_ok
-    return _from_row(vn.item(i), i, row, n, 1.0 / w, viol is not None)
-
-
-def _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross) -> Decision | None:
-    """Algorithm 1's argmin, if it is safe: from a memoised sweep, else from the generated C
-    (only the argmin's row leaves it), else from the numpy sweep."""
-    key = (d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    if key not in _SWEEPS and p.c3 == 0.0 and (c := csweep.kernel()) is not None:
-        st = _start(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p.omega)
-        b = None if st is None else c.best(st, stance, p, cross, *_samples(p), TRACK_PENALTY)
-        if b is None:
-            return None
-        i, row, n_ok, q = b
-        return _from_row(q.values[i], i, row, n_ok, q.w_inv, q.tracked)
-    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    if sw is None:
-        return None
-    i = int(sw[1].argmin())
-    return _decision(sw, i) if sw[2][i] else None
-
-
 def decide(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):
     """Algorithm 1, vectorised over the ``v_apex,n`` samples. Returns a :class:`Decision` or
     ``None`` if no sample is safe. Terms with a zero weight are not evaluated."""
-    return _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, False)
+    e = _evaluated(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, False)
+    return None if e is None else e.first
 
 
 def ranked(
     d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III, cross=False
 ):
     """Every safe sample's decision, cheapest first (ties by sample order), lazily: the
-    candidates a decision with lookahead walks through; the first is ``decide(...)`` (the
-    whole sweep is computed only when a second one is asked for).
+    candidates a decision with lookahead walks through; the first is ``decide(...)``.
     ``cross``: samples whose lateral velocity at the switch points at the stance foot count as
     safe too (their next foot crosses the stance leg), for a replay that must go on."""
-    first = _best(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    if first is None:
+    e = _evaluated(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
+    if e is None or e.first is None:
         return
-    yield first
-    sw = _sweep(d, v_c, dy1_c, dy2_c, stance, dtheta_deg, p, cross)
-    cost, ok = sw[1], sw[2]
-    for i in np.argsort(cost, kind="stable").tolist():
-        if i != first.index and ok[i]:
-            yield _decision(sw, i, first.n_viable)
+    yield e.first
+    yield from e.ranked()
 
 
 def decide_loop(d, v_c, dy1_c, dy2_c, stance=1, dtheta_deg=0.0, p: DecisionParams = TABLE_III):

@@ -28,6 +28,7 @@ from runtime.strategy.errors import (
 from runtime.strategy.table import VarInfo
 
 CFLAGS = ("-std=c99", "-O2", "-fPIC", "-shared")
+PEEK_MEMO = 4096  # peeked (state, inputs) kept per controller before the memo starts over
 
 
 def default_build_dir() -> Path:
@@ -153,6 +154,7 @@ class CController(Controller):
         self._out = (ctypes.c_int32 * max(no, 1)).from_buffer(self._out_bytes)
         self._pack = struct.Struct(f"{ni}i").pack_into
         self._unpack = struct.Struct(f"{no}i").unpack_from
+        self._peeked: dict = {}  # (init?, state, inputs) -> outputs
         self._addr = (
             ctypes.addressof(self._state),
             ctypes.addressof(self._in),
@@ -197,11 +199,23 @@ class CController(Controller):
         return self._call(self._step_f, inputs)
 
     def _peek(self, f, inputs) -> tuple[int, ...]:
+        """``f``'s outputs from the current state, which stays. The generated code is a function
+        of (state, inputs), so the answers are memoised on them: a decision with lookahead
+        peeks at the same predicted state for several candidates."""
         saved = bytes(self._state_bytes)
+        key = (f is self._init_f, saved, inputs) if type(inputs) is tuple else None
+        out = self._peeked.get(key)
+        if out is not None:
+            return out
         try:
-            return self._call(f, inputs)
+            out = self._call(f, inputs)
         finally:
             self._state_bytes[:] = saved
+        if key is not None:
+            if len(self._peeked) >= PEEK_MEMO:
+                self._peeked.clear()
+            self._peeked[key] = out
+        return out
 
     def peek(self, inputs) -> tuple[int, ...]:
         return self._peek(self._step_f, inputs)

@@ -1,4 +1,4 @@
-"""The C sweep (runtime/psp/sweep.c) against the numpy sweep: every row bit-identical, on random
+"""The generated-C sweep (runtime/psp/csweep.py) against the numpy sweep: every row bit-identical, on random
 steps with every cost term and safety condition the C code has (tracking penalty, v_band, c4,
 turning steps, the relaxed leg-crossing plan), and ``decide`` / ``ranked`` the same decisions
 either way. The numpy sweep is itself pinned to the scalar loop and to brute force over
@@ -72,10 +72,12 @@ def test_every_row_is_bit_identical(kernel, k, cross):
         if st is None:
             continue
         a = D._numpy_sweep(st, c[4], p, cross)
-        b = kernel.sweep(st, c[4], p, cross, *D._samples(p), D.TRACK_PENALTY)
+        b = kernel.sweep(st, c[4], p, cross, *D._samples(p)[:2], D.TRACK_PENALTY)
         assert len(a) == len(b)
         for j, (x, y) in enumerate(zip(a, b)):
             assert _same(x, y), (j, c)
+        _, i, n_ok = kernel.evaluate(st, c[4], p, cross, *D._samples(p)[:2], D.TRACK_PENALTY)
+        assert (i, n_ok) == (int(a[1].argmin()), int(a[2].sum())), c
         n_safe += int(a[2].any())
     assert n_safe > 15  # the cases exercise safe samples, not only rejections
 
@@ -123,3 +125,17 @@ def test_the_loops_decision_equals_the_scalar_loop(k):
             assert getattr(a, f) == pytest.approx(getattr(b, f), abs=1e-9), (f, c)
         assert a.violation == pytest.approx(b.violation, abs=1e-9), c
     assert found > 30
+
+
+def test_the_generated_argmin_is_numpys():
+    """The comparison chain the generated code uses for Algorithm 1's argmin, on costs with
+    ties, infinities and NaNs (numpy takes the first minimum, or the first NaN)."""
+    ca = pytest.importorskip("casadi")  # the code generator (an optional dependency)
+    n = 9
+    x = ca.SX.sym("c", n)
+    f = ca.Function("f", [x], [csweep.argmin_fold(x, n)])
+    rng = np.random.default_rng(3)
+    pool = [0.0, 1.0, 1.0, 2.5, math.inf, math.nan, 0.5]
+    for _ in range(400):
+        c = rng.choice(pool, n)
+        assert int(f(c)) == int(np.argmin(c)), c
