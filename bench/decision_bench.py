@@ -77,6 +77,7 @@ def bench_loop(art, planner, backend, physics, seeds, steps, repeat) -> dict:
         for seed in range(seeds):
             for k in KERNELS:
                 csweep.use(k)
+                D._SWEEPS.clear()  # the same episode ran before: no memo from it
                 r = run_episode(
                     art, steps=steps, seed=seed, planner=planner, backend=backend, physics=physics
                 )

@@ -3,13 +3,16 @@ graph, written out by casadi's code generator and built like the generated strat
 
 The numpy sweep spends its time in some forty array operations on 51 samples, each a Python
 call, and a keyframe decision runs several sweeps (its own and the lookahead's). Here the same
-``formulas`` are evaluated once on casadi symbols (one sample, mapped serially over the
-samples), ``casadi.CodeGenerator`` writes the C, :func:`runtime.strategy.cbinding.build_shared`
-compiles it (cached by content under ``$SPECC_CACHE`` or ``~/.cache/specc``), and ctypes calls
-it with preallocated buffers. Every variant (which cost terms and safety conditions apply) is its
-own function, built on first use; the same expressions in the same order give the numpy sweep's
-doubles (the tests compare every row). Variants with the ``c3`` term (a logarithm, whose last bit
-numpy and the C library may round differently) stay with numpy. Without casadi or a compiler,
+``formulas`` are evaluated once on casadi symbols (the vector of samples: straight-line code),
+with numpy's argmin of the cost row and the number of safe samples as a second output, so no
+array operation follows the call; ``casadi.CodeGenerator`` writes the C,
+:func:`runtime.strategy.cbinding.build_shared` compiles it (cached by content under
+``$SPECC_CACHE`` or ``~/.cache/specc``), and ctypes calls it on pointer arrays filled once per
+parameter set. Every variant (which cost terms and safety conditions apply) is its own
+function, built on first use; the same expressions in the same order give the numpy sweep's
+doubles (the tests compare every row and the argmin). Variants with the ``c3`` term (a
+logarithm, whose last bit numpy and the C library may round differently) stay with numpy.
+Without casadi or a compiler,
 or with ``SPECC_PSP_KERNEL=numpy``, :func:`kernel` is None and the numpy sweep runs.
 """
 

@@ -26,6 +26,7 @@ import math
 import operator
 import time
 from dataclasses import dataclass, replace
+from itertools import islice
 from typing import NamedTuple
 
 from runtime.psp import ApexState, PhaseSpacePlanner
@@ -416,14 +417,12 @@ class CoarseMove:
         chosen = fallback = first = None
         if hasattr(self.psp, "target"):  # the waypoint planner walks to the nominal cell
             self.psp.target = self._nominal_centre(di, u)
-        for n, res in enumerate(self.psp.candidates(d, dtheta, dz)):
+        for res in islice(self.psp.candidates(d, dtheta, dz), LOOKAHEAD):  # no plan beyond
             lat = self._lat(res, u)
             if first is None:
                 first = (res, lat)
                 if self.successors is None:
                     break
-            if n >= LOOKAHEAD:
-                break
             ok, viable = self._next_feasible(res, di, u, lat)
             if ok and viable:
                 chosen = (res, lat)

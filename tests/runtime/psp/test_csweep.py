@@ -139,3 +139,24 @@ def test_the_generated_argmin_is_numpys():
     for _ in range(400):
         c = rng.choice(pool, n)
         assert int(f(c)) == int(np.argmin(c)), c
+
+
+def test_the_memo_answers_what_a_fresh_evaluation_does():
+    """decide and ranked from the memo (filled past its size, so entries are evicted too) are
+    the decisions of a fresh evaluation, in either kernel."""
+    p = TRACKED_STEERING
+    cases = list(_cases(2 * D.MEMO, 7))
+
+    def both(c):
+        return D.decide(*c, p=p), list(islice(D.ranked(*c, p=p), 6))
+
+    D._SWEEPS.clear()
+    warm = [both(c) for c in cases]
+    again = [both(c) for c in reversed(cases)][::-1]
+    assert len(D._SWEEPS) <= D.MEMO
+    fresh = []
+    for c in cases:
+        D._SWEEPS.clear()
+        fresh.append(both(c))
+    assert repr(warm) == repr(again) == repr(fresh)
+    assert sum(d is not None for d, _ in fresh) > 20
