@@ -11,6 +11,10 @@ ratios of the medians. Modes, like for like:
 - ``symbolic``: ``slugs --symbolicStrategy FILE OUT`` / ``specc synth --strategy symbolic FILE``
 - ``explicit``: ``slugs --explicitStrategy --jsonOutput FILE`` (stdout to a file) /
   ``specc synth -o OUT.json FILE`` (SLUGS' JSON; a counterstrategy when unrealizable)
+- ``counter`` (unrealizable specs): ``slugs --counterStrategy FILE`` (stdout to a file) /
+  ``specc synth -o OUT.json FILE``. On an unrealizable spec SLUGS' ``symbolic`` and ``explicit``
+  modes stop at the verdict while specc's build the counterstrategy: such rows are marked, not
+  flagged.
 
 The plain solver runs in ``real`` mode only (it decides realizability, nothing more).
 
@@ -77,6 +81,7 @@ def commands(tool: str, mode: str, path: Path, out: Path) -> list[str] | None:
             "real": [SLUGS, str(path)],
             "symbolic": [SLUGS, "--symbolicStrategy", str(path), str(out) + ".bdd"],
             "explicit": [SLUGS, "--explicitStrategy", "--jsonOutput", str(path)],
+            "counter": [SLUGS, "--counterStrategy", str(path)],
         }[mode]
     if tool == "specc":
         return (
@@ -85,6 +90,7 @@ def commands(tool: str, mode: str, path: Path, out: Path) -> list[str] | None:
                 "real": ["-m", "specc", "synth", "--strategy", "none", str(path)],
                 "symbolic": ["-m", "specc", "synth", "--strategy", "symbolic", str(path)],
                 "explicit": ["-m", "specc", "synth", "-o", str(out) + ".json", str(path)],
+                "counter": ["-m", "specc", "synth", "-o", str(out) + ".json", str(path)],
             }[mode]
         )
     if tool == "plain":
@@ -148,16 +154,33 @@ def median(xs: list[float]) -> float:
     return xs[(len(xs) - 1) // 2]
 
 
+# SLUGS' --symbolicStrategy and --explicitStrategy stop at the verdict on an unrealizable spec,
+# while specc's strategy modes go on to the environment's counterstrategy: not like for like
+# (mode ``counter`` compares the counterstrategies: ``slugs --counterStrategy``).
+UNLIKE_WHEN_UNREALIZABLE = ("symbolic", "explicit")
+
+
 def table_size(path: Path, max_bytes: float = 3e8) -> str | None:
-    """``nodes/moves`` of a SLUGS-JSON explicit strategy (the table's size, to compare the
-    tools' cost per move); None when absent, unreadable or larger than ``max_bytes``."""
+    """``nodes/moves`` of an explicit strategy, SLUGS' JSON or its ``--counterStrategy`` text
+    (``State N ...`` lines, ``With successors : a, b``), to compare the tools' cost per move;
+    None when absent or unreadable, ``>N MB`` when larger than ``max_bytes``."""
     try:
         if path.stat().st_size > max_bytes:
             return f">{max_bytes / 1e6:.0f} MB"
-        nodes = json.loads(path.read_text())["nodes"]
-    except (OSError, ValueError, KeyError):
+        text = path.read_text()
+    except OSError:
         return None
-    return f"{len(nodes)}/{sum(len(n.get('trans', ())) for n in nodes.values())}"
+    if text.lstrip().startswith("{"):
+        try:
+            nodes = json.loads(text)["nodes"]
+        except (ValueError, KeyError):
+            return None
+        return f"{len(nodes)}/{sum(len(n.get('trans', ())) for n in nodes.values())}"
+    states = text.count("\nState ") + text.startswith("State ")
+    succ = re.findall(r"With successors : *([^\n]*)", text)
+    if not states:
+        return None
+    return f"{states}/{sum(len([x for x in line.split(',') if x.strip()]) for line in succ)}"
 
 
 def measure(
@@ -182,12 +205,12 @@ def measure(
                 continue
             table = Path(str(out) + ".json")
             table.unlink(missing_ok=True)
-            so_file = table if (tool, mode) == ("slugs", "explicit") else None
+            so_file = table if tool == "slugs" and mode in ("explicit", "counter") else None
             cpu, so, se = run_one(cmd, so_file, timeout, cpu_limit)
             times[tool].append(cpu)
             v = verdict(tool, so, se) if not so_file else _slugs_file_verdict(se)
             verdicts[tool].add(v if cpu != float("inf") else "stopped")
-            if mode == "explicit" and cpu != float("inf"):
+            if mode in ("explicit", "counter") and cpu != float("inf"):
                 sizes[tool].add(table_size(table))
     row = {"spec": path.stem, "mode": mode, "commit": commit(CODE_ROOT)}
     row["load"] = [round(load0, 2), round(os.getloadavg()[0], 2)]
@@ -200,6 +223,8 @@ def measure(
             row[t + "_verdict"] = "/".join(sorted(str(v) for v in verdicts[t]))
             if sizes[t]:
                 row[t + "_table"] = "|".join(sorted(str(x) for x in sizes[t]))
+    if mode in UNLIKE_WHEN_UNREALIZABLE and "unrealizable" in row.get("slugs_verdict", ""):
+        row["unlike"] = True
     for a, b in (("specc", "slugs"), ("specc", "plain")):
         if a in row and b in row and row[b] and row[a] != float("inf"):
             row[f"{a}/{b}"] = row[a] / row[b]  # 0 when only the other side hit the limit
@@ -304,6 +329,8 @@ def ratio(r: dict, a: str, b: str) -> str:
 def target(r: dict) -> str:
     """The rows issue 16 asks to fix: specc above 1/10 of SLUGS, or slower than the plain loop."""
     why = []
+    if r.get("unlike"):
+        return ""
     if r.get("specc/slugs", 0.0) > 0.1 or (r.get("specc") == float("inf") != r.get("slugs")):
         why.append("> 0.1 of SLUGS" + (" (SLUGS < 5 s)" if r.get("slugs", 0.0) < 5 else ""))
     if r.get("specc/plain", 0.0) > 1.0:
@@ -325,6 +352,8 @@ def cells(r: dict) -> list[str]:
         if not vs
         else "DISAGREE " + " ".join(f"{t}={r[t + '_verdict']}" for t in tools)
     )
+    if r.get("unlike"):
+        v += " (SLUGS stops at the verdict, specc builds the counterstrategy: see mode counter)"
     lim = r.get("cpu_limit")
     runs = "; ".join(
         " ".join(fmt(x, lim, "{:.1f}") for x in r.get(t + "_runs", [])) or "-"
@@ -387,7 +416,9 @@ def main(argv=None) -> int:
     ap.add_argument("--gen", default=None, help=f"generator sizes (default {GEN_DEFAULT})")
     ap.add_argument("--nav", default=",".join(NAV_SPECS), help="specs/ stems for --suite nav")
     ap.add_argument("--grid", default="16,24", help="gridgame sizes for --suite grid")
-    ap.add_argument("--modes", default="real", help="comma separated: real,symbolic,explicit")
+    ap.add_argument(
+        "--modes", default="real", help="comma separated: real,symbolic,explicit,counter"
+    )
     ap.add_argument(
         "--min-slugs",
         type=float,

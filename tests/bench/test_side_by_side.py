@@ -115,3 +115,34 @@ def test_markdown_table_is_written_whole(tmp_path):
     assert len(rows) == 3 and rows[2].startswith("| s | real | 10.00 | 0.50 | 2.00 | 0.050 |")
     assert all(ln.count("|") == len(sbs.HEAD) + 1 for ln in rows)
     assert not list(Path(tmp_path).glob("*.tmp"))
+
+
+def test_table_size_reads_slugs_counterstrategy_text(tmp_path):
+    t = tmp_path / "c.txt"
+    t.write_text(
+        "State 0 with rank (0,0) -> <a:0>\n\tWith successors : 1, 2\n"
+        "State 1 with rank (0,0) -> <a:1>\n\tWith successors : 1\n"
+        "State 2 with rank (0,1) -> <a:1>\n\tWith successors : \n"
+    )
+    assert sbs.table_size(t) == "3/3"
+
+
+def test_strategy_rows_on_unrealizable_specs_are_marked_not_flagged(tmp_path, monkeypatch):
+    # SLUGS' --symbolicStrategy stops at the verdict; specc builds a counterstrategy
+    def fake(tool, mode, path, out):
+        if tool == "slugs":
+            return [
+                PY,
+                "-c",
+                "import sys; sys.stderr.write('RESULT: Specification is unrealizable')",
+            ]
+        return [PY, "-c", "print('UNREALIZABLE')"]
+
+    monkeypatch.setattr(sbs, "commands", fake)
+    spec = tmp_path / "u.slugsin"
+    spec.write_text("")
+    row = sbs.measure(spec, "symbolic", 1, ["slugs", "specc"], 120, tmp_path)
+    assert row["unlike"] and sbs.target(row) == ""
+    assert "counterstrategy" in dict(zip(sbs.HEAD, sbs.cells(row)))["verdict"]
+    row = sbs.measure(spec, "real", 1, ["slugs", "specc"], 120, tmp_path)
+    assert "unlike" not in row
