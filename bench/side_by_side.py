@@ -232,22 +232,24 @@ def measure(
 
 
 def commit(root: Path) -> str:
-    """The checkout's commit (``+`` when it has uncommitted changes): which engine a row used."""
+    """The last commit that changed the checkout's ``specc/`` (``+`` when ``specc/`` has
+    uncommitted changes): which engine a row used, whatever else the checkout's HEAD moved."""
+    git = ["git", "-C", str(root)]
     try:
         h = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
+            git + ["log", "-1", "--format=%h", "--", "specc"],
             capture_output=True,
             text=True,
             check=True,
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            git + ["status", "--porcelain", "--untracked-files=no", "--", "specc"],
             capture_output=True,
             text=True,
         ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "?"
-    return h + ("+" if dirty else "")
+    return (h or "?") + ("+" if dirty else "")
 
 
 def _slugs_file_verdict(stderr: str) -> str | None:
@@ -393,7 +395,7 @@ def footer(a) -> str:
     return (
         f"CPU s (user+sys of each whole process), median of {a.repeat} runs, tools alternating "
         f"(the order rotates each repeat){lim}; load: 1-min load average before-after each row "
-        f"on {os.cpu_count()} cores; engine: commit of the specc that ran."
+        f"on {os.cpu_count()} cores; engine: the last commit that changed the specc/ that ran."
     )
 
 
