@@ -209,7 +209,12 @@ def measure(
             cpu, so, se = run_one(cmd, so_file, timeout, cpu_limit)
             times[tool].append(cpu)
             v = verdict(tool, so, se) if not so_file else _slugs_file_verdict(se)
-            verdicts[tool].add(v if cpu != float("inf") else "stopped")
+            if cpu == float("inf"):
+                v = "stopped"
+            elif v is None:  # e.g. specc's explicit-table node limit (E0904): no time to compare
+                last = [ln for ln in se.splitlines() if ln.strip()][-1:] or ["no verdict"]
+                v = "error: " + last[0].strip()[:70].replace("|", " ").replace("/", " ")
+            verdicts[tool].add(v)
             if mode in ("explicit", "counter") and cpu != float("inf"):
                 sizes[tool].add(table_size(table))
     row = {"spec": path.stem, "mode": mode, "commit": commit(CODE_ROOT)}
@@ -226,6 +231,8 @@ def measure(
     if mode in UNLIKE_WHEN_UNREALIZABLE and "unrealizable" in row.get("slugs_verdict", ""):
         row["unlike"] = True
     for a, b in (("specc", "slugs"), ("specc", "plain")):
+        if any("error" in row.get(t + "_verdict", "") for t in (a, b)):
+            continue
         if a in row and b in row and row[b] and row[a] != float("inf"):
             row[f"{a}/{b}"] = row[a] / row[b]  # 0 when only the other side hit the limit
     return row
@@ -346,14 +353,13 @@ HEAD += ("runs (SLUGS; specc; plain)", "verdict", "load", "engine", "table nodes
 
 def cells(r: dict) -> list[str]:
     tools = [t for t in ("slugs", "specc", "plain") if t + "_verdict" in r]
-    vs = {v for t in tools for v in r[t + "_verdict"].split("/")} - {"stopped"}
-    v = (
-        vs.pop()
-        if len(vs) == 1
-        else "stopped"
-        if not vs
-        else "DISAGREE " + " ".join(f"{t}={r[t + '_verdict']}" for t in tools)
-    )
+    each = {t: r[t + "_verdict"].split("/") for t in tools}
+    errors = [f"{t} {v}" for t in tools for v in each[t] if v.startswith("error")]
+    vs = {v for t in tools for v in each[t] if v != "stopped" and not v.startswith("error")}
+    if len(vs) > 1:
+        v = "DISAGREE " + " ".join(f"{t}={r[t + '_verdict']}" for t in tools)
+    else:
+        v = "; ".join(list(vs) + errors) or "stopped"
     if r.get("unlike"):
         v += " (SLUGS stops at the verdict, specc builds the counterstrategy: see mode counter)"
     lim = r.get("cpu_limit")

@@ -146,3 +146,18 @@ def test_strategy_rows_on_unrealizable_specs_are_marked_not_flagged(tmp_path, mo
     assert "counterstrategy" in dict(zip(sbs.HEAD, sbs.cells(row)))["verdict"]
     row = sbs.measure(spec, "real", 1, ["slugs", "specc"], 120, tmp_path)
     assert "unlike" not in row
+
+
+def test_a_tool_error_is_shown_and_gives_no_ratio(tmp_path, monkeypatch):
+    def fake(tool, mode, path, out):
+        if tool == "slugs":
+            return [PY, "-c", "import sys; sys.stderr.write('RESULT: Specification is realizable')"]
+        return [PY, "-c", "import sys; sys.stderr.write('error[E0904]: table too large'); exit(2)"]
+
+    monkeypatch.setattr(sbs, "commands", fake)
+    spec = tmp_path / "e.slugsin"
+    spec.write_text("")
+    row = sbs.measure(spec, "explicit", 1, ["slugs", "specc"], 120, tmp_path)
+    c = dict(zip(sbs.HEAD, sbs.cells(row)))
+    assert c["verdict"] == "realizable; specc error: error[E0904]: table too large"
+    assert c["specc/SLUGS"] == "-" and sbs.target(row) == ""
