@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import numpy as np  # noqa: E402
 
 from runtime.psp import ApexState, PhaseSpacePlanner, decide, decide_loop  # noqa: E402
+from runtime.psp import decision as D  # noqa: E402
 from runtime.psp.regions import RegionParams, synthesize_step  # noqa: E402
 
 
@@ -35,6 +36,7 @@ def _median_us(fn, args_list, repeat):
     times = []
     for _ in range(repeat):
         for a in args_list:
+            D._SWEEPS.clear()  # the decision memo: every call computes (repeats would hit it)
             t0 = time.perf_counter_ns()
             fn(*a)
             times.append(time.perf_counter_ns() - t0)
@@ -76,6 +78,7 @@ def bench_planner(repeat):
     times = []
     for _ in range(repeat):
         pl = PhaseSpacePlanner(ApexState())
+        D._SWEEPS.clear()  # the same 20 steps as the last repeat: no memo from it
         for _ in range(20):
             t0 = time.perf_counter_ns()
             pl.step(0.42)
