@@ -3,17 +3,17 @@ graph, written out by casadi's code generator and built like the generated strat
 
 The numpy sweep spends its time in some forty array operations on 51 samples, each a Python
 call, and a keyframe decision runs several sweeps (its own and the lookahead's). Here the same
-``formulas`` are evaluated once on casadi symbols (the vector of samples: straight-line code),
-with numpy's argmin of the cost row and the number of safe samples as a second output, so no
-array operation follows the call; ``casadi.CodeGenerator`` writes the C,
+``formulas`` are evaluated once on casadi symbols (one sample, mapped serially over the
+samples), with numpy's argmin of the cost row and the number of safe samples as a second
+output, so no array operation follows the call; ``casadi.CodeGenerator`` writes the C,
 :func:`runtime.strategy.cbinding.build_shared` compiles it (cached by content under
 ``$SPECC_CACHE`` or ``~/.cache/specc``), and ctypes calls it on pointer arrays filled once per
 parameter set. Every variant (which cost terms and safety conditions apply) is its own
 function, built on first use; the same expressions in the same order give the numpy sweep's
 doubles (the tests compare every row and the argmin). Variants with the ``c3`` term (a
 logarithm, whose last bit numpy and the C library may round differently) stay with numpy.
-Without casadi or a compiler,
-or with ``SPECC_PSP_KERNEL=numpy``, :func:`kernel` is None and the numpy sweep runs.
+Without casadi or a compiler, or with ``SPECC_PSP_KERNEL=numpy``, :func:`kernel` is None and
+the numpy sweep runs.
 """
 
 from __future__ import annotations
@@ -70,19 +70,28 @@ def argmin_fold(cost, n: int):
 
 def generate(v: Variant, n: int, name: str) -> tuple[str, str]:
     """The C source and header of one variant over ``n`` samples: ``name(arg, res, iw, w,
-    mem)`` with inputs (samples n, their reciprocals n, ``STEP``, ``PAR``) and outputs the
-    rows 12 x n (column-major: a sample's 12 values are adjacent) and (argmin of the cost
-    row, number of safe samples). The formulas are evaluated on the n-vector of samples, so
-    the code is straight-line (a map over one sample spends most of its time copying)."""
+    mem)`` with inputs (samples 1 x n, their reciprocals 1 x n, ``STEP``, ``PAR``) and outputs
+    the rows 12 x n (column-major: a sample's 12 values are adjacent) and (argmin of the cost
+    row, number of safe samples). The formulas of one sample are mapped over the samples (a
+    loop): straight-line code over all 51 samples runs no faster in the loop (measured) and
+    takes six times longer to compile."""
     import casadi as ca
 
     M = _casadi_namespace()
-    x, ix = ca.SX.sym("v", n), ca.SX.sym("iv", n)
+    x, ix = ca.SX.sym("v"), ca.SX.sym("iv")
     step, par = ca.SX.sym("step", len(STEP)), ca.SX.sym("par", len(PAR))
     rows = formulas(M, x, ix, ca.vertsplit(step), ca.vertsplit(par), v)
-    rows = [r if r is not None else ca.SX.zeros(n) for r in rows]
-    head = ca.vertcat(argmin_fold(rows[0], n), ca.sum1(rows[1]))
-    f = ca.Function(name, [x, ix, step, par], [ca.horzcat(*rows).T, head])
+    rows = [r if r is not None else ca.SX(0) for r in rows]
+    one = ca.Function(f"{name}_one", [x, ix, step, par], [ca.vertcat(*rows)])
+    many = one.map(f"{name}_many", "serial", n, [2, 3], [])
+    cost, ok = ca.SX.sym("cost", 1, n), ca.SX.sym("ok", 1, n)
+    best = ca.Function(
+        f"{name}_argmin", [cost, ok], [ca.vertcat(argmin_fold(cost, n), ca.sum2(ok))]
+    )
+    X, IX = ca.MX.sym("v", 1, n), ca.MX.sym("iv", 1, n)
+    S, P = ca.MX.sym("step", len(STEP)), ca.MX.sym("par", len(PAR))
+    out = many(X, IX, S, P)
+    f = ca.Function(name, [X, IX, S, P], [out, best(out[0, :], out[1, :])])
     cg = ca.CodeGenerator(f"{name}.c", {"with_header": True, "casadi_int": "long long int"})
     cg.add(f)
     with tempfile.TemporaryDirectory() as d:
