@@ -14,7 +14,9 @@ observation, the navigation step and the action game's start. Prints, in CPU tim
   repeat (default tamp_small, ROM physics), with the phase-space planner (the steps that run:
   the shipped action strategies ask it for a step it cannot execute after a few) and with the
   games' waypoint model (long runs), the generated sweep against numpy's, episode by episode;
-  the strategy step, the planner and the real-time factor beside them.
+  the strategy step, the planner and the real-time factor beside them, and the PSP's keyframe
+  decisions by the number of lookahead checks they made (the median of a two-peaked spread says
+  little by itself).
 
 Goal (issue 14): keyframe decision <= 100 us median (the paper: 0.5 ms per walking step). The
 machine may be shared: the ratio to the baseline measured in the same run is the robust number.
@@ -23,6 +25,7 @@ machine may be shared: the ratio to the baseline measured in the same run is the
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import statistics
@@ -67,22 +70,58 @@ def bench_decide(repeat: int, params) -> dict:
     return {k: _stats(v) for k, v in times.items()}
 
 
+@contextlib.contextmanager
+def counting_lookahead():
+    """Yields a list that gets, per planned keyframe in order, the number of lookahead checks
+    (``CoarseMove._next_feasible`` calls) its decision made: the PSP's decision time depends on
+    it (one check when the cheapest sample's next step is executable, eight when none is)."""
+    from runtime.tamp.keyframes import CoarseMove
+
+    plan, check = CoarseMove.plan, CoarseMove._next_feasible
+    counts: list = []
+
+    def counted_plan(self):
+        counts.append(0)
+        return plan(self)
+
+    def counted_check(self, *a):
+        counts[-1] += 1
+        return check(self, *a)
+
+    CoarseMove.plan, CoarseMove._next_feasible = counted_plan, counted_check
+    try:
+        yield counts
+    finally:
+        CoarseMove.plan, CoarseMove._next_feasible = plan, check
+
+
 def bench_loop(art, planner, backend, physics, seeds, steps, repeat) -> dict:
     """Every keyframe's decision time over the episodes, per kernel (interleaved)."""
     from runtime.tamp import run_episode
 
-    out: dict = {k: {"kf": [], "strategy": [], "psp": [], "rtf": [], "steps": []} for k in KERNELS}
+    out: dict = {
+        k: {"kf": [], "strategy": [], "psp": [], "rtf": [], "steps": [], "checks": {}}
+        for k in KERNELS
+    }
     run_episode(art, steps=3, planner=planner, backend=backend)  # builds the C libraries
     for _ in range(repeat):
         for seed in range(seeds):
             for k in KERNELS:
                 csweep.use(k)
                 D._SWEEPS.clear()  # the same episode ran before: no memo from it
-                r = run_episode(
-                    art, steps=steps, seed=seed, planner=planner, backend=backend, physics=physics
-                )
+                with counting_lookahead() as counts:
+                    r = run_episode(
+                        art,
+                        steps=steps,
+                        seed=seed,
+                        planner=planner,
+                        backend=backend,
+                        physics=physics,
+                    )
                 o = out[k]
                 kfs = r.trace.keyframes
+                for n, x in zip(counts, kfs):  # a plan that stops the run has no record
+                    o["checks"].setdefault(n, []).append(x.decision_cpu_s)
                 o["kf"] += [x.decision_cpu_s for x in kfs]
                 o["strategy"] += [x.strategy_cpu_s for x in kfs]
                 o["psp"] += [x.psp_cpu_s for x in kfs]
@@ -97,6 +136,7 @@ def bench_loop(art, planner, backend, physics, seeds, steps, repeat) -> dict:
             "psp_step": _stats(o["psp"]),
             "real_time_factor_median": statistics.median(o["rtf"]),
             "steps_per_episode": sorted(set(o["steps"])),
+            "by_lookahead_checks": {n: _stats(v) for n, v in sorted(o["checks"].items())},
         }
     return res
 
@@ -151,6 +191,13 @@ def main(argv=None) -> int:
             f"{c['psp_step']['median_us']:.1f} us; real-time factor "
             f"{c['real_time_factor_median']:.1f} (numpy {n['real_time_factor_median']:.1f})"
         )
+    by = out["loop"]["psp"]["c"]["by_lookahead_checks"]
+    print(
+        "psp keyframe decision by lookahead checks: "
+        + "; ".join(
+            f"{n}: {b['n']} keyframes, median {b['median_us']:.1f} us" for n, b in by.items()
+        )
+    )
     print(f"goal 100 us median (paper 500 us); load average {out['load_average_1min']}")
     return 0
 
