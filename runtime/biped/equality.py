@@ -217,14 +217,16 @@ class Equalities:
             if rot:
                 drift[it.row0 + 3 : it.row0 + 6] += s * (self._jdr @ d.qvel)
 
-    def per_tick(self, d: mujoco.MjData, J: np.ndarray, e: np.ndarray, drift: np.ndarray) -> None:
+    def per_tick(self, d: mujoco.MjData, J: np.ndarray, e: np.ndarray, drift) -> None:
         """The per-tick path: MuJoCo's equality rows of ``efc_J`` / ``efc_pos`` (computed by
-        ``mj_step1``) when they are all there and dense, else ``evaluate``."""
+        ``mj_step1``) when they are all there and dense, else ``evaluate``. ``drift=None``:
+        the caller has its own drift (only J and e are filled)."""
         m = self.m
         if self.has_weld or d.ne != self.rows or mujoco.mj_isSparse(m):
-            self.evaluate(d, J, e, drift)
+            self.evaluate(d, J, e, np.zeros(self.rows) if drift is None else drift)
             return
         nv = m.nv
         J[:] = d.efc_J[: self.rows * nv].reshape(self.rows, nv)
         e[:] = d.efc_pos[: self.rows]
-        self.drift_only(d, drift)
+        if drift is not None:
+            self.drift_only(d, drift)

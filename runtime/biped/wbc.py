@@ -44,6 +44,7 @@ MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 KP_EQ, KD_EQ = 400.0, 40.0  # Baumgarte feedback on the chain residuals (1/s^2, 1/s)
 K_CONTACT = 20.0  # stance-sole velocity damping (1/s)
 TAU_REG = 1e-5
+DRIFT_DT_MAX = 0.01  # longest gap between ticks over which the chain drift is differenced (s)
 
 
 def settings(**kw) -> clarabel.DefaultSettings:
@@ -275,10 +276,14 @@ class WBC:
         fast: bool = True,
         rebuild: bool = False,
         max_steps: int = 6,
+        chain_drift: str = "difference",
         **solver_kw,
     ):
         self.r = r
         m = r.m
+        if chain_drift not in ("difference", "exact"):
+            raise ValueError(f"chain_drift must be 'difference' or 'exact', not {chain_drift!r}")
+        self.chain_drift = chain_drift
         mu = r.params.mu if mu is None else mu
         springs = springs or r.params.springs
         if springs not in ("rigid", "model"):
@@ -295,6 +300,7 @@ class WBC:
         ne = r.eq.rows
         self._E, self._e, self._drift = np.zeros((ne, nv)), np.zeros(ne), np.zeros(ne)
         self._rows = np.arange(ne)
+        self._Eprev, self._tprev = np.zeros((ne, nv)), -1.0  # the last tick's chain rows
         if ne:
             d0 = mujoco.MjData(m)
             mujoco.mj_forward(m, d0)
@@ -354,7 +360,18 @@ class WBC:
         kd[:nc] += K_CONTACT * (Z[:nc] @ d.qvel)
         if ne:
             E = Z[nc : nc + ne] if self._all_rows else self._E
-            r.eq.per_tick(d, E, self._e, self._drift)
+            dt = d.time - self._tprev
+            if self.chain_drift == "difference" and 0.0 < dt <= DRIFT_DT_MAX:
+                # Edot qd by a backward difference of the rows across ticks (MuJoCo gives E;
+                # mj_jacDot on every anchor costs more than the rest of the chain rows)
+                r.eq.per_tick(d, E, self._e, None)
+                np.subtract(E, self._Eprev, out=self._Eprev)
+                np.matmul(self._Eprev, d.qvel, out=self._drift)
+                self._drift /= dt
+            else:
+                r.eq.per_tick(d, E, self._e, self._drift)
+            np.copyto(self._Eprev, E)
+            self._tprev = d.time
             rows = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)
             if self._all_rows:
                 kd[nc : nc + ne] = rows
