@@ -30,15 +30,18 @@ from .wbc import WBC, Tasks
 __all__ = ["Controller", "Gains", "alip_foothold", "alip_predict", "cos_blend"]
 
 
-def rotz(th):
-    c, s = math.cos(th), math.sin(th)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def rot_err(R, Rd):
-    """Rotation vector (world frame, small-angle) that takes R toward Rd."""
-    M = Rd @ R.T
-    return 0.5 * np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
+def yaw_err(R, yaw):
+    """Rotation vector (world frame, small-angle) taking R toward the yaw-only rotation
+    Rd = Rz(yaw): ``0.5 vee(Rd R' - R Rd')``, in plain floats (it runs for the torso and the
+    swing sole every control tick); R the 9 entries of a rotation, row-major as MuJoCo's
+    ``xmat``."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    r0, r1, r2, r3, r4, r5, r6, r7, _ = R
+    return (
+        0.5 * (r5 - s * r6 - c * r7),
+        0.5 * (c * r6 - s * r7 - r2),
+        0.5 * (s * r0 + c * r1 - c * r3 + s * r4),
+    )
 
 
 def yaw_of(R) -> float:
@@ -330,13 +333,13 @@ class Controller:
             s, _, _ = cos_blend(gt.t_step(t), gt.current.T)
             yaw_d = gt.heading_prev + s * wrap(gt.heading - gt.heading_prev)
         k = T.rows(3)
-        Jr = T.J[k]
-        mujoco.mj_jac(m, d, None, Jr, d.xpos[r.torso], r.torso)
+        mujoco.mj_jac(m, d, None, T.J[k], d.xpos[r.torso], r.torso)
         mujoco.mj_jacDot(m, d, None, self._jdr, d.xpos[r.torso], r.torso)
         T.jd[k] = self._jdr @ d.qvel
-        T.a[k] = g.torso_kp * rot_err(d.xmat[r.torso].reshape(3, 3), rotz(yaw_d)) - g.torso_kd * (
-            Jr @ d.qvel
-        )
+        ex, ey, ez = yaw_err(d.xmat[r.torso].tolist(), yaw_d)
+        wx, wy, wz = d.cvel[r.torso, :3].tolist()  # the torso's angular velocity, Jr qd
+        kp, kd = g.torso_kp, g.torso_kd
+        T.a[k] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
         T.w[k] = g.w_torso
         if swing is not None:
             self._swing_task(t, c, v, Lc, c_ref, v_ref)
@@ -422,5 +425,8 @@ class Controller:
         sy, _, _ = cos_blend(ts, 0.7 * T)
         yaw_f = self.swing_yaw0 + sy * wrap(st.heading - self.swing_yaw0)
         tk.a[k.start : k.start + 3] = ad + g.swing_kp * (pd - p) + g.swing_kd * (vd - vel[:3])
-        tk.a[k.start + 3 : k.stop] = g.swing_kp * rot_err(Rf, rotz(yaw_f)) - g.swing_kd * vel[3:]
+        ex, ey, ez = yaw_err(Rf.ravel().tolist(), yaw_f)
+        wx, wy, wz = vel[3:].tolist()
+        kp, kd = g.swing_kp, g.swing_kd
+        tk.a[k.start + 3 : k.stop] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
         tk.w[k] = g.w_swing
