@@ -34,22 +34,24 @@ def certified_qp(P, q, A, b, max_iter: int = 6, tol: float = 1e-9):
         return x0, 0
     W = [worst]
     for step in range(1, max_iter + 1):
-        Aw = A[W]
+        iw = np.array(W)  # an index array gathers faster than a list
+        Aw = A[iw]
         Y = lapack.dpotrs(L, Aw.T, lower=1)[0]  # P^-1 A_W'
         C, info = lapack.dpotrf(Aw @ Y, lower=1)
         if info:  # dependent rows in the working set
             return None, step
-        lam = lapack.dpotrs(C, Aw @ x0 - b[W], lower=1)[0]
-        neg = int(lam.argmin())
-        if lam[neg] < -tol * (1.0 + np.abs(lam).max()):
+        lam = lapack.dpotrs(C, Aw @ x0 - b[iw], lower=1)[0]
+        lams = lam.tolist()  # a few multipliers: plain floats
+        neg = min(range(len(lams)), key=lams.__getitem__)
+        if lams[neg] < -tol * (1.0 + max(map(abs, lams))):
             W.pop(neg)
             if not W:
                 return None, step
             continue
         x = x0 - Y @ lam
         viol = A @ x - b
-        if (np.abs(viol[W]) > scale[W]).any():  # ill-conditioned S: the rows are not met
-            return None, step
+        if any(abs(v) > s for v, s in zip(viol[iw].tolist(), scale[iw].tolist(), strict=True)):
+            return None, step  # ill-conditioned S: the rows are not met
         slack = viol - scale
         worst = int(slack.argmax())
         if slack[worst] <= 0.0:
