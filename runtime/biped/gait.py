@@ -226,6 +226,6 @@ class Gait:
 
     def com_ref(self, t: float):
         """(c, v, a) 3-D references at time t."""
-        c, v, a, _ = self.ref.at(self._t_eff(t))
+        c, v, a, _ = self.ref.at_floats(self._t_eff(t))
         z, vz, az = self.z_ref(t)
-        return np.array([c[0], c[1], z]), np.array([v[0], v[1], vz]), np.array([a[0], a[1], az])
+        return np.array((*c, z)), np.array((*v, vz)), np.array((*a, az))

@@ -72,7 +72,7 @@ class LIPReference:
             self._E[i] = (float(self.E[i][0]), float(self.E[i][1]))
             c = self._eval(i, D)[0]
 
-    def _eval(self, i: int, tau: float):
+    def _floats(self, i: int, tau: float):
         # per axis in plain floats: this runs every control tick
         w = self.w
         z0 = self._z0[i]
@@ -87,14 +87,25 @@ class LIPReference:
             v.append(sl[k] + w * (0.5 * K[k] * ep - E[k] * em))
             a.append(w * w * ek)
             z.append(zk)
+        return c, v, a, z
+
+    def _eval(self, i: int, tau: float):
+        c, v, a, z = self._floats(i, tau)
         return np.array(c), np.array(v), np.array(a), np.array(z)
 
-    def at(self, t: float):
-        """(c, v, a, zmp) at absolute time t (2-D each); before the first segment: its start."""
+    def _locate(self, t: float):
         i = max(bisect.bisect_right(self.t0s, t) - 1, 0)
         s = self.segs[i]
         tau = min(max(t - s.t0, 0.0), s.t1 - s.t0) if i < len(self.segs) - 1 else t - s.t0
-        return self._eval(i, max(tau, 0.0))
+        return i, max(tau, 0.0)
+
+    def at(self, t: float):
+        """(c, v, a, zmp) at absolute time t (2-D each); before the first segment: its start."""
+        return self._eval(*self._locate(t))
+
+    def at_floats(self, t: float):
+        """``at`` as lists of floats (the per-tick path: no arrays built)."""
+        return self._floats(*self._locate(t))
 
     @property
     def t_end(self) -> float:
