@@ -44,6 +44,7 @@ MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 KP_EQ, KD_EQ = 400.0, 40.0  # Baumgarte feedback on the chain residuals (1/s^2, 1/s)
 K_CONTACT = 20.0  # stance-sole velocity damping (1/s)
 TAU_REG = 1e-5
+KMAX = 12  # task rows stacked under [K; B'; -h'] for the Gram assembly (more: solveM path)
 DRIFT_DT_MAX = 0.01  # longest gap between ticks over which the chain drift is differenced (s)
 
 
@@ -277,6 +278,7 @@ class WBC:
         rebuild: bool = False,
         max_steps: int = 6,
         chain_drift: str = "difference",
+        gram: bool = True,
         **solver_kw,
     ):
         self.r = r
@@ -284,6 +286,7 @@ class WBC:
         if chain_drift not in ("difference", "exact"):
             raise ValueError(f"chain_drift must be 'difference' or 'exact', not {chain_drift!r}")
         self.chain_drift = chain_drift
+        self.gram = gram
         mu = r.params.mu if mu is None else mu
         springs = springs or r.params.springs
         if springs not in ("rigid", "model"):
@@ -314,7 +317,7 @@ class WBC:
         for k, feet in MODES.items():
             nc = 6 * len(feet)
             nk = nc + self.ne + len(locked)
-            Z = np.zeros((nk + nu + 1, nv))
+            Z = np.zeros((nk + nu + 1 + KMAX, nv))  # then the task rows (Gram assembly)
             Z[nc + self.ne + np.arange(len(locked)), locked] = 1.0
             Z[nk + np.arange(nu), r.act_dof] = 1.0
             self._Z[k], self._Yt[k], self._kd[k] = Z, np.zeros_like(Z), np.zeros(nk)
@@ -326,6 +329,8 @@ class WBC:
         self._Rx = np.zeros((12 + 2 * nu, nu + 1))  # task and posture rows [on tau | offset]
         self._wv = np.zeros(12 + 2 * nu)
         self._jd6 = np.zeros((6, nv))
+        self._act_row = {int(x): i for i, x in enumerate(r.act_dof)}  # dof -> row of B'
+        self._sel, self._sel_dofs = {}, None  # Gram rows of the task and posture rows
         self.solve_times: list[float] = []
         self.fail = 0
         self.last_tau = np.zeros(nu)
@@ -379,9 +384,27 @@ class WBC:
                 kd[nc : nc + ne] = rows[self._rows]
                 Z[nc : nc + ne] = E[self._rows]
         passive = d.qfrc_passive if self.passive_fn is None else self.passive_fn(d)
-        np.subtract(passive, d.qfrc_bias, out=Z[-1])
-        mujoco.mj_solveM(m, d, Yt, Z)
-        G2 = Yt @ Z[:nk].T  # [K M^-1 K'; B' M^-1 K'; -h' M^-1 K']
+        np.subtract(passive, d.qfrc_bias, out=Z[nk + nu])
+        n0 = nk + nu + 1
+        k = tasks.k
+        dofs, a_post, w_post = posture
+        nr = k + len(dofs)
+        if nr > len(self._Rx):
+            self._Rx, self._wv = np.zeros((nr, nu + 1)), np.zeros(nr)
+        Rx, wv = self._Rx[:nr], self._wv[:nr]
+        sel = self._gram_rows(mode, n0, nk, k, dofs) if self.gram else None
+        if sel is not None:
+            # Gram assembly: X = D^-1/2 L'^-T [K; B'; -h'; J] (MuJoCo's half solve, M = L'DL),
+            # then every product the QP needs is a block of X X' = [..] M^-1 [..]'
+            n = n0 + k
+            Z[n0:n] = tasks.J[:k]
+            X = Yt[:n]
+            mujoco.mj_solveM2(m, d, X, Z[:n], np.sqrt(d.qLDiagInv))
+            Gx = X @ X[:n0].T  # (n, n0): [K; B'; -h'; J] M^-1 [K; B'; -h']'
+            G2 = Gx[:n0, :nk]
+        else:
+            mujoco.mj_solveM(m, d, Yt[:n0], Z[:n0])
+            G2 = Yt[:n0] @ Z[:nk].T  # [K M^-1 K'; B' M^-1 K'; -h' M^-1 K']
         G2[-1] += kd
         # f = -Fn [tau; 1], Fn = (K M^-1 K')^-1 [K M^-1 B | K M^-1 (-h) + kd]: Cholesky and the
         # inverse of its factor (two products are cheaper than OpenBLAS's triangular solves
@@ -390,17 +413,16 @@ class WBC:
         Li, info2 = lapack.dtrtri(Lk, lower=1)
         info += info2
         Fn = Li.T @ (Li @ G2[nk:].T)
-        QDt = Yt[nk:] - Fn.T @ Yt[:nk]  # qdd = QDt' [tau; 1]
         # task rows and posture rows as R tau + res with weights w
-        k = tasks.k
-        dofs, a_post, w_post = posture
-        nr = k + len(dofs)
-        if nr > len(self._Rx):
-            self._Rx, self._wv = np.zeros((nr, nu + 1)), np.zeros(nr)
-        Rx, wv = self._Rx[:nr], self._wv[:nr]
-        np.matmul(tasks.J[:k], QDt.T, out=Rx[:k])
+        if sel is not None:  # J qdd = J M^-1 [B | -h] - J M^-1 K' Fn, the same for posture
+            Gr = Gx[sel]
+            np.subtract(Gr[:, nk:], Gr[:, :nk] @ Fn, out=Rx)
+            QDt = None
+        else:
+            QDt = Yt[nk:n0] - Fn.T @ Yt[:nk]  # qdd = QDt' [tau; 1]
+            np.matmul(tasks.J[:k], QDt.T, out=Rx[:k])
+            Rx[k:] = QDt.take(dofs, axis=1).T
         Rx[:k, nu] += tasks.jd[:k] - tasks.a[:k]
-        Rx[k:] = QDt.take(dofs, axis=1).T
         Rx[k:, nu] -= a_post
         wv[:k] = tasks.w[:k]
         wv[k:] = w_post
@@ -421,13 +443,35 @@ class WBC:
             self.fail += 1
             return self.last_tau / r.gain, self.last_tau
         self.last_tau = tau
-        self.last = {"QDt": QDt, "Fn": Fn[:nc], "iters": qp.iters}
+        self.last = {"QDt": QDt, "Fn": Fn, "nc": nc, "Z": Z[:n0], "iters": qp.iters}
         return tau / r.gain, tau
+
+    def _gram_rows(self, mode, n0, nk, k, dofs):
+        """Rows of the Gram matrix for the task rows and the posture rows (posture on
+        actuated dofs: their B' rows), or None (a dof without actuator, too many task rows:
+        the solveM path)."""
+        if dofs is not self._sel_dofs:
+            self._sel, self._sel_dofs = {}, dofs
+        key = (mode, k)
+        if key not in self._sel:
+            rows = [self._act_row.get(int(x)) for x in dofs]
+            ok = k <= KMAX and None not in rows
+            self._sel[key] = (
+                np.concatenate([np.arange(n0, n0 + k), nk + np.array(rows, int)]) if ok else None
+            )
+        return self._sel[key]
 
     def predicted(self, tau):
         """Joint accelerations (robot dofs) and contact wrenches the QP model predicts for tau
-        at the last solved state."""
+        at the last solved state (before the simulation steps on)."""
         L = self.last
         nu = len(tau)
-        qdd = L["QDt"][:nu].T @ tau + L["QDt"][nu]
-        return qdd[self.sl], -(L["Fn"][:, :nu] @ tau + L["Fn"][:, nu])
+        f = -(L["Fn"][:, :nu] @ tau + L["Fn"][:, nu])
+        if L["QDt"] is not None:
+            qdd = L["QDt"][:nu].T @ tau + L["QDt"][nu]
+        else:  # M qdd = B tau - h + K' f
+            Z, nk = L["Z"], len(f)
+            rhs = Z[nk : nk + nu].T @ tau + Z[-1] + Z[:nk].T @ f
+            qdd = np.zeros_like(rhs)
+            mujoco.mj_solveM(self.r.m, self.r.d, qdd.reshape(1, -1), rhs.reshape(1, -1))
+        return qdd[self.sl], f[: L["nc"]]
