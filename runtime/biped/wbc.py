@@ -326,11 +326,11 @@ class WBC:
             for i, side in enumerate(feet):
                 H[16 * i : 16 * i + 16, 6 * i : 6 * i + 6] = self.qps[k].H[side]
             self._HR[k] = H
-        self._Rx = np.zeros((12 + 2 * nu, nu + 1))  # task and posture rows [on tau | offset]
-        self._wv = np.zeros(12 + 2 * nu)
+        self._Rx = np.zeros((KMAX + 1 + 2 * nu, nu + 1))  # task, posture rows [tau | 1]
+        self._wv = np.zeros(KMAX + 1 + 2 * nu)
         self._jd6 = np.zeros((6, nv))
-        self._act_row = {int(x): i for i, x in enumerate(r.act_dof)}  # dof -> row of B'
-        self._sel, self._sel_dofs = {}, None  # Gram rows of the task and posture rows
+        self._act = [int(x) for x in r.act_dof]
+        self._perm, self._perm_dofs = None, None  # posture dofs -> B' rows (Gram assembly)
         self.solve_times: list[float] = []
         self.fail = 0
         self.last_tau = np.zeros(nu)
@@ -388,12 +388,8 @@ class WBC:
         n0 = nk + nu + 1
         k = tasks.k
         dofs, a_post, w_post = posture
-        nr = k + len(dofs)
-        if nr > len(self._Rx):
-            self._Rx, self._wv = np.zeros((nr, nu + 1)), np.zeros(nr)
-        Rx, wv = self._Rx[:nr], self._wv[:nr]
-        sel = self._gram_rows(mode, n0, nk, k, dofs) if self.gram else None
-        if sel is not None:
+        perm = self._posture_perm(dofs) if self.gram and k <= KMAX else None
+        if perm is not None:
             # Gram assembly: X = D^-1/2 L'^-T [K; B'; -h'; J] (MuJoCo's half solve, M = L'DL),
             # then every product the QP needs is a block of X X' = [..] M^-1 [..]'
             n = n0 + k
@@ -414,18 +410,30 @@ class WBC:
         info += info2
         Fn = Li.T @ (Li @ G2[nk:].T)
         # task rows and posture rows as R tau + res with weights w
-        if sel is not None:  # J qdd = J M^-1 [B | -h] - J M^-1 K' Fn, the same for posture
-            Gr = Gx[sel]
+        nr = k + len(dofs) + 1
+        if nr > len(self._Rx):
+            self._Rx, self._wv = np.zeros((nr, nu + 1)), np.zeros(nr)
+        Rx, wv = self._Rx[:nr], self._wv[:nr]
+        if perm is not None:
+            # rows nk.. of X X': posture (the B' rows: qdd of the actuated dofs), the -h' row
+            # (weight 0), the tasks; qdd = M^-1 [B | -h] - M^-1 K' Fn on each
+            Gr = Gx[nk:n]
             np.subtract(Gr[:, nk:], Gr[:, :nk] @ Fn, out=Rx)
             QDt = None
+            j0 = nu + 1
+            Rx[:nu, nu] -= a_post[perm]
+            wv[:nu] = w_post[perm]
         else:
             QDt = Yt[nk:n0] - Fn.T @ Yt[:nk]  # qdd = QDt' [tau; 1]
-            np.matmul(tasks.J[:k], QDt.T, out=Rx[:k])
-            Rx[k:] = QDt.take(dofs, axis=1).T
-        Rx[:k, nu] += tasks.jd[:k] - tasks.a[:k]
-        Rx[k:, nu] -= a_post
-        wv[:k] = tasks.w[:k]
-        wv[k:] = w_post
+            j0 = len(dofs) + 1
+            Rx[: j0 - 1] = QDt.take(dofs, axis=1).T
+            Rx[: j0 - 1, nu] -= a_post
+            Rx[j0 - 1] = 0.0
+            wv[: j0 - 1] = w_post
+            np.matmul(tasks.J[:k], QDt.T, out=Rx[j0:])
+        wv[j0 - 1] = 0.0  # an unused row
+        Rx[j0:, nu] += tasks.jd[:k] - tasks.a[:k]
+        wv[j0:] = tasks.w[:k]
         Rw = Rx[:, :nu] * wv[:, None]
         PQ = Rw.T @ Rx
         qp.P[:] = PQ[:, :nu]
@@ -446,20 +454,16 @@ class WBC:
         self.last = {"QDt": QDt, "Fn": Fn, "nc": nc, "Z": Z[:n0], "iters": qp.iters}
         return tau / r.gain, tau
 
-    def _gram_rows(self, mode, n0, nk, k, dofs):
-        """Rows of the Gram matrix for the task rows and the posture rows (posture on
-        actuated dofs: their B' rows), or None (a dof without actuator, too many task rows:
-        the solveM path)."""
-        if dofs is not self._sel_dofs:
-            self._sel, self._sel_dofs = {}, dofs
-        key = (mode, k)
-        if key not in self._sel:
-            rows = [self._act_row.get(int(x)) for x in dofs]
-            ok = k <= KMAX and None not in rows
-            self._sel[key] = (
-                np.concatenate([np.arange(n0, n0 + k), nk + np.array(rows, int)]) if ok else None
-            )
-        return self._sel[key]
+    def _posture_perm(self, dofs):
+        """The posture rows as the B' rows of the Gram assembly: ``perm`` with
+        ``dofs[perm[i]] == act_dof[i]``, or None when the posture is not exactly the actuated
+        dofs (then the solveM path)."""
+        if dofs is not self._perm_dofs:
+            where = {int(x): j for j, x in enumerate(dofs)}
+            ok = len(where) == len(dofs) == self.r.nu and all(x in where for x in self._act)
+            self._perm = np.array([where[x] for x in self._act], int) if ok else None
+            self._perm_dofs = dofs
+        return self._perm
 
     def predicted(self, tau):
         """Joint accelerations (robot dofs) and contact wrenches the QP model predicts for tau

@@ -153,12 +153,13 @@ def _spring_dofs(m):
 @pytest.fixture(scope="module")
 def walked():
     """2.5 s on the Digit-fidelity model: stand, shift, three steps, the QP's prediction
-    checked each tick against MuJoCo's chain rows and the model's spring joints."""
+    checked each tick against MuJoCo's chain rows and the model's spring joints, and the QP's
+    chain drift (differenced across ticks) against MuJoCo's (central difference)."""
     w = Walker(FIDELITY_MODEL)
     for st in P.straight(4, 0.3, w.robot.params.step_width, 0.4).steps:
         w.append(st)
     r, m, d, wbc = w.robot, w.model, w.data, w.ctl.wbc
-    chain_res, spring_acc, z = [], [], []
+    chain_res, spring_acc, z, drift_err, drift = [], [], [], [], []
     z0 = w.state.com[2]
     solve = wbc.solve
     sl = slice(r.dofs[0], r.dofs[-1] + 1)
@@ -174,7 +175,10 @@ def walked():
         # feedback, in the QP's own prediction
         J, e, dr = _mujoco_chain_rows(m, d, scratch)
         assert len(e) == 18
-        chain_res.append(np.abs(J @ qdd + dr + KP_EQ * e + KD_EQ * (J @ d.qvel)).max())
+        own = wbc._drift  # the QP's Jdot qd of the chain rows
+        chain_res.append(np.abs(J @ qdd + own + KP_EQ * e + KD_EQ * (J @ d.qvel)).max())
+        drift_err.append(np.abs(own - dr).max())
+        drift.append(np.abs(dr).max())
         spring_acc.append(np.abs(qdd[springs]).max())
         return out
 
@@ -182,6 +186,7 @@ def walked():
     while d.time < 2.5 and not w.fallen:
         w.tick()
         z.append(w.state.com[2] - z0)
+    w.drift = np.array(drift_err), np.array(drift)
     return w, np.array(chain_res), np.array(spring_acc), np.array(z)
 
 
@@ -192,6 +197,18 @@ def test_closed_chains_are_rows_of_the_qp(walked):
     assert chain_res.max() < 1e-6
     assert not w.fallen and len(w.touchdowns) == 3
     assert np.abs(z).max() < 0.01
+
+
+def test_chain_drift_differenced_across_ticks_is_close_to_mujocos(walked):
+    """The QP's chain drift Edot qd is a backward difference of MuJoCo's chain rows over one
+    control period (2 ms): within a few percent of the exact drift (measured on a 2.5 s walk:
+    median error 3% of the median drift, largest 0.13 m/s^2 of up to 4 m/s^2); the first tick
+    has no previous rows and takes the exact drift."""
+    w, *_ = walked
+    err, size = w.drift
+    assert err[0] < 1e-6 * (1 + size[0])
+    assert np.median(err) < 0.1 * np.median(size)
+    assert err.max() < 0.1 * size.max() and size.max() > 0.5
 
 
 def test_springs_are_held_rigid_in_the_qp(walked):
