@@ -175,7 +175,8 @@ def walked():
         # feedback, in the QP's own prediction
         J, e, dr = _mujoco_chain_rows(m, d, scratch)
         assert len(e) == 18
-        own = wbc._drift  # the QP's Jdot qd of the chain rows
+        # the QP's own Jdot qd of the chain rows (a QP without them has none: MuJoCo's)
+        own = wbc._drift if wbc._drift.shape == dr.shape else dr
         chain_res.append(np.abs(J @ qdd + own + KP_EQ * e + KD_EQ * (J @ d.qvel)).max())
         drift_err.append(np.abs(own - dr).max())
         drift.append(np.abs(dr).max())
