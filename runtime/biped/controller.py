@@ -23,8 +23,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from .bias import PointBias
 from .gait import Gait, cos_blend, other
-from .robot import Robot
+from .robot import SIDES, Robot
 from .wbc import WBC, Tasks
 
 __all__ = ["Controller", "Gains", "alip_foothold", "alip_predict", "cos_blend"]
@@ -194,12 +195,17 @@ class Controller:
         self.z_apex = 0.0
         self.alip_delta = np.zeros(2)
         self.tasks = Tasks(m.nv)
-        self._jdr = np.zeros((3, m.nv))
+        # Jdot qd of the torso and both soles: one call of generated C per tick (bias.py)
+        self._bias = PointBias(
+            m,
+            [robot.torso] + [robot.feet[f].body for f in SIDES],
+            [np.zeros(3)] + [robot.feet[f].p for f in SIDES],
+        )
+        self._bias_row = {f: 1 + i for i, f in enumerate(SIDES)}
         self._mpc = None
         self.keepout: list = []  # half-planes (n_x, n_y, d): footholds kept in n . f <= d
         self._mpc_tick = 0
         self._mpc_f = None
-        self._jd6 = np.zeros((6, m.nv))
         self.events: list[dict] = []
         self.push = None
         self.tick_times: list[float] = []
@@ -216,13 +222,17 @@ class Controller:
         )
 
     def L_about(self, c, v, Lc, p):
-        a = c - p
-        L = self.r.mass * np.array(
-            [a[1] * v[2] - a[2] * v[1], a[2] * v[0] - a[0] * v[2], a[0] * v[1] - a[1] * v[0]]
-        )
+        """(L_y, -L_x) of the angular momentum about p = m h (vx, vy) for the LIP, in floats:
+        c, v the CoM and its velocity, Lc the centroidal momentum (used with
+        ``Gains.centroidal_L``)."""
+        cx, cy, cz = c.tolist()
+        vx, vy, vz = v.tolist()
+        ax, ay, az = cx - p[0], cy - p[1], cz - p[2]
+        m = self.r.mass
+        Lx, Ly = m * (ay * vz - az * vy), m * (az * vx - ax * vz)
         if self.g.centroidal_L:
-            L = L + Lc
-        return np.array([L[1], -L[0]])  # (L_y, -L_x) = m h (vx, vy) for the LIP
+            Lx, Ly = Lx + float(Lc[0]), Ly + float(Lc[1])
+        return np.array((Ly, -Lx))
 
     # ---------------------------------------------------------------- phases
     def _start_swing(self):
@@ -334,21 +344,21 @@ class Controller:
             yaw_d = gt.heading_prev + s * wrap(gt.heading - gt.heading_prev)
         k = T.rows(3)
         mujoco.mj_jac(m, d, None, T.J[k], d.xpos[r.torso], r.torso)
-        mujoco.mj_jacDot(m, d, None, self._jdr, d.xpos[r.torso], r.torso)
-        T.jd[k] = self._jdr @ d.qvel
+        bias, _ = self._bias(d)
+        T.jd[k] = bias[0, 3:]
         ex, ey, ez = yaw_err(d.xmat[r.torso].tolist(), yaw_d)
         wx, wy, wz = d.cvel[r.torso, :3].tolist()  # the torso's angular velocity, Jr qd
         kp, kd = g.torso_kp, g.torso_kd
         T.a[k] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
         T.w[k] = g.w_torso
         if swing is not None:
-            self._swing_task(t, c, v, Lc, c_ref, v_ref)
+            self._swing_task(t, c, v, Lc, c_ref, v_ref, bias)
         qe = self.q_nom[self.post_q] - d.qpos[self.post_q]
         a_post = g.post_kp * qe - g.post_kd * d.qvel[self.post_dofs]
         ctrl, _ = self.wbc.solve(gt.mode, T, (self.post_dofs, a_post, self.post_w))
         d.ctrl[:] = ctrl
 
-    def _swing_task(self, t, c, v, Lc, c_ref, v_ref):
+    def _swing_task(self, t, c, v, Lc, c_ref, v_ref, bias):
         r, d, g, gt = self.r, self.r.d, self.g, self.gait
         st = gt.current
         T = st.T
@@ -360,9 +370,11 @@ class Controller:
             # pivot of the ALIP prediction: the planned stance foothold, moved with the actual
             # foot only beyond what the ankle can absorb (g.ankle_absorb)
             p_plan_st = gt.feet[stance][:2]
-            off = p_st[:2] - p_plan_st
-            piv = p_plan_st + off - np.clip(off, -g.ankle_absorb, g.ankle_absorb)
-            L_now = self.L_about(c, v, Lc, np.array([piv[0], piv[1], p_st[2]]))
+            (sx, sy, sz), (qx, qy) = p_st.tolist(), p_plan_st.tolist()
+            ox, oy, aa = sx - qx, sy - qy, g.ankle_absorb
+            px, py = qx + ox - min(max(ox, -aa), aa), qy + oy - min(max(oy, -aa), aa)
+            piv = np.array((px, py))
+            L_now = self.L_about(c, v, Lc, (px, py, sz))
             if self.mpc is not None:
                 if self._mpc_tick % g.mpc_every == 0:
                     self._mpc_f = self._mpc_foothold(
@@ -400,33 +412,37 @@ class Controller:
             t_a, t_b = 0.0, 0.7 * T
         else:
             t_a, t_b = 0.0, T
+        # the swing sole's reference (pd, vd, ad): cosine blend in xy, rise and fall in z
         s, sd, sdd = cos_blend(ts - t_a, t_b - t_a)
-        pd = p0 + s * (tgt - p0)
-        vd = sd * (tgt - p0)
-        ad = sdd * (tgt - p0)
+        (x0, y0, z0), (x1, y1, z1) = p0.tolist(), tgt.tolist()
+        dx, dy = x1 - x0, y1 - y0
         zt = self.z_apex
         if ts < 0.5 * T:
             s2, sd2, sdd2 = cos_blend(ts, 0.5 * T)
-            pd[2], vd[2], ad[2] = p0[2] + s2 * (zt - p0[2]), sd2 * (zt - p0[2]), sdd2 * (zt - p0[2])
+            za, dzz = z0, zt - z0
         else:
             s2, sd2, sdd2 = cos_blend(ts - 0.5 * T, 0.5 * T)
-            pd[2], vd[2], ad[2] = zt + s2 * (tgt[2] - zt), sd2 * (tgt[2] - zt), sdd2 * (tgt[2] - zt)
-            if ts > T:  # late: keep descending slowly until contact
-                pd[2], vd[2] = tgt[2] - 0.2 * (ts - T), -0.2
+            za, dzz = zt, z1 - zt
+        pz, vz = za + s2 * dzz, sd2 * dzz
+        if ts > T:  # late: keep descending slowly until contact
+            pz, vz = z1 - 0.2 * (ts - T), -0.2
+        pd = (x0 + s * dx, y0 + s * dy, pz)
+        vd = (sd * dx, sd * dy, vz)
+        ad = (sdd * dx, sdd * dy, sdd2 * dzz)
         f = r.feet[st.side]
         p, Rf = r.sole(st.side)
         tk = self.tasks
         k = tk.rows(6)
         J = tk.J[k]
         mujoco.mj_jac(r.m, d, J[:3], J[3:], p, f.body)
-        mujoco.mj_jacDot(r.m, d, self._jd6[:3], self._jd6[3:], p, f.body)
-        tk.jd[k] = self._jd6 @ d.qvel
-        vel = J @ d.qvel
+        tk.jd[k] = bias[self._bias_row[st.side]]
+        vel = (J @ d.qvel).tolist()
         sy, _, _ = cos_blend(ts, 0.7 * T)
         yaw_f = self.swing_yaw0 + sy * wrap(st.heading - self.swing_yaw0)
-        tk.a[k.start : k.start + 3] = ad + g.swing_kp * (pd - p) + g.swing_kd * (vd - vel[:3])
-        ex, ey, ez = yaw_err(Rf.ravel().tolist(), yaw_f)
-        wx, wy, wz = vel[3:].tolist()
         kp, kd = g.swing_kp, g.swing_kd
-        tk.a[k.start + 3 : k.stop] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
+        lin = zip(ad, pd, p.tolist(), vd, vel[:3], strict=True)
+        ang = zip(yaw_err(Rf.ravel().tolist(), yaw_f), vel[3:], strict=True)
+        tk.a[k] = [a + kp * (q - x) + kd * (w - u) for a, q, x, w, u in lin] + [
+            kp * e - kd * u for e, u in ang
+        ]
         tk.w[k] = g.w_swing

@@ -194,6 +194,22 @@ class Equalities:
                 mujoco.mju_mulQuat(rel, quats[(it.index, 2)], m.eq_data[it.index, 6:10])
                 e[it.row0 + 3 : it.row0 + 6] = _quat_err(quats[(it.index, 1)], rel)
 
+    def anchor_points(self):
+        """(bodies, offsets, signs) of the body-anchored connect anchors, with ``drift = signs
+        @ [Jdot qd of each anchor (linear)] + the joint rows' drift`` (``anchor_drift``), or
+        None when some anchor is a site or a weld (then ``drift_only``)."""
+        if not self._fast_ok:
+            return None
+        if not self._anch:
+            return [], np.zeros((0, 3)), np.zeros((self.rows, 0))
+        return self._fb.tolist(), self._fo, self._fsign
+
+    def anchor_drift(self, d: mujoco.MjData, rows: np.ndarray, drift: np.ndarray) -> None:
+        """drift = ``rows`` (the anchors' part, ``signs @ lin``) + the joint rows' drift."""
+        drift[:] = rows
+        if self._joints:
+            self._joint_rows(d, None, None, drift)
+
     def drift_only(self, d: mujoco.MjData, drift: np.ndarray) -> None:
         """drift = Jdot qd (the per-tick path; no Jacobians built)."""
         m = self.m

@@ -39,13 +39,13 @@ import scipy.sparse as sp
 from scipy.linalg import lapack, qr
 
 from .active_set import certified_qp
+from .bias import PointBias
 
 MODES = {"double": ("left", "right"), "left": ("left",), "right": ("right",)}
 KP_EQ, KD_EQ = 400.0, 40.0  # Baumgarte feedback on the chain residuals (1/s^2, 1/s)
 K_CONTACT = 20.0  # stance-sole velocity damping (1/s)
 TAU_REG = 1e-5
 KMAX = 12  # task rows stacked under [K; B'; -h'] for the Gram assembly (more: solveM path)
-DRIFT_DT_MAX = 0.01  # longest gap between ticks over which the chain drift is differenced (s)
 
 
 def settings(**kw) -> clarabel.DefaultSettings:
@@ -277,15 +277,11 @@ class WBC:
         fast: bool = True,
         rebuild: bool = False,
         max_steps: int = 6,
-        chain_drift: str = "difference",
         gram: bool = True,
         **solver_kw,
     ):
         self.r = r
         m = r.m
-        if chain_drift not in ("difference", "exact"):
-            raise ValueError(f"chain_drift must be 'difference' or 'exact', not {chain_drift!r}")
-        self.chain_drift = chain_drift
         self.gram = gram
         mu = r.params.mu if mu is None else mu
         springs = springs or r.params.springs
@@ -303,7 +299,6 @@ class WBC:
         ne = r.eq.rows
         self._E, self._e, self._drift = np.zeros((ne, nv)), np.zeros(ne), np.zeros(ne)
         self._rows = np.arange(ne)
-        self._Eprev, self._tprev = np.zeros((ne, nv)), -1.0  # the last tick's chain rows
         if ne:
             d0 = mujoco.MjData(m)
             mujoco.mj_forward(m, d0)
@@ -328,7 +323,19 @@ class WBC:
             self._HR[k] = H
         self._Rx = np.zeros((KMAX + 1 + 2 * nu, nu + 1))  # task, posture rows [tau | 1]
         self._wv = np.zeros(KMAX + 1 + 2 * nu)
-        self._jd6 = np.zeros((6, nv))
+        # Jdot qd of both soles and (when they are body-anchored connects) the chain anchors:
+        # one call of generated C per tick (bias.py)
+        anchors = r.eq.anchor_points() if ne else ([], np.zeros((0, 3)), np.zeros((0, 0)))
+        self._anchors = anchors is not None and ne > 0
+        ab, ao, signs = anchors if self._anchors else ([], np.zeros((0, 3)), None)
+        sides = list(r.feet)
+        self._foot_row = {f: i for i, f in enumerate(sides)}
+        self._bias = PointBias(
+            m,
+            [r.feet[f].body for f in sides] + list(ab),
+            np.vstack([[r.feet[f].p for f in sides], ao]),
+            None if signs is None else np.hstack([np.zeros((ne, 3 * len(sides))), signs]),
+        )
         self._act = [int(x) for x in r.act_dof]
         self._perm, self._perm_dofs = None, None  # posture dofs -> B' rows (Gram assembly)
         self.solve_times: list[float] = []
@@ -353,30 +360,22 @@ class WBC:
         Z, Yt, kd, Rb = self._Z[mode], self._Yt[mode], self._kd[mode], self._R[mode]
         nc, ne = 6 * len(qp.feet), self.ne
         nk = len(kd)
+        bias, chain = self._bias(d)  # Jdot qd of both soles and every chain anchor
         for i, f in enumerate(qp.feet):  # stance soles: world-frame point and rotation rows
             p, Rs = r.sole(f)
-            b = r.feet[f].body
             i6 = 6 * i
-            mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], p, b)
-            mujoco.mj_jacDot(m, d, self._jd6[:3], self._jd6[3:], p, b)
-            kd[i6 : i6 + 6] = self._jd6 @ d.qvel
+            mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], p, r.feet[f].body)
+            kd[i6 : i6 + 6] = bias[self._foot_row[f]]
             Rb[i6 : i6 + 3, i6 : i6 + 3] = Rs.T
             Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rs.T
         kd[:nc] += K_CONTACT * (Z[:nc] @ d.qvel)
         if ne:
             E = Z[nc : nc + ne] if self._all_rows else self._E
-            dt = d.time - self._tprev
-            if self.chain_drift == "difference" and 0.0 < dt <= DRIFT_DT_MAX:
-                # Edot qd by a backward difference of the rows across ticks (MuJoCo gives E;
-                # mj_jacDot on every anchor costs more than the rest of the chain rows)
+            if self._anchors:
                 r.eq.per_tick(d, E, self._e, None)
-                np.subtract(E, self._Eprev, out=self._Eprev)
-                np.matmul(self._Eprev, d.qvel, out=self._drift)
-                self._drift /= dt
+                r.eq.anchor_drift(d, chain, self._drift)
             else:
                 r.eq.per_tick(d, E, self._e, self._drift)
-            np.copyto(self._Eprev, E)
-            self._tprev = d.time
             rows = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)
             if self._all_rows:
                 kd[nc : nc + ne] = rows

@@ -154,7 +154,7 @@ def _spring_dofs(m):
 def walked():
     """2.5 s on the Digit-fidelity model: stand, shift, three steps, the QP's prediction
     checked each tick against MuJoCo's chain rows and the model's spring joints, and the QP's
-    chain drift (differenced across ticks) against MuJoCo's (central difference)."""
+    chain drift against MuJoCo's (central difference)."""
     w = Walker(FIDELITY_MODEL)
     for st in P.straight(4, 0.3, w.robot.params.step_width, 0.4).steps:
         w.append(st)
@@ -200,16 +200,12 @@ def test_closed_chains_are_rows_of_the_qp(walked):
     assert np.abs(z).max() < 0.01
 
 
-def test_chain_drift_differenced_across_ticks_is_close_to_mujocos(walked):
-    """The QP's chain drift Edot qd is a backward difference of MuJoCo's chain rows over one
-    control period (2 ms): within a few percent of the exact drift (measured on a 2.5 s walk:
-    median error 3% of the median drift, largest 0.13 m/s^2 of up to 4 m/s^2); the first tick
-    has no previous rows and takes the exact drift."""
+def test_chain_drift_is_mujocos(walked):
+    """The QP's chain drift Edot qd (the anchors' Jdot qd from the generated kernel, bias.py)
+    equals MuJoCo's own (a central difference of efc_J along qd) at every tick of the walk."""
     w, *_ = walked
     err, size = w.drift
-    assert err[0] < 1e-6 * (1 + size[0])
-    assert np.median(err) < 0.1 * np.median(size)
-    assert err.max() < 0.1 * size.max() and size.max() > 0.5
+    assert err.max() < 1e-6 * (1 + size.max()) and size.max() > 0.5
 
 
 def test_springs_are_held_rigid_in_the_qp(walked):
