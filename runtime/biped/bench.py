@@ -16,8 +16,13 @@ Levers (each adds to the one before; the last is the production controller):
   shortcut   the unconstrained optimum is used when it satisfies every row (exact)
   active-set a few working-set steps from it, used when they certify the KKT conditions (exact)
   sparse-M   the same QP assembled through MuJoCo's sparse factor of M (``wbc.py``): every
-             constraint force eliminated in one Schur complement, no reduced coordinates
+             constraint force eliminated in one Schur complement, no reduced coordinates;
+             the soles' and chain anchors' Jdot qd from mj_jacDot point by point
+  gram       the same QP from MuJoCo's half solve: every product a block of one Gram matrix
+             of [K; B'; -h'; task rows], every Jdot qd from one generated kernel (``bias.py``)
   rebuild    (shown apart) the production QP but a new Clarabel solver every tick
+
+The controller around the QP (references, tasks) is this version's in every variant.
 """
 
 from __future__ import annotations
@@ -42,7 +47,8 @@ LEVERS = {
     "no-refine": lambda r: ReducedWBC(r, fast=False),
     "shortcut": lambda r: ReducedWBC(r, max_steps=0),
     "active-set": lambda r: ReducedWBC(r),
-    "sparse-M": lambda r: WBC(r),
+    "sparse-M": lambda r: WBC(r, gram=False, kernel=False),
+    "gram": lambda r: WBC(r),
     "rebuild": lambda r: WBC(r, rebuild=True),
 }
 MODELS = {"simple": SIMPLE_MODEL, "fidelity": FIDELITY_MODEL}

@@ -52,21 +52,28 @@ def _chain(m: mujoco.MjModel, body: int) -> list[int]:
 
 class PointBias:
     """``Jdot qd`` of points ``xpos[b] + xmat[b] @ offset`` fixed to bodies ``b``: ``out`` (n x
-    6: linear then angular, world frame, as ``mj_jacDot``'s jacp/jacr rows times ``qd``) and
-    ``rows = combine @ [lin_0; lin_1; ...]`` (e.g. a closed chain's anchor differences). Needs
-    the kinematics, ``mj_comPos`` and ``mj_comVel`` of the state (after ``mj_step1``)."""
+    6: linear then angular, world frame, as ``mj_jacDot``'s jacp/jacr rows times ``qd``),
+    ``rows = combine @ [lin_0; lin_1; ...]`` (e.g. a closed chain's anchor differences) and
+    ``pose`` (n x 12: the point and, row-major, its frame ``xmat[b] @ frame``, e.g. a sole's).
+    Needs the kinematics, ``mj_comPos`` and ``mj_comVel`` of the state (after ``mj_step1``)."""
 
-    def __init__(self, m: mujoco.MjModel, bodies, offsets, combine=None):
+    def __init__(
+        self, m: mujoco.MjModel, bodies, offsets, combine=None, frames=None, compiled=True
+    ):
         self.m = m
         self.bodies = [int(b) for b in bodies]
-        self.offsets = np.asarray(offsets, float).reshape(len(self.bodies), 3)
         n = len(self.bodies)
+        self.offsets = np.asarray(offsets, float).reshape(n, 3)
+        self.frames = np.tile(np.eye(3), (n, 1, 1)) if frames is None else np.asarray(frames)
+        self.frames = self.frames.reshape(n, 3, 3).astype(float)
         self.combine = np.zeros((0, 3 * n)) if combine is None else np.asarray(combine, float)
         self.out = np.zeros((n, 6))
+        self.pose = np.zeros((n, 12))
         self.rows = np.zeros(len(self.combine))
         self._chains = [_chain(m, b) for b in self.bodies]
         self._jac = np.zeros((6, m.nv))
-        self._fn = _kernel(self) if os.environ.get("SPECC_BIPED_KERNEL", "c") != "numpy" else None
+        use = compiled and os.environ.get("SPECC_BIPED_KERNEL", "c") != "numpy"
+        self._fn = _kernel(self) if use else None
         self._d = None
 
     @property
@@ -88,9 +95,12 @@ class PointBias:
         """The same numbers from ``mj_jacDot``, point by point."""
         m, J = self.m, self._jac
         for k, (b, o) in enumerate(zip(self.bodies, self.offsets, strict=True)):
-            p = d.xpos[b] + d.xmat[b].reshape(3, 3) @ o
+            Rb = d.xmat[b].reshape(3, 3)
+            p = d.xpos[b] + Rb @ o
             mujoco.mj_jacDot(m, d, J[:3], J[3:], p, b)
             self.out[k] = J @ d.qvel
+            self.pose[k, :3] = p
+            self.pose[k, 3:] = (Rb @ self.frames[k]).reshape(-1)
         if len(self.rows):
             self.rows[:] = self.combine @ self.out[:, :3].reshape(-1)
         return self.out, self.rows
@@ -103,6 +113,7 @@ class PointBias:
             repr((m.nv, m.nbody)),
             repr(self.bodies),
             repr(self.offsets.tolist()),
+            repr(self.frames.tolist()),
             repr(self._chains),
             repr([int(m.body_rootid[b]) for b in self.bodies]),
             repr(self.combine.tolist()),
@@ -123,8 +134,10 @@ class PointBias:
         def cross(a, b):
             return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
-        out, lins = [], []
-        for b, o, chain in zip(self.bodies, self.offsets, self._chains, strict=True):
+        out, lins, pose = [], [], []
+        for b, o, F, chain in zip(
+            self.bodies, self.offsets, self.frames, self._chains, strict=True
+        ):
             ba = [sum((qd[i] * cdd[6 * i + j] for i in chain), ca.SX(0)) for j in range(3)]
             bl = [sum((qd[i] * cdd[6 * i + 3 + j] for i in chain), ca.SX(0)) for j in range(3)]
             root = int(m.body_rootid[b])
@@ -140,6 +153,10 @@ class PointBias:
             lin = [bl[j] + c1[j] + c2[j] for j in range(3)]
             lins += lin
             out += lin + ba
+            R = [[xmat[9 * b + 3 * i + c] for c in range(3)] for i in range(3)]
+            pose += p + [
+                sum(R[i][c] * float(F[c, j]) for c in range(3)) for i in range(3) for j in range(3)
+            ]
         rows = [
             sum((float(c) * lins[i] for i, c in enumerate(row) if c != 0.0), ca.SX(0))
             for row in self.combine
@@ -147,7 +164,7 @@ class PointBias:
         return ca.Function(
             name,
             [cdd, qd, cvel, xpos, xmat, com],
-            [ca.vertcat(*out), ca.vertcat(*rows) if rows else ca.SX(1, 1)],
+            [ca.vertcat(*out), ca.vertcat(*rows) if rows else ca.SX(1, 1), ca.vertcat(*pose)],
         )
 
 
@@ -166,6 +183,7 @@ class _Compiled:
         self._spare = np.zeros(1)  # the rows output when there are none
         self.res[0] = pb.out.ctypes.data
         self.res[1] = (pb.rows if len(pb.rows) else self._spare).ctypes.data
+        self.res[2] = pb.pose.ctypes.data
         f = getattr(lib, name)
         f.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_int]
         f.restype = ctypes.c_int

@@ -200,6 +200,7 @@ class Controller:
             m,
             [robot.torso] + [robot.feet[f].body for f in SIDES],
             [np.zeros(3)] + [robot.feet[f].p for f in SIDES],
+            frames=[np.eye(3)] + [robot.feet[f].R for f in SIDES],
         )
         self._bias_row = {f: 1 + i for i, f in enumerate(SIDES)}
         self._mpc = None
@@ -302,6 +303,8 @@ class Controller:
         r, d, g, gt = self.r, self.r.d, self.g, self.gait
         m = r.m
         c, v, Lc = self.com_state()
+        bias, _ = self._bias(d)  # Jdot qd of the torso and the soles; the soles' poses
+        pose = self._bias.pose
         if gt.update(t):
             self._start_swing()
         elif gt.phase == "single":
@@ -323,7 +326,7 @@ class Controller:
             a_xy = a_ref[:2] + g.com_kp * (c_ref[:2] - c[:2]) + g.com_kd * (v_ref[:2] - v[:2])
             w_xy = g.w_com_xy_ds
         else:
-            p_st = r.sole_point(other(swing))
+            p_st = pose[self._bias_row[other(swing)], :3]
             a_xy = (
                 (9.81 / gt.h) * (c[:2] - p_st[:2])
                 + g.ss_com_kp * (c_ref[:2] - c[:2])
@@ -344,7 +347,6 @@ class Controller:
             yaw_d = gt.heading_prev + s * wrap(gt.heading - gt.heading_prev)
         k = T.rows(3)
         mujoco.mj_jac(m, d, None, T.J[k], d.xpos[r.torso], r.torso)
-        bias, _ = self._bias(d)
         T.jd[k] = bias[0, 3:]
         ex, ey, ez = yaw_err(d.xmat[r.torso].tolist(), yaw_d)
         wx, wy, wz = d.cvel[r.torso, :3].tolist()  # the torso's angular velocity, Jr qd
@@ -352,19 +354,19 @@ class Controller:
         T.a[k] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
         T.w[k] = g.w_torso
         if swing is not None:
-            self._swing_task(t, c, v, Lc, c_ref, v_ref, bias)
+            self._swing_task(t, c, v, Lc, c_ref, v_ref, bias, pose)
         qe = self.q_nom[self.post_q] - d.qpos[self.post_q]
         a_post = g.post_kp * qe - g.post_kd * d.qvel[self.post_dofs]
         ctrl, _ = self.wbc.solve(gt.mode, T, (self.post_dofs, a_post, self.post_w))
         d.ctrl[:] = ctrl
 
-    def _swing_task(self, t, c, v, Lc, c_ref, v_ref, bias):
+    def _swing_task(self, t, c, v, Lc, c_ref, v_ref, bias, pose):
         r, d, g, gt = self.r, self.r.d, self.g, self.gait
         st = gt.current
         T = st.T
         ts = gt.t_step(t)
         stance = other(st.side)
-        p_st = r.sole_point(stance)
+        p_st = pose[self._bias_row[stance], :3]
         planned = gt.planned(st)
         if ts < g.freeze * T:
             # pivot of the ALIP prediction: the planned stance foothold, moved with the actual
@@ -430,18 +432,19 @@ class Controller:
         vd = (sd * dx, sd * dy, vz)
         ad = (sdd * dx, sdd * dy, sdd2 * dzz)
         f = r.feet[st.side]
-        p, Rf = r.sole(st.side)
+        j = self._bias_row[st.side]
+        p, Rf = pose[j, :3], pose[j, 3:]
         tk = self.tasks
         k = tk.rows(6)
         J = tk.J[k]
         mujoco.mj_jac(r.m, d, J[:3], J[3:], p, f.body)
-        tk.jd[k] = bias[self._bias_row[st.side]]
+        tk.jd[k] = bias[j]
         vel = (J @ d.qvel).tolist()
         sy, _, _ = cos_blend(ts, 0.7 * T)
         yaw_f = self.swing_yaw0 + sy * wrap(st.heading - self.swing_yaw0)
         kp, kd = g.swing_kp, g.swing_kd
         lin = zip(ad, pd, p.tolist(), vd, vel[:3], strict=True)
-        ang = zip(yaw_err(Rf.ravel().tolist(), yaw_f), vel[3:], strict=True)
+        ang = zip(yaw_err(Rf.tolist(), yaw_f), vel[3:], strict=True)
         tk.a[k] = [a + kp * (q - x) + kd * (w - u) for a, q, x, w, u in lin] + [
             kp * e - kd * u for e, u in ang
         ]

@@ -278,6 +278,7 @@ class WBC:
         rebuild: bool = False,
         max_steps: int = 6,
         gram: bool = True,
+        kernel: bool = True,
         **solver_kw,
     ):
         self.r = r
@@ -335,6 +336,8 @@ class WBC:
             [r.feet[f].body for f in sides] + list(ab),
             np.vstack([[r.feet[f].p for f in sides], ao]),
             None if signs is None else np.hstack([np.zeros((ne, 3 * len(sides))), signs]),
+            [r.feet[f].R for f in sides] + [np.eye(3)] * len(ab),
+            compiled=kernel,
         )
         self._act = [int(x) for x in r.act_dof]
         self._perm, self._perm_dofs = None, None  # posture dofs -> B' rows (Gram assembly)
@@ -361,13 +364,14 @@ class WBC:
         nc, ne = 6 * len(qp.feet), self.ne
         nk = len(kd)
         bias, chain = self._bias(d)  # Jdot qd of both soles and every chain anchor
+        pose = self._bias.pose  # the soles' centres and frames
         for i, f in enumerate(qp.feet):  # stance soles: world-frame point and rotation rows
-            p, Rs = r.sole(f)
-            i6 = 6 * i
-            mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], p, r.feet[f].body)
-            kd[i6 : i6 + 6] = bias[self._foot_row[f]]
-            Rb[i6 : i6 + 3, i6 : i6 + 3] = Rs.T
-            Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rs.T
+            j, i6 = self._foot_row[f], 6 * i
+            mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], pose[j, :3], r.feet[f].body)
+            kd[i6 : i6 + 6] = bias[j]
+            Rt = pose[j, 3:].reshape(3, 3).T
+            Rb[i6 : i6 + 3, i6 : i6 + 3] = Rt
+            Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rt
         kd[:nc] += K_CONTACT * (Z[:nc] @ d.qvel)
         if ne:
             E = Z[nc : nc + ne] if self._all_rows else self._E

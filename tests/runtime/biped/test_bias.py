@@ -1,8 +1,8 @@
 """The generated point-bias kernel against MuJoCo's mj_jacDot, point by point.
 
 Random states (positions and velocities) of both shipped models (free and ball joints, rods,
-springs) and random body-fixed points on every body; the combined rows against the same
-combination of mj_jacDot's products."""
+springs) and random body-fixed points and frames on every body; the combined rows against the
+same combination of mj_jacDot's products, the poses against xpos + xmat @ offset."""
 
 import mujoco
 import numpy as np
@@ -20,7 +20,8 @@ def test_kernel_equals_mj_jacdot(model):
     bodies = list(range(m.nbody))  # the world body too: a point that never moves
     offsets = rng.normal(0.0, 0.1, (len(bodies), 3))
     combine = rng.integers(-1, 2, (4, 3 * len(bodies))).astype(float)
-    pb = PointBias(m, bodies, offsets, combine)
+    frames = [np.linalg.qr(rng.normal(size=(3, 3)))[0] for _ in bodies]
+    pb = PointBias(m, bodies, offsets, combine, frames)
     assert pb.compiled  # casadi and a C compiler are installed where the tests run
     jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
     for _ in range(5):
@@ -29,11 +30,13 @@ def test_kernel_equals_mj_jacdot(model):
         d.qvel[:] = rng.normal(0.0, 1.0, m.nv)
         mujoco.mj_forward(m, d)
         out, rows = (x.copy() for x in pb(d))
-        want = np.zeros((len(bodies), 6))
+        want, pose = np.zeros((len(bodies), 6)), np.zeros((len(bodies), 12))
         for k, b in enumerate(bodies):
             p = d.xpos[b] + d.xmat[b].reshape(3, 3) @ offsets[k]
             mujoco.mj_jacDot(m, d, jp, jr, p, b)
             want[k] = np.concatenate([jp @ d.qvel, jr @ d.qvel])
+            pose[k] = np.concatenate([p, (d.xmat[b].reshape(3, 3) @ frames[k]).ravel()])
+        assert np.abs(pb.pose - pose).max() < 1e-12
         scale = 1.0 + np.abs(want).max()
         assert np.abs(out - want).max() < 1e-12 * scale
         assert np.abs(rows - combine @ want[:, :3].reshape(-1)).max() < 1e-12 * scale
