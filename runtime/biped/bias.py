@@ -9,10 +9,11 @@ over the dof chain its columns collapse to (``c``: the tree's CoM, the origin of
 com-based motion vectors)
 
     ang = sum_i qd_i cdot_i^ang
-    lin = sum_i qd_i cdot_i^lin + ang x (p - c) + w x (v + w x (p - c))
+    lin = sum_i qd_i cdot_i^lin + ang x (p - c) + w_q x (v + w x (p - c))
 
 with ``cdot_i`` MuJoCo's ``cdof_dot`` over the dofs that move the point (``mj_jacDot``'s
-chain) and ``(w, v)`` the body's ``cvel``. (``mj_jacDot`` replaces the ``cdof_dot`` of a ball
+chain), ``(w, v)`` the body's ``cvel`` and ``w_q = sum_i qd_i cdof_i^ang`` (equal to ``w``
+after ``mj_step1``; kept apart as ``mj_jacDot`` does, so that the two agree on any state). (``mj_jacDot`` replaces the ``cdof_dot`` of a ball
 joint's dofs by the body's own ``cvel x cdof``; MuJoCo stores them with the velocity before
 that joint's rotation ``u``; summed with ``qd`` the two differ by ``u x u = 0``.) These closed
 forms over the model's structure are a casadi graph, ``casadi.CodeGenerator`` writes the C,
@@ -34,7 +35,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-_INPUTS = ("cdof_dot", "qvel", "cvel", "xpos", "xmat", "subtree_com")
+_INPUTS = ("cdof_dot", "qvel", "cvel", "xpos", "xmat", "subtree_com", "cdof")
 
 
 def _chain(m: mujoco.MjModel, body: int) -> list[int]:
@@ -54,7 +55,9 @@ class PointBias:
     """``Jdot qd`` of points ``xpos[b] + xmat[b] @ offset`` fixed to bodies ``b``: ``out`` (n x
     6: linear then angular, world frame, as ``mj_jacDot``'s jacp/jacr rows times ``qd``),
     ``rows = combine @ [lin_0; lin_1; ...]`` (e.g. a closed chain's anchor differences) and
-    ``pose`` (n x 12: the point and, row-major, its frame ``xmat[b] @ frame``, e.g. a sole's).
+    ``pose`` (n x 12: the point and, row-major, its frame ``xmat[b] @ frame``, e.g. a sole's),
+    ``vel`` (n x 6: the point's velocity ``J qd``, linear then angular) and ``rows_vel =
+    combine @ [v_0; v_1; ...]`` (the combined rows' ``J qd``).
     Needs the kinematics, ``mj_comPos`` and ``mj_comVel`` of the state (after ``mj_step1``)."""
 
     def __init__(
@@ -69,7 +72,9 @@ class PointBias:
         self.combine = np.zeros((0, 3 * n)) if combine is None else np.asarray(combine, float)
         self.out = np.zeros((n, 6))
         self.pose = np.zeros((n, 12))
+        self.vel = np.zeros((n, 6))
         self.rows = np.zeros(len(self.combine))
+        self.rows_vel = np.zeros(len(self.combine))
         self._chains = [_chain(m, b) for b in self.bodies]
         self._jac = np.zeros((6, m.nv))
         use = compiled and os.environ.get("SPECC_BIPED_KERNEL", "c") != "numpy"
@@ -97,12 +102,15 @@ class PointBias:
         for k, (b, o) in enumerate(zip(self.bodies, self.offsets, strict=True)):
             Rb = d.xmat[b].reshape(3, 3)
             p = d.xpos[b] + Rb @ o
+            mujoco.mj_jac(m, d, J[:3], J[3:], p, b)
+            self.vel[k] = J @ d.qvel
             mujoco.mj_jacDot(m, d, J[:3], J[3:], p, b)
             self.out[k] = J @ d.qvel
             self.pose[k, :3] = p
             self.pose[k, 3:] = (Rb @ self.frames[k]).reshape(-1)
         if len(self.rows):
             self.rows[:] = self.combine @ self.out[:, :3].reshape(-1)
+            self.rows_vel[:] = self.combine @ self.vel[:, :3].reshape(-1)
         return self.out, self.rows
 
     # ------------------------------------------------------------------ generated code
@@ -126,15 +134,15 @@ class PointBias:
 
         m = self.m
         nv, nb = m.nv, m.nbody
-        sizes = (6 * nv, nv, 6 * nb, 3 * nb, 9 * nb, 3 * nb)
-        cdd, qd, cvel, xpos, xmat, com = (
+        sizes = (6 * nv, nv, 6 * nb, 3 * nb, 9 * nb, 3 * nb, 6 * nv)
+        cdd, qd, cvel, xpos, xmat, com, cdof = (
             ca.SX.sym(n, s) for n, s in zip(_INPUTS, sizes, strict=True)
         )
 
         def cross(a, b):
             return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
-        out, lins, pose = [], [], []
+        out, lins, pose, vel, lvel = [], [], [], [], []
         for b, o, F, chain in zip(
             self.bodies, self.offsets, self.frames, self._chains, strict=True
         ):
@@ -146,25 +154,42 @@ class PointBias:
                 for j in range(3)
             ]
             r = [p[j] - com[3 * root + j] for j in range(3)]
-            w = [cvel[6 * b + j] for j in range(3)]
-            v = [cvel[6 * b + 3 + j] for j in range(3)]
+            # as mj_jacDot: the point's velocity from the body's cvel, crossed with J_rot qd
+            w, v = [cvel[6 * b + j] for j in range(3)], [cvel[6 * b + 3 + j] for j in range(3)]
             wr = cross(w, r)
-            c1, c2 = cross(ba, r), cross(w, [v[j] + wr[j] for j in range(3)])
+            pv = [v[j] + wr[j] for j in range(3)]
+            wq = [sum((qd[i] * cdof[6 * i + j] for i in chain), ca.SX(0)) for j in range(3)]
+            vq = [sum((qd[i] * cdof[6 * i + 3 + j] for i in chain), ca.SX(0)) for j in range(3)]
+            c1, c2, c3 = cross(ba, r), cross(wq, pv), cross(wq, r)
             lin = [bl[j] + c1[j] + c2[j] for j in range(3)]
+            vp = [vq[j] + c3[j] for j in range(3)]  # J qd, as mj_jac's rows times qd
+            vel += vp + wq
+            lvel += vp
             lins += lin
             out += lin + ba
             R = [[xmat[9 * b + 3 * i + c] for c in range(3)] for i in range(3)]
             pose += p + [
                 sum(R[i][c] * float(F[c, j]) for c in range(3)) for i in range(3) for j in range(3)
             ]
-        rows = [
-            sum((float(c) * lins[i] for i, c in enumerate(row) if c != 0.0), ca.SX(0))
-            for row in self.combine
-        ]
+
+        def combined(x):
+            return [
+                sum((float(c) * x[i] for i, c in enumerate(row) if c != 0.0), ca.SX(0))
+                for row in self.combine
+            ]
+
+        rows, rows_vel = combined(lins), combined(lvel)
+        spare = ca.SX(1, 1)
         return ca.Function(
             name,
-            [cdd, qd, cvel, xpos, xmat, com],
-            [ca.vertcat(*out), ca.vertcat(*rows) if rows else ca.SX(1, 1), ca.vertcat(*pose)],
+            [cdd, qd, cvel, xpos, xmat, com, cdof],
+            [
+                ca.vertcat(*out),
+                ca.vertcat(*rows) if rows else spare,
+                ca.vertcat(*pose),
+                ca.vertcat(*vel),
+                ca.vertcat(*rows_vel) if rows else spare,
+            ],
         )
 
 
@@ -180,10 +205,12 @@ class _Compiled:
         self.res = (ctypes.c_void_p * n_res)()
         self._iw = (ctypes.c_longlong * n_iw)()
         self._w = (ctypes.c_double * n_w)()
-        self._spare = np.zeros(1)  # the rows output when there are none
+        self._spare = np.zeros(1)  # the rows outputs when there are none
         self.res[0] = pb.out.ctypes.data
         self.res[1] = (pb.rows if len(pb.rows) else self._spare).ctypes.data
         self.res[2] = pb.pose.ctypes.data
+        self.res[3] = pb.vel.ctypes.data
+        self.res[4] = (pb.rows_vel if len(pb.rows) else self._spare).ctypes.data
         f = getattr(lib, name)
         f.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_int]
         f.restype = ctypes.c_int

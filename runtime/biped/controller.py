@@ -349,7 +349,7 @@ class Controller:
         mujoco.mj_jac(m, d, None, T.J[k], d.xpos[r.torso], r.torso)
         T.jd[k] = bias[0, 3:]
         ex, ey, ez = yaw_err(d.xmat[r.torso].tolist(), yaw_d)
-        wx, wy, wz = d.cvel[r.torso, :3].tolist()  # the torso's angular velocity, Jr qd
+        wx, wy, wz = self._bias.vel[0, 3:].tolist()  # the torso's angular velocity
         kp, kd = g.torso_kp, g.torso_kd
         T.a[k] = (kp * ex - kd * wx, kp * ey - kd * wy, kp * ez - kd * wz)
         T.w[k] = g.w_torso
@@ -439,7 +439,7 @@ class Controller:
         J = tk.J[k]
         mujoco.mj_jac(r.m, d, J[:3], J[3:], p, f.body)
         tk.jd[k] = bias[j]
-        vel = (J @ d.qvel).tolist()
+        vel = self._bias.vel[j].tolist()  # J qd of the swing sole
         sy, _, _ = cos_blend(ts, 0.7 * T)
         yaw_f = self.swing_yaw0 + sy * wrap(st.heading - self.swing_yaw0)
         kp, kd = g.swing_kp, g.swing_kd

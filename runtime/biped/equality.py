@@ -110,6 +110,7 @@ class Equalities:
                     np.array(m.eq_data[k, :5], float),
                 )
             )
+        self.has_joint_rows = bool(self._joints)
         # vectorised per-tick drift of the body-anchored connect rows
         fast = [
             (it, w, b, o) for it, w, b, site, o in self._anch if it.kind == "connect" and site < 0

@@ -328,6 +328,7 @@ class WBC:
         # one call of generated C per tick (bias.py)
         anchors = r.eq.anchor_points() if ne else ([], np.zeros((0, 3)), np.zeros((0, 0)))
         self._anchors = anchors is not None and ne > 0
+        self._anchors_only = self._anchors and not r.eq.has_joint_rows
         ab, ao, signs = anchors if self._anchors else ([], np.zeros((0, 3)), None)
         sides = list(r.feet)
         self._foot_row = {f: i for i, f in enumerate(sides)}
@@ -364,15 +365,14 @@ class WBC:
         nc, ne = 6 * len(qp.feet), self.ne
         nk = len(kd)
         bias, chain = self._bias(d)  # Jdot qd of both soles and every chain anchor
-        pose = self._bias.pose  # the soles' centres and frames
+        pose, vel = self._bias.pose, self._bias.vel  # the soles' centres, frames, velocities
         for i, f in enumerate(qp.feet):  # stance soles: world-frame point and rotation rows
             j, i6 = self._foot_row[f], 6 * i
             mujoco.mj_jac(m, d, Z[i6 : i6 + 3], Z[i6 + 3 : i6 + 6], pose[j, :3], r.feet[f].body)
-            kd[i6 : i6 + 6] = bias[j]
+            kd[i6 : i6 + 6] = bias[j] + K_CONTACT * vel[j]  # with velocity damping
             Rt = pose[j, 3:].reshape(3, 3).T
             Rb[i6 : i6 + 3, i6 : i6 + 3] = Rt
             Rb[i6 + 3 : i6 + 6, i6 + 3 : i6 + 6] = Rt
-        kd[:nc] += K_CONTACT * (Z[:nc] @ d.qvel)
         if ne:
             E = Z[nc : nc + ne] if self._all_rows else self._E
             if self._anchors:
@@ -380,7 +380,9 @@ class WBC:
                 r.eq.anchor_drift(d, chain, self._drift)
             else:
                 r.eq.per_tick(d, E, self._e, self._drift)
-            rows = self._drift + KP_EQ * self._e + KD_EQ * (E @ d.qvel)
+            # E qd: the anchors' velocity differences, or (joint rows) the product
+            Eqd = self._bias.rows_vel if self._anchors_only else E @ d.qvel
+            rows = self._drift + KP_EQ * self._e + KD_EQ * Eqd
             if self._all_rows:
                 kd[nc : nc + ne] = rows
             else:

@@ -24,19 +24,29 @@ def test_kernel_equals_mj_jacdot(model):
     pb = PointBias(m, bodies, offsets, combine, frames)
     assert pb.compiled  # casadi and a C compiler are installed where the tests run
     jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
-    for _ in range(5):
+    vel = np.zeros((len(bodies), 6))
+    for trial in range(6):
         d.qpos[:] = r.d.qpos
         mujoco.mj_integratePos(m, d.qpos, rng.normal(0.0, 0.3, m.nv), 1.0)
         d.qvel[:] = rng.normal(0.0, 1.0, m.nv)
         mujoco.mj_forward(m, d)
+        stepped = trial == 5  # after a full step qvel is ahead of cvel and cdof_dot: J qd still
+        if stepped:  # is mj_jac's (Jdot qd is defined on consistent states only)
+            mujoco.mj_step(m, d)
         out, rows = (x.copy() for x in pb(d))
         want, pose = np.zeros((len(bodies), 6)), np.zeros((len(bodies), 12))
         for k, b in enumerate(bodies):
             p = d.xpos[b] + d.xmat[b].reshape(3, 3) @ offsets[k]
+            mujoco.mj_jac(m, d, jp, jr, p, b)
+            vel[k] = np.concatenate([jp @ d.qvel, jr @ d.qvel])
             mujoco.mj_jacDot(m, d, jp, jr, p, b)
             want[k] = np.concatenate([jp @ d.qvel, jr @ d.qvel])
             pose[k] = np.concatenate([p, (d.xmat[b].reshape(3, 3) @ frames[k]).ravel()])
         assert np.abs(pb.pose - pose).max() < 1e-12
+        assert np.abs(pb.vel - vel).max() < 1e-12 * (1 + np.abs(vel).max())
+        assert np.abs(pb.rows_vel - combine @ vel[:, :3].reshape(-1)).max() < 1e-11
+        if stepped:
+            continue
         scale = 1.0 + np.abs(want).max()
         assert np.abs(out - want).max() < 1e-12 * scale
         assert np.abs(rows - combine @ want[:, :3].reshape(-1)).max() < 1e-12 * scale
