@@ -189,6 +189,7 @@ class Controller:
         )
         dof_q = {int(m.jnt_dofadr[j]): int(m.jnt_qposadr[j]) for j in range(m.njnt)}
         self.post_q = np.array([dof_q[int(x)] for x in act])
+        self._q_post = self.q_nom[self.post_q]  # the posture's targets
         self.swing_p0 = None
         self.swing_cmd = None
         self.swing_yaw0 = 0.0
@@ -322,23 +323,21 @@ class Controller:
         # CoM: ankle-actuated regulation in single support, PD to the reference in double
         k = T.rows(3)
         mujoco.mj_jacSubtreeCom(m, d, T.J[k], r.root)
+        (cx, cy, cz), (vx, vy, vz) = c.tolist(), v.tolist()
+        (rx, ry, rz), (ux, uy, uz), (ax, ay, az) = c_ref.tolist(), v_ref.tolist(), a_ref.tolist()
         if swing is None:
-            a_xy = a_ref[:2] + g.com_kp * (c_ref[:2] - c[:2]) + g.com_kd * (v_ref[:2] - v[:2])
+            kp, kd = g.com_kp, g.com_kd
+            a_x = ax + kp * (rx - cx) + kd * (ux - vx)
+            a_y = ay + kp * (ry - cy) + kd * (uy - vy)
             w_xy = g.w_com_xy_ds
         else:
-            p_st = pose[self._bias_row[other(swing)], :3]
-            a_xy = (
-                (9.81 / gt.h) * (c[:2] - p_st[:2])
-                + g.ss_com_kp * (c_ref[:2] - c[:2])
-                + g.ss_com_kd * (v_ref[:2] - v[:2])
-            )
+            px, py, _ = pose[self._bias_row[other(swing)], :3].tolist()
+            kp, kd, gh = g.ss_com_kp, g.ss_com_kd, 9.81 / gt.h
+            a_x = gh * (cx - px) + kp * (rx - cx) + kd * (ux - vx)
+            a_y = gh * (cy - py) + kp * (ry - cy) + kd * (uy - vy)
             w_xy = g.w_com_xy_ss
         T.jd[k] = 0.0
-        T.a[k] = (
-            a_xy[0],
-            a_xy[1],
-            a_ref[2] + g.z_kp * (c_ref[2] - c[2]) + g.z_kd * (v_ref[2] - v[2]),
-        )
+        T.a[k] = (a_x, a_y, az + g.z_kp * (rz - cz) + g.z_kd * (uz - vz))
         T.w[k] = (w_xy, w_xy, g.w_com_z)
         # torso orientation: roll = pitch = 0, yaw blended to the step's heading
         yaw_d = gt.heading
@@ -355,7 +354,7 @@ class Controller:
         T.w[k] = g.w_torso
         if swing is not None:
             self._swing_task(t, c, v, Lc, c_ref, v_ref, bias, pose)
-        qe = self.q_nom[self.post_q] - d.qpos[self.post_q]
+        qe = self._q_post - d.qpos[self.post_q]
         a_post = g.post_kp * qe - g.post_kd * d.qvel[self.post_dofs]
         ctrl, _ = self.wbc.solve(gt.mode, T, (self.post_dofs, a_post, self.post_w))
         d.ctrl[:] = ctrl
