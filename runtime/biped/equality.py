@@ -7,7 +7,9 @@ active constraint gives, at the current state, its residual ``e`` (k), Jacobian 
 and velocity-product term ``Jdot qd`` (k). ``evaluate`` computes all three from the anchors
 (``mj_jac`` / ``mj_jacDot``); ``per_tick`` is the per-tick path: the Jacobian and residual of
 ``connect`` and ``joint`` rows are MuJoCo's own (``efc_J`` / ``efc_pos`` of the equality rows,
-which the tests check equal the anchors'), the drift from ``mj_jacDot`` on the anchors. Other
+which the tests check equal the anchors'), the drift from ``mj_jacDot`` on the anchors, or,
+for the QP, from the anchors' ``Jdot qd`` in one generated kernel (``anchor_points``,
+``anchor_drift``, ``bias.py``). Other
 types (tendon, flex, distance) are refused with ``RT0104``: a constraint the runtime cannot
 represent is never silently dropped.
 """

@@ -7,11 +7,15 @@ stance soles (6 rows each, not accelerating, with velocity damping), the closed 
 spring holding it at its present deflection (its torque carried by the structure). The QP
 keeps only what the inequalities act on, the joint torques, by eliminating the rest exactly:
 
-1. **Accelerations and constraint forces -> affine in tau.** One call of MuJoCo's solve with
-   its sparse (tree-structured) factor of M gives ``Yt = [K; B'; -h'] M^-1``; then
-   ``(K M^-1 K') f = -(K M^-1 (B tau - h) + kd)`` (one Cholesky) and
-   ``qdd = M^-1 (B tau - h + K' f)``, both affine in tau. The contact wrench is the soles'
-   part of f.
+1. **Accelerations and constraint forces -> affine in tau.** With ``(K M^-1 K') f = -(K M^-1
+   (B tau - h) + kd)`` (one Cholesky) and ``qdd = M^-1 (B tau - h + K' f)`` both are affine in
+   tau. Every product needed is a block of one Gram matrix ``X X'`` with ``X = D^-1/2 L'^-T
+   [K; B'; -h'; J]`` (J: the task rows; posture rows are B' rows), one call of MuJoCo's half
+   solve with its sparse (tree-structured) factor ``M = L' D L``. The contact wrench is the
+   soles' part of f. (``gram=False``, and posture on unactuated dofs: ``Yt = [K; B'; -h']
+   M^-1`` by ``mj_solveM`` and the products from it.) The ``Jdot qd`` terms of the soles and
+   of the chain anchors, the soles' poses and velocities come from one call of generated C
+   (``bias.py``).
 2. **QP over tau** (nu variables): weighted task accelerations + a small torque regulariser;
    inequalities: the contact wrench cone of each rectangular sole (16 rows per foot, the exact
    image of four corner friction pyramids, Caron et al. 2015) and ``tau_lo <= tau <= tau_hi``
@@ -326,10 +330,10 @@ class WBC:
         self._wv = np.zeros(KMAX + 1 + 2 * nu)
         # Jdot qd of both soles and (when they are body-anchored connects) the chain anchors:
         # one call of generated C per tick (bias.py)
-        anchors = r.eq.anchor_points() if ne else ([], np.zeros((0, 3)), np.zeros((0, 0)))
-        self._anchors = anchors is not None and ne > 0
+        anchors = r.eq.anchor_points() if ne else None
+        self._anchors = anchors is not None
         self._anchors_only = self._anchors and not r.eq.has_joint_rows
-        ab, ao, signs = anchors if self._anchors else ([], np.zeros((0, 3)), None)
+        ab, ao, signs = anchors or ([], np.zeros((0, 3)), None)
         sides = list(r.feet)
         self._foot_row = {f: i for i, f in enumerate(sides)}
         self._bias = PointBias(
