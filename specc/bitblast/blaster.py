@@ -35,6 +35,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from specc.bdd import Manager
+from specc.bitblast.dag import dag_nodes
 from specc.bitblast.encoding import bits_cube, nbits, var_range, width
 from specc.bitblast.order import ORDERS, interleaved_words, system_first_words, word_groups
 from specc.diagnostics import Diagnostic, SpeccError
@@ -218,40 +219,28 @@ class BitBlaster:
     def lower_many(self, roots: Sequence[Expr], what: str = "formula") -> list:
         """Lower several roots with one shared memo (shared sub-DAGs lowered once).
 
-        The walk is inlined, and the binary ``&``/``|`` and ``!`` of Boolean operands that make
-        up SLUGS' formulas are lowered in place: a ``.slugsin`` of thousands of clauses has
-        tens of thousands of such nodes, and a call per node was most of the build's time."""
-        memo: dict[int, object] = {}
-        out = []
+        One loop over the DAG's nodes (``specc.bitblast.dag``), and the binary ``&``/``|`` and
+        ``!`` of Boolean operands that make up SLUGS' formulas are lowered in place: a
+        ``.slugsin`` of thousands of clauses has tens of thousands of such nodes, and a call per
+        node was most of the build's time."""
+        memo: dict = {}
         lower = self._node
+        for n in dag_nodes(roots):
+            t = type(n)
+            if t is Not:
+                a = memo[n.arg]
+                if type(a) is not IntVec:
+                    memo[n] = ~a
+                    continue
+            elif (t is And or t is Or) and len(n.args) == 2:
+                a, b = memo[n.args[0]], memo[n.args[1]]
+                if type(a) is not IntVec and type(b) is not IntVec:
+                    memo[n] = a & b if t is And else a | b
+                    continue
+            memo[n] = lower(n, memo, what)
+        out = []
         for root in roots:
-            if id(root) not in memo:
-                stack = [root]
-                while stack:
-                    n = stack[-1]
-                    key = id(n)
-                    if key in memo:
-                        stack.pop()
-                        continue
-                    kids = n.children()
-                    todo = [c for c in kids if id(c) not in memo]
-                    if todo:
-                        stack += reversed(todo)
-                        continue
-                    stack.pop()
-                    t = type(n)
-                    if t is Not:
-                        a = memo[id(kids[0])]
-                        if type(a) is not IntVec:
-                            memo[key] = ~a
-                            continue
-                    elif (t is And or t is Or) and len(kids) == 2:
-                        a, b = memo[id(kids[0])], memo[id(kids[1])]
-                        if type(a) is not IntVec and type(b) is not IntVec:
-                            memo[key] = a & b if t is And else a | b
-                            continue
-                    memo[key] = lower(n, memo, what)
-            r = memo[id(root)]
+            r = memo[root]
             if isinstance(r, IntVec):
                 raise SpeccError(
                     Diagnostic(
@@ -316,35 +305,35 @@ class BitBlaster:
                 return m.true if n.value else m.false
             return IntVec([], int(n.value), 0, 0)
         if isinstance(n, Not):
-            return ~self._bool(memo[id(n.arg)], what)
+            return ~self._bool(memo[n.arg], what)
         if isinstance(n, (And, Or)):
-            args = [self._bool(memo[id(a)], what) for a in n.args]
+            args = [self._bool(memo[a], what) for a in n.args]
             if len(args) == 2:  # the common case (SLUGS' binary operators)
                 return args[0] & args[1] if isinstance(n, And) else args[0] | args[1]
             return m.conj(args) if isinstance(n, And) else m.disj(args)
         if isinstance(n, Implies):
-            return ~self._bool(memo[id(n.lhs)], what) | self._bool(memo[id(n.rhs)], what)
+            return ~self._bool(memo[n.lhs], what) | self._bool(memo[n.rhs], what)
         if isinstance(n, (Iff, Xor)):
-            a, b = memo[id(n.lhs)], memo[id(n.rhs)]
+            a, b = memo[n.lhs], memo[n.rhs]
             if isinstance(a, IntVec) or isinstance(b, IntVec):
                 r = self._cmp("==", self._int(a), self._int(b))
                 return ~r if isinstance(n, Xor) else r
             r = m.xor(a, b)
             return r if isinstance(n, Xor) else ~r
         if isinstance(n, Ite):
-            c = self._bool(memo[id(n.cond)], what)
-            a, b = memo[id(n.then)], memo[id(n.other)]
+            c = self._bool(memo[n.cond], what)
+            a, b = memo[n.then], memo[n.other]
             if isinstance(a, IntVec) or isinstance(b, IntVec):
                 return self._ite_int(c, self._int(a), self._int(b))
             return m.ite(c, a, b)
         if isinstance(n, Cmp):
-            a, b = memo[id(n.lhs)], memo[id(n.rhs)]
+            a, b = memo[n.lhs], memo[n.rhs]
             if not isinstance(a, IntVec) and not isinstance(b, IntVec) and n.op in ("==", "!="):
                 r = m.iff(a, b)
                 return r if n.op == "==" else ~r
             return self._cmp(n.op, self._int(a), self._int(b))
         if isinstance(n, Arith):
-            a, b = self._int(memo[id(n.lhs)]), self._int(memo[id(n.rhs)])
+            a, b = self._int(memo[n.lhs]), self._int(memo[n.rhs])
             if n.op == "+":
                 return self._add(a, b)
             if n.op == "-":

@@ -22,8 +22,9 @@ from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from itertools import combinations
 
+from specc.bitblast.dag import dag_nodes
 from specc.bitblast.encoding import var_bits
-from specc.ir.expr import Cmp, Expr, Var, postorder
+from specc.ir.expr import Cmp, Expr, Var
 from specc.ir.types import BoolType, Variable
 
 __all__ = ["ORDERS", "word_groups", "relations", "interleaved_words", "system_first_words"]
@@ -49,43 +50,44 @@ def word_groups(variables: Sequence[Variable]) -> dict[str, list[Variable]]:
 
 def relations(formulas: Iterable[Expr], word_of: dict[str, str]) -> dict[tuple[str, str], int]:
     """(word, word) -> number of distinct formula nodes whose support is exactly those two."""
-    # a node's support: a sorted tuple of at most two words, or None for three or more (only 1-
-    # and 2-word supports matter; tuples keep the walk cheap on files of 100,000s of nodes)
-    support: dict[int, tuple | None] = {}
+    # a node's support as a bit mask over the words, -1 for three or more words (only 1- and
+    # 2-word supports matter; -1 absorbs every later union)
+    index = {w: k for k, w in enumerate(dict.fromkeys(word_of.values()))}
+    names = list(index)
+    bit_of = {name: 1 << index[w] for name, w in word_of.items()}
+    groups = sum(1 << k for w, k in index.items() if w.endswith("@"))
+    support: dict = {}
+    pairs: dict[int, tuple[str, str]] = {}
     weight: dict[tuple[str, str], int] = defaultdict(int)
-    for root in formulas:
-        for node in postorder(root, support):
-            if isinstance(node, Var):
-                w = word_of.get(node.name)
-                support[id(node)] = (w,) if w is not None else ()
-                continue
-            s: tuple | None = ()
-            for c in node.children():
-                t = support[id(c)]
-                if t is None:
-                    s = None
-                    break
-                if t != s and t:
-                    s = t if not s else tuple(sorted(set(s) | set(t)))
-                    if len(s) > 2:
-                        s = None
-                        break
-            if s is not None and len(s) == 2 and _relates(node, s):
-                weight[s] += 1
-            support[id(node)] = s
+    for node in dag_nodes(formulas):
+        if type(node) is Var:
+            support[node] = bit_of.get(node.name, 0)
+            continue
+        m = 0
+        for c in node.children():
+            m |= support[c]
+        if m > 0:
+            n_words = m.bit_count()
+            if n_words > 2:
+                m = -1
+            elif n_words == 2 and (m & groups or _compares(node)):
+                key = pairs.get(m)
+                if key is None:
+                    a, b = (k for k in range(m.bit_length()) if m >> k & 1)
+                    key = pairs[m] = tuple(sorted((names[a], names[b])))
+                weight[key] += 1
+        support[node] = m
     return dict(weight)
 
 
-def _relates(node: Expr, words: tuple) -> bool:
-    """Whether a node over exactly two words relates them. Between SLUGS bit groups any node
-    does (their comparisons arrive compiled to Boolean formulas); between word-level variables
-    only an order comparison does (``robx < obsx + 2``): the regions such constraints carve
+def _compares(node: Expr) -> bool:
+    """Whether a node over exactly two word-level variables relates them: only an order
+    comparison does (``robx < obsx + 2``); between SLUGS bit groups any node does (their
+    comparisons arrive compiled to Boolean formulas). Why: the regions such constraints carve
     (distances) are linear in an interleaved order and exponential in a blocked one, while a
     Boolean combination of separate constraints (``ox' = ox | oy' = oy``) or an equality
     between words (a collision, ``ox' = rx``) is not: interleaving such words measured
     slower than the blocked order on word-level collision games (``bench/NOTES.md``)."""
-    if any(w.endswith("@") for w in words):
-        return True
     return isinstance(node, Cmp) and node.op in _ORDER_OPS
 
 
@@ -184,22 +186,19 @@ def system_first_words(variables: Sequence[Variable], formulas: Sequence[Expr]) 
     return [x for w in main for x in [w] + after[w]]
 
 
-def _word_supports(formulas: Iterable[Expr], word_of: dict[str, str]):
+def _word_supports(formulas: Sequence[Expr], word_of: dict[str, str]):
     """Per formula: (words it mentions, words it mentions primed); shared nodes computed once."""
-    memo: dict[int, tuple[frozenset, frozenset]] = {}
+    memo: dict = {}
     empty = frozenset()
-    out = []
-    for root in formulas:
-        for node in postorder(root, memo):
-            if isinstance(node, Var):
-                w = word_of.get(node.name)
-                cur = frozenset((w,)) if w is not None else empty
-                memo[id(node)] = (cur, cur if node.primed else empty)
-            else:
-                kids = [memo[id(c)] for c in node.children()]
-                memo[id(node)] = (
-                    frozenset().union(*(k[0] for k in kids)),
-                    frozenset().union(*(k[1] for k in kids)),
-                )
-        out.append(memo[id(root)])
-    return out
+    for node in dag_nodes(formulas):
+        if type(node) is Var:
+            w = word_of.get(node.name)
+            cur = frozenset((w,)) if w is not None else empty
+            memo[node] = (cur, cur if node.primed else empty)
+        else:
+            kids = [memo[c] for c in node.children()]
+            memo[node] = (
+                frozenset().union(*(k[0] for k in kids)),
+                frozenset().union(*(k[1] for k in kids)),
+            )
+    return [memo[root] for root in formulas]

@@ -12,10 +12,10 @@ from dataclasses import dataclass
 
 from specc.bdd import REORDER_METHODS
 from specc.bitblast import var_bits
+from specc.bitblast.dag import dag_nodes
 from specc.bitblast.order import paired_share, word_groups
 from specc.diagnostics import Diagnostic, SpeccError
 from specc.ir import Game, InitMode
-from specc.ir.expr import dag_size
 
 STRATEGIES = ("none", "symbolic", "explicit")
 REORDER = ("auto", "sift-once-then-freeze", "dynamic", "off")
@@ -116,7 +116,7 @@ def resolve_auto(game: Game, opts: SynthOptions, words: bool = True) -> SynthOpt
         if paired_share(game.variables, formulas, same_owner=True) >= 0.5:
             return dataclasses.replace(opts, reorder="off", order="interleave")
         if words and opts.backend == "cudd":  # the fallback needs CUDD's reordering count
-            at = max(WORDS_REORDER_FLOOR, WORDS_REORDER_PER_NODE * dag_size(formulas))
+            at = max(WORDS_REORDER_FLOOR, WORDS_REORDER_PER_NODE * len(dag_nodes(formulas)))
             return dataclasses.replace(opts, reorder="off", order="words", reorder_at=at)
     if (
         opts.order == "blocked"

@@ -111,10 +111,17 @@ class Relations:
         self.dom_yp = mgr.conj(bb.domain(v, True) for v in outs)
         self._primed = set(self.Xp) | set(self.Yp)
         self.limit = cluster_limit(opts)
-        lowered = {
-            s: bb.lower_many([c.expr for c in getattr(game, s)], what=s.replace("_", " "))
-            for s in SECTIONS
-        }
+        # the safety clauses in one walk: the same formula list as the order's
+        # (specc.bitblast.dag keeps its node list)
+        safety = [c.expr for c in game.env_safety + game.sys_safety]
+        both = bb.lower_many(safety, what="safety clause")
+        n_env = len(game.env_safety)
+        lowered = {"env_safety": both[:n_env], "sys_safety": both[n_env:]}
+        for s in SECTIONS:
+            if s not in lowered:
+                lowered[s] = bb.lower_many(
+                    [c.expr for c in getattr(game, s)], what=s.replace("_", " ")
+                )
         self.clauses = lowered if keep_clauses else None
         self.set_clauses(**lowered)
 
