@@ -32,10 +32,21 @@ The fixpoint (``gr1_fixpoint``), and why each step is sound
   - Safety start: Z starts from the safety region S = nu S. CPre(S'), and so does every fresh
     nu X iterate. W <= S, and every X fixpoint computed against Z <= S lies in S (S | X is a
     post-fixpoint of CPre), so the X iteration from S decreases to the same greatest fixpoint.
-  - Recycling: every nu X iterate is monotone in Z, so the X of (goal j, assumption i, Y layer
-    r) from the previous Z iteration over-approximates the new greatest fixpoint and is a sound
-    start instead of S. Its ``E = exists y'. SYS & ~A_i & X'`` depends on X alone and is kept
-    with it for the first step that starts from it.
+  - Recycling: the greatest fixpoint X of (goal j, assumption i) is monotone in Z and in the Y
+    it is computed with, so an X of goal j's previous Z iteration computed with a Y that
+    contains the current one over-approximates the new greatest fixpoint and is a sound start
+    instead of S (checked, ``Y <= Y_k``: with the under-approximated layers below, layer r of
+    one round need not lie below layer r of the last). Its ``E = exists y'. SYS & ~A_i & X'``
+    depends on X alone and is kept with it for the first step that starts from it.
+  - Under-approximated layers (realizability only, not when the layers are recorded for a
+    strategy): a layer with no recycled start would descend from S, as many steps as the
+    environment needs to force ``A_i``. Instead its X is one step up from the previous layer's
+    X: P_r = g_r(P_{r-1}) with g_r the layer's X step. Y grows with r, so g_{r-1} <= g_r, and
+    by induction each P_r is a post-fixpoint of g_r (P <= g(P)), hence below the greatest
+    fixpoint: every Y stays below the least fixpoint (chaotic iteration). When Y stops growing
+    on approximations, the layer is computed exactly; Y is the least fixpoint once an exact
+    layer reproduces it. Only exact X values are recycled. Applied to an assumption whose last
+    X from S took ``APPROX_MIN_STEPS`` steps or more (short descents gain nothing).
   - ``exists y'`` distributes over the disjunction: ``E(G_j & Z' | Y')`` is computed once per Y
     layer and reused by every X step of that layer.
   - Gauss-Seidel: Z is narrowed after every goal, not once per round (same greatest fixpoint).
@@ -56,7 +67,8 @@ The fixpoint (``gr1_fixpoint``), and why each step is sound
 Invariants the strategy relies on (``specc.synth.strategy``): when the fixpoint returns complete,
 ``layers[j]`` holds the (r, i, X, Y) of the last round of goal j, computed against the final Z,
 in iteration order; Z, every X and Y and the layers are exactly those of the textbook fixpoint,
-the optimisations above only reach them with fewer steps.
+the optimisations above only reach them with fewer steps (the under-approximated layers are
+never recorded: Z is the textbook's, the layers of a realizability check are not kept).
 
 Variable order (``specc.synth.options.resolve_auto``): word-level games keep a static order with
 reordering off, other games get CUDD's dynamic reordering with a heuristic chosen by the game's
@@ -285,6 +297,8 @@ class Fixpoint:
     cpre_steps: int = 0
     realizable: bool = False
     complete: bool = True  # False if stopped early (unrealizable detected)
+    approx_steps: int = 0  # CPre steps that under-approximated a layer's X (module note)
+    stalls: int = 0  # layers redone exactly after the approximations stopped growing
 
 
 def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
@@ -295,6 +309,15 @@ def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
         return (rel.env_init & ~good) == mgr.false
     # every (x, y) in both inits is winning
     return (rel.env_init & rel.sys_init & ~Z) == mgr.false
+
+
+# the under-approximated layers of the realizability fixpoint (module note); a switch for A/B
+APPROX_LAYERS = True
+# a layer's X is under-approximated only for an assumption whose last X from top took at least
+# this many CPre steps (bench/NOTES.md: at 3, AMBA 3 took 337 CPre steps instead of 220, its X
+# loops being short and its approximations stalling; at 6 AMBA is unchanged and the navigation
+# games keep most of the gain)
+APPROX_MIN_STEPS = 6
 
 
 def gr1_fixpoint(
@@ -316,10 +339,11 @@ def gr1_fixpoint(
         if early_exit and not init_ok(rel, Z, opts.init):
             return Fixpoint(Z, [None] * n_goals, 0, steps, False, complete=False)
     top = Z
-    recycled: dict = {}  # per (goal, assumption): the X of each Y layer of the last round
-    recycled_E: dict = {}  # beside each recycled X: exists y'. SYS & ~A_i & X' (or None)
+    # per (goal, assumption), per Y layer of its last round: (X, E, Y) with the layer's greatest
+    # fixpoint X, E = exists y'. SYS & ~A_i & X' (or None) and the Y it was computed with; None
+    # for an under-approximated X (not a sound start)
+    recycled: dict = {}
     E_top: dict = {}  # per assumption: exists y'. SYS & ~A_i & top'
-    converged: dict = {}  # per goal: whether its last Y loop ran to its fixpoint
     layers = [None] * n_goals
     # per goal, the Z it was last computed against: a goal whose Z has not changed since
     # would reproduce the same Y (already >= Z) and the same layers, so it is skipped
@@ -333,6 +357,12 @@ def gr1_fixpoint(
     # exists y' and forall x' do not touch it (module note)
     primed_bits = set(rel.Xp) | set(rel.Yp)
     factored = [not (mgr.support(a) & primed_bits) for a in rel.env_live]
+    # layers without a recycled start are under-approximated unless the layers are recorded
+    # for a strategy (module note)
+    approx = APPROX_LAYERS and not record
+    top_steps: dict = {}  # per (goal, assumption): CPre steps of its last X from top
+    n_approx = 0  # X values under-approximated (one step up instead of a greatest fixpoint)
+    n_stalls = 0  # layers redone exactly after the approximations stopped growing
     it = 0
     round_steps = []
     while True:
@@ -358,22 +388,49 @@ def gr1_fixpoint(
             Y = mgr.false
             r = 0
             rec = [] if record else None
-            conv = True
+            last: list = [None] * n_asm  # per assumption: (X, E) of the previous layer
+            exact = True  # layer 0, and a layer after a stall, are computed exactly
+            A_of = None  # the Y that A was computed with (a stalled layer is redone with it)
             while True:
-                Yp = rel.primed(Y)
-                A = rel.esys0(GZ | Yp)  # exists y' distributes over the disjunction
-                CA = None  # cpre0(A): the step where the assumption holds (factored steps)
-                Ynew = mgr.false
+                if A_of is not Y:
+                    A_of = Y
+                    # exists y' distributes over the disjunction
+                    A = rel.esys0(GZ | rel.primed(Y))
+                    CA = None  # cpre0(A): the step where the assumption holds (factored)
+                layer = []  # per assumption: (X, E, whether X is the greatest fixpoint)
                 for i in range(n_asm):
                     key = (j, i)
-                    prev = recycled.get(key)
-                    if prev is None or (r >= len(prev) and not converged.get(j)):
+                    prev = recycled.get(key, ())
+                    X = None
+                    for k in range(max(0, min(r, len(prev) - 1)), len(prev)):
+                        # a layer computed with a Y above this one (and a larger Z) has the
+                        # larger greatest fixpoint: a sound start (module note)
+                        if prev[k] is not None and (Y & ~prev[k][2]) == mgr.false:
+                            X, E, _ = prev[k]
+                            break
+                    if X is None:
                         X, E = top, E_top.get(i)
-                    else:
-                        # the previous Y loop converged: its last X is the fixpoint value
-                        k = min(r, len(prev) - 1)
-                        X, E = prev[k], recycled_E[key][k]
                     nA = ~rel.env_live[i]
+                    fac = factored[i]
+                    if nA != mgr.false and fac and CA is None:
+                        CA = rel.cpre0(A)
+                    if (
+                        X is top
+                        and approx
+                        and not exact
+                        and top_steps.get(key, 0) >= APPROX_MIN_STEPS
+                    ):
+                        # no over-approximation to start from: one step up from the
+                        # previous layer's X, a post-fixpoint below the greatest (module note)
+                        X, E = last[i]
+                        lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, Y step {r + 1}")
+                        if E is None:
+                            E = rel.esys0(rel.primed(X) if fac else nA & rel.primed(X))
+                        X = mgr.ite(nA, rel.cpre0(A | E), CA) if fac else rel.cpre0(A | E)
+                        steps += 1
+                        n_approx += 1
+                        layer.append((X, None, False))
+                        continue
                     if nA == mgr.false:
                         # an assumption that always holds: waiting never helps, one step
                         lim.check(f"fixpoint round {it}, goal {j + 1}/{n_goals}, Y step {r + 1}")
@@ -381,9 +438,7 @@ def gr1_fixpoint(
                         E = None
                         steps += 1
                     else:
-                        fac = factored[i]
-                        if fac and CA is None:
-                            CA = rel.cpre0(A)
+                        from_top, steps0 = X is top, steps
                         while True:
                             lim.check(
                                 f"fixpoint round {it}, goal {j + 1}/{n_goals}, "
@@ -405,11 +460,22 @@ def gr1_fixpoint(
                                 break
                             X = Xn
                             E = None
-                    recycled.setdefault(("new",) + key, []).append(X)
-                    recycled_E.setdefault(("new",) + key, []).append(E)
+                        if from_top:
+                            top_steps[key] = steps - steps0
+                    layer.append((X, E, True))
+                Ynew = mgr.disj([X for X, _, _ in layer])
+                if Ynew == Y and not all(ok for _, _, ok in layer):
+                    # the under-approximations stalled: the exact layer decides
+                    exact = True
+                    n_stalls += 1
+                    continue
+                for i, (X, E, ok) in enumerate(layer):
+                    # only greatest fixpoints are sound starts for the next round
+                    recycled.setdefault(("new", j, i), []).append((X, E, Y) if ok else None)
+                    last[i] = (X, E)
                     if record:
                         rec.append((r, i, X, Y))
-                    Ynew = Ynew | X
+                exact = False
                 if Ynew == Y:
                     break
                 Y = Ynew
@@ -417,12 +483,9 @@ def gr1_fixpoint(
                 if (Zc & ~Y) == mgr.false:
                     # Y already covers Z: further layers only add states outside Z, which
                     # neither the update Z & Y nor the strategy (played inside Z) can use
-                    conv = False
                     break
-            converged[j] = conv
             for i in range(n_asm):
                 recycled[(j, i)] = recycled.pop(("new", j, i))
-                recycled_E[(j, i)] = recycled_E.pop(("new", j, i))
             layers[j] = rec
             Z = Z & Y  # Gauss-Seidel: narrowed after every goal
             if early_exit and not init_ok(rel, Z, opts.init):
@@ -430,6 +493,8 @@ def gr1_fixpoint(
         if Z == Z_old:
             break
     fp = Fixpoint(Z, layers, it, steps, init_ok(rel, Z, opts.init))
+    fp.approx_steps = n_approx
+    fp.stalls = n_stalls
     fp.round_steps = [b - a for a, b in zip(round_steps, round_steps[1:] + [steps])]
     return fp
 
