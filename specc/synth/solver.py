@@ -45,8 +45,10 @@ The fixpoint (``gr1_fixpoint``), and why each step is sound
     by induction each P_r is a post-fixpoint of g_r (P <= g(P)), hence below the greatest
     fixpoint: every Y stays below the least fixpoint (chaotic iteration). When Y stops growing
     on approximations, the layer is computed exactly; Y is the least fixpoint once an exact
-    layer reproduces it. Only exact X values are recycled. Applied to an assumption whose last
-    X from S took ``APPROX_MIN_STEPS`` steps or more (short descents gain nothing).
+    layer reproduces it. Only exact X values are recycled. Applied while Z is still the safety
+    region (once Z has shrunk, another round follows, which recycles only exact layers), and to
+    an assumption whose last X from S took ``APPROX_MIN_STEPS`` steps or more (short descents
+    gain nothing).
   - ``exists y'`` distributes over the disjunction: ``E(G_j & Z' | Y')`` is computed once per Y
     layer and reused by every X step of that layer.
   - Gauss-Seidel: Z is narrowed after every goal, not once per round (same greatest fixpoint).
@@ -314,9 +316,9 @@ def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
 # the under-approximated layers of the realizability fixpoint (module note); a switch for A/B
 APPROX_LAYERS = True
 # a layer's X is under-approximated only for an assumption whose last X from top took at least
-# this many CPre steps (bench/NOTES.md: at 3, AMBA 3 took 337 CPre steps instead of 220, its X
-# loops being short and its approximations stalling; at 6 AMBA is unchanged and the navigation
-# games keep most of the gain)
+# this many CPre steps (bench/NOTES.md: at 3, AMBA 3 took 256 CPre steps instead of 220, its X
+# descents being short and its approximations stalling; at 6 AMBA is unchanged and the
+# navigation games keep most of the gain)
 APPROX_MIN_STEPS = 6
 
 
@@ -401,25 +403,30 @@ def gr1_fixpoint(
                 for i in range(n_asm):
                     key = (j, i)
                     prev = recycled.get(key, ())
-                    X = None
-                    for k in range(max(0, min(r, len(prev) - 1)), len(prev)):
-                        # a layer computed with a Y above this one (and a larger Z) has the
-                        # larger greatest fixpoint: a sound start (module note)
-                        if prev[k] is not None and (Y & ~prev[k][2]) == mgr.false:
-                            X, E, _ = prev[k]
-                            break
-                    if X is None:
-                        X, E = top, E_top.get(i)
                     nA = ~rel.env_live[i]
                     fac = factored[i]
                     if nA != mgr.false and fac and CA is None:
                         CA = rel.cpre0(A)
-                    if (
-                        X is top
-                        and approx
+                    # a layer computed with a Y above this one (and a larger Z) has the larger
+                    # greatest fixpoint: a sound start (module note); the same layer of the
+                    # last round first, a later one only when this layer is not approximated
+                    # (a start far above costs as many steps as S)
+                    X, E = None, None
+                    cut = (
+                        approx
                         and not exact
+                        and Zc == top
                         and top_steps.get(key, 0) >= APPROX_MIN_STEPS
-                    ):
+                    )
+                    for k in range(max(0, min(r, len(prev) - 1)), len(prev)):
+                        if prev[k] is not None and (Y & ~prev[k][2]) == mgr.false:
+                            X, E, _ = prev[k]
+                            break
+                        if cut:
+                            break
+                    if X is None:
+                        X, E = top, E_top.get(i)
+                    if X is top and cut:
                         # no over-approximation to start from: one step up from the
                         # previous layer's X, a post-fixpoint below the greatest (module note)
                         X, E = last[i]
