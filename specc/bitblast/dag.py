@@ -3,8 +3,8 @@
 Why: a ``.slugsin`` of thousands of clauses is a hash-consed DAG of tens of thousands of nodes,
 and the engine passes over it several times before the fixpoint (the word relations that pick
 the static order, the size bound of ``specc.synth.options``, the lowering to BDDs). A generator
-walk per pass was half of the build of a 13,000-clause game (``bench/NOTES.md``); a plain loop
-over one list costs a fraction of that.
+walk per pass was half of the build of a 13,000-clause game (0.5 of 1.1 CPU s, navgen 10x12
+with two obstacles); a plain loop over one list costs a fraction of that.
 
 IR nodes hash by identity (``eq=False`` dataclasses), so sets and dicts keyed by the nodes
 themselves are identity memos. The last list is kept (one entry), because the order analysis

@@ -316,9 +316,9 @@ def init_ok(rel: Relations, Z, mode: InitMode) -> bool:
 # the under-approximated layers of the realizability fixpoint (module note); a switch for A/B
 APPROX_LAYERS = True
 # a layer's X is under-approximated only for an assumption whose last X from top took at least
-# this many CPre steps (bench/NOTES.md: at 3, AMBA 3 took 256 CPre steps instead of 220, its X
-# descents being short and its approximations stalling; at 6 AMBA is unchanged and the
-# navigation games keep most of the gain)
+# this many CPre steps. Measured (CPre steps, exact / threshold 3 / threshold 6): AMBA 3 220 /
+# 256 / 220 and AMBA 4 245 / 279 / 245 (short descents, approximations that stall), navgen
+# 8x10 two obstacles 593 / 323 / 400, robot_grid_gr_1 777 / 729 / 755, gr_2 2377 / 2285 / 2437
 APPROX_MIN_STEPS = 6
 
 
