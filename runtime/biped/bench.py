@@ -2,8 +2,9 @@
 
 Each variant walks the same 8-step plan for ``--seconds`` of simulated time (2 physics steps
 at 1 kHz per 500 Hz control tick) and records the process CPU time of every controller tick
-and of every whole loop tick (physics + control); variants run interleaved, ``--repeat`` times,
-so that machine load affects them alike. Printed per model and variant: QP size, median and
+and of every whole loop tick (physics + control); the variants' walkers live in one process
+and are stepped tick by tick in turn, ``--repeat`` times, so that machine load affects them
+alike. Printed per model and variant: QP size, median and
 95th-percentile tick (ms), median QP (ms), the share of ticks that needed Clarabel, and the
 CPU real-time factor (simulated time / CPU time of the whole loop).
 
@@ -16,13 +17,15 @@ Levers (each adds to the one before; the last is the production controller):
   shortcut   the unconstrained optimum is used when it satisfies every row (exact)
   active-set a few working-set steps from it, used when they certify the KKT conditions (exact)
   sparse-M   the same QP assembled through MuJoCo's sparse factor of M (``wbc.py``): every
-             constraint force eliminated in one Schur complement, no reduced coordinates;
-             the soles' and chain anchors' Jdot qd from mj_jacDot point by point
+             constraint force eliminated in one Schur complement, no reduced coordinates
   gram       the same QP from MuJoCo's half solve: every product a block of one Gram matrix
-             of [K; B'; -h'; task rows], every Jdot qd from one generated kernel (``bias.py``)
+             of [K; B'; -h'; task rows]
   rebuild    (shown apart) the production QP but a new Clarabel solver every tick
 
-The controller around the QP (references, tasks) is this version's in every variant.
+The controller around the QP (references, tasks) is this version's in every variant, and so
+are the per-point kinematics (``Jdot qd``, poses, velocities of the soles, the torso and the
+chain anchors) from one generated kernel (``bias.py``; ``SPECC_BIPED_KERNEL=numpy``: from
+``mj_jacDot`` point by point).
 """
 
 from __future__ import annotations
@@ -47,52 +50,70 @@ LEVERS = {
     "no-refine": lambda r: ReducedWBC(r, fast=False),
     "shortcut": lambda r: ReducedWBC(r, max_steps=0),
     "active-set": lambda r: ReducedWBC(r),
-    "sparse-M": lambda r: WBC(r, gram=False, kernel=False),
+    "sparse-M": lambda r: WBC(r, gram=False),
     "gram": lambda r: WBC(r),
     "rebuild": lambda r: WBC(r, rebuild=True),
 }
 MODELS = {"simple": SIMPLE_MODEL, "fidelity": FIDELITY_MODEL}
 
 
-def _run(model, lever, seconds):
-    w = Walker(model)
-    w.ctl.wbc = LEVERS[lever](w.robot)
-    for st in P.straight(8, 0.3, w.robot.params.step_width, 0.4).steps:
-        w.append(st)
-    ctl_cpu, loop_cpu, qp = [], [], []
-    step = w.ctl.step
-    solve = w.ctl.wbc.solve
+class _Timed:
+    """One lever's walker with its per-tick CPU times (controller, QP call, whole loop)."""
 
-    def timed_solve(*a):
-        t = time.process_time()
-        out = solve(*a)
-        qp.append(time.process_time() - t)
-        return out
+    def __init__(self, model, lever):
+        self.w = w = Walker(model)
+        w.ctl.wbc = LEVERS[lever](w.robot)
+        for st in P.straight(8, 0.3, w.robot.params.step_width, 0.4).steps:
+            w.append(st)
+        self.ctl, self.loop, self.qp = [], [], []
+        step, solve = w.ctl.step, w.ctl.wbc.solve
 
-    def timed_step(t):
+        def timed_solve(*a):
+            t = time.process_time()
+            out = solve(*a)
+            self.qp.append(time.process_time() - t)
+            return out
+
+        def timed_step(t):
+            c = time.process_time()
+            step(t)
+            self.ctl.append(time.process_time() - c)
+
+        w.ctl.step = timed_step
+        w.ctl.wbc.solve = timed_solve
+        self.sim0 = w.data.time
+
+    def tick(self):
         c = time.process_time()
-        step(t)
-        ctl_cpu.append(time.process_time() - c)
+        self.w.tick()
+        self.loop.append(time.process_time() - c)
 
-    w.ctl.step = timed_step
-    w.ctl.wbc.solve = timed_solve
-    sim0 = w.data.time
-    while w.data.time - sim0 < seconds and not w.fallen:
-        c = time.process_time()
-        w.tick()
-        loop_cpu.append(time.process_time() - c)
-    wb = w.ctl.wbc
-    calls = sum(q.calls for q in wb.qps.values()) if hasattr(wb, "qps") else len(qp)
-    size = _size(wb, w)
-    return {
-        "ctl": ctl_cpu,
-        "loop": loop_cpu,
-        "qp": qp,
-        "clarabel_share": calls / max(len(qp), 1),
-        "sim": w.data.time - sim0,
-        "fell": w.fallen,
-        "size": size,
-    }
+    def result(self):
+        w = self.w
+        wb = w.ctl.wbc
+        calls = sum(q.calls for q in wb.qps.values()) if hasattr(wb, "qps") else len(self.qp)
+        return {
+            "ctl": self.ctl,
+            "loop": self.loop,
+            "qp": self.qp,
+            "clarabel_share": calls / max(len(self.qp), 1),
+            "sim": w.data.time - self.sim0,
+            "fell": w.fallen,
+            "size": _size(wb, w),
+        }
+
+
+def _run_together(model, levers, seconds):
+    """Every lever's walker in one process, stepped tick by tick in turn (the first one moving
+    round each tick), so that machine load falls on all of them alike."""
+    runs = [_Timed(model, lv) for lv in levers]
+    k = 0
+    while any(r.w.data.time - r.sim0 < seconds and not r.w.fallen for r in runs):
+        for r in runs[k:] + runs[:k]:
+            if r.w.data.time - r.sim0 < seconds and not r.w.fallen:
+                r.tick()
+        k = (k + 1) % len(runs)
+    return {lv: r.result() for lv, r in zip(levers, runs, strict=True)}
 
 
 def _size(wb, w):
@@ -117,8 +138,8 @@ def main(argv=None) -> dict:
     acc = {(m, lv): [] for m in models for lv in levers}
     for _ in range(a.repeat):
         for m in models:
-            for lv in levers:
-                acc[(m, lv)].append(_run(MODELS[m], lv, a.seconds))
+            for lv, res in _run_together(MODELS[m], levers, a.seconds).items():
+                acc[(m, lv)].append(res)
     out = {}
     for (m, lv), runs in acc.items():
         ctl = np.concatenate([r["ctl"] for r in runs]) * 1e3

@@ -131,3 +131,15 @@ def test_keepout_is_respected_after_a_push_toward_it():
     assert max(td.pos[1] for td in w.touchdowns) <= margin + 0.005
     free = pushed([])
     assert max(td.pos[1] for td in free.touchdowns) > margin + 0.01
+
+
+def test_bench_steps_every_lever_in_one_process():
+    """The bench's levers walk side by side (tick by tick in turn) and report per lever."""
+    from runtime.biped import bench
+
+    out = bench.main(
+        ["--seconds", "0.1", "--repeat", "1", "--levers", "sparse-M,gram", "--models", "simple"]
+    )
+    assert set(out) == {"simple/sparse-M", "simple/gram"}
+    for v in out.values():
+        assert not v["fell"] and v["tick_ms_median"] > 0 and v["qp_size"] == "20 var / 56 rows"
