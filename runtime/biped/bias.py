@@ -118,7 +118,7 @@ class PointBias:
         """What the generated code depends on (its cache key)."""
         m = self.m
         parts = [
-            repr((m.nv, m.nbody)),
+            repr(self._extent()),
             repr(self.bodies),
             repr(self.offsets.tolist()),
             repr(self.frames.tolist()),
@@ -128,12 +128,20 @@ class PointBias:
         ]
         return "\n".join(parts).encode()
 
+    def _extent(self) -> tuple[int, int]:
+        """(dofs, bodies) the kernel reads: up to the last one the points use, so that bodies
+        and dofs a scene adds after the robot's (mocap obstacles, props) need no new kernel."""
+        m = self.m
+        dofs = [i for c in self._chains for i in c]
+        bodies = self.bodies + [int(m.body_rootid[b]) for b in self.bodies]
+        return max(dofs, default=0) + 1, max(bodies, default=0) + 1
+
     def expressions(self, name: str = "bias"):
         """The casadi function: inputs MjData's arrays (flat), outputs ``out`` and ``rows``."""
         import casadi as ca
 
         m = self.m
-        nv, nb = m.nv, m.nbody
+        nv, nb = self._extent()
         sizes = (6 * nv, nv, 6 * nb, 3 * nb, 9 * nb, 3 * nb, 6 * nv)
         cdd, qd, cvel, xpos, xmat, com, cdof = (
             ca.SX.sym(n, s) for n, s in zip(_INPUTS, sizes, strict=True)
