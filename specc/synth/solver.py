@@ -55,8 +55,8 @@ The fixpoint (``gr1_fixpoint``), and why each step is sound
     A goal whose Z has not changed since it was last solved would reproduce its Y and layers,
     and is skipped.
   - The mu Y loop stops once Y covers Z: later layers only add states outside Z, which neither
-    Z & Y nor the strategy (played inside Z) can use. Recycling then starts from S the layers
-    that the cut loop never reached.
+    Z & Y nor the strategy (played inside Z) can use. A layer the cut loop never reached
+    starts from a recycled X only if that X's Y contains its own (else from S).
   - An assumption ``A_i`` over the current state only factors out of the X step: ``exists y'``
     and ``forall x'`` leave a current-state case split alone, so the step is
     ``ite(~A_i, CPre0(A | E(X')), CPre0(A))`` with ``A = E(G_j & Z' | Y')`` and ``CPre0(A)``
