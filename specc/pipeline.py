@@ -105,6 +105,22 @@ def _spec_games(path: str, warnings: list | None) -> list[Game]:
     if errors or game is None:
         raise SpeccError(errors or diags, exit_code=1)
     games = [game]
+    barred = game.meta.get("barred_moves") if isinstance(game.meta, dict) else None
+    if barred and warnings is not None:
+        loco = unit.domain.locomotion if unit.domain is not None else None
+        warnings.append(
+            Diagnostic(
+                "L0108",
+                "the navigation game never asks for "
+                + ", ".join(_move_name(t, dz) for t, dz in barred)
+                + ": no entry state of a cell lets the robot's action games execute it (every "
+                "keyframe keeping the phase-space planner in its lateral kernel)",
+                loco.span if loco is not None else None,
+                help="a map that needs it (a goal in a dead end) is unrealizable; "
+                "`specc rom explain` shows the keyframe library",
+                severity=Severity.WARNING,
+            )
+        )
     if unit.domain is not None and unit.domain.locomotion is not None:
         from specc.locomotion import action_games
 
@@ -164,7 +180,7 @@ def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | No
     key = (repr(domain), name)
     try:
         if with_games:
-            game = navigation.navigation_game(domain, name)
+            game = navigation.navigation_game(domain, name, _barred_moves(domain))
             variables = game.variables
         else:
             game = None
@@ -196,6 +212,21 @@ def _navigation(unit: Unit, domain: M.DomainSpec, with_games: bool) -> Game | No
         _NAV_VARS.pop(next(iter(_NAV_VARS)))
     unit.add_variables(variables, "navigation", _cell_tables(domain, key))
     return game
+
+
+def _move_name(turn: str, dz: float) -> str:
+    what = "a reversal within a cell" if turn == "back" else f"a move {turn}"
+    return what + (f" with a {dz:+g} m height change" if dz else " on flat ground")
+
+
+def _barred_moves(domain: M.DomainSpec) -> tuple:
+    """The (relative move, height change) pairs the navigation game must not ask for: with a
+    robot block, those no action game executes inside the shared entry contract."""
+    if domain.locomotion is None:
+        return ()
+    from specc.locomotion.compose import barred_moves
+
+    return barred_moves(domain)
 
 
 def _navigation_names(domain: M.DomainSpec) -> set[str]:

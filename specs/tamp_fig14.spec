@@ -8,9 +8,11 @@
 // by the robot's step heights: the left room at 0 m, the stair cell (2, 4) at 0.1 m, the right
 // room at 0.2 m, so each crossing of the stairs is a 0.1 m rise or fall (Table III's step
 // heights). The robot block is Table III's. The action games are one per (relative move,
-// height change): straight, left, right, U-turn for 0, +0.1 and -0.1 m, twelve in all.
-// Compile: about 110 CPU s and 43 MB of tables and C, so the artifacts are not kept in
-// generated/ (the runtime's tests compile them when they need them).
+// height change) the robot can execute inside the shared entry contract: straight, left and
+// right on flat ground, straight up and down the stairs, five in all (no U-turn and no turn
+// onto a height change fits the keyframe library of the lateral kernel, so the navigation game
+// never asks for them: L0108). Compile: about 104 CPU s and 36 MB of tables and C, so the
+// artifacts are not kept in generated/ (the runtime's tests compile them when they need them).
 spec tamp_fig14;
 
 map two_rooms {

@@ -62,6 +62,6 @@ robot {
   step_lengths [0.21, 0.42];
   heading_changes [-22.5, 0, 22.5];
   step_heights [-0.2, -0.1, 0, 0.1, 0.2];
-  b_safety 0.4;
-  fine_cells 16;
+  b_safety 0.52;
+  fine_cells 26;
 }

@@ -3,9 +3,11 @@
 //
 // A 5x4 map of 2.7 m cells with one static block, one dynamic obstacle that may hide behind it,
 // two goals visited in order, infinitely often. The robot block is a reduced Table III robot:
-// two step lengths and 16 fine cells per coarse cell (0.169 m), b_safety 0.4 m, so its four
-// action games (straight, left, right, U-turn) compile in about 10 CPU s; the paper's robot
-// (eight step lengths, 26 fine cells, b_safety 0.52 m) is in tamp_fig14.spec.
+// two step lengths (0.21, 0.42 m) on Table III's 26 fine cells per coarse cell and b_safety
+// 0.52 m, so its action games (straight, left, right) compile fast; the paper's robot (eight
+// step lengths) is in tamp_fig14.spec. Neither robot can turn back inside a cell (the U-turn
+// game wins from no entry state once every keyframe keeps the phase-space planner in its lateral
+// kernel), so the navigation game never reverses in a cell.
 spec tamp_small;
 
 map small {
@@ -59,6 +61,6 @@ robot {
   step_lengths [0.21, 0.42];
   heading_changes [-22.5, 0, 22.5];
   step_heights [-0.2, -0.1, 0, 0.1, 0.2];
-  b_safety 0.4;
-  fine_cells 16;
+  b_safety 0.52;
+  fine_cells 26;
 }

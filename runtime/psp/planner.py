@@ -33,6 +33,7 @@ from runtime.psp.decision import (
     ranked,
 )
 from runtime.psp.tracking import TrackingResult, check_tracking
+from specc.rom import band_target
 
 
 @dataclass(frozen=True)
@@ -158,7 +159,10 @@ class PhaseSpacePlanner:
     ``params`` (straight walking) and ``steering`` (steps with a heading change; default: Table
     III's switch of :func:`runtime.psp.decision.params_for`) are Algorithm 1's parameters;
     ``b_safety`` and ``fine_cell`` the waypoint geometry of the world (None: Definition V.1 is
-    not checked and waypoint shifts are not quantised)."""
+    not checked and waypoint shifts are not quantised). ``kernel`` (``specc.rom.Kernel``, the
+    artifact's ``fine.lateral_kernel``): only samples whose next apex state is in the kernel
+    are candidates, so every keyframe of the action games' library stays executable (None:
+    every safe sample)."""
 
     def __init__(
         self,
@@ -167,12 +171,14 @@ class PhaseSpacePlanner:
         b_safety: float | None = None,
         fine_cell: float | None = None,
         steering: DecisionParams | None = None,
+        kernel=None,
     ):
         self.state = state or ApexState()
         self.params = params
         self.steering = steering
         self.b_safety = b_safety
         self.fine_cell = fine_cell
+        self.kernel = kernel
         self.history: list = []
         prepare(params, self._params(1.0))  # the generated sweeps, before the first decision
 
@@ -212,7 +218,11 @@ class PhaseSpacePlanner:
         c, s = math.cos(heading_n), math.sin(heading_n)
         dth_next = math.radians(dtheta_next_deg)
         ox, oy, oz = st.foot
+        kern = self.kernel
+        label = band_target(dtheta_deg, st.stance) if kern is not None else None
         for dec in ranked(d, st.v_apex, st.dy1, st.dy2, st.stance, dtheta_deg, p, cross):
+            if kern is not None and not kern.contains(label, -st.stance, dec.v_apex_n, dec.dy2_n):
+                continue  # the next keyframe of the library might have no safe sample
             fx, fy = X, dec.y_foot_n
             foot_n = (ox + c * fx - s * fy, oy + s * fx + c * fy, oz + dz_foot)
             trk = check_tracking(

@@ -260,7 +260,13 @@ class Episode:
     def _start_robot(self, robot: int, heading: str):
         w, opt = self.world, self.opt
         straight, steering = params_from_robot(w.robot, b_safety=w.fine.b_safety)
-        v0 = opt.v_apex0 if opt.v_apex0 is not None else 0.5 * (straight.v_min + straight.v_max)
+        kernel = w.fine.kernel if opt.planner != "waypoints" else None
+        if opt.v_apex0 is not None:
+            v0 = opt.v_apex0
+        elif kernel is not None:
+            v0 = kernel.v_start  # a start state of the lateral kernel
+        else:
+            v0 = 0.5 * (straight.v_min + straight.v_max)
         entry = OPPOSITE[heading]
         fs = initial_fine_state(w, w.cells[robot], entry)
         apex = initial_apex(w, fs, v0)
@@ -274,7 +280,12 @@ class Episode:
             self.psp = WaypointPlanner(apex, w.robot["h_apex"], v0)
         else:
             self.psp = PhaseSpacePlanner(
-                apex, straight, b_safety=w.fine.b_safety, fine_cell=w.fine.c, steering=steering
+                apex,
+                straight,
+                b_safety=w.fine.b_safety,
+                fine_cell=w.fine.c,
+                steering=steering,
+                kernel=kernel,
             )
         other = "right" if apex.stance == 1 else "left"
         c, s = math.cos(apex.heading), math.sin(apex.heading)

@@ -58,6 +58,9 @@ class Fine:
     nominal: tuple  # [k][i] -> (dx, dy)
     unit: tuple  # [k] -> (ux, uy)
     entry_states: frozenset  # canonical (fx, fy, h)
+    # the lateral viability kernel the keyframe library is made for (specc.rom.Kernel), or
+    # None (an artifact without one)
+    kernel: object = None
 
 
 @dataclass(frozen=True)
@@ -189,6 +192,14 @@ def load_world(path) -> World:
         raise _fault(path, f"malformed ({type(e).__name__}: {e})") from None
 
 
+def _kernel(doc):
+    if doc is None:
+        return None
+    from specc.rom.kernel import from_dict
+
+    return from_dict(doc)
+
+
 def _build(doc) -> World:
     mp, ob, fn = doc["map"], doc["observation"], doc["fine"]
     cells = _cells(ob["cells"])
@@ -233,6 +244,7 @@ def _build(doc) -> World:
         nominal=tuple(tuple(tuple(int(a) for a in dxy) for dxy in row) for row in fn["nominal"]),
         unit=tuple(tuple(int(a) for a in u) for u in fn["unit"]),
         entry_states=frozenset(tuple(int(a) for a in s) for s in fn["entry_states"]),
+        kernel=_kernel(fn.get("lateral_kernel")),
     )
     if len(fine.nominal) != H or len(fine.unit) != H:
         raise ValueError("fine.nominal/unit do not have one row per heading")

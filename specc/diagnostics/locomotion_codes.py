@@ -41,9 +41,18 @@ or more fine cells (a fine cell is also the size of a perturbation).""",
     "L0107": (
         "the robot cannot turn back within a cell",
         """\
-The navigation game may ask the robot to leave a cell through the side it came in (it has no
-rule against reversing). That needs a 180-degree turn between the b_safety bands, with every
-perturbation; no entry state allows it together with the other moves. Use larger cells, more
-fine cells, a smaller b_safety or shorter steps.""",
+Not raised any more: when no entry state lets the robot turn back within a cell, the
+navigation game is told not to ask for it (L0108).""",
+    ),
+    "L0108": (
+        "the navigation game does not offer every move",
+        """\
+The navigation game is offered only the coarse moves whose action games win inside the shared
+entry contract (specc.locomotion.compose.composition): when the U-turn game (leaving a cell
+through the side it was entered) wins from no entry state together with the other moves, the
+navigation game never reverses within a cell (it may stop, go straight, or turn left or right
+into a neighbour). A map whose task needs a reversal (a goal at the end of a dead-end corridor)
+is then unrealizable. Larger cells, more fine cells, a smaller b_safety or shorter steps give the
+U-turn game room; `specc rom explain` shows the keyframe library it has to work with.""",
     ),
 }

@@ -50,13 +50,14 @@ change.""",
         "no slow apex-speed band keeps a straight step and a turn each way",
         """\
 Whether the phase-space planner can execute a keyframe (step length, heading change, stance
-foot) depends on the apex velocity it starts from. `specc rom explain` looks for two bands of
-Algorithm 1's apex-velocity grid: a slow band S where turns towards the stance foot end and a
-fast band F where straight steps and turns away from it end, each keyframe sound from band to
-band (a safe next apex velocity in the target band from every velocity of the source band and
-every dy2 of Definition V.2's band). No band S keeps a straight step and a turn of each
-direction for this robot. Shorter or more step lengths, a wider apex-velocity range or smaller
-heading changes help. The action games do not use the bands yet: this is advice, not an
-error.""",
+foot) depends on the apex velocity it starts from, which the action games do not track. The
+compiler therefore looks for two bands of Algorithm 1's apex-velocity grid: a slow band S where
+turns towards the stance foot end and a fast band F where straight steps and turns away from it
+end, each keyframe sound from band to band (a safe next apex velocity in the target band from
+every velocity of the source band and every dy2 of Definition V.2's band), and the action games
+admit a keyframe only from the band the last executed turn left the robot in. No band S keeps a
+straight step and a turn of each direction for this robot. `specc rom explain` lists, per
+keyframe, where it is executable; shorter or more step lengths, a wider apex-velocity range, a
+larger b_safety or smaller heading changes help.""",
     ),
 }

@@ -482,6 +482,12 @@ ORIGINS = {
     "valid_actions": ("map", "cell", _W, "the robot commits only to moves possible from {cell}"),
     "robot_cells": ("map", "grid", _W, "the robot stays on cells it may enter"),
     "heading": ("map", "grid", _D, "the heading follows the moves"),
+    "offered_moves": (
+        "robot",
+        "robot",
+        _W,
+        "the robot asks only for moves its action games execute ({name})",
+    ),
     "robot_start": ("map", "start", _R, "the robot starts on the start cell"),
     "start_allowed": ("map", "grid", _W, "the robot starts on a cell it may enter"),
     "start_standing": ("map", "start", _W, "the robot starts standing"),
@@ -523,9 +529,15 @@ def origin(kind: str, name: str = "", cell=None) -> Origin:
     return Origin(block, item, name, cell, role, text.format(name=name, cell=where), kind)
 
 
-def navigation_game(domain: DomainSpec, name: str) -> Game:
+RELATIVE = ("straight", "right", "back", "left")  # exit direction - heading, quarter turns
+
+
+def navigation_game(domain: DomainSpec, name: str, barred: tuple = ()) -> Game:
+    """``barred``: (relative move, height change) pairs (moves named as in ``RELATIVE``) the
+    robot must not ask for after moving in a direction: its action games cannot execute them
+    (``specc.locomotion.compose.barred_moves`` decides)."""
     lay = layout(domain)
-    return build_game(lay, name, domain)
+    return build_game(lay, name, domain, barred=barred)
 
 
 def navigation_variables(domain: DomainSpec, name: str) -> tuple:
@@ -606,10 +618,17 @@ def encoding(lay: Layout) -> Encoding:
 
 
 def build_game(
-    lay: Layout, name: str, domain: DomainSpec | None = None, enc: Encoding | None = None
+    lay: Layout,
+    name: str,
+    domain: DomainSpec | None = None,
+    enc: Encoding | None = None,
+    barred: tuple = (),
 ) -> Game:
     """The navigation game of ``lay`` in the encoding ``enc`` (default: ``encoding(lay)``; any
-    encoding of the same state describes the same game)."""
+    encoding of the same state describes the same game). ``barred``: (relative move, height
+    change) pairs never asked for after moving in direction ``heading`` (a stop keeps the
+    heading, so it holds after stops too); with ``("back", 0.0)`` the robot never reverses
+    within a flat cell."""
     if enc is None:
         enc = encoding(lay)
     n = len(lay.cells)
@@ -673,6 +692,32 @@ def build_game(
         "heading",
         "heading",
     )
+    bar = {(t, round(float(dz), 6)) for t, dz in barred}
+    if bar:
+        if domain is None or domain.map is None:
+            raise ValueError("barred moves need the map's heights")
+        mp = domain.map
+        for p in sorted(lay.robot_allowed):
+            here = mp.height(lay.cells[p])
+            parts = []
+            for h in range(4):
+                no = [
+                    a
+                    for a, q in sorted(lay.moves[p].items())
+                    if a != STOP
+                    and (RELATIVE[(a - h) % 4], round(mp.height(lay.cells[q]) - here, 6)) in bar
+                ]
+                if no:
+                    parts.append(Implies(_eq(H, h, True), Not(act_in(no, True))))
+            if parts:
+                cl(
+                    sys_safety,
+                    Implies(_eq(R, p, True), conj(parts)),
+                    f"only moves the action games execute from {lay.cells[p]}",
+                    "offered_moves",
+                    name="no " + ", ".join(f"{t} {dz:+g} m" for t, dz in sorted(bar)),
+                    cell=lay.cells[p],
+                )
     # init
     if lay.robot_start is not None:
         cl(sys_init, _eq(R, lay.robot_start), "robot start", "robot_start")
@@ -934,6 +979,8 @@ def build_game(
                 "occlusion": domain.sensor.occlusion,
             }
     meta["regions"] = {k: [list(c) for c in v] for k, v in meta["regions"].items()}
+    if barred:  # moves the action games cannot execute (specc.locomotion.compose)
+        meta["barred_moves"] = sorted([t, round(float(dz), 6)] for t, dz in barred)
     # What each value of a cell variable means, for source-level reports and for `specc diff`,
     # which compares two versions of a map cell by cell even when the numbering changes.
     meta["value_labels"] = {R: [f"({r}, {c})" for r, c in lay.cells]}

@@ -118,6 +118,21 @@ def _robot(loco) -> dict:
     }
 
 
+def _kernel(kernel) -> dict | None:
+    """The lateral viability kernel the keyframe library is made for (``specc.rom.kernel``):
+    the runtime's phase-space planner picks only ``v_apex,n`` whose next apex state is in it."""
+    if kernel is None:
+        return None
+    d = kernel.as_dict()
+    d["note"] = (
+        "sets[label + stance]: per grid velocity v[0] + i v[1], the runs [first, last] of dy2 "
+        "grid indices (dy2[0] + j dy2[1] m) in the kernel; label: slow after a turn towards "
+        "the stance foot, fast otherwise; stance + left, - right; library: the keyframes the "
+        "action games may command after a keyframe of that label"
+    )
+    return d
+
+
 def _fine(model, entry) -> dict:
     H, nd = model.H, len(model.step_lengths)
     return {
@@ -138,6 +153,7 @@ def _fine(model, entry) -> dict:
         "nominal": [[list(model.nominal[(k, i)]) for i in range(nd)] for k in range(H)],
         "unit": [list(model.unit[k]) for k in range(H)],
         "entry_states": sorted([int(x), int(y), int(k)] for x, y, k in entry),
+        "lateral_kernel": _kernel(model.band),
         "note": "nominal[k][i]: fine-cell displacement (dx east, dy south) of a step of length "
         "step_lengths[i] along heading k; unit[k]: one fine cell along heading k (the forward/"
         "backward perturbation; lateral shifts use unit[k +- H/4]); entry_states: canonical "
@@ -151,8 +167,7 @@ def world_document(domain, games, *, source_name: str, source_sha256: str) -> di
     from specc.emit.names import c_name
     from specc.emit.table import compiler_id
     from specc.emit.values import game_kind, value_table
-    from specc.locomotion.compose import ALL_TURNS, CONTRACT_TURNS, entry_contract
-    from specc.locomotion.model import build_model
+    from specc.locomotion.compose import composition
 
     if domain.map is None or domain.locomotion is None:
         raise ValueError("world.json needs a spec with a map and a robot block")
@@ -161,10 +176,7 @@ def world_document(domain, games, *, source_name: str, source_sha256: str) -> di
     actions = [g for g in games if game_kind(g) == "action"]
     if len(nav) != 1 or not actions:
         raise ValueError("world.json needs one navigation game and its action games")
-    model = build_model(domain.locomotion, domain.map.cell_size)
-    dzs = sorted({round(float(g.meta["dz_exit"]), 6) for g in actions})
-    turns = ALL_TURNS if any(g.meta["turn"] == "back" for g in actions) else CONTRACT_TURNS
-    entry, _ = entry_contract(model, dzs, turns=turns)
+    model, _, entry = composition(domain)
     regions = {
         nm: sorted(_cell(lay.cells[x]) for x in cs)
         for nm, cs in zip(lay.region_names, lay.region_cells)
@@ -195,8 +207,11 @@ def world_document(domain, games, *, source_name: str, source_sha256: str) -> di
                 {str(a): q for a, q in sorted(lay.moves[p].items())} for p in range(len(lay.cells))
             ],
             "actions": list(nav[0].variable("action").type.values),
+            "barred_moves": [list(k) for k in nav[0].meta.get("barred_moves", [])],
             "note": "moves[i][a]: the cell action index a takes the robot to from cells[i] "
-            "(stairs and forbidden cells respected); robot_cells: where the robot may be",
+            "(stairs and forbidden cells respected); robot_cells: where the robot may be; "
+            "barred_moves: [relative move, height change] pairs the game never asks for (no "
+            "action game executes them)",
         },
         "action_games": [
             {

@@ -25,19 +25,16 @@ Protocol (what the runtime does, and what the games are built to guarantee):
    other than the entry and exit cells (the obstacle may be anywhere else), so coarse-level
    collision freedom carries over to the fine level.
 
-U-turns (exit = entry side). The navigation game can request them: it has no guarantee against
-reversing (``action'`` may be the opposite of ``heading``), and its strategies do (the shipped
-``nav_two_rooms`` table asks for 32, ``nav_occlusion`` for 190 after entering a cell). So the
-U-turn game (``back``, exit S in the canonical frame, obstacles possible in every other
-neighbour) is one of the games, and the entry contract includes it: every game, the U-turn too,
-wins from every entry state. It needs a 180-degree turn inside the cell (8 steps of 22.5 deg, a
-turn about 1.1 m wide with 0.21 m steps, plus the perturbations); the solver finds the sequence
-under the same ROM rules. With the paper's parameters (26 x 26) the four-game contract keeps 172
-of the 468 entry states of the three-game one, and all four games are realizable there. When
-no entry state survives with the U-turn (coarser fine grids: 13 x 13 cells of 0.21 m leave one
-fine-cell perturbation too large), a spec with a map is rejected (L0107: its navigation game
-may ask for a U-turn no strategy can execute); a spec without a map gets the three other games
-and no U-turn game (``u_turn`` is False in their ``meta``).
+Moves the navigation game is offered (``composition``). The U-turn game (``back``, exit S in
+the canonical frame, obstacles possible in every other neighbour) needs a 180-degree turn inside
+the cell. With the keyframe library of the lateral kernel (``specc.rom.kernel``: turns come in
+towards/away pairs of 45 degrees) it wins from no entry state of the shipped robots, and turns
+into a cell of another height lose most entries too. So the compiler tries the game sets
+largest first -- every move; no U-turn; no U-turn and no turn with a height change -- keeps the
+first whose shared entry contract is not empty, and bars the moves left out in the navigation
+game (``barred_moves``: after moving in direction ``heading`` it never asks for them; L0108
+says so at compile time). A map whose task needs a barred move (a goal at the end of a dead
+end) is then unrealizable. On a robot whose U-turn game does win, reversals stay offered.
 
 Game naming: ``<name>_action_<k>`` with ``k`` the index of the key in :func:`game_keys` order;
 each game's ``meta`` has ``turn``, ``exit``, ``dz_exit``.
@@ -101,17 +98,23 @@ CONTRACT_TURNS = ("straight", "left", "right")
 ALL_TURNS = CONTRACT_TURNS + ("back",)
 
 
-def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_rounds: int = 50):
+def entry_contract(
+    model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_rounds: int = 50, keys=None
+):
     """The largest entry set E (canonical (fx, fy, h)) such that every game of ``turns`` (and
-    step heights ``dzs``) wins from every initial state over E (all stance feet, last turns
-    and last step lengths) when its goal is to enter the exit cell at a state whose image is
-    in E. Greatest fixpoint, computed on the explicit model (``specc.locomotion.explicit``):
-    start from the whole entry band with headings within ``cross_units`` of inward, drop the
-    losing entries, repeat. Returns (E, rounds). Sets ``model.entry_set``.
+    step heights ``dzs``; or of the (turn, dz) ``keys``) wins from every initial state over E
+    (all stance feet, last turns and last step lengths) when its goal is to enter the exit cell
+    at a state whose image is in E. Greatest fixpoint, computed on the explicit model
+    (``specc.locomotion.explicit``): start from the whole entry band with headings within
+    ``cross_units`` of inward, drop the losing entries, repeat. Returns (E, rounds). Sets
+    ``model.entry_set``.
     """
     from specc.locomotion.explicit import ExplicitGame
 
-    key = _contract_key(model, dzs, turns)
+    if keys is None:
+        keys = [(t, dz) for dz in dzs for t in turns]
+    keys = sorted({(t, round(float(dz), 6)) for t, dz in keys})
+    key = _contract_key(model, keys)
     if key in _CONTRACTS:
         model.entry_set = _CONTRACTS[key][0]
         return _CONTRACTS[key]
@@ -122,11 +125,10 @@ def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_round
         rounds += 1
         model.entry_set = frozenset(E)
         bad = set()
-        for dz in dzs:
-            for t in turns:
-                g = ExplicitGame(model, t, dz)
-                g.solve()
-                bad |= g.losing_entries()
+        for t, dz in keys:
+            g = ExplicitGame(model, t, dz)
+            g.solve()
+            bad |= g.losing_entries()
         if not bad or rounds >= max_rounds:
             break
         E -= bad
@@ -140,9 +142,12 @@ def entry_contract(model: FineModel, dzs=(0.0,), turns=CONTRACT_TURNS, max_round
 _CONTRACTS: dict = {}  # in-process memo: the contract is a pure function of the model
 
 
-def _contract_key(model, dzs, turns):
+def _contract_key(model, keys):
     rules = tuple(
-        sorted((r.stance or "", r.turn, tuple(sorted(r.steps))) for r in model.turn_rules)
+        sorted(
+            (r.stance or "", r.turn, tuple(sorted(r.steps)), tuple(sorted(r.last_turns or ())))
+            for r in model.turn_rules
+        )
     )
     viable = tuple(sorted((i, tuple(sorted(js))) for i, js in model.viable.items()))
     return (
@@ -156,8 +161,7 @@ def _contract_key(model, dzs, turns):
         model.cross_units,
         rules,
         viable,
-        tuple(sorted(round(z, 6) for z in dzs)),
-        tuple(turns),
+        tuple(keys),
     )
 
 
@@ -193,36 +197,39 @@ def select_game(keys: list, entry: str, exit: str, dz_exit: float = 0.0) -> int:
     raise KeyError(f"no action game for entry {entry}, exit {exit}, height change {dz_exit:g} m")
 
 
-def action_games(domain: DomainSpec, name: str) -> list:
-    """The action-planner games of a spec (contract with ``specc.lang``)."""
+def _key_sets(keys: list):
+    """The game sets tried, largest first: every move; no U-turn; no U-turn and no turn that
+    changes height (a height change then only straight on, as on stairs)."""
+    yield keys
+    flat_turns = [k for k in keys if k[0] != "back"]
+    yield flat_turns
+    yield [k for k in flat_turns if k[0] == "straight" or k[1] == 0.0]
+
+
+def composition(domain: DomainSpec):
+    """``(model, keys, E)`` of a spec's robot block: its fine model, the (turn, dz_exit) keys
+    of the action games it gets, and their shared entry contract E. The keys are the first set
+    of ``_key_sets`` whose contract is not empty: every move when the U-turn game wins inside
+    the contract, else fewer; the navigation game is then offered only those moves
+    (:func:`barred_moves`). Raises L0106 when even the smallest set has no contract. Memoised
+    per robot block, cell size and map heights."""
     from specc.diagnostics import Diagnostic, SpeccError
-    from specc.locomotion.game import action_game
 
     loco = domain.locomotion
-    if loco is None:
-        return []
     cell = domain.map.cell_size if domain.map is not None else None
     model = build_model(loco, cell)
-    keys = game_keys(domain, model)
-    dzs = sorted({dz for _, dz in keys})
-    E, _ = entry_contract(model, dzs, turns=ALL_TURNS)
-    if not E:
-        E3, _ = entry_contract(model, dzs, turns=CONTRACT_TURNS)
-        if E3 and domain.map is not None:
-            raise SpeccError(
-                Diagnostic(
-                    "L0107",
-                    "no entry state of a coarse cell lets the robot turn back (leave "
-                    "through the side it entered) safely with this locomotion model, and the "
-                    "navigation game may ask for that",
-                    loco.span,
-                    help="use larger cells or more fine cells, a smaller b_safety, or shorter step "
-                    "lengths",
-                ),
-                exit_code=1,
-            )
-        E = E3
-        keys = game_keys(domain, model, u_turn=False)
+    keys_all = game_keys(domain, model)
+    memo = (repr(loco), cell, tuple(keys_all))
+    hit = _COMPOSITIONS.get(memo)
+    if hit is not None:
+        hit[0].entry_set = hit[2]
+        return hit
+    E: frozenset = frozenset()
+    for keys in _key_sets(keys_all):
+        if any(t == "straight" for t, _ in keys):
+            E, _ = entry_contract(model, keys=keys)
+        if E:
+            break
     if not E:
         raise SpeccError(
             Diagnostic(
@@ -234,6 +241,30 @@ def action_games(domain: DomainSpec, name: str) -> list:
             ),
             exit_code=1,
         )
+    _COMPOSITIONS[memo] = (model, keys, E)
+    return model, keys, E
+
+
+_COMPOSITIONS: dict = {}
+
+
+def barred_moves(domain: DomainSpec) -> tuple:
+    """The (relative move, height change) pairs the navigation game must not ask for: the
+    robot has no action game that executes them inside the shared entry contract (none
+    without a robot block)."""
+    if domain.locomotion is None:
+        return ()
+    model, keys, _ = composition(domain)
+    return tuple(k for k in game_keys(domain, model) if k not in keys)
+
+
+def action_games(domain: DomainSpec, name: str) -> list:
+    """The action-planner games of a spec (contract with ``specc.lang``)."""
+    from specc.locomotion.game import action_game
+
+    if domain.locomotion is None:
+        return []
+    model, keys, E = composition(domain)
     u_turn = any(t == "back" for t, _ in keys)
     games = []
     for k, (turn, dz) in enumerate(keys):

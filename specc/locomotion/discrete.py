@@ -114,6 +114,11 @@ class FineModel:
     # the composition contract: canonical (fx, fy, h) where every game may start; None: all of
     # entry_cells() x entry_headings() (see specc.locomotion.compose.entry_contract)
     entry_set: frozenset | None = None
+    # the apex-speed bands (``specc.rom.SpeedBands``) the keyframe library is made for
+    band: object = None
+    # with the bands: {stance index: last turns} after which the robot is in the band every
+    # game starts in (a straight step's); the waypoint crosses into the exit cell only there
+    entry_turns: dict | None = None
 
     @property
     def lo(self) -> int:
@@ -255,15 +260,17 @@ class FineModel:
 
 @dataclass(frozen=True)
 class TurnRule:
-    """One entry of the turning-sequence library, as the game uses it: when the robot, with
-    stance foot ``stance`` (or any if None), commands heading change ``turn`` (units; sign: + right),
-    the step length of the same keyframe must be one of ``steps`` (indices). ``reason`` says
+    """One entry of the keyframe library, as the game uses it: when the robot, with stance foot
+    ``stance`` (or any if None), after a turn in ``last_turns`` (or any if None), commands heading
+    change ``turn`` (units; sign: + right), the step length of the same keyframe must be one of
+    ``steps`` (indices). ``reason`` says
     which theorem decides it (for ``explain``)."""
 
     stance: str | None
     turn: int
     steps: frozenset
     reason: str
+    last_turns: frozenset | None = None  # only after these executed turns (None: any)
 
 
 def step_name(d: float) -> str:

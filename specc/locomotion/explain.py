@@ -15,7 +15,7 @@ from dataclasses import replace
 from specc import rom
 from specc.diagnostics import SpeccError
 from specc.domain.model import CELL_SIZE, DomainSpec
-from specc.locomotion.model import build_model, rom_analysis
+from specc.locomotion.model import AFTER, build_model, rom_analysis
 
 
 def explain(domain: DomainSpec, name: str) -> str:
@@ -57,10 +57,22 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     out.append(f"allowed heading changes: {_fmt(allowed)} deg")
     ok_pairs = sum(1 for v in info["transitions"].values() if v)
     out.append(f"viable step-length transitions: {ok_pairs} of {len(info['transitions'])}")
+    k = info["band"]
+    if k is None:
+        out.append(
+            "keyframe library: none keeps the phase-space planner in a lateral kernel from its "
+            "start state (R0106)"
+        )
+    else:
+        out.append(
+            "keyframe library (specc.rom.kernel: from every apex state (v, dy2) of the lateral "
+            "kernel some safe v_apex,n keeps the robot in it; start "
+            f"{k.v_start:g} m/s, dy2 {k.dy2_start:g} m):"
+        )
     for r in info["library"]:
         out.append(
-            f"  turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot "
-            f"({r.case}): step lengths {_fmt(r.step_lengths)} m"
+            f"  {r['name']} on the {r['stance']} foot after {AFTER[r['from']]} "
+            f"({r['case']}): step lengths {_fmt(r['step_lengths'])} m"
         )
     out.append(f"step heights (no ROM restriction in this model): {_fmt(loco.step_heights)} m")
     out.extend(_speed_lines(loco, allowed))
@@ -91,8 +103,9 @@ def explain_model(loco, cell_size=None, name="spec") -> str:
     )
     out.append(
         "  action games: one per relative move (straight, left, right, back: a U-turn "
-        "leaving through the entry side) and exit height change; without a map, no "
-        "U-turn game when no entry state allows one (with a map: L0107)"
+        "leaving through the entry side) and exit height change; when no entry state lets "
+        "every game win, the U-turn games and then the turns that change height are left out "
+        "and the navigation game never asks for those moves (L0108)"
     )
     out.append("  step table (fine cells per step along headings 0 and 1):")
     for i, d in enumerate(m.step_lengths):

@@ -45,14 +45,15 @@ class ExplicitGame:
                     goalr[fy + off, fx + off] = m.in_goal_region(fx, fy, ex)
         self.inside, self.goalr = inside, goalr
         self.hok = np.array([m.heading_ok(k, ex) for k in range(m.H)])
-        # rule[st, u, d]: turning library
-        rule = np.ones((2, self.U, self.nd), bool)
+        # rule[st, lt, u, d]: the keyframe library (after last turn lt)
+        rule = np.ones((2, self.U, self.U, self.nd), bool)
         for r in m.turn_rules:
             ui = self.units.index(r.turn)
+            lts = [i for i, v in enumerate(self.units) if r.last_turns is None or v in r.last_turns]
             for s in (0, 1) if r.stance is None else (("left", "right").index(r.stance),):
                 mask = np.zeros(self.nd, bool)
                 mask[list(r.steps)] = True
-                rule[s, ui] &= mask
+                rule[s, lts, ui] &= mask
         self.rule = rule
         V = np.zeros((self.nd, self.nd), bool)
         for i, js in m.viable.items():
@@ -92,6 +93,19 @@ class ExplicitGame:
                         ok[:, bad, k, ui, di] = False
         return ok
 
+    def entry_mask(self):
+        """[st, lt]: the (stance, last turn) pairs a game may start with (all without bands)."""
+        m = self.m
+        return np.array(
+            [[m.entry_turns is None or u in m.entry_turns[s] for u in self.units] for s in (0, 1)]
+        )
+
+    def crossings(self):
+        """[h', st', lt', fy, fx]: the waypoint may enter the exit cell in that state (with the
+        speed bands only in the band every game starts in, ``entry_mask``)."""
+        ent = self.entering().transpose(2, 0, 1)[:, None, None]
+        return ent & self.entry_mask()[None, :, :, None, None]
+
     def entering(self):
         """[fy, fx, h]: the waypoint may enter the exit cell there (crossing_ok)."""
         m = self.m
@@ -113,20 +127,18 @@ class ExplicitGame:
         m = self.m
         W, H, U, nd = self.W, m.H, self.U, self.nd
         shape = (H, 2, U, nd, U, W, W)
-        ent = np.ascontiguousarray(self.entering().transpose(2, 0, 1))  # [h', fy, fx]
+        ent = np.ascontiguousarray(self.crossings())  # [h', st', lt', fy, fx]
+        lt_turning = np.array([u != 0 for u in self.units])
         # a state in the exit cell is absorbing; it is winning iff the guarantee admits it
         # (the crossing was admissible), as in the GR(1) game
-        win = np.broadcast_to(ent[:, None, None, None, None], shape).copy()
+        win = np.broadcast_to(ent[:, :, :, None, None], shape).copy()
         rank = np.where(win, 0, UNREACHED).astype(np.int32)
-        allowed = self.inside[None] | ent  # [h, fy, fx]
-        lt_turning = np.array([u != 0 for u in self.units])
-        # M[h, st, 1, d, u, fy, fx]: the action (d, u) is allowed by the turning library and
-        # the height rule there
+        allowed = self.inside[None, None, None] | ent  # [h, st, lt, fy, fx]
+        # M[h, st, lt, d, u, fy, fx]: the action (d, u) is allowed by the keyframe library
+        # (after last turn lt) and the height rule there
         M = np.ascontiguousarray(
-            (
-                self.rule.transpose(0, 2, 1)[None, :, :, :, None, None]
-                & self.amb.transpose(2, 4, 3, 0, 1)[:, None]
-            )[:, :, None]
+            self.rule.transpose(0, 1, 3, 2)[None, :, :, :, :, None, None]
+            & self.amb.transpose(2, 4, 3, 0, 1)[:, None, None]
         )
         succ = [np.nonzero(self.V[d])[0].tolist() for d in range(nd)]
         pad = m.margin + 2
@@ -164,7 +176,7 @@ class ExplicitGame:
                 acc = np.zeros((H, 2, U, W, W), bool)
                 for d2 in succ[d]:
                     acc |= R[:, :, :, d2]
-                inner[:, :, :, d] = ent[:, None, None] | (allowed[:, None, None] & acc)
+                inner[:, :, :, d] = ent | (allowed & acc)
             # successors of every (h, u, d): one gather of the shifted windows, AND over the
             # outcomes; lt' = u, st' = 1 - st (reversed axis)
             nxt = np.empty(shape, bool)
@@ -199,6 +211,8 @@ class ExplicitGame:
             if True:
                 for st in (0, 1):
                     for lt in self.units:
+                        if not self.entry_mask()[st, self.units.index(lt)]:
+                            continue
                         for ld in range(self.nd):
                             out.append(dict(fx=fx, fy=fy, h=h, st=st, last_turn=lt, last_d=ld))
         return out
@@ -211,7 +225,7 @@ class ExplicitGame:
         lti = self.units.index(s["last_turn"])
         for d in sorted(m.viable[s["last_d"]]):
             for ui, u in enumerate(self.units):
-                if not self.rule[s["st"], ui, d]:
+                if not self.rule[s["st"], lti, ui, d]:
                     continue
                 if not self.amb[s["fy"] + off, s["fx"] + off, s["h"], ui, d]:
                     continue
@@ -224,7 +238,7 @@ class ExplicitGame:
         """Entry (fx, fy, h) with some (stance, last turn, last step) that is not winning."""
         m = self.m
         off = m.margin
-        ok_init = self.rule.transpose(0, 2, 1)[:, None, :, :]  # [st, 1, d, u]
+        ok_init = self.rule.transpose(0, 1, 3, 2)  # [st, lt, d, u]
         bad = set()
         for fx, fy, h in m.entry_states():
             w = (
@@ -233,9 +247,10 @@ class ExplicitGame:
                 & self.amb[fy + off, fx + off, h].T[None, None]
             )
             R = w.any(axis=-1)  # [st, lt, d]
+
             # for every last step ld: some viable d
             good = (R[:, :, None, :] & self.V[None, None, :, :]).any(axis=-1)  # [st, lt, ld]
-            if not good.all():
+            if not good[self.entry_mask()].all():
                 bad.add((fx, fy, h))
         return bad
 
@@ -264,7 +279,7 @@ class ExplicitGame:
         best = None
         for d in sorted(m.viable[last_d]):
             for ui, u in enumerate(self.units):
-                if not (self.rule[st, ui, d] and self.amb[fy + off, fx + off, h, ui, d]):
+                if not (self.rule[st, lti, ui, d] and self.amb[fy + off, fx + off, h, ui, d]):
                     continue
                 r = self.rank[fy + off, fx + off, h, st, lti, d, ui]
                 if r != UNREACHED and (best is None or r < best[0]):

@@ -19,9 +19,10 @@ into the cell), with any stance foot, last step length and last turn.
 Guarantees: the waypoint stays in safe cells (b_safety from every neighbour that may hold an
 obstacle) or crosses into the exit cell at a state whose image in the next cell is in the entry
 contract (heading within ``cross_units`` of the exit direction); step-length transitions and
-heading changes only as the ROM allows; the turning library (the step length of a turning
-keyframe must be viable for that stance foot and direction; the paper's eqs. (8)-(9) pick one
-such length, the game allows every viable one); the step height equals the terrain change of the
+heading changes only as the ROM allows; the keyframe library (the step length of a keyframe
+must be sound for its stance foot, direction and the apex-speed band the last executed turn
+left the robot in, ``specc.rom.band``: the paper's eqs. (8)-(9) pick one such length, the game
+allows every sound one); the step height equals the terrain change of the
 nominal landing cell, and a step whose perturbed landings would disagree about crossing a height
 change is not taken. Liveness: reach the exit cell. There is no environment liveness: the
 environment may perturb every step; where an outcome makes no progress (a backward-perturbed
@@ -102,6 +103,13 @@ def _states(model, triples, primed):
     )
 
 
+def _entry_band(model: FineModel, primed: bool):
+    """The robot is in the speed band every game starts in (``model.entry_turns``)."""
+    return disj(
+        And((_eq("st", i, primed), _in("last_turn", model.entry_turns[i], primed))) for i in (0, 1)
+    )
+
+
 def _c(expr, label):
     return Clause(expr, label=label)
 
@@ -163,7 +171,11 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
             "start: waypoint in the entry band, heading into the cell (the entry contract)",
         ),
     ]
-    if len(units) < umax - umin + 1:
+    if model.entry_turns is not None:
+        env_init.append(
+            _c(_entry_band(model, False), "start: in the speed band a straight step leaves")
+        )
+    elif len(units) < umax - umin + 1:
         env_init.append(_c(_in("last_turn", units), "start: last turn is an allowed one"))
 
     g0 = goal(False)
@@ -257,8 +269,10 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
             cond = [_eq("dth", r.turn, p)]
             if r.stance is not None:
                 cond.append(_eq("st", STANCE.index(r.stance), p))
+            if r.last_turns is not None:
+                cond.append(_in("last_turn", r.last_turns, p))
             rules.append(
-                _c(Implies(conj(cond), _in("d", r.steps, p)), f"turning library: {r.reason}")
+                _c(Implies(conj(cond), _in("d", r.steps, p)), f"keyframe library: {r.reason}")
             )
         # step height from the terrain of the nominal landing cell
         if zex == flat:
@@ -295,7 +309,10 @@ def action_game(model: FineModel, turn: str, dz_exit: float = 0.0, name: str = "
             )
         return rules
 
-    allowed_next = Or((_region(model, inside_rows, True), _states(model, cross, True)))
+    crossing = _states(model, cross, True)
+    if model.entry_turns is not None:  # the next game starts in the band it assumes
+        crossing = And((crossing, _entry_band(model, True)))
+    allowed_next = Or((_region(model, inside_rows, True), crossing))
     sys = [
         _c(
             allowed_next,

@@ -10,6 +10,7 @@ translates them into indices of the game's enums and records what they rule out 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import replace
 
@@ -65,29 +66,32 @@ def _rom_analysis(loco, strict: bool) -> dict:
         else:
             ok_turns.append(float(h))
     loco_ok = replace(loco, heading_changes=tuple(ok_turns))
-    trans = rom.viable_step_transitions(loco_ok)
-    for (dc, dn), ok in sorted(trans.items()):
-        if not ok:
-            ruled.append(
-                {
-                    "action": f"step length {dc:g} m -> {dn:g} m",
-                    "reason": "some apex velocity a straight step of "
-                    f"{dc:g} m can end with admits no next step of {dn:g} m "
-                    "(Theorem IV.1 / v_switch <= v_max)",
-                }
-            )
-    lib = rom.turning_library(loco_ok) if any(h != 0 for h in ok_turns) else []
+    band = _kernel(loco_ok)
+    if band is None and strict:
+        raise RomError(
+            "R0106",
+            "no keyframe library keeps a straight step and a turn of each direction "
+            "executable by the phase-space planner from its start state forever (v_apex "
+            f"{loco.v_apex_min:g}..{loco.v_apex_max:g} m/s, step lengths "
+            f"{list(loco.step_lengths)}, b_safety {loco.b_safety:g} m)",
+            "see `specc rom explain` for where each keyframe is executable",
+            getattr(loco, "span", None),
+        )
+    lib = _library(loco_ok, band)
     for r in lib:
-        bad = [d for d in loco.step_lengths if float(d) not in r.step_lengths]
-        for d in bad:
-            ruled.append(
-                {
-                    "action": f"turn {r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} "
-                    f"stance foot with step length {d:g} m",
-                    "reason": f"{r.case}: some apex velocity allowed by the directional "
-                    "Theorem IV.2 has no viable next apex velocity",
-                }
-            )
+        for d in loco.step_lengths:
+            if float(d) not in r["step_lengths"]:
+                ruled.append(
+                    {
+                        "action": f"{r['name']} on the {r['stance']} stance foot with step "
+                        f"length {d:g} m after {AFTER[r['from']]}",
+                        "reason": f"{r['case']}: from some apex state of the lateral kernel "
+                        "no safe next apex velocity keeps the robot in it (Algorithm 1's "
+                        "safety, specc.rom.kernel)",
+                    }
+                )
+    # the bands decide every succession: the step before matters only through its band
+    trans = {(dc, dn): True for dc in loco.step_lengths for dn in loco.step_lengths}
     try:
         steps90 = rom.min_steps_for_turn(loco.heading_changes, 90.0, lim)
     except RomError:
@@ -99,8 +103,68 @@ def _rom_analysis(loco, strict: bool) -> dict:
         "turns": ok_turns,
         "transitions": trans,
         "library": lib,
+        "band": band,
         "steps_per_90": steps90,
         "ruled_out": ruled,
+    }
+
+
+CASES = {
+    "straight": "straight (Theorem IV.1)",
+    "towards": "towards stance (Corollary IV.4, d_-)",
+    "away": "away from stance (Corollary IV.3, d_+)",
+}
+
+
+AFTER = {rom.SLOW: "a towards turn", rom.FAST: "a straight step or an away turn"}
+
+
+@functools.lru_cache(maxsize=16)
+def _kernel_of(loco):
+    return rom.lateral_kernel(loco)
+
+
+def _kernel(loco):
+    """``specc.rom.lateral_kernel`` of ``loco`` (memoised: every stage builds the model)."""
+    return _kernel_of(replace(loco, span=None))
+
+
+def _library(loco, band) -> list:
+    """The keyframe library of the lateral kernel (``specc.rom.kernel``): for every heading
+    change (straight included), stance foot and label of the last keyframe (``slow`` after a
+    turn towards the stance foot, else ``fast``), the step lengths the phase-space planner can
+    execute from every kernel state (eqs. (8)-(9): a short towards turn after a straight step or
+    an away turn, then an away turn)."""
+    out = []
+    for h in sorted({float(x) for x in loco.heading_changes} | {0.0}):
+        for st_name, st in (("left", 1), ("right", -1)):
+            k = rom.band_kind(h, st)
+            for x in (rom.SLOW, rom.FAST):
+                ds = band.lengths(h, st, x) if band is not None else ()
+                out.append(
+                    {
+                        "name": "straight"
+                        if h == 0
+                        else f"turn {'left' if h > 0 else 'right'} {abs(h):g} deg",
+                        "dtheta_deg": h,
+                        "stance": st_name,
+                        "kind": k,
+                        "case": CASES[k],
+                        "from": x,
+                        "to": rom.band_target(h, st),
+                        "step_lengths": ds,
+                    }
+                )
+    return out
+
+
+def _entry_turns(units, g_deg) -> dict:
+    """{stance index (0 left): game turn units} of the last turns (on the other foot) that
+    leave the robot in the band a straight step ends in: where every game starts."""
+    start = rom.band_target(0.0, 1)
+    return {
+        i: frozenset(u for u in units if rom.band_target(-u * g_deg, -sr) == start)
+        for i, sr in ((0, 1), (1, -1))
     }
 
 
@@ -153,15 +217,20 @@ def build_model(
     }
     rules = []
     for r in info["library"]:
-        u = int(round(r.dtheta_deg / g_deg))
-        u = -u  # ROM: + is left; the game: + is right (clockwise compass headings)
-        steps = frozenset(i for i, d in enumerate(lengths) if d in r.step_lengths)
+        u = -int(round(r["dtheta_deg"] / g_deg))  # ROM: + is left; the game: + is right
+        steps = frozenset(i for i, d in enumerate(lengths) if d in r["step_lengths"])
+        # the band the robot is in follows from the last executed turn on the other foot
+        sr = 1 if r["stance"] == "left" else -1
+        last = frozenset(v for v in units if rom.band_target(-v * g_deg, -sr) == r["from"])
+        if len(steps) == len(lengths) or not last:
+            continue  # restricts nothing
         rules.append(
             TurnRule(
-                r.stance,
+                r["stance"],
                 u,
                 steps,
-                f"{r.turn} {abs(r.dtheta_deg):g} deg on the {r.stance} foot: {r.case}",
+                f"{r['name']} on the {r['stance']} foot from the {r['from']} band: {r['case']}",
+                last,
             )
         )
     steps90 = info["steps_per_90"]
@@ -188,6 +257,8 @@ def build_model(
         max_turn_deg=info["limit"].degrees,
         cross_units=cross_units,
         rom_info={"heading_limit": info["limit"].as_dict()},
+        band=info["band"],
+        entry_turns=_entry_turns(units, g_deg) if info["band"] is not None else None,
         ruled_out=info["ruled_out"],
     )
     m.margin = max(

@@ -48,6 +48,7 @@ from specc.rom.band import kind as band_kind
 from specc.rom.band import target as band_target
 from specc.rom.classes import class_of, class_transitions, dy2_band, safe_plans, speed_classes
 from specc.rom.errors import RomError
+from specc.rom.kernel import Kernel, lateral_kernel
 from specc.rom.limits import (
     HeadingLimit,
     TurnRule,
@@ -105,6 +106,8 @@ __all__ = [
     "band_kind",
     "band_target",
     "speed_bands",
+    "Kernel",
+    "lateral_kernel",
     "class_transitions",
     "dy2_band",
     "safe_plans",

@@ -1,4 +1,4 @@
-"""The paper's experiments on the loop (slow: the Fig. 14 scene compiles in about 110 CPU s,
+"""The paper's experiments on the loop (slow: the Fig. 14 scene compiles in about 104 CPU s,
 cached per spec version): Table II, 20 randomized episodes, the Fig. 16 belief comparison, in
 ROM physics and with the MuJoCo biped (about 1.5 CPU s per step: the MuJoCo episodes take
 about 4 CPU minutes each, Table II about 25)."""
@@ -20,9 +20,11 @@ def fig14():
 
 
 def test_table2_command(fig14, tmp_path):
-    """Runs of 200, 260 and 500 steps. With the phase-space planner every run ends when the
-    planner meets a commanded step it cannot execute (measured: step 2); the games' motion
-    model runs them all, without a collision, visiting both goals repeatedly."""
+    """Runs of 200, 260 and 500 steps. The phase-space planner (kept in the lateral kernel)
+    completes every run, without a fall, visiting both goals repeatedly (its lateral waypoint
+    tracking still lets a foot out of the corridor now and then: measured 3 static intrusions
+    in the 500-step run, none in the others); the games' motion model runs them all, without a
+    collision."""
     rc = experiments(
         [
             "table2",
@@ -38,7 +40,8 @@ def test_table2_command(fig14, tmp_path):
     )
     psp = json.loads((tmp_path / "psp" / "table2.json").read_text())["rows"]
     for r in psp:
-        assert r["completed"] or r["stopped"], r
+        assert r["completed"] and not r["stopped"], r
+        assert r["falls"] == 0 and r["goals_reached"] >= 2, r
     assert rc == (0 if all(r["completed"] and r["collisions"] == 0 for r in psp) else 1)
     rc = experiments(
         [

@@ -76,6 +76,12 @@ def test_select_game_serves_what_the_compiler_would(small_dir):
     keys = [(g.turn, g.dz_exit) for g in w.action_games]
     for entry in SIDES:
         for ex in SIDES:
+            if ex == entry:  # a reversal: the small robot has no U-turn game, and both say so
+                with pytest.raises(KeyError):
+                    F.select_game(w, entry, ex, 0.0)
+                with pytest.raises(KeyError):
+                    C.select_game(keys, entry, ex, 0.0)
+                continue
             g = F.select_game(w, entry, ex, 0.0)
             assert w.action_games.index(g) == C.select_game(keys, entry, ex, 0.0)
     with pytest.raises(KeyError):

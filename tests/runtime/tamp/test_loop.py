@@ -95,8 +95,24 @@ def test_psp_run_replays_its_plan(psp_runs):
         )
         assert k.lat in ("none", "left", "right") and k.tnd in ("nominal", "forward", "backward")
     assert m["steps"] == m["keyframes"] + m["stops"]
-    if not m["completed"]:
-        assert m["stopped"]["kind"] in ("rom", "strategy", "assumption")
+    assert m["completed"] and m["steps"] == 60, m["stopped"]
+
+
+def test_psp_run_stays_in_the_lateral_kernel(psp_runs):
+    """Checker of the produced run: every planned next apex state (v_apex,n, dy2_n) lies in the
+    artifact's lateral kernel for the keyframe's label and the next stance foot, and every
+    commanded keyframe is in the kernel's library for the label of the one before."""
+    from specc.rom import FAST, band_target
+
+    r = psp_runs["bin"]
+    kern = r.world.fine.kernel
+    assert kern is not None
+    label = FAST  # every run starts after a straight step
+    for k, f in zip(r.trace.keyframes, r.trace.footholds[2:]):
+        stance = 1 if f[0] == "right" else -1  # the swing foot is the other one
+        assert (k.d, k.dtheta_deg, stance, label) in kern.library, (k.index, label)
+        label = band_target(k.dtheta_deg, stance)
+        assert kern.contains(label, -stance, k.v_apex_n, k.dy2), k.index
 
 
 def test_timing_is_reported(waypoint_runs):

@@ -19,7 +19,7 @@ from specc.domain.navigation import layout
 from specc.domain.visibility import in_range, line_of_sight_brute
 from specc.emit.values import value_table
 from specc.emit.world import world_document, world_files
-from specc.locomotion.compose import ALL_TURNS, entry_contract, game_keys
+from specc.locomotion.compose import entry_contract, game_keys
 from specc.locomotion.model import build_model
 from specc.pipeline import load_games, parse_domain
 
@@ -87,8 +87,16 @@ def test_obstacle_moves_are_one_turn_of_their_neighbourhood(compiled):
 def test_fine_model_and_entry_contract_are_the_locomotion_stage(compiled):
     domain, games, doc = compiled
     m = build_model(domain.locomotion, domain.map.cell_size)
-    keys = game_keys(domain, m)
-    E, _ = entry_contract(m, sorted({dz for _, dz in keys}), turns=ALL_TURNS)
+    # the games a robot gets: every move whose game wins inside the shared contract (no U-turn
+    # game wins with tamp_small's robot, so the navigation game bars reversals)
+    keys = [k for k in game_keys(domain, m) if k[0] != "back"]
+    E, _ = entry_contract(m, keys=keys)
+    assert not entry_contract(
+        build_model(domain.locomotion, domain.map.cell_size), keys=game_keys(domain, m)
+    )[0]
+    assert doc["navigation"]["barred_moves"] == [["back", 0.0]]
+    kern = doc["fine"]["lateral_kernel"]
+    assert kern["v_start"] > 0 and kern["library"]
     f = doc["fine"]
     assert (f["N"], f["headings"], f["margin"]) == (m.N, m.H, m.margin)
     assert f["cell_m"] == pytest.approx(domain.map.cell_size / m.N)

@@ -1,4 +1,5 @@
-"""Shared fixtures: the paper's model (26 x 26) and a small one (13 x 13) for fast tests."""
+"""Shared fixtures: the paper's model (26 x 26) and a small one (16 x 16, two step lengths) for
+fast tests."""
 
 from __future__ import annotations
 
@@ -11,14 +12,19 @@ sys.path.insert(0, str(Path(__file__).parent))  # loco_oracles
 
 from specc.domain.model import Locomotion
 
+SMALL = Locomotion(step_lengths=(0.21, 0.42))
+
 
 @pytest.fixture(scope="session")
 def small_model():
-    """Table III with 13 x 13 fine cells (0.208 m) per 2.7 m cell: same ROM, fast games."""
+    """The reduced Table III robot of ``specs/tamp_small.spec`` (step lengths 0.21 and 0.42 m on
+    Table III's 26 x 26 fine cells, b_safety 0.52 m): the same ROM, faster games. (13 x 13
+    cells keep no entry contract once the keyframe library keeps the phase-space planner in its
+    lateral kernel.)"""
     from specc.locomotion.compose import entry_contract
     from specc.locomotion.model import build_model
 
-    m = build_model(Locomotion(fine_cells=13))
+    m = build_model(SMALL)
     entry_contract(m)
     return m
 

@@ -7,18 +7,21 @@ import inspect
 import pytest
 
 from specc.diagnostics import SpeccError
+from specc.domain.model import Locomotion
+
+SMALL_ROBOT = Locomotion(step_lengths=(0.21, 0.42))  # the conftest's small_model robot
 
 
 def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
     from specc.pipeline import load_games
 
     p = tmp_path / "walker.spec"
-    p.write_text("spec walker;\nrobot { fine_cells 13; }\n")
+    p.write_text("spec walker;\nrobot { step_lengths [0.21, 0.42]; }\n")
     games = load_games(str(p))
     names = [g.name for g in games]
     assert names[0] == "walker"
-    # 13 x 13 cells of 0.21 m: no entry state survives a U-turn, and without a map no
-    # navigation game asks for one, so the spec gets the three other games
+    # no entry state survives a U-turn with the lateral kernel's library, so the spec gets
+    # the three other games
     assert names[1:] == ["walker_action_0", "walker_action_1", "walker_action_2"]
     turns = [g.meta["turn"] for g in games[1:]]
     assert turns == ["straight", "left", "right"]
@@ -26,7 +29,7 @@ def test_load_games_adds_one_action_game_per_move(tmp_path, small_model):
     for g in games[1:]:
         assert g.validate() == []
         assert g.meta["exit"] == {"straight": "N", "left": "W", "right": "E"}[g.meta["turn"]]
-        assert g.meta["fine_cells"] == 13 and g.meta["headings"] == 16
+        assert g.meta["fine_cells"] == 26 and g.meta["headings"] == 16
 
 
 def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
@@ -40,30 +43,26 @@ def test_no_room_between_the_bands_is_a_diagnostic(tmp_path):
     assert "b_safety 0.52 m leaves no room in a 1 m cell" in e.value.diagnostics[0].message
 
 
-def test_a_map_whose_cells_cannot_hold_a_u_turn_is_a_diagnostic():
-    """With a map, the navigation game may ask to leave through the entry side."""
-    from specc.domain.model import DomainSpec, GridMap, Locomotion
+def test_a_map_whose_cells_cannot_hold_a_u_turn_bars_reversals():
+    """With a map, the navigation game is offered only the moves whose action games win: the
+    U-turn game wins from no entry state here, so no U-turn game and no reversal."""
+    from specc.domain.model import DomainSpec, GridMap
+    from specc.domain.navigation import navigation_game
     from specc.locomotion import action_games
+    from specc.locomotion.compose import ALL_TURNS, barred_moves, entry_contract
+    from specc.locomotion.model import build_model
+    from specc.pipeline import _barred_moves
 
-    d = DomainSpec(map=GridMap("m", 2, 2, cell_size=2.7), locomotion=Locomotion(fine_cells=13))
-    with pytest.raises(SpeccError) as e:
-        action_games(d, "x")
-    assert e.value.diagnostics[0].code == "L0107"
-    assert "turn back" in e.value.diagnostics[0].message
-
-
-def test_a_map_gets_a_u_turn_game_when_its_cells_hold_one():
-    from specc.domain.model import DomainSpec, GridMap, Locomotion
-    from specc.locomotion import action_games
-    from specc.locomotion.compose import select_game
-
-    d = DomainSpec(map=GridMap("m", 1, 2, cell_size=3.5), locomotion=Locomotion(fine_cells=16))
-    games = action_games(d, "x")
-    assert [g.meta["turn"] for g in games] == ["straight", "left", "right", "back"]
-    keys = [(g.meta["turn"], g.meta["dz_exit"]) for g in games]
-    back = games[select_game(keys, "W", "W")]
-    assert back.meta["exit"] == "S" and back.meta["u_turn"]
-    assert back.meta["entry_states"] > 0
+    d = DomainSpec(map=GridMap("m", 2, 2, cell_size=2.7), locomotion=SMALL_ROBOT)
+    assert [g.meta["turn"] for g in action_games(d, "x")] == ["straight", "left", "right"]
+    # the oracle: the four-game contract, computed directly (on a model of its own: the
+    # contract is stored on the model), is empty
+    assert not entry_contract(build_model(SMALL_ROBOT, 2.7), (0.0,), turns=ALL_TURNS)[0]
+    assert barred_moves(d) == _barred_moves(d) == (("back", 0.0),)
+    nav = navigation_game(d, "x", barred_moves(d))
+    assert nav.meta["barred_moves"] == [["back", 0.0]]
+    assert sum(c.label.startswith("only moves the action games") for c in nav.sys_safety) == 4
+    assert "barred_moves" not in navigation_game(d, "x").meta  # every move without a robot
 
 
 MAP_WITHOUT_CELL_SIZE = """spec walk;

@@ -140,3 +140,45 @@ def test_navigation_strategies_do_request_u_turns():
     if not table.exists():
         pytest.skip("generated/nav_two_rooms is not there")
     assert len(_reversals(table)) > 0
+
+
+def test_tamp_small_navigation_never_reverses():
+    """The committed tamp_small robot cannot turn back inside a cell, so its navigation game
+    bars reversals: its strategy (checked node by node) never asks for one."""
+    import json
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[3] / "generated" / "tamp_small"
+    if not (root / "tamp_small.strategy.json").exists():
+        pytest.skip("generated/tamp_small is not there")
+    world = json.loads((root / "world.json").read_text())
+    assert world["navigation"]["barred_moves"] == [["back", 0.0]]
+    assert [g["turn"] for g in world["action_games"]] == ["straight", "left", "right"]
+    assert _reversals(root / "tamp_small.strategy.json") == []
+
+
+DEAD_END = """spec dead_end;
+map corridor {
+  cell_size 2.7;
+  legend { 'S' start; 'A' goal A; 'B' goal B; }
+  grid {
+    "BS.A"
+  }
+}
+task { visit A, B; belief none; }
+"""
+
+
+@pytest.mark.parametrize("barred", [(), (("back", 0.0),)])
+def test_a_dead_end_needs_a_reversal(tmp_path, barred):
+    """Oracle: in a one-row corridor every way from A back to B starts with a reversal, so the
+    navigation game is realizable iff reversals are offered."""
+    from specc import synth
+    from specc.domain.navigation import navigation_game
+    from specc.pipeline import parse_domain
+
+    p = tmp_path / "dead_end.spec"
+    p.write_text(DEAD_END)
+    game = navigation_game(parse_domain(str(p)), "dead_end", barred)
+    res = synth.solve(game, synth.SynthOptions(strategy="none", progress=False))
+    assert res.realizable == (not barred)

@@ -99,7 +99,9 @@ def test_safety_guarantee_is_the_b_safety_geometry(small_model, turn):
         for fx in range(m.lo, m.hi + 1):
             cell = coarse_of(fx, fy, m.N)
             for h in range(0, m.H, 2) if cell != (0, 0) else (0,):
-                ok = evaluate(c.expr, state_values({}, {"fx": fx, "fy": fy, "h": h}))
+                # after a straight step (the band every game starts in, where crossing is allowed)
+                nxt = {"fx": fx, "fy": fy, "h": h, "st": 0, "last_turn": 0}
+                ok = evaluate(c.expr, state_values({}, nxt))
                 safe = clearance(fx, fy, m.N, m.cell_size, ex) >= m.b_safety
                 if ok:
                     n_ok += 1

@@ -25,11 +25,21 @@ def test_explain_paper_spec():
         "maximal heading change: 24.36 deg, decided by the sagittal bound of Theorem IV.2" in text
     )
     assert "steps per 90-degree turn: 4" in text
-    assert "ruled out (2):" in text
+    # the keyframe library of the lateral kernel (tests/specc/rom/test_rom_kernel.py checks it
+    # against the scalar Algorithm 1): after a towards turn only the shortest away turn
+    from specc import rom
+
+    k = rom.lateral_kernel(parse_domain(str(PAPER)).locomotion)
+    assert k.lengths(-22.5, 1, rom.SLOW) == (0.21,)
     assert (
-        "  - turn right 22.5 deg on the left stance foot with step length 0.52 m: away from "
-        "stance (Corollary IV.3, d_+)"
+        "  turn right 22.5 deg on the left foot after a towards turn (away from stance "
+        "(Corollary IV.3, d_+)): step lengths [0.21] m"
     ) in text
+    assert (
+        "  - turn right 22.5 deg on the left stance foot with step length 0.52 m after a "
+        "towards turn: away from stance (Corollary IV.3, d_+)"
+    ) in text
+    assert "straight on the left foot after a towards turn (straight (Theorem IV.1)): step " in text
     assert "16 headings of 22.5 deg" in text
     assert (
         "b_safety 0.52 m keeps the waypoint in columns 5..20 of a straight move (16 of 26)" in text

@@ -94,12 +94,15 @@ class Runner:
     def chain(self, turns, rng, stats):
         m = self.m
         fx, fy, h = rng.choice(sorted(m.entry_states()))
+        st = rng.randrange(2)
+        # a game starts after a keyframe that leaves the robot in the band it assumes
+        firsts = sorted(m.entry_turns[st]) if m.entry_turns is not None else list(m.turn_units)
         x = dict(
             tnd=0,
             lat=0,
-            st=rng.randrange(2),
+            st=st,
             last_d=rng.randrange(len(m.step_lengths)),
-            last_turn=rng.choice(m.turn_units),
+            last_turn=rng.choice(firsts),
             h=h,
             fx=fx,
             fy=fy,
@@ -126,10 +129,13 @@ def _agree(m, turn, g, res, seed, samples=300):
     n_win = n = 0
     while n < samples:
         s = {v.name: rng.choice(list(v.domain)) for v in g.variables}
-        if not (eg.inside[s["fy"] + off, s["fx"] + off] or eg.goalr[s["fy"] + off, s["fx"] + off]):
-            continue  # outside the allowed set the engine may win by an environment dead end
-        n += 1
+        if not eg.inside[s["fy"] + off, s["fx"] + off]:
+            # outside the allowed set the engine may win by an environment dead end; in the
+            # exit cell the explicit model stops while the GR(1) play goes on (its next state
+            # must cross again, in the band the next game starts in)
+            continue
         lti, ui = eg.units.index(s["last_turn"]), eg.units.index(s["dth"])
+        n += 1
         want = bool(eg.win[s["fy"] + off, s["fx"] + off, s["h"], s["st"], lti, s["d"], ui])
         assert res.is_winning(s) == want, s
         n_win += want
@@ -164,13 +170,17 @@ def test_random_plays_all_moves_small(small_model):
 
 @pytest.fixture(scope="module")
 def uturn_model():
-    """Table III with 16 x 16 fine cells (0.219 m) per 3.5 m cell: the smallest cheap model
-    whose entry contract survives the U-turn (13 x 13 of 2.7 m does not)."""
+    """Table III with 16 x 16 fine cells (0.219 m) per 3.5 m cell, without the keyframe
+    library's rules (every keyframe executable, as for a robot whose lateral kernel admits them
+    all): a cheap model whose entry contract survives the U-turn, for the U-turn game's
+    encoding. (With the library no shipped robot can turn back inside a cell.)"""
+    from dataclasses import replace
+
     from specc.domain.model import Locomotion
     from specc.locomotion.compose import ALL_TURNS, entry_contract
     from specc.locomotion.model import build_model
 
-    m = build_model(Locomotion(fine_cells=16), 3.5)
+    m = replace(build_model(Locomotion(fine_cells=16), 3.5), turn_rules=(), entry_turns=None)
     E, _ = entry_contract(m, turns=ALL_TURNS)
     assert E
     return m
@@ -201,19 +211,20 @@ def test_random_plays_u_turn(uturn_model, uturn_runner):
 @pytest.fixture(scope="module")
 def paper_model():
     from specc.domain.model import Locomotion
-    from specc.locomotion.compose import ALL_TURNS, entry_contract
+    from specc.locomotion.compose import entry_contract
     from specc.locomotion.model import build_model
 
     m = build_model(Locomotion())
-    entry_contract(m, turns=ALL_TURNS)  # the compiler's contract: U-turns included
+    E, _ = entry_contract(m)  # the compiler's contract: no U-turn fits with the library
+    assert E
     return m
 
 
 @pytest.mark.slow
 def test_random_plays_paper_26x26(paper_model):
-    """The paper's parameters (Table III, 26 x 26), all four relative moves, 300 coarse moves
-    (``pytest -m slow -k paper tests/specc/locomotion/test_plays.py``)."""
-    turns = ["straight", "left", "right", "back"]
+    """The paper's parameters (Table III, 26 x 26), the three relative moves it has games for,
+    300 coarse moves (``pytest -m slow -k paper tests/specc/locomotion/test_plays.py``)."""
+    turns = ["straight", "left", "right"]
     r = Runner(paper_model, turns)
     rng = random.Random(3)
     stats = {}

@@ -80,12 +80,23 @@ def test_ruled_out_heading_change_is_not_an_action_when_not_strict():
     assert any("+45 deg" in r["action"] and "Theorem IV.2" in r["reason"] for r in m.ruled_out)
 
 
-def test_turning_library_restricts_the_turning_step(paper_model_raw):
-    """The ROM's library rules out 0.52 m when turning away from the stance foot (d_+)."""
+def test_keyframe_library_restricts_the_turning_step(paper_model_raw):
+    """The game's keyframe rules are the lateral kernel's library (``specc.rom.kernel``): after
+    a turn towards the stance foot only the shortest away turn, never 0.52 m; straight steps of
+    every length only after a straight step or an away turn."""
+    from specc import rom
+
     m = paper_model_raw
+    k = rom.lateral_kernel(Locomotion())
     i52 = m.step_lengths.index(0.52)
+    for r in m.turn_rules:
+        sr = 1 if r.stance == "left" else -1
+        for lt in r.last_turns:
+            label = rom.band_target(-lt * m.g_deg, -sr)  # the keyframe before, other foot
+            want = {m.step_lengths.index(d) for d in k.lengths(-r.turn * m.g_deg, sr, label)}
+            assert set(r.steps) == want, r
     away = [r for r in m.turn_rules if "d_+" in r.reason]
     assert away and all(i52 not in r.steps for r in away)
     g = action_game(m, "right")
     labels = [c.label for c in g.sys_safety]
-    assert sum("turning library" in s for s in labels) == len(m.turn_rules)
+    assert sum("keyframe library" in s for s in labels) == len(m.turn_rules)
