@@ -146,7 +146,7 @@ def test_domain_stage_errors_get_a_location(tmp_path):
 
 
 def test_a_crashing_navigation_stage_is_a_warning_in_check(tmp_path, monkeypatch):
-    def boom(domain, name):
+    def boom(*args, **kwargs):  # whatever the stage's signature
         raise ZeroDivisionError("division by zero")
 
     monkeypatch.setattr(navigation, "navigation_game", boom)
