@@ -118,8 +118,9 @@ def _safe_episode(m):
 
 @pytest.mark.parametrize("seed", range(20))
 def test_randomized_mujoco_episode(fig14, seed):
-    """The biped walks the games' footholds (the waypoint planner: the phase-space planner stops
-    within the first moves, see above) over the stairs, among random or greedy obstacles."""
+    """The biped walks the games' footholds (the waypoint planner: on runs this long the phase-space
+    planner's CoM still drifts off the waypoint line in MuJoCo, see runtime/tamp/README.md) over
+    the stairs, among random or greedy obstacles."""
     policy = "random" if seed % 2 == 0 else "greedy"
     m = run_episode(
         fig14,
