@@ -1,6 +1,8 @@
 // action_paper.spec -- the action planner of the paper (Sec. VI-B, VI-C, Table III).
-// Four games (straight, left, right, U-turn), 26 x 26 fine cells per 2.7 m cell; the entry
-// contract that lets them follow each other keeps 172 entry states (waypoint cell, heading).
+// Three games (straight, left, right), 26 x 26 fine cells per 2.7 m cell; the entry contract
+// that lets them follow each other keeps 296 entry states. With the turning sequences of the
+// lateral kernel's keyframe library the U-turn game wins from no entry state, so it is left out
+// (a navigation game using this robot never asks for a reversal inside a cell: L0108).
 spec action_paper;
 
 robot {
