@@ -178,20 +178,24 @@ def _successors(model, d, h, st, grid, ys, w):
     return ok, np.where(ok, lo, 0).astype(np.intp), np.where(ok, hi, 0).astype(np.intp)
 
 
+def _executable(succ, T) -> np.ndarray:
+    """Over ``[v, dy2]``: some grid velocity ``v_n`` is a safe plan whose next state (both
+    ``dy2`` neighbours) is in ``T``; ``succ`` is ``_successors``' ``(ok, lo, hi)``."""
+    ok, lo, hi = succ
+    vn = np.arange(ok.shape[2])[None, None, :]
+    return (ok & T[vn, lo] & T[vn, hi]).any(axis=2)
+
+
 def _fixpoint(lib: dict, succ: dict, shape) -> dict:
     """The greatest K closed under ``lib`` ({(label, stance): [(d, h)]})."""
     K = {(x, s): np.ones(shape, bool) for x in LABELS for s in STANCES}
-    vn = np.arange(shape[0])[None, None, :]
     changed = True
     while changed:
         changed = False
         for (x, s), ks in lib.items():
             k = K[(x, s)]
             for d, h in ks:
-                ok, lo, hi = succ[(d, h, s)]
-                T = K[(target(h, s), -s)]
-                ex = (ok & T[vn, lo] & T[vn, hi]).any(axis=2)
-                new = k & ex
+                new = k & _executable(succ[(d, h, s)], K[(target(h, s), -s)])
                 if not np.array_equal(new, k):
                     changed, k = True, new
             K[(x, s)] = k
@@ -237,7 +241,6 @@ def lateral_kernel(model, y_max: float | None = None) -> Kernel | None:
     ]
     if not starts:
         return None
-    vn = np.arange(len(grid))[None, None, :]
     library = set()
     for x in LABELS:
         for s in STANCES:
@@ -245,10 +248,7 @@ def lateral_kernel(model, y_max: float | None = None) -> Kernel | None:
             if not k.any():
                 continue
             for d, h in _keyframes(model):
-                ok, a, b = succ[(d, h, s)]
-                T = K[(target(h, s), -s)]
-                ex = (ok & T[vn, a] & T[vn, b]).any(axis=2)
-                if ex[k].all():
+                if _executable(succ[(d, h, s)], K[(target(h, s), -s)])[k].all():
                     library.add((d, h, s, x))
     v_start = round(float(grid[starts[len(starts) // 2]]), 9)
     return Kernel(
