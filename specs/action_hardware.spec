@@ -5,8 +5,11 @@
 // The hardware's 1 m cells cannot hold a 5-step 90-degree turn of 0.21 m steps between
 // b_safety bands (the turn alone is about 0.8 m wide), so this spec keeps the coarse cell of
 // the simulation and changes only the heading granularity: 20 headings of 18 degrees.
-// A U-turn (10 steps of 18 degrees) leaves no common entry state here, so this map-less spec
-// gets three games (straight, left, right); with a map it would be rejected (L0107).
+// A U-turn (10 steps of 18 degrees) leaves no common entry state here. KNOWN FAILURE: since the
+// action games follow the lateral kernel's keyframe library (specc.rom.kernel), even the
+// straight/left/right games share no entry state on this robot, and `specc compile` stops with
+// L0106 (it compiled to three games under the earlier keyframe rules, which did not keep the
+// phase-space planner executable); `specc check` passes.
 spec action_hardware;
 
 robot {
